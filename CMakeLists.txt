@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(granular_rheology VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the DEM is useless at -O0 and a user who types `cmake ..`
+# should get the fast, deterministic build.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Determinism contract (SPEC section 3): no fused multiply-add contraction and
+# never -ffast-math, so the same binary gives the same bytes for any threads.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math)
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(GR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(GR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(fmt REQUIRED)
+find_package(CLI11 QUIET CONFIG)  # header-only; Debian's libcli11-dev
+
+# The version string stamped into every output file (SPEC section 7).
+execute_process(COMMAND git describe --always --dirty --tags
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE GR_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT GR_GIT_DESCRIBE)
+  set(GR_GIT_DESCRIBE "unknown")
+endif()
+configure_file(common/version.hpp.in ${CMAKE_BINARY_DIR}/generated/common/version.hpp @ONLY)
+
+# Libraries, in dependency order: common <- dem.
+add_subdirectory(common)
+add_subdirectory(dem)
+
+if(GR_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(GR_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

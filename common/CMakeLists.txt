@@ -1,0 +1,10 @@
+# common: the small shared kernel (errors, parameters, RNG streams, HDF5).
+add_library(gr_common
+  ini_file.cpp
+  params.cpp
+  hdf5_file.cpp
+)
+target_include_directories(gr_common PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+target_include_directories(gr_common SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_link_libraries(gr_common PUBLIC ${HDF5_C_LIBRARIES})
+target_compile_definitions(gr_common PUBLIC ${HDF5_DEFINITIONS})

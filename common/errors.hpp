@@ -1,0 +1,50 @@
+#pragma once
+// Typed errors shared by every library. Physics code throws; only the thin
+// programs catch, print and turn them into the exit codes below.
+#include <stdexcept>
+#include <string>
+
+namespace gr {
+
+// Distinct process exit codes, documented in README.md.
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitInternal = 1,   // a bug or an unexpected library failure
+  kExitBadInput = 2,   // the case file, an option or an input file is wrong
+  kExitUnstable = 3,   // the simulation went unstable (NaN, excessive overlap)
+  kExitIo = 4,         // a file could not be read or written
+};
+
+// Bad input: message is already "FILE:LINE: key: what is wrong".
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+  // Formats the conventional location prefix; line <= 0 omits the line.
+  InputError(const std::string& file, int line, const std::string& key,
+             const std::string& what)
+      : std::runtime_error(format(file, line, key, what)) {}
+
+ private:
+  static std::string format(const std::string& file, int line, const std::string& key,
+                            const std::string& what) {
+    std::string s = file;
+    if (line > 0) s += ":" + std::to_string(line);
+    s += ": ";
+    if (!key.empty()) s += key + ": ";
+    return s + what;
+  }
+};
+
+// The integration blew up; the message names the step, dt/tau_c and the overlap.
+class InstabilityError : public std::runtime_error {
+ public:
+  explicit InstabilityError(const std::string& message) : std::runtime_error(message) {}
+};
+
+// A file could not be opened, read or written.
+class IoError : public std::runtime_error {
+ public:
+  explicit IoError(const std::string& message) : std::runtime_error(message) {}
+};
+
+}  // namespace gr

@@ -1,0 +1,28 @@
+#pragma once
+// A minimal INI reader that remembers where every key came from, so that
+// every error can say FILE:LINE: key. (inih's callback does not expose line
+// numbers in Debian's build, which is the whole point here.)
+#include <string>
+#include <vector>
+
+namespace gr {
+
+struct IniEntry {
+  std::string section;  // lower-case section name, "" before the first header
+  std::string key;      // as written (keys are case-sensitive)
+  std::string value;    // trimmed, inline comments removed
+  int line = 0;         // 1-based line in the file
+};
+
+struct IniDocument {
+  std::string source;            // file name used in messages
+  std::string text;              // the full text, stored in outputs verbatim
+  std::vector<IniEntry> entries; // in file order
+};
+
+// Syntax: "[section]" headers, "key = value" lines, '#' or ';' comments (whole
+// line, or after whitespace). A key repeated in one section is an error.
+IniDocument parse_ini_text(const std::string& text, const std::string& source);
+IniDocument read_ini_file(const std::string& path);
+
+}  // namespace gr

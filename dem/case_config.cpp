@@ -1,0 +1,271 @@
+#include "dem/case_config.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "common/errors.hpp"
+
+namespace gr::dem {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+ParamSpec real(std::string section, std::string key, std::optional<std::string> def, std::string unit,
+               double lo, double hi, bool lo_open, bool hi_open, std::string doc) {
+  ParamSpec s;
+  s.section = std::move(section);
+  s.key = std::move(key);
+  s.type = ParamType::Real;
+  s.default_value = std::move(def);
+  s.unit = std::move(unit);
+  s.min = lo;
+  s.max = hi;
+  s.min_exclusive = lo_open;
+  s.max_exclusive = hi_open;
+  s.doc = std::move(doc);
+  return s;
+}
+
+ParamSpec integer(std::string section, std::string key, std::optional<std::string> def, double lo,
+                  double hi, std::string doc) {
+  ParamSpec s = real(std::move(section), std::move(key), std::move(def), "", lo, hi, false, false, std::move(doc));
+  s.type = ParamType::Integer;
+  return s;
+}
+
+ParamSpec choice(std::string section, std::string key, std::optional<std::string> def,
+                 std::vector<std::string> choices, std::string doc) {
+  ParamSpec s;
+  s.section = std::move(section);
+  s.key = std::move(key);
+  s.type = ParamType::Choice;
+  s.default_value = std::move(def);
+  s.choices = std::move(choices);
+  s.doc = std::move(doc);
+  return s;
+}
+
+Geometry parse_geometry(const std::string& g) {
+  if (g == "simple_shear") return Geometry::SimpleShear;
+  if (g == "shear_gravity") return Geometry::ShearGravity;
+  if (g == "chute") return Geometry::Chute;
+  if (g == "concave") return Geometry::Concave;
+  if (g == "inclined_chute") return Geometry::InclinedChute;
+  return Geometry::LeesEdwards;
+}
+
+}  // namespace
+
+std::string to_string(Geometry g) {
+  switch (g) {
+    case Geometry::SimpleShear: return "simple_shear";
+    case Geometry::ShearGravity: return "shear_gravity";
+    case Geometry::Chute: return "chute";
+    case Geometry::Concave: return "concave";
+    case Geometry::InclinedChute: return "inclined_chute";
+    case Geometry::LeesEdwards: return "lees_edwards";
+  }
+  return "?";
+}
+
+std::vector<ParamSpec> dem_param_specs() {
+  return {
+      // [system]
+      integer("system", "dimension", std::nullopt, 2, 3, "2 for disks, 3 for spheres"),
+      choice("system", "geometry", std::nullopt,
+             {"simple_shear", "shear_gravity", "chute", "concave", "inclined_chute", "lees_edwards"},
+             "flow geometry (SPEC section 3; paper Fig. 1, Table S5; lees_edwards: wall-free homogeneous shear)"),
+      integer("system", "n_particles", std::nullopt, 2, 5e7,
+              "number of free particles; wall particles are not counted (the paper's N)"),
+      real("system", "Lx", "0", "d", 0, kInf, false, false,
+           "periodic length in x; 0 picks the paper's (20 in 3D, 160 in 2D, 120 for the inclined chute)"),
+      real("system", "Ly", "0", "d", 0, kInf, false, false,
+           "periodic length in y (3D only); 0 picks the paper's (16, or 40 for the inclined chute)"),
+      real("system", "polydispersity", "0.2", "", 0, 1, false, true,
+           "w: diameters uniform in [(1-w)d, (1+w)d] (paper: 0.2)"),
+      real("system", "packing_fraction", "0.6", "", 0, 1, true, true,
+           "lees_edwards only: solid fraction that sets the box height Lz"),
+      // [contact]
+      real("contact", "kappa", "3.2e6", "P0 d (3D), P0 (2D)", 0, kInf, true, false,
+           "normal stiffness kn/(P0 d) in 3D, kn/P0 in 2D (paper: 1/3.1e-7 = 3.2e6)"),
+      real("contact", "restitution", "0.24", "", 0, 1, true, false,
+           "normal coefficient of restitution e of two particles of the characteristic mass"),
+      real("contact", "mu_p", std::nullopt, "", 0, kInf, false, false, "particle surface (Coulomb) friction"),
+      real("contact", "kt_over_kn", "0.2857142857142857", "", 0, kInf, false, false,
+           "tangential over normal stiffness (paper: 2/7)"),
+      choice("contact", "damping", "characteristic", {"characteristic", "pair_mass"},
+             "gamma_n from the characteristic mass (paper) or from each pair's effective mass "
+             "(LAMMPS gran/hooke/history)"),
+      real("contact", "dt_over_tc", "0.06", "", 0, 0.5, true, false,
+           "time step as a fraction of the binary collision time tau_c (paper: 0.06)"),
+      real("contact", "overlap_limit", "0.05", "d", 0, 1, true, false,
+           "an overlap above this stops the run as unstable (exit code 3)"),
+      // [load]
+      real("load", "P_wall_over_P0", "0", "P0", 0, kInf, false, false,
+           "normal stress the top wall holds (geometries with walls)"),
+      real("load", "V_wall_over_V0", "0", "V0", -kInf, kInf, false, false,
+           "top-wall velocity in x (V0 = 8.8 sqrt(P0/rho_s) in 3D, 4.8 in 2D)"),
+      real("load", "G_over_G0", "0", "G0", 0, kInf, false, false,
+           "body-force strength G (G0 = P0/(50 rho_s d) in 3D, P0/(75 rho_s d) in 2D)"),
+      real("load", "theta_deg", "0", "degree", 0, 90, false, false,
+           "chute: gravity G(sin(theta) x - cos(theta) z); 90 is the vertical chute"),
+      real("load", "tan_theta", "0", "", 0, kInf, false, false, "inclined_chute: slope tan(theta)"),
+      real("load", "shear_rate", "0", "1/t0", -kInf, kInf, false, false,
+           "lees_edwards: imposed shear rate dv_x/dz"),
+      real("load", "top_wall_mass_factor", "1", "", 0, kInf, true, false,
+           "feedback mass of the top wall, in units of the summed mass of its particles"),
+      real("load", "top_wall_damping", "0", "1/t0", 0, kInf, false, false,
+           "damping rate c/M of the top-wall feedback M dVz/dt = Fz - P_wall A - c Vz"),
+      // [prepare]
+      real("prepare", "insertion_packing", "0.3", "", 0, 0.5, true, false,
+           "solid fraction of the random sequential insertion (below its jamming limit)"),
+      real("prepare", "compaction_time", "50", "t0", 0, kInf, false, false,
+           "duration of compaction under the case's load before production"),
+      real("prepare", "compaction_drag_time", "1", "t0", 0, kInf, true, false,
+           "relaxation time of the viscous drag that calms particles during compaction"),
+      real("prepare", "compaction_wall_speed", "1", "sqrt(P0/rho_s)", 0, kInf, true, false,
+           "cap on the top wall's speed in z during compaction (or the radius growth rate, "
+           "in d per t0, for lees_edwards)"),
+      // [run]
+      integer("run", "delta_n", std::nullopt, 1, 9e15, "steps between outputs (the paper's Delta n)"),
+      integer("run", "n_out", std::nullopt, 1, 9e15, "number of outputs (the paper's N_out)"),
+      integer("run", "checkpoint_every", "0", 0, 9e15,
+              "steps between checkpoints of the production phase; 0 picks max(delta_n, total/20)"),
+      real("run", "skin", "0.2", "d", 0, 2, true, false, "Verlet-list skin"),
+      integer("run", "sort_every", "20", 0, 1e9,
+              "neighbour rebuilds between spatial re-sorts of the particle arrays (0: never)"),
+      // [output]
+      integer("output", "dump_every", "0", 0, 9e15,
+              "outputs between H5MD particle dumps (0: no dumps)"),
+  };
+}
+
+DemCase load_case(const IniDocument& doc, const std::vector<std::string>& overrides) {
+  ParamSet p(dem_param_specs());
+  p.load(doc);
+  for (const auto& o : overrides) p.apply_override(o);
+  p.require_all();
+
+  DemConfig c;
+  c.dimension = static_cast<int>(p.integer("system.dimension"));
+  c.geometry = parse_geometry(p.text("system.geometry"));
+  c.n_particles = p.integer("system.n_particles");
+  c.polydispersity = p.real("system.polydispersity");
+  c.packing_fraction = p.real("system.packing_fraction");
+  const bool three_d = c.dimension == 3;
+  const bool chute2d = c.geometry == Geometry::InclinedChute;
+  c.Lx = p.real("system.Lx");
+  if (c.Lx == 0) c.Lx = chute2d ? 120 : (three_d ? 20 : 160);
+  c.Ly = p.real("system.Ly");
+  if (!three_d) {
+    if (p.has("system.Ly") && c.Ly != 0) p.fail("system.Ly", "must be 0 or absent in 2D");
+    c.Ly = 0;
+  } else if (c.Ly == 0) {
+    c.Ly = chute2d ? 40 : 16;
+  }
+  if (chute2d && !three_d) p.fail("system.geometry", "inclined_chute is a 3D geometry");
+
+  c.kappa = p.real("contact.kappa");
+  c.restitution = p.real("contact.restitution");
+  c.mu_p = p.real("contact.mu_p");
+  c.kt_over_kn = p.real("contact.kt_over_kn");
+  c.damping = p.text("contact.damping") == "pair_mass" ? DampingModel::PairMass : DampingModel::Characteristic;
+  c.dt_over_tc = p.real("contact.dt_over_tc");
+  c.overlap_limit = p.real("contact.overlap_limit");
+
+  // Units (SPEC section 2): d = rho_s = P0 = 1.
+  c.V0 = three_d ? 8.8 : 4.8;
+  c.G0 = three_d ? 1.0 / 50.0 : 1.0 / 75.0;
+  c.P_wall = p.real("load.P_wall_over_P0");
+  c.V_wall = p.real("load.V_wall_over_V0") * c.V0;
+  c.G = p.real("load.G_over_G0") * c.G0;
+  c.theta_deg = p.real("load.theta_deg");
+  c.tan_theta = p.real("load.tan_theta");
+  c.shear_rate = p.real("load.shear_rate");
+  c.top_wall_mass_factor = p.real("load.top_wall_mass_factor");
+  c.top_wall_damping = p.real("load.top_wall_damping");
+
+  c.insertion_packing = p.real("prepare.insertion_packing");
+  c.compaction_time = p.real("prepare.compaction_time");
+  c.compaction_drag_time = p.real("prepare.compaction_drag_time");
+  c.compaction_wall_speed = p.real("prepare.compaction_wall_speed");
+
+  c.delta_n = p.integer("run.delta_n");
+  c.n_out = p.integer("run.n_out");
+  c.checkpoint_every = p.integer("run.checkpoint_every");
+  if (c.checkpoint_every == 0) c.checkpoint_every = std::max<std::int64_t>(c.delta_n, c.delta_n * c.n_out / 20);
+  c.skin = p.real("run.skin");
+  c.sort_every = p.integer("run.sort_every");
+  c.dump_every = p.integer("output.dump_every");
+
+  // Geometry-specific requirements: a key that the geometry needs, or one it
+  // would silently ignore, is an error rather than a surprise.
+  const Geometry g = c.geometry;
+  const bool walls = c.has_walls();
+  if (walls && !(c.P_wall > 0)) p.fail("load.P_wall_over_P0", "must be > 0 for " + to_string(g));
+  if (!walls && p.has("load.P_wall_over_P0") && c.P_wall != 0)
+    p.fail("load.P_wall_over_P0", to_string(g) + " has no top wall");
+  if (!walls && p.has("load.V_wall_over_V0") && c.V_wall != 0)
+    p.fail("load.V_wall_over_V0", to_string(g) + " has no top wall");
+  const bool needs_g = g == Geometry::ShearGravity || g == Geometry::Chute || g == Geometry::Concave ||
+                       g == Geometry::InclinedChute;
+  if (needs_g && !(c.G > 0)) p.fail("load.G_over_G0", "must be > 0 for " + to_string(g));
+  if (!needs_g && c.G != 0) p.fail("load.G_over_G0", to_string(g) + " has no body force");
+  if (g == Geometry::Chute) {
+    if (!(c.theta_deg > 0)) p.fail("load.theta_deg", "a chute needs theta_deg in (0, 90]");
+    if (c.V_wall != 0) p.fail("load.V_wall_over_V0", "chute walls are fixed in x");
+  } else if (p.has("load.theta_deg")) {
+    p.fail("load.theta_deg", "only used by the chute geometry");
+  }
+  if (g == Geometry::InclinedChute) {
+    if (!(c.tan_theta > 0)) p.fail("load.tan_theta", "the inclined chute needs tan_theta > 0");
+  } else if (p.has("load.tan_theta")) {
+    p.fail("load.tan_theta", "only used by the inclined_chute geometry");
+  }
+  if (g != Geometry::LeesEdwards && p.has("load.shear_rate"))
+    p.fail("load.shear_rate", "only used by the lees_edwards geometry");
+  if (g != Geometry::LeesEdwards && p.has("system.packing_fraction"))
+    p.fail("system.packing_fraction", "only used by lees_edwards (walled boxes find their height)");
+
+  // Derived contact constants (SPEC section 3; Kim & Kamrin SM section S1).
+  const double pi = std::numbers::pi;
+  c.m_char = three_d ? pi / 6.0 : pi / 4.0;
+  c.k_n = c.kappa;  // kn = kappa P0 d (3D) or kappa P0 (2D), and P0 = d = 1
+  c.k_t = c.kt_over_kn * c.k_n;
+  const double ln_e = std::log(c.restitution);
+  if (c.restitution < 1.0) {
+    c.gamma_n = std::sqrt(2.0 * c.m_char * c.k_n / (1.0 + (pi / ln_e) * (pi / ln_e)));
+  } else {
+    c.gamma_n = 0.0;
+  }
+  c.tau_c = pi * std::sqrt(c.m_char / (2.0 * c.k_n) * (1.0 + (ln_e / pi) * (ln_e / pi)));
+  c.dt = c.dt_over_tc * c.tau_c;
+
+  // Capacity: the densest packing of the size distribution is near random
+  // close packing; refuse boxes that cannot hold the particles.
+  const double w = c.polydispersity;
+  if (g == Geometry::LeesEdwards) {
+    const double limit = three_d ? 0.64 : 0.84;
+    if (c.packing_fraction > limit)
+      p.fail("system.packing_fraction", "more particles than the box can hold: packing above random close packing (" +
+                                            std::to_string(limit) + ")");
+  }
+  if (c.Lx < 3 * (1 + w) + 3 * c.skin) p.fail("system.Lx", "box too small: needs at least three neighbour cells");
+  if (three_d && c.Ly < 3 * (1 + w) + 3 * c.skin)
+    p.fail("system.Ly", "box too small: needs at least three neighbour cells");
+  if (c.dump_every > 0 && c.dump_every > c.n_out)
+    p.fail("output.dump_every", "larger than run.n_out: no dump would be written");
+
+  DemCase out;
+  out.source = doc.source;
+  out.text = doc.text;
+  out.effective = p.effective_text();
+  out.config = c;
+  return out;
+}
+
+DemCase load_case_file(const std::string& path, const std::vector<std::string>& overrides) {
+  return load_case(read_ini_file(path), overrides);
+}
+
+}  // namespace gr::dem
