@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(granular_rheology VERSION 0.1.0 LANGUAGES CXX)
+project(granular_rheology VERSION 0.1.0 LANGUAGES C CXX)
 
 # Release by default: the DEM is useless at -O0 and a user who types `cmake ..`
 # should get the fast, deterministic build.

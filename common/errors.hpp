@@ -27,11 +27,14 @@ class InputError : public std::runtime_error {
  private:
   static std::string format(const std::string& file, int line, const std::string& key,
                             const std::string& what) {
-    std::string s = file;
-    if (line > 0) s += ":" + std::to_string(line);
-    s += ": ";
-    if (!key.empty()) s += key + ": ";
-    return s + what;
+    std::string s;
+    s.reserve(file.size() + key.size() + what.size() + 16);
+    s.append(file);
+    if (line > 0) s.append(":").append(std::to_string(line));
+    s.append(": ");
+    if (!key.empty()) s.append(key).append(": ");
+    s.append(what);
+    return s;
   }
 };
 

@@ -24,6 +24,7 @@ hid_t native_type() {
   else if constexpr (std::is_same_v<T, float>) return H5T_NATIVE_FLOAT;
   else if constexpr (std::is_same_v<T, std::int32_t>) return H5T_NATIVE_INT32;
   else if constexpr (std::is_same_v<T, std::int64_t>) return H5T_NATIVE_INT64;
+  else if constexpr (std::is_same_v<T, std::uint32_t>) return H5T_NATIVE_UINT32;
   else if constexpr (std::is_same_v<T, std::uint64_t>) return H5T_NATIVE_UINT64;
   else if constexpr (std::is_same_v<T, std::uint8_t>) return H5T_NATIVE_UINT8;
   else static_assert(sizeof(T) == 0, "unsupported HDF5 element type");
@@ -322,6 +323,7 @@ GR_H5_INSTANTIATE(float)
 GR_H5_INSTANTIATE(std::int32_t)
 GR_H5_INSTANTIATE(std::int64_t)
 GR_H5_INSTANTIATE(std::uint64_t)
+GR_H5_INSTANTIATE(std::uint32_t)
 GR_H5_INSTANTIATE(std::uint8_t)
 #undef GR_H5_INSTANTIATE
 

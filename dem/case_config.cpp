@@ -91,7 +91,7 @@ std::vector<ParamSpec> dem_param_specs() {
       real("contact", "restitution", "0.24", "", 0, 1, true, false,
            "normal coefficient of restitution e of two particles of the characteristic mass"),
       real("contact", "mu_p", std::nullopt, "", 0, kInf, false, false, "particle surface (Coulomb) friction"),
-      real("contact", "kt_over_kn", "0.2857142857142857", "", 0, kInf, false, false,
+      real("contact", "kt_over_kn", "0.2857142857142857", "", 0, kInf, true, false,
            "tangential over normal stiffness (paper: 2/7)"),
       choice("contact", "damping", "characteristic", {"characteristic", "pair_mass"},
              "gamma_n from the characteristic mass (paper) or from each pair's effective mass "
@@ -119,13 +119,14 @@ std::vector<ParamSpec> dem_param_specs() {
       // [prepare]
       real("prepare", "insertion_packing", "0.3", "", 0, 0.5, true, false,
            "solid fraction of the random sequential insertion (below its jamming limit)"),
-      real("prepare", "compaction_time", "50", "t0", 0, kInf, false, false,
-           "duration of compaction under the case's load before production"),
-      real("prepare", "compaction_drag_time", "1", "t0", 0, kInf, true, false,
-           "relaxation time of the viscous drag that calms particles during compaction"),
-      real("prepare", "compaction_wall_speed", "1", "sqrt(P0/rho_s)", 0, kInf, true, false,
-           "cap on the top wall's speed in z during compaction (or the radius growth rate, "
-           "in d per t0, for lees_edwards)"),
+      real("prepare", "compaction_time", "0", "t0", 0, kInf, false, false,
+           "duration of compaction under the case's load before production; 0 picks it from the "
+           "insertion gap: gap / compaction_speed + compaction_settle_time; 40 t0 for lees_edwards"),
+      real("prepare", "compaction_settle_time", "20", "t0", 0, kInf, false, false,
+           "with compaction_time = 0: time added after the estimated travel to let the packing settle"),
+      real("prepare", "compaction_speed", "1", "sqrt(P0/rho_s)", 0, kInf, true, false,
+           "cap on the speed of every particle and of the top wall during compaction, so that "
+           "settling and pushing never hit hard enough to overlap much"),
       // [run]
       integer("run", "delta_n", std::nullopt, 1, 9e15, "steps between outputs (the paper's Delta n)"),
       integer("run", "n_out", std::nullopt, 1, 9e15, "number of outputs (the paper's N_out)"),
@@ -147,6 +148,7 @@ DemCase load_case(const IniDocument& doc, const std::vector<std::string>& overri
   p.require_all();
 
   DemConfig c;
+  c.source = doc.source;
   c.dimension = static_cast<int>(p.integer("system.dimension"));
   c.geometry = parse_geometry(p.text("system.geometry"));
   c.n_particles = p.integer("system.n_particles");
@@ -187,8 +189,8 @@ DemCase load_case(const IniDocument& doc, const std::vector<std::string>& overri
 
   c.insertion_packing = p.real("prepare.insertion_packing");
   c.compaction_time = p.real("prepare.compaction_time");
-  c.compaction_drag_time = p.real("prepare.compaction_drag_time");
-  c.compaction_wall_speed = p.real("prepare.compaction_wall_speed");
+  c.compaction_settle_time = p.real("prepare.compaction_settle_time");
+  c.compaction_speed = p.real("prepare.compaction_speed");
 
   c.delta_n = p.integer("run.delta_n");
   c.n_out = p.integer("run.n_out");

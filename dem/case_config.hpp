@@ -18,6 +18,7 @@ enum class DampingModel { Characteristic, PairMass };
 std::string to_string(Geometry g);
 
 struct DemConfig {
+  std::string source;               // case file name, for error messages
   // [system]
   int dimension = 3;
   Geometry geometry = Geometry::SimpleShear;
@@ -44,9 +45,9 @@ struct DemConfig {
   double top_wall_damping = 0;      // 1/t0: feedback damping rate
   // [prepare]
   double insertion_packing = 0.3;
-  double compaction_time = 50;      // t0
-  double compaction_drag_time = 1;  // t0
-  double compaction_wall_speed = 1; // sqrt(P0/rho_s)
+  double compaction_time = 0;       // t0; 0: automatic (see the key's doc)
+  double compaction_settle_time = 20; // t0
+  double compaction_speed = 1;      // sqrt(P0/rho_s): speed cap while compacting
   // [run]
   std::int64_t delta_n = 0;         // steps between outputs
   std::int64_t n_out = 0;           // number of outputs

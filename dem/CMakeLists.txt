@@ -1,0 +1,21 @@
+# dem: the discrete-element engine (library) and dem-run (a thin program).
+add_library(gr_dem
+  case_config.cpp
+  particle_state.cpp
+  pair_list.cpp
+  contact_forces.cpp
+  insertion.cpp
+  simulation.cpp
+  observables.cpp
+  run_series.cpp
+  checkpoint.cpp
+  h5md_dump.cpp
+  run_driver.cpp
+)
+target_link_libraries(gr_dem PUBLIC gr_common OpenMP::OpenMP_CXX)
+
+add_executable(dem-run apps/dem_run.cpp apps/progress_line.cpp)
+target_link_libraries(dem-run PRIVATE gr_dem fmt::fmt)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(dem-run PRIVATE CLI11::CLI11)
+endif()

@@ -1,0 +1,106 @@
+// dem-run: runs one DEM case. A thin shell over the dem library: parse the
+// command line, load and validate the case, run, print the fingerprint, and
+// turn typed errors into distinct exit codes (README.md, "Exit codes").
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+#include <omp.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "common/errors.hpp"
+#include "common/params.hpp"
+#include "common/version.hpp"
+#include "dem/case_config.hpp"
+#include "dem/run_driver.hpp"
+#include "progress_line.hpp"
+
+namespace {
+
+int run(int argc, char** argv) {
+  CLI::App app{"dem-run: deterministic spring-dashpot DEM for disks and spheres (granular-rheology)"};
+  std::string case_path;
+  std::uint64_t seed = 1;
+  std::vector<std::string> overrides;
+  int threads = 0;
+  bool restart = false, quiet = false, print_params = false, show_version = false;
+  std::string output;
+  double log_interval = 10;
+  app.add_option("case", case_path, "case file (INI); every key is listed by --print-params");
+  app.add_option("--seed", seed, "random seed: particle sizes, walls and insertion (default 1)");
+  app.add_option("--set", overrides, "override a case key: --set section.key=value (repeatable)");
+  app.add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores); results do not depend on it")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--restart", restart, "continue from the run's last checkpoint (same case, seed and --set)");
+  app.add_option("-o,--output", output,
+                 "output prefix; writes PREFIX.run.h5, PREFIX.dump.h5 (+.xdmf) and PREFIX.ckpt.h5 "
+                 "(default: the case file's stem followed by .seedN, in the current directory)");
+  app.add_flag("-q,--quiet", quiet, "no progress line");
+  app.add_option("--log-interval", log_interval, "seconds between progress lines when stderr is not a terminal");
+  app.add_flag("--print-params", print_params, "print a case file documenting every key, then exit");
+  app.add_flag("--version", show_version, "print the version, then exit");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : gr::kExitBadInput;
+  }
+  if (show_version) {
+    fmt::print("dem-run {} ({})\n", gr::kVersion, gr::kGitDescribe);
+    return 0;
+  }
+  if (print_params) {
+    gr::ParamSet p(gr::dem::dem_param_specs());
+    fmt::print("# dem-run case file: every key, with its default, range, unit and meaning.\n{}",
+               p.documented_template());
+    return 0;
+  }
+  if (case_path.empty()) {
+    fmt::print(stderr, "dem-run: a case file is required (see --help)\n");
+    return gr::kExitBadInput;
+  }
+
+  gr::dem::RunRequest req;
+  req.dem_case = gr::dem::load_case_file(case_path, overrides);
+  req.seed = seed;
+  req.restart = restart;
+  if (output.empty()) output = std::filesystem::path(case_path).stem().string() + ".seed" + std::to_string(seed);
+  req.paths = {output + ".run.h5", output + ".dump.h5", output + ".ckpt.h5"};
+  if (threads > 0) omp_set_num_threads(threads);
+
+  gr::dem::ProgressLine line(isatty(STDERR_FILENO) != 0, log_interval);
+  if (!quiet) req.progress = [&](const gr::dem::Progress& p) { line.update(p); };
+  const auto& c = req.dem_case.config;
+  if (!quiet) {
+    fmt::print(stderr, "dem-run: {} ({}D {}, N = {}), seed {}, dt = {:.4g} t0 = {} tau_c, {} threads\n", case_path,
+               c.dimension, gr::dem::to_string(c.geometry), c.n_particles, seed, c.dt, c.dt_over_tc,
+               omp_get_max_threads());
+  }
+  const gr::dem::RunResult result = gr::dem::run_case(req);
+  line.finish();
+  if (result.resumed_from_checkpoint) fmt::print("resumed: from step {}\n", result.resumed_at_step);
+  fmt::print("steps: {}\noutputs: {}\nrun file: {}\nfingerprint: {}\n", result.steps, result.outputs,
+             req.paths.run_file, result.fingerprint);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const gr::InputError& e) {
+    std::fprintf(stderr, "dem-run: error: %s\n", e.what());
+    return gr::kExitBadInput;
+  } catch (const gr::InstabilityError& e) {
+    std::fprintf(stderr, "\ndem-run: UNSTABLE: %s\n  (the last good checkpoint and run file are kept)\n", e.what());
+    return gr::kExitUnstable;
+  } catch (const gr::IoError& e) {
+    std::fprintf(stderr, "dem-run: I/O error: %s\n", e.what());
+    return gr::kExitIo;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dem-run: internal error: %s\n", e.what());
+    return gr::kExitInternal;
+  }
+}

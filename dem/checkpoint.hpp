@@ -1,0 +1,30 @@
+#pragma once
+// Checkpoints: the complete SimulationState (particles in their current memory
+// order, forces of the last step, the pair list with its contact histories,
+// box, wall and phase counters) plus the run's outputs so far. Restarting from
+// one continues bit for bit as if the run had never stopped.
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "dem/run_series.hpp"
+#include "dem/simulation.hpp"
+
+namespace gr::dem {
+
+struct CheckpointData {
+  SimulationState state;
+  RunSeries series;
+  std::int64_t dump_frames = 0;
+  std::uint64_t seed = 0;
+  std::string case_effective;
+};
+
+// Written as <path>.part, then renamed: the previous checkpoint stays valid
+// until the new one is complete.
+void write_checkpoint(const std::string& path, const SimulationState& state, const RunSeries& series,
+                      std::int64_t dump_frames, std::uint64_t seed, const std::string& case_effective,
+                      const std::function<void(hid_t root)>& extra = {});
+CheckpointData read_checkpoint(const std::string& path);
+
+}  // namespace gr::dem

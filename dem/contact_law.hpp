@@ -1,0 +1,78 @@
+#pragma once
+// The contact law of Kim & Kamrin (SM section S1), as pure functions on
+// explicit arguments so that the force loop and the tests call the same code.
+//
+//   normal:      F_n = k_n delta + gamma dDelta/dt   (repulsive magnitude; it
+//                may turn slightly attractive while separating, as in LAMMPS)
+//   tangential:  F_t = -k_t xi, |F_t| <= mu_p |F_n|, no tangential damping;
+//                xi is the tangential displacement history of the contact.
+#include <cmath>
+
+namespace gr::dem {
+
+struct ContactParams {
+  double k_n = 0;
+  double k_t = 0;
+  double mu_p = 0;
+  double gamma_n_char = 0;   // damping from the characteristic mass
+  bool pair_mass_damping = false;
+  double m_char = 0;         // characteristic mass, for the pair-mass scaling
+};
+
+// Damping coefficient of a pair. With the characteristic-mass convention (the
+// paper) every pair uses gamma_n_char; with pair-mass scaling (LAMMPS
+// gran/hooke/history) gamma = gamma_n_char * sqrt(2 m_eff / m_char), which
+// gives every pair the same restitution e.
+inline double pair_damping(const ContactParams& p, double inv_mass_i, double inv_mass_j) {
+  if (!p.pair_mass_damping) return p.gamma_n_char;
+  const double m_eff = 1.0 / (inv_mass_i + inv_mass_j);
+  return p.gamma_n_char * std::sqrt(2.0 * m_eff / p.m_char);
+}
+
+// Normal force magnitude on the pair (positive = repulsive).
+// overlap = r_i + r_j - |x_j - x_i| > 0; approach_speed = (v_i - v_j).n, n
+// pointing from i to j (positive while the particles close in).
+inline double hooke_normal(double k_n, double gamma, double overlap, double approach_speed) {
+  return k_n * overlap + gamma * approach_speed;
+}
+
+// Updates the tangential history and returns the tangential force on i.
+//   n:   unit normal from i to j;  vt: tangential slip velocity of i relative
+//   to j at the contact;  fn: normal force magnitude.
+// The history is first rotated into the current tangent plane keeping its
+// length (the contact turns as the pair rolls), then advanced by vt*dt, and
+// truncated to the Coulomb cone when sliding (so that it stores exactly the
+// spring stretch that the capped force implies).
+struct Vec3 {
+  double x, y, z;
+};
+
+inline Vec3 tangential_history_force(double k_t, double mu_p, double fn, const Vec3& n, const Vec3& vt,
+                                     double dt, Vec3& xi) {
+  const double old_len2 = xi.x * xi.x + xi.y * xi.y + xi.z * xi.z;
+  if (old_len2 > 0.0) {
+    const double xn = xi.x * n.x + xi.y * n.y + xi.z * n.z;
+    Vec3 p{xi.x - xn * n.x, xi.y - xn * n.y, xi.z - xn * n.z};
+    const double new_len2 = p.x * p.x + p.y * p.y + p.z * p.z;
+    if (new_len2 > 0.0) {
+      const double s = std::sqrt(old_len2 / new_len2);
+      xi = Vec3{p.x * s, p.y * s, p.z * s};
+    } else {
+      xi = Vec3{0.0, 0.0, 0.0};
+    }
+  }
+  xi.x += vt.x * dt;
+  xi.y += vt.y * dt;
+  xi.z += vt.z * dt;
+  Vec3 ft{-k_t * xi.x, -k_t * xi.y, -k_t * xi.z};
+  const double ft2 = ft.x * ft.x + ft.y * ft.y + ft.z * ft.z;
+  const double cap = mu_p * std::fabs(fn);
+  if (ft2 > cap * cap) {
+    const double s = cap / std::sqrt(ft2);
+    ft = Vec3{ft.x * s, ft.y * s, ft.z * s};
+    xi = Vec3{-ft.x / k_t, -ft.y / k_t, -ft.z / k_t};
+  }
+  return ft;
+}
+
+}  // namespace gr::dem

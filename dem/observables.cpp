@@ -1,0 +1,87 @@
+#include "dem/observables.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gr::dem {
+
+const std::vector<SeriesColumn>& series_columns() {
+  static const std::vector<SeriesColumn> columns = {
+      {"time", "t0", "production time since the end of compaction"},
+      {"step", "1", "time step index, all phases"},
+      {"top_wall_z", "d", "height of the top wall's rigid-body reference (walled geometries)"},
+      {"top_wall_vz", "sqrt(P0/rho_s)", "top wall feedback velocity"},
+      {"wall_normal_stress", "P0", "force of the particles on the top wall along z, per area (feedback holds it at P_wall)"},
+      {"wall_shear_stress", "P0", "force of the particles on the top wall along x, per area"},
+      {"bottom_normal_stress", "P0", "force of the particles on the bottom wall along -z, per area"},
+      {"bottom_shear_stress", "P0", "force of the particles on the bottom wall along -x, per area"},
+      {"kinetic_energy", "P0 d^3 (3D), P0 d^2 (2D)", "translational kinetic energy per free particle"},
+      {"rotational_energy", "P0 d^3 (3D), P0 d^2 (2D)", "rotational kinetic energy per free particle"},
+      {"mean_contact_number", "1", "touching contacts per free particle (wall contacts included)"},
+      {"top_layer_velocity", "sqrt(P0/rho_s)",
+       "mean v_x of free particles within 2d of the top wall surface (or of the highest free particle)"},
+      {"max_overlap", "d", "largest overlap of the last force evaluation"},
+  };
+  return columns;
+}
+
+std::vector<double> measure(const Simulation& sim) {
+  const SimulationState& s = sim.state();
+  const ParticleState& p = s.particles;
+  const DemConfig& c = sim.config();
+  const double area = s.box.area();
+  const std::vector<std::uint32_t> z = contacts_per_particle(p, s.pairs, sim.pair_forces());
+
+  double ke = 0, re = 0, contacts = 0, n_free = 0, z_max = -1e300;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (p.kind[k] != Free) continue;
+    n_free += 1;
+    const double m = p.mass[k];
+    ke += 0.5 * m * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k] + p.vz[k] * p.vz[k]);
+    const double inertia = 1.0 / p.inv_inertia[k];
+    re += 0.5 * inertia * (p.wx[k] * p.wx[k] + p.wy[k] * p.wy[k] + p.wz[k] * p.wz[k]);
+    contacts += z[k];
+    z_max = std::max(z_max, p.z[k]);
+  }
+  const double surface = c.has_top_wall() ? s.top_wall.z + s.top_wall.surface_offset : z_max;
+  double v_sum = 0, v_n = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (p.kind[k] == Free && p.z[k] > surface - 2.0) {
+      v_sum += p.vx[k];
+      v_n += 1;
+    }
+  }
+  return {
+      sim.production_time(),
+      static_cast<double>(s.step),
+      c.has_top_wall() ? s.top_wall.z : 0.0,
+      c.has_top_wall() ? s.top_wall.vz : 0.0,
+      s.top_wall.force_z / area,
+      s.top_wall.force_x / area,
+      -s.bottom_force_z / area,
+      -s.bottom_force_x / area,
+      n_free > 0 ? ke / n_free : 0.0,
+      n_free > 0 ? re / n_free : 0.0,
+      n_free > 0 ? contacts / n_free : 0.0,
+      v_n > 0 ? v_sum / v_n : 0.0,
+      sim.last_max_overlap(),
+  };
+}
+
+Fingerprint state_fingerprint(const SimulationState& s) {
+  const ParticleState& p = s.particles;
+  const std::vector<std::uint32_t> at = p.index_of_id();
+  Fingerprint f;
+  for (std::size_t id = 0; id < at.size(); ++id) {
+    const std::uint32_t k = at[id];
+    const double v[9] = {p.x[k], p.y[k], p.z[k], p.vx[k], p.vy[k], p.vz[k], p.wx[k], p.wy[k], p.wz[k]};
+    f.add_bytes(v, sizeof v);
+  }
+  f.add_value(s.top_wall.z);
+  f.add_value(s.top_wall.vz);
+  f.add_value(s.box.le_shift);
+  f.add_value(s.step);
+  return f;
+}
+
+}  // namespace gr::dem

@@ -1,0 +1,281 @@
+#include "dem/pair_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace gr::dem {
+namespace {
+
+long floor_div(long a, long b) {
+  long q = a / b;
+  if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
+  return q;
+}
+
+// Uniform cells of side >= the largest pair cutoff.
+struct CellGrid {
+  long nx = 1, ny = 1, nz = 1;
+  double csx = 1, csy = 1, csz = 1, zmin = 0;
+  bool periodic_z = false;
+  std::vector<std::uint32_t> start;   // particles of cell c: [start[c], start[c+1])
+  std::vector<std::uint32_t> members;
+
+  long cell_x(double x) const { return std::clamp<long>(static_cast<long>(std::floor(x / csx)), 0, nx - 1); }
+  long cell_y(double y) const { return std::clamp<long>(static_cast<long>(std::floor(y / csy)), 0, ny - 1); }
+  long cell_z(double z) const {
+    return std::clamp<long>(static_cast<long>(std::floor((z - zmin) / csz)), 0, nz - 1);
+  }
+  long index(long cx, long cy, long cz) const { return (cz * ny + cy) * nx + cx; }
+};
+
+CellGrid make_grid(const ParticleState& s, const Box& box, double rc) {
+  CellGrid g;
+  g.nx = static_cast<long>(std::floor(box.Lx / rc));
+  if (g.nx < 3) throw std::logic_error("pair list: box shorter than three cells in x");
+  g.csx = box.Lx / static_cast<double>(g.nx);
+  if (box.dimension == 3) {
+    g.ny = static_cast<long>(std::floor(box.Ly / rc));
+    if (g.ny < 3) throw std::logic_error("pair list: box shorter than three cells in y");
+    g.csy = box.Ly / static_cast<double>(g.ny);
+  }
+  g.periodic_z = box.periodic_z;
+  if (box.periodic_z) {
+    g.nz = static_cast<long>(std::floor(box.Lz / rc));
+    if (g.nz < 3) throw std::logic_error("pair list: box shorter than three cells in z");
+    g.csz = box.Lz / static_cast<double>(g.nz);
+    g.zmin = 0;
+  } else {
+    double lo = s.z.empty() ? 0 : s.z[0], hi = lo;
+    for (double z : s.z) {
+      lo = std::min(lo, z);
+      hi = std::max(hi, z);
+    }
+    g.zmin = lo;
+    const double h = std::max(hi - lo, 0.0);
+    g.nz = std::max<long>(1, static_cast<long>(std::floor(h / rc)));
+    g.csz = std::max(h / static_cast<double>(g.nz), rc);
+  }
+  return g;
+}
+
+void fill_cells(CellGrid& g, const ParticleState& s, std::vector<long>& cell_of) {
+  const std::size_t n = s.size();
+  const long ncell = g.nx * g.ny * g.nz;
+  cell_of.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const long cy = g.ny > 1 ? g.cell_y(s.y[k]) : 0;
+    cell_of[k] = g.index(g.cell_x(s.x[k]), cy, g.cell_z(s.z[k]));
+  }
+  g.start.assign(static_cast<std::size_t>(ncell) + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) ++g.start[static_cast<std::size_t>(cell_of[k]) + 1];
+  for (long c = 0; c < ncell; ++c) g.start[c + 1] += g.start[c];
+  g.members.resize(n);
+  std::vector<std::uint32_t> cursor(g.start.begin(), g.start.end() - 1);
+  for (std::size_t k = 0; k < n; ++k) g.members[cursor[cell_of[k]]++] = static_cast<std::uint32_t>(k);
+}
+
+void wrap_into_box(ParticleState& s, Box& box) {
+  const double le_v = box.le_velocity();
+  if (box.periodic_z) box.le_shift = wrap(box.le_shift, box.Lx);
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    if (box.periodic_z) {
+      while (s.z[k] >= box.Lz) {
+        s.z[k] -= box.Lz;
+        s.x[k] -= box.le_shift;
+        s.vx[k] -= le_v;
+      }
+      while (s.z[k] < 0) {
+        s.z[k] += box.Lz;
+        s.x[k] += box.le_shift;
+        s.vx[k] += le_v;
+      }
+    }
+    s.x[k] = wrap(s.x[k], box.Lx);
+    if (box.dimension == 3) s.y[k] = wrap(s.y[k], box.Ly);
+  }
+}
+
+// History of the old list keyed by particle id: for each lower id, the
+// (higher id, xi) of its pairs that carry history.
+struct HistoryById {
+  std::vector<std::uint32_t> offset;
+  std::vector<std::int64_t> partner;
+  std::vector<double> hx, hy, hz;
+};
+
+HistoryById collect_history(const ParticleState& s, const PairList& list) {
+  HistoryById h;
+  const std::size_t n = s.size();
+  h.offset.assign(n + 1, 0);
+  auto has = [&](std::size_t k) { return list.xi_x[k] != 0.0 || list.xi_y[k] != 0.0 || list.xi_z[k] != 0.0; };
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    if (!has(k)) continue;
+    const auto lo = std::min(s.id[list.i[k]], s.id[list.j[k]]);
+    ++h.offset[static_cast<std::size_t>(lo) + 1];
+  }
+  for (std::size_t a = 0; a < n; ++a) h.offset[a + 1] += h.offset[a];
+  const std::size_t m = h.offset[n];
+  h.partner.resize(m);
+  h.hx.resize(m);
+  h.hy.resize(m);
+  h.hz.resize(m);
+  std::vector<std::uint32_t> cursor(h.offset.begin(), h.offset.end() - 1);
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    if (!has(k)) continue;
+    const auto a = s.id[list.i[k]], b = s.id[list.j[k]];
+    const auto lo = std::min(a, b), hi = std::max(a, b);
+    // xi is the displacement of i relative to j; store it oriented lo -> hi.
+    const double sign = (a == lo) ? 1.0 : -1.0;
+    const std::uint32_t at = cursor[static_cast<std::size_t>(lo)]++;
+    h.partner[at] = hi;
+    h.hx[at] = sign * list.xi_x[k];
+    h.hy[at] = sign * list.xi_y[k];
+    h.hz[at] = sign * list.xi_z[k];
+  }
+  return h;
+}
+
+}  // namespace
+
+void rebuild_pair_list(ParticleState& s, Box& box, PairList& list, const NeighbourSettings& ns, bool resort) {
+  const HistoryById history = collect_history(s, list);
+  wrap_into_box(s, box);
+
+  const double rc = 2.0 * ns.max_radius + ns.skin;
+  CellGrid grid = make_grid(s, box, rc);
+  std::vector<long> cell_of;
+  fill_cells(grid, s, cell_of);
+  if (resort) {
+    // Particles in cell order (stable, so ties keep their order): neighbours
+    // in space become neighbours in memory.
+    s.permute(grid.members);
+    fill_cells(grid, s, cell_of);
+  }
+
+  const std::size_t n = s.size();
+  const long nx = grid.nx, ny = grid.ny, nz = grid.nz;
+  const bool three_d = box.dimension == 3;
+
+  // Visits every candidate j > i within cutoff, in a fixed order.
+  auto visit = [&](std::size_t i, auto&& emit) {
+    const double xi = s.x[i], yi = s.y[i], zi = s.z[i], ri = s.final_radius[i];
+    const bool wall_i = s.kind[i] != Free;
+    long z_lo, z_hi;
+    if (grid.periodic_z) {
+      z_lo = static_cast<long>(std::floor((zi - rc) / grid.csz));
+      z_hi = static_cast<long>(std::floor((zi + rc) / grid.csz));
+    } else {
+      z_lo = std::max<long>(0, static_cast<long>(std::floor((zi - grid.zmin - rc) / grid.csz)));
+      z_hi = std::min<long>(nz - 1, static_cast<long>(std::floor((zi - grid.zmin + rc) / grid.csz)));
+    }
+    long y_lo = 0, y_hi = 0;
+    if (three_d) {
+      y_lo = static_cast<long>(std::floor((yi - rc) / grid.csy));
+      y_hi = static_cast<long>(std::floor((yi + rc) / grid.csy));
+    }
+    for (long cz = z_lo; cz <= z_hi; ++cz) {
+      const long img_z = grid.periodic_z ? floor_div(cz, nz) : 0;
+      const long czw = cz - img_z * nz;
+      const double shift = static_cast<double>(img_z) * box.le_shift;
+      const double xt = xi - shift;
+      const long x_lo = static_cast<long>(std::floor((xt - rc) / grid.csx));
+      const long x_hi = static_cast<long>(std::floor((xt + rc) / grid.csx));
+      for (long cy = y_lo; cy <= y_hi; ++cy) {
+        const long img_y = three_d ? floor_div(cy, ny) : 0;
+        const long cyw = cy - img_y * ny;
+        for (long cx = x_lo; cx <= x_hi; ++cx) {
+          const long img_x = floor_div(cx, nx);
+          const long cxw = cx - img_x * nx;
+          const long c = grid.index(cxw, cyw, czw);
+          for (std::uint32_t m = grid.start[c]; m < grid.start[c + 1]; ++m) {
+            const std::uint32_t j = grid.members[m];
+            if (j <= i) continue;
+            if (wall_i && s.kind[j] != Free) continue;  // frozen-frozen: never a contact
+            const double dx = s.x[j] + static_cast<double>(img_x) * box.Lx + shift - xi;
+            const double dy = three_d ? s.y[j] + static_cast<double>(img_y) * box.Ly - yi : 0.0;
+            const double dz = s.z[j] + static_cast<double>(img_z) * box.Lz - zi;
+            const double cut = ri + s.final_radius[j] + ns.skin;
+            if (dx * dx + dy * dy + dz * dz < cut * cut) {
+              emit(j, static_cast<std::int8_t>(img_x), static_cast<std::int8_t>(img_y),
+                   static_cast<std::int8_t>(img_z));
+            }
+          }
+        }
+      }
+    }
+  };
+
+  std::vector<std::uint32_t> count(n + 1, 0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t c = 0;
+    visit(i, [&](std::uint32_t, std::int8_t, std::int8_t, std::int8_t) { ++c; });
+    count[i + 1] = c;
+  }
+  list.offset.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) list.offset[i + 1] = list.offset[i] + count[i + 1];
+  const std::size_t npairs = list.offset[n];
+  list.i.resize(npairs);
+  list.j.resize(npairs);
+  list.img_x.resize(npairs);
+  list.img_y.resize(npairs);
+  list.img_z.resize(npairs);
+  list.xi_x.assign(npairs, 0.0);
+  list.xi_y.assign(npairs, 0.0);
+  list.xi_z.assign(npairs, 0.0);
+
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t at = list.offset[i];
+    const std::int64_t id_i = s.id[i];
+    visit(i, [&](std::uint32_t j, std::int8_t ix, std::int8_t iy, std::int8_t iz) {
+      list.i[at] = static_cast<std::uint32_t>(i);
+      list.j[at] = j;
+      list.img_x[at] = ix;
+      list.img_y[at] = iy;
+      list.img_z[at] = iz;
+      const std::int64_t id_j = s.id[j];
+      const std::int64_t lo = std::min(id_i, id_j), hi = std::max(id_i, id_j);
+      const double sign = (id_i == lo) ? 1.0 : -1.0;
+      for (std::uint32_t h = history.offset[lo]; h < history.offset[lo + 1]; ++h) {
+        if (history.partner[h] == hi) {
+          list.xi_x[at] = sign * history.hx[h];
+          list.xi_y[at] = sign * history.hy[h];
+          list.xi_z[at] = sign * history.hz[h];
+          break;
+        }
+      }
+      ++at;
+    });
+  }
+
+  // Transpose for the gather.
+  list.as_j_offset.assign(n + 1, 0);
+  for (std::size_t k = 0; k < npairs; ++k) ++list.as_j_offset[list.j[k] + 1];
+  for (std::size_t i = 0; i < n; ++i) list.as_j_offset[i + 1] += list.as_j_offset[i];
+  list.as_j_pair.resize(npairs);
+  std::vector<std::uint32_t> cursor(list.as_j_offset.begin(), list.as_j_offset.end() - 1);
+  for (std::size_t k = 0; k < npairs; ++k) list.as_j_pair[cursor[list.j[k]]++] = static_cast<std::uint32_t>(k);
+
+  list.x0 = s.x;
+  list.y0 = s.y;
+  list.z0 = s.z;
+  list.le_shift0 = box.le_shift;
+  ++list.builds;
+}
+
+bool pair_list_needs_rebuild(const ParticleState& s, const Box& box, const PairList& list, double skin) {
+  if (list.x0.size() != s.size()) return true;
+  double max_d2 = 0.0;
+  const std::size_t n = s.size();
+#pragma omp parallel for schedule(static) reduction(max : max_d2)
+  for (std::size_t k = 0; k < n; ++k) {
+    const double dx = s.x[k] - list.x0[k], dy = s.y[k] - list.y0[k], dz = s.z[k] - list.z0[k];
+    max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
+  }
+  const double shift_change = box.periodic_z ? std::fabs(box.le_shift - list.le_shift0) : 0.0;
+  return 2.0 * std::sqrt(max_d2) + shift_change > skin;
+}
+
+}  // namespace gr::dem

@@ -1,0 +1,51 @@
+#pragma once
+// Verlet pair list built from linked cells, in flat arrays. Each unordered pair
+// (i, j) within r_i + r_j + skin appears once, with i < j, grouped by i (CSR).
+// Periodic images are resolved at build time and stored per pair, so the
+// force loop needs no minimum-image arithmetic. The tangential history of each
+// pair lives here and is carried across rebuilds by particle id.
+//
+// Determinism: the candidate order is a fixed function of the positions (cell
+// by cell, then particle index); the parallel build counts then fills into
+// precomputed offsets, so the list is identical for any thread count.
+#include <cstdint>
+#include <vector>
+
+#include "dem/box.hpp"
+#include "dem/particle_state.hpp"
+
+namespace gr::dem {
+
+struct PairList {
+  std::vector<std::uint32_t> offset;   // pairs of i: [offset[i], offset[i+1])
+  std::vector<std::uint32_t> i, j;     // the pair's particles (i < j)
+  std::vector<std::int8_t> img_x, img_y, img_z;  // image of j used by the pair
+  std::vector<double> xi_x, xi_y, xi_z;          // tangential history
+  // Transpose, for the deterministic gather: pairs in which k is the j.
+  std::vector<std::uint32_t> as_j_offset, as_j_pair;
+
+  // Reference state at the last build, for the rebuild criterion.
+  std::vector<double> x0, y0, z0;
+  double le_shift0 = 0;
+  std::int64_t builds = 0;
+
+  std::size_t size() const { return j.size(); }
+};
+
+struct NeighbourSettings {
+  double skin = 0.2;
+  double max_radius = 0.6;  // largest final radius in the system
+};
+
+// Wraps positions into the periodic box (and applies the Lees-Edwards image
+// rule in z), optionally re-sorts the arrays along cells, rebuilds the list
+// and transfers the contact history. Must be called with forces consistent
+// with the state (the arrays are permuted together).
+void rebuild_pair_list(ParticleState& s, Box& box, PairList& list, const NeighbourSettings& ns,
+                       bool resort);
+
+// True when some pair may have come within contact range since the last
+// build: 2 * (largest displacement) + |change of the LE shift| > skin.
+bool pair_list_needs_rebuild(const ParticleState& s, const Box& box, const PairList& list, double skin);
+
+}  // namespace gr::dem

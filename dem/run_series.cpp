@@ -1,0 +1,58 @@
+#include "dem/run_series.hpp"
+
+#include <cstdio>
+
+#include "common/atomic_file.hpp"
+#include "common/version.hpp"
+#include "dem/observables.hpp"
+
+namespace gr::dem {
+
+void write_provenance(hid_t file, const RunMetadata& meta, const std::string& program) {
+  h5::write_attribute(file, "program", program);
+  h5::write_attribute(file, "version", std::string(kGitDescribe));
+  h5::write_attribute(file, "seed", static_cast<long long>(meta.seed));
+  h5::write_attribute(file, "case_source", meta.case_source);
+  h5::write_attribute(file, "case_text", meta.case_text);
+  h5::write_attribute(file, "dimension", static_cast<long long>(meta.dimension));
+  h5::write_attribute(file, "geometry", meta.geometry);
+  h5::write_attribute(file, "units",
+                      std::string("d = 1 (mean diameter), rho_s = 1, P0 = 1; time t0 = d sqrt(rho_s/P0); "
+                                  "velocity sqrt(P0/rho_s); stress P0 (force/area in 3D, force/length in 2D)"));
+}
+
+void write_run_file(const std::string& path, const RunMetadata& meta, const RunSeries& series,
+                    const std::string& fingerprint, bool finished, const std::vector<RunFileExtra>& extras) {
+  const std::string tmp = partial_name(path);
+  {
+    h5::File f(tmp, h5::Mode::Truncate);
+    write_provenance(f.id(), meta, "dem-run");
+    h5::write_string(f.id(), "case/text", meta.case_text);
+    h5::write_string(f.id(), "case/effective", meta.case_effective);
+    {
+      h5::Handle g = h5::ensure_group(f.id(), "run");
+      h5::write_attribute(g.id(), "dt", meta.dt);
+      h5::write_attribute(g.id(), "tau_c", meta.tau_c);
+      h5::write_attribute(g.id(), "compaction_steps", static_cast<long long>(meta.compaction_steps));
+      h5::write_attribute(g.id(), "delta_n", static_cast<long long>(meta.delta_n));
+      h5::write_attribute(g.id(), "outputs_written", static_cast<long long>(series.rows.size()));
+      h5::write_attribute(g.id(), "finished", static_cast<long long>(finished ? 1 : 0));
+      h5::write_attribute(g.id(), "fingerprint", fingerprint);
+    }
+    const auto& cols = series_columns();
+    h5::Handle ts = h5::ensure_group(f.id(), "timeseries");
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      std::vector<double> column(series.rows.size());
+      for (std::size_t r = 0; r < series.rows.size(); ++r) column[r] = series.rows[r][c];
+      h5::create_extendible<double>(ts.id(), cols[c].name, {}, 256);
+      if (!column.empty()) h5::append_rows<double>(ts.id(), cols[c].name, column);
+      h5::Handle d = h5::open_dataset(ts.id(), cols[c].name);
+      h5::write_attribute(d.id(), "unit", std::string(cols[c].unit));
+      h5::write_attribute(d.id(), "description", std::string(cols[c].doc));
+    }
+    for (const auto& extra : extras) extra(f.id());
+  }
+  commit_partial(path);
+}
+
+}  // namespace gr::dem

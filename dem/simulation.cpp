@@ -1,0 +1,380 @@
+#include "dem/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "common/errors.hpp"
+#include "common/rng.hpp"
+#include "dem/insertion.hpp"
+
+namespace gr::dem {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+double particle_mass(int dimension, double r) {
+  return dimension == 3 ? 4.0 / 3.0 * kPi * r * r * r : kPi * r * r;  // rho_s = 1
+}
+
+double particle_inertia(int dimension, double m, double r) {
+  return dimension == 3 ? 0.4 * m * r * r : 0.5 * m * r * r;
+}
+
+// Diameters uniform in [(1-w)d, (1+w)d] (paper: w = 0.2), returned as radii.
+double draw_radius(Rng& rng, double w) { return 0.5 * (1.0 - w + 2.0 * w * rng.uniform()); }
+
+// A rough wall: RSA of particles of the same size distribution, centres in a
+// slab one diameter thick. Candidates are tried a fixed number of times, so the
+// layer is near the RSA jamming density, densely covering the plane.
+std::vector<Placed> rough_wall_layer(const DemConfig& c, Rng& rng, double z_centre_lo) {
+  const double max_r = 0.5 * (1.0 + c.polydispersity);
+  RsaPacker packer(c.dimension, c.Lx, c.Ly, z_centre_lo - max_r, z_centre_lo + 1.0 + max_r, false, max_r);
+  const double area = c.dimension == 3 ? c.Lx * c.Ly : c.Lx;
+  const long candidates = static_cast<long>(std::ceil(3.0 * area));
+  std::vector<Placed> out;
+  for (long k = 0; k < candidates; ++k) {
+    const double r = draw_radius(rng, c.polydispersity);
+    Placed p;
+    if (packer.try_insert(rng, r, z_centre_lo, z_centre_lo + 1.0, 20, &p)) out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace
+
+Simulation::Simulation(const DemConfig& config, std::uint64_t seed) : config_(config) {
+  const DemConfig& c = config_;
+  law_ = ContactParams{c.k_n, c.k_t, c.mu_p, c.gamma_n, c.damping == DampingModel::PairMass, c.m_char};
+  const double max_r = 0.5 * (1.0 + c.polydispersity);
+  neighbour_ = NeighbourSettings{c.skin, max_r};
+
+  Box& box = s_.box;
+  box.dimension = c.dimension;
+  box.Lx = c.Lx;
+  box.Ly = c.dimension == 3 ? c.Ly : 0.0;
+  const double area = box.area();
+
+  // Free-particle sizes first, so they do not depend on the wall construction.
+  Rng size_rng(seed, RngStream::ParticleDiameters);
+  std::vector<double> free_r(static_cast<std::size_t>(c.n_particles));
+  double volume = 0;
+  for (auto& r : free_r) {
+    r = draw_radius(size_rng, c.polydispersity);
+    volume += particle_mass(c.dimension, r);
+  }
+
+  std::vector<Placed> bottom, free, top;
+  if (c.has_bottom_wall()) {
+    Rng wall_rng(seed, RngStream::BottomWall);
+    bottom = rough_wall_layer(c, wall_rng, 0.0);
+    for (const auto& p : bottom) s_.bottom_surface = std::max(s_.bottom_surface, p.z + p.r);
+  }
+
+  Rng ins_rng(seed, RngStream::Insertion);
+  auto insertion_failure = [&](std::size_t k) {
+    std::ostringstream m;
+    m << "random insertion placed only " << k << " of " << c.n_particles
+      << " particles: more particles than the box can hold at this insertion packing; lower it";
+    return InputError(c.source, 0, "prepare.insertion_packing", m.str());
+  };
+  if (c.geometry == Geometry::LeesEdwards) {
+    box.periodic_z = true;
+    box.Lz = volume / (area * c.packing_fraction);
+    if (box.Lz < 3.0 * (2.0 * max_r + c.skin)) {
+      throw InputError(c.source, 0, "system.n_particles", "box too small: Lz shorter than three neighbour cells");
+    }
+    // Insert shrunken particles, grown to full size during compaction.
+    s_.growth_start_scale = std::min(1.0, std::pow(c.insertion_packing / c.packing_fraction, 1.0 / c.dimension));
+    RsaPacker packer(c.dimension, box.Lx, box.Ly, 0.0, box.Lz, true, max_r);
+    for (std::size_t k = 0; k < free_r.size(); ++k) {
+      Placed p;
+      if (!packer.try_insert(ins_rng, free_r[k] * s_.growth_start_scale, 0.0, box.Lz, 2000, &p))
+        throw insertion_failure(k);
+      p.r = free_r[k];
+      free.push_back(p);
+    }
+  } else {
+    const double height = volume / (area * c.insertion_packing);
+    const double z_lo = s_.bottom_surface, z_hi = s_.bottom_surface + height;
+    RsaPacker packer(c.dimension, box.Lx, box.Ly, z_lo, z_hi, false, max_r);
+    for (std::size_t k = 0; k < free_r.size(); ++k) {
+      Placed p;
+      const double r = free_r[k];
+      if (!packer.try_insert(ins_rng, r, z_lo + r, z_hi - r, 2000, &p)) throw insertion_failure(k);
+      free.push_back(p);
+    }
+    if (c.has_top_wall()) {
+      Rng wall_rng(seed, RngStream::TopWall);
+      top = rough_wall_layer(c, wall_rng, z_hi + max_r);
+      s_.top_wall.z = z_hi;
+      double lowest = 1e300, wall_mass = 0;
+      for (const auto& p : top) {
+        lowest = std::min(lowest, p.z - p.r);
+        wall_mass += particle_mass(c.dimension, p.r);
+      }
+      s_.top_wall.surface_offset = lowest - z_hi;
+      s_.top_wall.mass = c.top_wall_mass_factor * wall_mass;
+    }
+  }
+
+  // Arrays: bottom wall, free particles, top wall; ids in that order.
+  ParticleState& ps = s_.particles;
+  ps.resize(bottom.size() + free.size() + top.size());
+  std::size_t k = 0;
+  auto put = [&](const Placed& p, ParticleKind kind, double contact_radius) {
+    ps.x[k] = p.x;
+    ps.y[k] = p.y;
+    ps.z[k] = p.z;
+    ps.final_radius[k] = p.r;
+    ps.radius[k] = contact_radius;
+    const double m = particle_mass(c.dimension, p.r);
+    ps.mass[k] = m;
+    ps.inv_mass[k] = kind == Free ? 1.0 / m : 0.0;
+    ps.inv_inertia[k] = kind == Free ? 1.0 / particle_inertia(c.dimension, m, p.r) : 0.0;
+    ps.kind[k] = kind;
+    ps.id[k] = static_cast<std::int64_t>(k);
+    ++k;
+  };
+  for (const auto& p : bottom) put(p, BottomWall, p.r);
+  for (const auto& p : free) put(p, Free, p.r * s_.growth_start_scale);
+  for (const auto& p : top) put(p, TopWall, p.r);
+
+  // Compaction length: given, or estimated from the gap the packing has to
+  // close (insertion height minus the height at a dense packing).
+  double compaction_time = c.compaction_time;
+  if (compaction_time == 0) {
+    if (c.geometry == Geometry::LeesEdwards) {
+      compaction_time = 40.0;
+    } else {
+      const double dense = c.dimension == 3 ? 0.6 : 0.8;
+      const double height = volume / (area * c.insertion_packing);
+      const double gap = height * (1.0 - c.insertion_packing / dense);
+      compaction_time = gap / c.compaction_speed + c.compaction_settle_time;
+    }
+  }
+  s_.compaction_steps = std::llround(compaction_time / c.dt);
+  s_.phase = Phase::Compaction;
+  if (s_.compaction_steps == 0) advance_phase();
+  initialise_forces();
+}
+
+Simulation::Simulation(const DemConfig& config, SimulationState state)
+    : config_(config), s_(std::move(state)) {
+  const DemConfig& c = config_;
+  law_ = ContactParams{c.k_n, c.k_t, c.mu_p, c.gamma_n, c.damping == DampingModel::PairMass, c.m_char};
+  neighbour_ = NeighbourSettings{c.skin, 0.5 * (1.0 + c.polydispersity)};
+  // Forces and torques of the last step are part of the stored state, so the
+  // next half kick is exactly the one the uninterrupted run would make.
+}
+
+void Simulation::initialise_forces() {
+  rebuild_pair_list(s_.particles, s_.box, s_.pairs, neighbour_, config_.sort_every > 0);
+  // The first evaluation must not advance the tangential histories (there are
+  // none yet, and the insertion leaves no overlaps), so dt does not matter.
+  evaluate_forces();
+}
+
+double Simulation::radius_scale() const {
+  if (config_.geometry != Geometry::LeesEdwards || s_.phase != Phase::Compaction) return 1.0;
+  const double grow_steps = 0.5 * static_cast<double>(s_.compaction_steps);
+  const double f = grow_steps > 0 ? std::min(1.0, static_cast<double>(s_.phase_step) / grow_steps) : 1.0;
+  return s_.growth_start_scale + (1.0 - s_.growth_start_scale) * f;
+}
+
+void Simulation::half_kick() {
+  ParticleState& p = s_.particles;
+  const double h = 0.5 * config_.dt;
+  const std::size_t n = p.size();
+  // While compacting, speeds are capped: particles settle and get pushed
+  // without ever striking hard enough to overlap much (a deterministic
+  // rescaling, unlike a thermostat it only acts on the fastest particles).
+  const bool cap = s_.phase == Phase::Compaction;
+  const double vmax2 = config_.compaction_speed * config_.compaction_speed;
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    if (p.kind[k] != Free) continue;
+    const double a = h * p.inv_mass[k], b = h * p.inv_inertia[k];
+    p.vx[k] += a * p.fx[k];
+    p.vy[k] += a * p.fy[k];
+    p.vz[k] += a * p.fz[k];
+    p.wx[k] += b * p.tx[k];
+    p.wy[k] += b * p.ty[k];
+    p.wz[k] += b * p.tz[k];
+    if (cap) {
+      const double v2 = p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k] + p.vz[k] * p.vz[k];
+      if (v2 > vmax2) {
+        const double s = std::sqrt(vmax2 / v2);
+        p.vx[k] *= s;
+        p.vy[k] *= s;
+        p.vz[k] *= s;
+      }
+    }
+  }
+}
+
+void Simulation::top_wall_feedback_kick() {
+  if (!config_.has_top_wall()) return;
+  TopWallBody& w = s_.top_wall;
+  const double target = config_.P_wall * s_.box.area();
+  const double accel = (w.force_z - target) / w.mass - config_.top_wall_damping * w.vz;
+  w.vz += 0.5 * config_.dt * accel;
+  if (s_.phase == Phase::Compaction) {
+    w.vz = std::clamp(w.vz, -config_.compaction_speed, config_.compaction_speed);
+  }
+}
+
+void Simulation::drift() {
+  ParticleState& p = s_.particles;
+  const double dt = config_.dt;
+  const std::size_t n = p.size();
+  const TopWallBody& w = s_.top_wall;
+  const double wall_dx = dt * w.vx, wall_dz = dt * w.vz;
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    if (p.kind[k] == Free) {
+      p.x[k] += dt * p.vx[k];
+      p.y[k] += dt * p.vy[k];
+      p.z[k] += dt * p.vz[k];
+    } else if (p.kind[k] == TopWall) {
+      p.x[k] += wall_dx;
+      p.z[k] += wall_dz;
+      p.vx[k] = w.vx;
+      p.vz[k] = w.vz;
+    }
+  }
+  if (config_.has_top_wall()) s_.top_wall.z += wall_dz;
+  if (s_.box.periodic_z) s_.box.le_shift += dt * s_.box.le_velocity();
+}
+
+void Simulation::update_neighbours() {
+  ParticleState& p = s_.particles;
+  if (config_.geometry == Geometry::LeesEdwards && s_.phase == Phase::Compaction) {
+    const double scale = radius_scale();
+    for (std::size_t k = 0; k < p.size(); ++k) p.radius[k] = p.final_radius[k] * scale;
+  }
+  if (pair_list_needs_rebuild(p, s_.box, s_.pairs, config_.skin)) {
+    const bool resort = config_.sort_every > 0 && (s_.pairs.builds % config_.sort_every == 0);
+    rebuild_pair_list(p, s_.box, s_.pairs, neighbour_, resort);
+  }
+}
+
+void Simulation::evaluate_forces() {
+  const ContactSummary cs = compute_contact_forces(s_.particles, s_.box, s_.pairs, law_, config_.dt, pair_forces_);
+  last_max_overlap_ = cs.max_overlap;
+  if (!cs.finite || !(cs.max_overlap <= config_.overlap_limit)) {
+    std::ostringstream m;
+    m << "unstable at step " << s_.step + 1 << " ("
+      << (s_.phase == Phase::Compaction ? "compaction" : "production") << " step " << s_.phase_step + 1
+      << "): " << (cs.finite ? "" : "non-finite force; ") << "largest overlap " << cs.max_overlap
+      << " d exceeds contact.overlap_limit = " << config_.overlap_limit
+      << " d with dt/tau_c = " << config_.dt_over_tc << "; lower contact.dt_over_tc or raise contact.kappa";
+    throw InstabilityError(m.str());
+  }
+  apply_body_forces();
+}
+
+void Simulation::apply_body_forces() {
+  ParticleState& p = s_.particles;
+  const DemConfig& c = config_;
+  const bool compaction = s_.phase == Phase::Compaction;
+  double gx = 0, gz = 0;
+  switch (c.geometry) {
+    case Geometry::ShearGravity:
+      gz = -c.G;
+      break;
+    case Geometry::Chute: {
+      const double th = c.theta_deg * kPi / 180.0;
+      gx = c.G * std::sin(th);
+      gz = -c.G * std::cos(th);
+      break;
+    }
+    case Geometry::InclinedChute: {
+      if (compaction) {
+        gz = -c.G;  // settle straight down, then tilt
+      } else {
+        const double cos_t = 1.0 / std::sqrt(1.0 + c.tan_theta * c.tan_theta);
+        gx = c.G * c.tan_theta * cos_t;
+        gz = -c.G * cos_t;
+      }
+      break;
+    }
+    default:
+      break;
+  }
+  const bool concave = c.geometry == Geometry::Concave;
+  const double z0 = 0.5 * (s_.bottom_surface + s_.top_wall.z + s_.top_wall.surface_offset);
+  const bool split = c.geometry == Geometry::InclinedChute && !compaction;
+  const double Ly = s_.box.Ly;
+  const std::size_t n = p.size();
+  double wall_fx = 0, wall_fz = 0, bottom_fx = 0, bottom_fz = 0;
+  for (std::size_t k = 0; k < n; ++k) {  // serial: fixed summation order of the wall forces
+    if (p.kind[k] == TopWall) {
+      wall_fx += p.fx[k];
+      wall_fz += p.fz[k];
+    } else if (p.kind[k] == BottomWall) {
+      bottom_fx += p.fx[k];
+      bottom_fz += p.fz[k];
+    }
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    if (p.kind[k] != Free) continue;
+    const double m = p.mass[k];
+    double sx = gx;
+    if (split) {
+      // Two halves driven in opposite x directions (paper SM, video): the
+      // middle half of y goes +x, the outer quarters -x.
+      const double y = wrap(p.y[k], Ly);
+      if (y < 0.25 * Ly || y >= 0.75 * Ly) sx = -gx;
+    }
+    p.fx[k] += m * sx;
+    p.fz[k] += m * gz;
+    if (concave) p.fz[k] += m * c.G * (p.z[k] - z0);
+  }
+  s_.top_wall.force_x = wall_fx;
+  s_.top_wall.force_z = wall_fz;
+  s_.bottom_force_x = bottom_fx;
+  s_.bottom_force_z = bottom_fz;
+}
+
+void Simulation::advance_phase() {
+  if (s_.phase == Phase::Compaction && s_.phase_step >= s_.compaction_steps) {
+    s_.phase = Phase::Production;
+    s_.phase_step = 0;
+    ParticleState& p = s_.particles;
+    if (config_.has_top_wall()) {
+      s_.top_wall.vx = config_.V_wall;
+      for (std::size_t k = 0; k < p.size(); ++k)
+        if (p.kind[k] == TopWall) p.vx[k] = config_.V_wall;
+    }
+    if (config_.geometry == Geometry::LeesEdwards) {
+      // Switch the shear on with the matching linear profile, which shortens
+      // the start-up transient; the images then slide at shear_rate * Lz.
+      s_.box.shear_rate = config_.shear_rate;
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        p.radius[k] = p.final_radius[k];
+        p.vx[k] += config_.shear_rate * (p.z[k] - 0.5 * s_.box.Lz);
+      }
+    }
+  }
+  if (s_.phase == Phase::Production && s_.phase_step >= production_steps()) s_.phase = Phase::Done;
+}
+
+void Simulation::step() {
+  if (s_.phase == Phase::Done) throw std::logic_error("Simulation::step after the run is done");
+  half_kick();
+  top_wall_feedback_kick();
+  drift();
+  update_neighbours();
+  evaluate_forces();
+  top_wall_feedback_kick();
+  half_kick();
+  ++s_.step;
+  ++s_.phase_step;
+  advance_phase();
+}
+
+}  // namespace gr::dem

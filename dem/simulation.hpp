@@ -1,0 +1,92 @@
+#pragma once
+// The DEM simulation: state plus the time-step algorithm. No I/O, no printing;
+// the run driver observes it and writes files. step() reads like the algorithm:
+//   half kick + drift  ->  neighbour list (if needed)  ->  contact forces
+//   ->  body forces and wall feedback  ->  half kick
+// (velocity Verlet for translation and rotation, as LAMMPS nve/sphere).
+#include <cstdint>
+#include <string>
+
+#include "dem/box.hpp"
+#include "dem/case_config.hpp"
+#include "dem/contact_forces.hpp"
+#include "dem/pair_list.hpp"
+#include "dem/particle_state.hpp"
+
+namespace gr::dem {
+
+enum class Phase : std::int32_t { Compaction = 0, Production = 1, Done = 2 };
+
+// The top wall as one rigid body: it moves at V_wall in x (production) and in z
+// by the pressure feedback  M dVz/dt = Fz - P_wall A - c M Vz  (Fz the force the
+// particles exert on it). In steady state <dVz/dt> = <Vz> = 0, so the
+// time-averaged wall stress equals P_wall.
+struct TopWallBody {
+  double z = 0;           // rigid-body reference height (its particles move with it)
+  double vz = 0;
+  double vx = 0;
+  double force_x = 0, force_z = 0;  // force of the particles on the wall, last step
+  double mass = 0;        // feedback mass
+  double surface_offset = 0;  // lowest wall-particle bottom minus z
+};
+
+// Everything that defines the future of a run: a checkpoint stores exactly this.
+struct SimulationState {
+  ParticleState particles;
+  Box box;
+  PairList pairs;
+  TopWallBody top_wall;
+  Phase phase = Phase::Compaction;
+  std::int64_t step = 0;            // steps taken in all phases
+  std::int64_t phase_step = 0;      // steps taken in the current phase
+  double bottom_surface = 0;        // highest bottom-wall particle top
+  double growth_start_scale = 1;    // Lees-Edwards: initial radius scale
+  std::int64_t compaction_steps = 0;  // length of the compaction phase
+  double bottom_force_x = 0, bottom_force_z = 0;
+};
+
+class Simulation {
+ public:
+  // Prepares a fresh run from the case and seed (insertion; the compaction
+  // phase then runs as ordinary steps).
+  Simulation(const DemConfig& config, std::uint64_t seed);
+  // Continues from a stored state (checkpoint restart).
+  Simulation(const DemConfig& config, SimulationState state);
+
+  // Advances one time step. Throws InstabilityError (NaN, or an overlap above
+  // the limit) before the state is used any further.
+  void step();
+
+  const DemConfig& config() const { return config_; }
+  const SimulationState& state() const { return s_; }
+  SimulationState& mutable_state() { return s_; }
+  const PairForces& pair_forces() const { return pair_forces_; }
+
+  std::int64_t compaction_steps() const { return s_.compaction_steps; }
+  std::int64_t production_steps() const { return config_.delta_n * config_.n_out; }
+  bool done() const { return s_.phase == Phase::Done; }
+  double production_time() const {
+    return s_.phase == Phase::Compaction ? 0.0 : static_cast<double>(s_.phase_step) * config_.dt;
+  }
+  double last_max_overlap() const { return last_max_overlap_; }
+
+ private:
+  void initialise_forces();
+  void half_kick();
+  void drift();
+  void update_neighbours();
+  void evaluate_forces();
+  void apply_body_forces();
+  void top_wall_feedback_kick();
+  void advance_phase();
+  double radius_scale() const;
+
+  DemConfig config_;
+  ContactParams law_;
+  NeighbourSettings neighbour_;
+  SimulationState s_;
+  PairForces pair_forces_;
+  double last_max_overlap_ = 0;
+};
+
+}  // namespace gr::dem

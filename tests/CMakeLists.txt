@@ -1,0 +1,22 @@
+# One GoogleTest binary per module folder; every *.cpp in it is a test file
+# (one test file per source file it tests). ctest runs each TEST separately.
+include(GoogleTest)
+
+function(gr_test_binary name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    GR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    GR_DEM_RUN="$<TARGET_FILE:dem-run>")
+  add_dependencies(${name} dem-run)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+gr_test_binary(test_common common gr_common)
+gr_test_binary(test_dem dem gr_dem)
+gr_test_binary(test_dem_cli dem_cli gr_dem)
+gr_test_binary(test_regression regression gr_dem)
