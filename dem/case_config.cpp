@@ -117,7 +117,7 @@ std::vector<ParamSpec> dem_param_specs() {
       real("load", "top_wall_damping", "0", "1/t0", 0, kInf, false, false,
            "damping rate c/M of the top-wall feedback M dVz/dt = Fz - P_wall A - c Vz"),
       // [prepare]
-      real("prepare", "insertion_packing", "0.3", "", 0, 0.5, true, false,
+      real("prepare", "insertion_packing", "0.25", "", 0, 0.5, true, false,
            "solid fraction of the random sequential insertion (below its jamming limit)"),
       real("prepare", "compaction_time", "0", "t0", 0, kInf, false, false,
            "duration of compaction under the case's load before production; 0 picks it from the "

@@ -44,7 +44,7 @@ struct DemConfig {
   double top_wall_mass_factor = 1;  // M_wall = factor * sum of its particles' masses
   double top_wall_damping = 0;      // 1/t0: feedback damping rate
   // [prepare]
-  double insertion_packing = 0.3;
+  double insertion_packing = 0.25;
   double compaction_time = 0;       // t0; 0: automatic (see the key's doc)
   double compaction_settle_time = 20; // t0
   double compaction_speed = 1;      // sqrt(P0/rho_s): speed cap while compacting

@@ -83,7 +83,26 @@ RunResult run_case(const RunRequest& r) {
   progress.total_steps = total;
   progress.particles = static_cast<std::int64_t>(sim->state().particles.size());
 
+  const std::int64_t first_step = sim->state().step;
+  auto write_checkpoint_now = [&]() {
+    write_checkpoint(r.paths.checkpoint_file, sim->state(), series, dump ? dump->frames() : 0, r.seed,
+                     r.dem_case.effective, [&](hid_t root) {
+                       for (std::size_t k = 0; k < r.observers.size(); ++k) {
+                         h5::Handle g = h5::ensure_group(root, "observers/" + std::to_string(k));
+                         r.observers[k]->save(g.id());
+                       }
+                     });
+    write_run_file(r.paths.run_file, meta, series, "", false, run_file_extras());
+  };
   while (!sim->done()) {
+    if (r.max_steps > 0 && sim->state().step - first_step >= r.max_steps) {
+      write_checkpoint_now();
+      result.fingerprint = state_fingerprint(sim->state()).hex();
+      result.steps = sim->state().step;
+      result.outputs = static_cast<std::int64_t>(series.rows.size());
+      result.finished = false;
+      return result;
+    }
     sim->step();
     const SimulationState& s = sim->state();
     const bool producing = s.phase != Phase::Compaction;
@@ -98,16 +117,7 @@ RunResult run_case(const RunRequest& r) {
         for (RunObserver* o : r.observers) o->on_output(ctx);
       }
     }
-    if (!sim->done() && s.step % c.checkpoint_every == 0) {
-      write_checkpoint(r.paths.checkpoint_file, s, series, dump ? dump->frames() : 0, r.seed, r.dem_case.effective,
-                       [&](hid_t root) {
-                         for (std::size_t k = 0; k < r.observers.size(); ++k) {
-                           h5::Handle g = h5::ensure_group(root, "observers/" + std::to_string(k));
-                           r.observers[k]->save(g.id());
-                         }
-                       });
-      write_run_file(r.paths.run_file, meta, series, "", false, run_file_extras());
-    }
+    if (!sim->done() && s.step % c.checkpoint_every == 0) write_checkpoint_now();
     if (r.progress && (s.step % kProgressEvery == 0 || sim->done())) {
       progress.step = s.step;
       progress.phase = s.phase;
@@ -119,6 +129,7 @@ RunResult run_case(const RunRequest& r) {
   result.fingerprint = state_fingerprint(sim->state()).hex();
   result.steps = sim->state().step;
   result.outputs = static_cast<std::int64_t>(series.rows.size());
+  result.finished = true;
   write_run_file(r.paths.run_file, meta, series, result.fingerprint, true, run_file_extras());
   if (dump) dump->finish();
   return result;

@@ -52,6 +52,9 @@ struct RunRequest {
   std::uint64_t seed = 1;
   RunPaths paths;
   bool restart = false;
+  // Stop after this many steps in this invocation (0: run to the end), leaving
+  // a checkpoint that --restart continues from: long runs in chunks.
+  std::int64_t max_steps = 0;
   std::function<void(const Progress&)> progress;  // called every few hundred steps
   std::vector<RunObserver*> observers;
 };
@@ -62,6 +65,7 @@ struct RunResult {
   std::int64_t outputs = 0;
   bool resumed_from_checkpoint = false;
   std::int64_t resumed_at_step = 0;
+  bool finished = false;        // false when stopped by max_steps
 };
 
 RunResult run_case(const RunRequest& request);

@@ -91,7 +91,7 @@ Simulation::Simulation(const DemConfig& config, std::uint64_t seed) : config_(co
     RsaPacker packer(c.dimension, box.Lx, box.Ly, 0.0, box.Lz, true, max_r);
     for (std::size_t k = 0; k < free_r.size(); ++k) {
       Placed p;
-      if (!packer.try_insert(ins_rng, free_r[k] * s_.growth_start_scale, 0.0, box.Lz, 2000, &p))
+      if (!packer.try_insert(ins_rng, free_r[k] * s_.growth_start_scale, 0.0, box.Lz, 20000, &p))
         throw insertion_failure(k);
       p.r = free_r[k];
       free.push_back(p);
@@ -103,7 +103,7 @@ Simulation::Simulation(const DemConfig& config, std::uint64_t seed) : config_(co
     for (std::size_t k = 0; k < free_r.size(); ++k) {
       Placed p;
       const double r = free_r[k];
-      if (!packer.try_insert(ins_rng, r, z_lo + r, z_hi - r, 2000, &p)) throw insertion_failure(k);
+      if (!packer.try_insert(ins_rng, r, z_lo + r, z_hi - r, 20000, &p)) throw insertion_failure(k);
       free.push_back(p);
     }
     if (c.has_top_wall()) {

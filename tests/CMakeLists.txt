@@ -9,6 +9,7 @@ function(gr_test_binary name folder)
   endif()
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     GR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GR_DEM_RUN="$<TARGET_FILE:dem-run>")

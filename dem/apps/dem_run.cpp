@@ -32,6 +32,10 @@ int run(int argc, char** argv) {
   app.add_option("--set", overrides, "override a case key: --set section.key=value (repeatable)");
   app.add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores); results do not depend on it")
       ->check(CLI::NonNegativeNumber);
+  std::int64_t max_steps = 0;
+  app.add_option("--max-steps", max_steps,
+                 "stop after this many steps, leaving a checkpoint that --restart continues (0: run to the end)")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--restart", restart, "continue from the run's last checkpoint (same case, seed and --set)");
   app.add_option("-o,--output", output,
                  "output prefix; writes PREFIX.run.h5, PREFIX.dump.h5 (+.xdmf) and PREFIX.ckpt.h5 "
@@ -65,6 +69,7 @@ int run(int argc, char** argv) {
   req.dem_case = gr::dem::load_case_file(case_path, overrides);
   req.seed = seed;
   req.restart = restart;
+  req.max_steps = max_steps;
   if (output.empty()) output = std::filesystem::path(case_path).stem().string() + ".seed" + std::to_string(seed);
   req.paths = {output + ".run.h5", output + ".dump.h5", output + ".ckpt.h5"};
   if (threads > 0) omp_set_num_threads(threads);
@@ -80,8 +85,11 @@ int run(int argc, char** argv) {
   const gr::dem::RunResult result = gr::dem::run_case(req);
   line.finish();
   if (result.resumed_from_checkpoint) fmt::print("resumed: from step {}\n", result.resumed_at_step);
-  fmt::print("steps: {}\noutputs: {}\nrun file: {}\nfingerprint: {}\n", result.steps, result.outputs,
-             req.paths.run_file, result.fingerprint);
+  fmt::print("steps: {}\noutputs: {}\nrun file: {}\n", result.steps, result.outputs, req.paths.run_file);
+  if (!result.finished) {
+    fmt::print("stopped: after --max-steps; continue with --restart (checkpoint {})\n", req.paths.checkpoint_file);
+  }
+  fmt::print("fingerprint: {}\n", result.fingerprint);
   return 0;
 }
 

@@ -1,0 +1,139 @@
+// The determinism contract of dem-run (SPEC section 3; issue 2 item 5): the
+// same case and seed give the same fingerprint and the same time series for 1
+// or 2 threads, across a SIGKILL and --restart, and in --max-steps chunks; a
+// different seed gives a different fingerprint.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "common/hdf5_file.hpp"
+#include "support/subprocess.hpp"
+
+namespace {
+
+using gr::testing::field;
+using gr::testing::run_process;
+using gr::testing::ScratchDir;
+
+const std::string kDemRun = GR_DEM_RUN;
+const std::string kCases = std::string(GR_SOURCE_DIR) + "/cases/small/";
+
+// A short version of the 2D shear demo: fast, but with compaction, production,
+// rebuilds, re-sorts, wall feedback and many sliding contacts.
+std::vector<std::string> short_2d(const std::string& prefix, const std::string& seed, const std::string& threads) {
+  return {kDemRun, "--seed", seed, kCases + "shear2d-small.ini", "-q", "-o", prefix, "--threads", threads,
+          "--set", "prepare.compaction_time=8", "--set", "run.n_out=10"};
+}
+
+std::vector<std::string> short_3d(const std::string& prefix, const std::string& threads) {
+  return {kDemRun, "--seed", "3", kCases + "shear3d-small.ini", "-q", "-o", prefix, "--threads", threads,
+          "--set", "prepare.compaction_time=4", "--set", "run.n_out=4"};
+}
+
+std::vector<double> series(const std::filesystem::path& run_file, const std::string& name) {
+  gr::h5::File f(run_file.string(), gr::h5::Mode::ReadOnly);
+  return gr::h5::read_array<double>(f.id(), "timeseries/" + name);
+}
+
+TEST(DemRunDeterminism, SameFingerprintAndSeriesWithOneAndTwoThreads2D) {
+  ScratchDir dir("det2d");
+  const auto a = run_process(short_2d("a", "1", "1"), dir.path());
+  const auto b = run_process(short_2d("b", "1", "2"), dir.path());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(field(a.out, "fingerprint").size(), 16u);
+  EXPECT_EQ(field(a.out, "fingerprint"), field(b.out, "fingerprint"));
+  for (const char* name : {"wall_normal_stress", "kinetic_energy", "mean_contact_number", "top_wall_z"}) {
+    const auto sa = series(dir / "a.run.h5", name), sb = series(dir / "b.run.h5", name);
+    ASSERT_EQ(sa.size(), 10u) << name;
+    EXPECT_EQ(sa, sb) << name;  // bitwise: operator== on doubles
+  }
+}
+
+TEST(DemRunDeterminism, SameFingerprintWithOneAndTwoThreads3D) {
+  ScratchDir dir("det3d");
+  const auto a = run_process(short_3d("a", "1"), dir.path());
+  const auto b = run_process(short_3d("b", "2"), dir.path());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(field(a.out, "fingerprint"), field(b.out, "fingerprint"));
+}
+
+TEST(DemRunDeterminism, DifferentSeedGivesDifferentFingerprint) {
+  ScratchDir dir("seed");
+  const auto a = run_process(short_2d("a", "1", "2"), dir.path());
+  const auto b = run_process(short_2d("b", "2", "2"), dir.path());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_NE(field(a.out, "fingerprint"), field(b.out, "fingerprint"));
+}
+
+TEST(DemRunDeterminism, ChunkedRunWithMaxStepsMatchesStraightRun) {
+  ScratchDir dir("chunks");
+  const auto straight = run_process(short_2d("s", "1", "2"), dir.path());
+  ASSERT_EQ(straight.exit_code, 0) << straight.err;
+  auto chunk = short_2d("c", "1", "1");
+  chunk.insert(chunk.end(), {"--max-steps", "2001"});
+  const auto first = run_process(chunk, dir.path());
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_EQ(field(first.out, "steps"), "2001");
+  auto resume = chunk;
+  resume.push_back("--restart");
+  for (int k = 0; k < 2; ++k) ASSERT_EQ(run_process(resume, dir.path()).exit_code, 0);  // another two chunks
+  auto rest = short_2d("c", "1", "2");
+  rest.push_back("--restart");
+  const auto last = run_process(rest, dir.path());
+  ASSERT_EQ(last.exit_code, 0) << last.err;
+  EXPECT_EQ(field(last.out, "resumed"), "from step 6003");
+  EXPECT_EQ(field(last.out, "fingerprint"), field(straight.out, "fingerprint"));
+  EXPECT_EQ(series(dir / "c.run.h5", "wall_shear_stress"), series(dir / "s.run.h5", "wall_shear_stress"));
+}
+
+TEST(DemRunDeterminism, SigkillThenRestartMatchesStraightRun) {
+  ScratchDir dir("kill");
+  // Checkpoints every 2000 steps; the run is killed once two exist.
+  auto args = [&](const std::string& prefix) {
+    auto a = short_2d(prefix, "1", "2");
+    a.insert(a.end(), {"--set", "run.checkpoint_every=2000", "--set", "run.n_out=25", "--set", "output.dump_every=5"});
+    return a;
+  };
+  const auto straight = run_process(args("s"), dir.path());
+  ASSERT_EQ(straight.exit_code, 0) << straight.err;
+
+  const pid_t pid = gr::testing::start_process(args("k"), dir.path());
+  const auto checkpoint = dir / "k.ckpt.h5";
+  bool seen_second = false;
+  std::filesystem::file_time_type first_time{};
+  for (int waited = 0; waited < 600 && !seen_second; ++waited) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::error_code ec;
+    if (!std::filesystem::exists(checkpoint, ec)) continue;
+    const auto t = std::filesystem::last_write_time(checkpoint, ec);
+    if (first_time == std::filesystem::file_time_type{}) first_time = t;
+    else if (t != first_time) seen_second = true;
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed; make it longer";
+  EXPECT_FALSE(std::filesystem::exists(dir / "k.dump.h5")) << "the dump must stay under its temporary name";
+
+  auto resume = args("k");
+  resume.push_back("--restart");
+  const auto restarted = run_process(resume, dir.path());
+  ASSERT_EQ(restarted.exit_code, 0) << restarted.err;
+  EXPECT_FALSE(field(restarted.out, "resumed").empty());
+  EXPECT_EQ(field(restarted.out, "fingerprint"), field(straight.out, "fingerprint"));
+  EXPECT_EQ(series(dir / "k.run.h5", "kinetic_energy"), series(dir / "s.run.h5", "kinetic_energy"));
+  // The dumps agree frame for frame, although one was cut by the kill.
+  gr::h5::File ka((dir / "k.dump.h5").string(), gr::h5::Mode::ReadOnly);
+  gr::h5::File sa((dir / "s.dump.h5").string(), gr::h5::Mode::ReadOnly);
+  std::vector<hsize_t> kd, sd;
+  const auto kp = gr::h5::read_array<double>(ka.id(), "particles/all/position/value", &kd);
+  const auto sp = gr::h5::read_array<double>(sa.id(), "particles/all/position/value", &sd);
+  EXPECT_EQ(kd, sd);
+  EXPECT_EQ(kp, sp);
+}
+
+}  // namespace
