@@ -327,9 +327,9 @@ def reduced_case(row, table_name):
 
 
 # Hand-picked quick cases for the README and tests: (file, purpose, notes,
-# case_sections arguments). All use the soft kappa = 1e4 and a short
-# compaction (20 t0 instead of the default 50).
-QUICK_PREPARE = [("compaction_time", "20")]
+# case_sections arguments). All use the soft kappa = 1e4 and the automatic
+# compaction length.
+QUICK_PREPARE = []
 
 
 def small_cases():
@@ -346,11 +346,11 @@ def small_cases():
          dict(dimension=3, geometry="simple_shear", n=1000, Lx=6, Ly=6, mu_p="0.4",
               load={"P_wall_over_P0": "1", "V_wall_over_V0": "0.2"}, delta_n=100, n_out=20)),
         ("chute2d-small.ini",
-         "2D vertical chute (theta = 90, loads of S3 row 20), 800 disks: smoke test of the chute.",
-         ["Note: the layer is ~20 d high instead of the paper's ~120 d, so the wall stress ratio",
-          "phi G H / (2 P_wall) is ~0.08, below yield: expect a (nearly) static column."],
+         "2D vertical chute (theta = 90, P_wall of S3 row 20), 800 disks: smoke test of the chute.",
+         ["The layer is ~20 d high instead of the paper's ~120 d, so G is raised from 3 to 18 G0 to",
+          "keep the wall stress ratio phi G H / (2 P_wall) near the paper's ~0.5: the column flows."],
          dict(dimension=2, geometry="chute", n=800, Lx=40, Ly=None, mu_p="0.4",
-              load={"P_wall_over_P0": "4", "G_over_G0": "3", "theta_deg": "90"}, delta_n=200, n_out=50)),
+              load={"P_wall_over_P0": "4", "G_over_G0": "18", "theta_deg": "90"}, delta_n=200, n_out=50)),
         ("concave2d-small.ini",
          "2D concave flow, 800 disks: pressure dips mid-height; also exercises the a/b syntax.",
          ["G H^2 / P_wall as in S3 rows 25-28 (layer ~20 d high): P falls from P_wall at the walls",
@@ -367,10 +367,11 @@ def small_cases():
               load={"G_over_G0": "64", "tan_theta": "0.5"}, delta_n=200, n_out=20)),
         ("lees-edwards3d-small.ini",
          "3D wall-free homogeneous shear (Lees-Edwards), 1000 spheres: mu_loc(I) without walls.",
-         ["Fixed volume at packing_fraction 0.6; shear_rate 0.05 / t0 gives a strain ~1 over the run."],
+         ["Fixed volume at packing_fraction 0.56, below the jamming fraction of mu_p = 0.4 spheres",
+          "(~0.59; at 0.6 the packing jams with overlaps near 5% d); shear_rate 0.05 / t0."],
          dict(dimension=3, geometry="lees_edwards", n=1000, Lx=8, Ly=8, mu_p="0.4",
               load={"shear_rate": "0.05"}, delta_n=400, n_out=50,
-              system_extra=[("packing_fraction", "0.6")])),
+              system_extra=[("packing_fraction", "0.56")])),
     ]
 
 
@@ -380,7 +381,7 @@ def small_case(purpose, notes, args):
         "  " + REGENERATE,
         "Purpose: " + purpose,
     ] + notes + [
-        "Not a paper run: kappa = 1e4 (rigid-limit shortcut), compaction_time = 20 t0;",
+        "Not a paper run: kappa = 1e4 (rigid-limit shortcut), automatic compaction length;",
         "keys not written take the defaults of `dem-run --print-params`.",
     ]
     return render(header, case_sections(kappa=REDUCED_KAPPA, prepare=QUICK_PREPARE, **args))

@@ -20,4 +20,9 @@ endfunction()
 gr_test_binary(test_common common gr_common)
 gr_test_binary(test_dem dem gr_dem)
 gr_test_binary(test_dem_cli dem_cli gr_dem)
-gr_test_binary(test_regression regression gr_dem)
+find_package(nlohmann_json REQUIRED)
+gr_test_binary(test_regression regression gr_dem nlohmann_json::nlohmann_json)
+
+# The case files must be exactly what the generator makes from the paper's table.
+add_test(NAME cases_match_generator
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/generate_cases.py --check)

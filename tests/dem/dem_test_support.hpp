@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <omp.h>
+
 #include "common/ini_file.hpp"
 #include "dem/case_config.hpp"
 #include "dem/contact_forces.hpp"
@@ -20,6 +22,21 @@
 namespace gr::dem::test {
 
 constexpr double kPi = std::numbers::pi;
+
+// Sets the OpenMP thread count for a scope. Small systems run on one thread:
+// on a shared machine, thread synchronisation costs more than the work, and
+// the results are bitwise the same for any thread count (simulation_test
+// checks that).
+class OmpThreads {
+ public:
+  explicit OmpThreads(int n) : saved_(omp_get_max_threads()) { omp_set_num_threads(n); }
+  ~OmpThreads() { omp_set_num_threads(saved_); }
+  OmpThreads(const OmpThreads&) = delete;
+  OmpThreads& operator=(const OmpThreads&) = delete;
+
+ private:
+  int saved_;
+};
 
 // A wall-free case (Lees-Edwards geometry, shear_rate 0 unless overridden):
 // the config that hand-built periodic states run with. The run length is huge

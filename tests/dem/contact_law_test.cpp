@@ -1,0 +1,108 @@
+// The pure contact-law functions (dem/contact_law.hpp): damping conventions,
+// the Hooke normal force, and the tangential history (rotation into the
+// tangent plane, accumulation, Coulomb truncation).
+#include "dem/contact_law.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace gr::dem {
+namespace {
+
+double norm(const Vec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+TEST(PairDamping, CharacteristicIgnoresMasses) {
+  const ContactParams p{1e4, 2e4 / 7, 0.4, 12.5, false, 0.5};
+  EXPECT_EQ(pair_damping(p, 1.0, 1.0), 12.5);
+  EXPECT_EQ(pair_damping(p, 3.0, 0.0), 12.5);
+}
+
+TEST(PairDamping, PairMassScalesWithSqrtOfEffectiveMass) {
+  const double m_char = 0.5;
+  const ContactParams p{1e4, 2e4 / 7, 0.4, 12.5, true, m_char};
+  // Two characteristic masses: m_eff = m_char / 2, so gamma = gamma_char
+  // (1e-15: one sqrt of a value that rounds to 1).
+  EXPECT_NEAR(pair_damping(p, 1 / m_char, 1 / m_char), 12.5, 1e-13);
+  // A free particle of mass m on a frozen one (inverse mass 0): m_eff = m.
+  const double m = 0.3;
+  EXPECT_NEAR(pair_damping(p, 1 / m, 0.0), 12.5 * std::sqrt(2 * m / m_char), 1e-13);
+  // Unequal pair.
+  const double m1 = 0.2, m2 = 0.9, me = m1 * m2 / (m1 + m2);
+  EXPECT_NEAR(pair_damping(p, 1 / m1, 1 / m2), 12.5 * std::sqrt(2 * me / m_char), 1e-13);
+}
+
+TEST(HookeNormal, SpringPlusDashpot) {
+  EXPECT_EQ(hooke_normal(100.0, 2.0, 0.01, 0.0), 1.0);
+  EXPECT_EQ(hooke_normal(100.0, 2.0, 0.01, 0.5), 2.0);    // approaching: more repulsion
+  EXPECT_EQ(hooke_normal(100.0, 2.0, 0.01, -1.0), -1.0);  // separating fast: attractive, as LAMMPS
+}
+
+const Vec3 kZ{0, 0, 1};
+
+TEST(TangentialHistory, AccumulatesSlipBelowTheCone) {
+  Vec3 xi{0, 0, 0};
+  const double kt = 10, mu = 0.5, fn = 4, dt = 0.01;
+  const Vec3 vt{1.0, -2.0, 0.0};
+  Vec3 ft{};
+  for (int n = 1; n <= 5; ++n) ft = tangential_history_force(kt, mu, fn, kZ, vt, dt, xi);
+  // xi = 5 vt dt; F = -kt xi; |F| = 10 * 0.05 * sqrt(5) = 1.118 < mu fn = 2.
+  EXPECT_NEAR(xi.x, 0.05, 1e-15);
+  EXPECT_NEAR(xi.y, -0.10, 1e-15);
+  EXPECT_NEAR(ft.x, -0.5, 1e-14);
+  EXPECT_NEAR(ft.y, 1.0, 1e-14);
+  EXPECT_EQ(ft.z, 0.0);
+  EXPECT_LT(norm(ft), mu * fn);
+}
+
+TEST(TangentialHistory, CapsAtTheConeAndTruncatesTheSpring) {
+  Vec3 xi{0, 0, 0};
+  const double kt = 10, mu = 0.5, dt = 0.01;
+  const Vec3 vt{30.0, 40.0, 0.0};  // |vt| dt kt = 5 > mu |fn|
+  for (double fn : {4.0, -4.0}) {   // the cap uses |F_n| (attractive end of a contact too)
+    xi = Vec3{0, 0, 0};
+    const Vec3 ft = tangential_history_force(kt, mu, fn, kZ, vt, dt, xi);
+    EXPECT_NEAR(norm(ft), mu * std::fabs(fn), 1e-15);
+    // Antiparallel to the slip.
+    EXPECT_NEAR(dot(ft, vt) / (norm(ft) * norm(vt)), -1.0, 1e-15);
+    // The history holds exactly the stretch of the capped force.
+    EXPECT_NEAR(xi.x, -ft.x / kt, 1e-16);
+    EXPECT_NEAR(xi.y, -ft.y / kt, 1e-16);
+  }
+}
+
+TEST(TangentialHistory, ZeroFrictionGivesNoForceAndNoHistory) {
+  Vec3 xi{0.1, 0.2, 0.0};
+  const Vec3 ft = tangential_history_force(10, 0.0, 4.0, kZ, Vec3{1, 1, 0}, 0.01, xi);
+  EXPECT_EQ(norm(ft), 0.0);
+  EXPECT_EQ(norm(xi), 0.0);
+}
+
+TEST(TangentialHistory, RotatesIntoTheNewTangentPlaneKeepingItsLength) {
+  // The contact normal turned: the old stretch has a component along the new
+  // normal, which is removed and the length restored (rotation, not projection).
+  Vec3 xi{0.03, 0.0, 0.04};  // length 0.05
+  const Vec3 ft = tangential_history_force(10, 10.0, 4.0, kZ, Vec3{0, 0, 0}, 0.01, xi);
+  EXPECT_NEAR(norm(xi), 0.05, 1e-16);
+  EXPECT_EQ(xi.z, 0.0);
+  EXPECT_NEAR(xi.x, 0.05, 1e-16);
+  EXPECT_NEAR(ft.x, -0.5, 1e-15);
+  // An oblique normal: result orthogonal to n to round-off.
+  const double s = 1 / std::sqrt(3.0);
+  const Vec3 n{s, s, s};
+  Vec3 h{0.1, -0.02, 0.03};
+  const double len = norm(h);
+  tangential_history_force(10, 10.0, 4.0, n, Vec3{0, 0, 0}, 0.01, h);
+  EXPECT_NEAR(dot(h, n), 0.0, 1e-16);
+  EXPECT_NEAR(norm(h), len, 1e-16);
+}
+
+TEST(TangentialHistory, HistoryAlongTheNormalIsDropped) {
+  Vec3 xi{0.0, 0.0, 0.05};
+  tangential_history_force(10, 0.5, 4.0, kZ, Vec3{0, 0, 0}, 0.01, xi);
+  EXPECT_EQ(norm(xi), 0.0);
+}
+
+}  // namespace
+}  // namespace gr::dem
