@@ -83,6 +83,11 @@ inline std::string case_text(const PackingKey& key) {
     << "[contact]\n"
     << "kappa = 1e4\n"
     << "mu_p = 0.4\n"
+    // At phi = 0.6 the 3D packing is above frictional jamming: under shear at
+    // fixed volume the largest overlap sits near 0.04-0.06 d (kappa = 1e4),
+    // which trips the default guard of 0.05 d within a few hundred steps. The
+    // guard only stops runs; raising it changes no force.
+    << "overlap_limit = 0.1\n"
     << "[load]\n"
     << "shear_rate = " << kShearRate << "\n"
     << "[prepare]\n"
