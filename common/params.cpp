@@ -30,6 +30,7 @@ bool parse_real(const std::string& s, double& out) {
   // Allow simple fractions such as "2/3", as in the paper's tables.
   const auto slash = s.find('/');
   if (slash != std::string::npos) {
+    if (s.find('/', slash + 1) != std::string::npos) return false;
     double a = 0, b = 0;
     if (!parse_real(s.substr(0, slash), a) || !parse_real(s.substr(slash + 1), b) || b == 0)
       return false;
@@ -38,6 +39,8 @@ bool parse_real(const std::string& s, double& out) {
   }
   char* end = nullptr;
   errno = 0;
+  // Decimal only: strtod would also take hexadecimal ("0x10"), inf and nan.
+  if (s.find_first_not_of("0123456789+-.eE") != std::string::npos) return false;
   out = std::strtod(s.c_str(), &end);
   return errno == 0 && end == s.c_str() + s.size() && std::isfinite(out);
 }
@@ -130,25 +133,28 @@ void ParamSet::set(const ParamSpec& s, const std::string& value, const ParamOrig
   values_[name] = Value{value, o};
 }
 
+std::string ParamSet::unknown_key_message(const std::string& name) const {
+  std::string hint;
+  std::size_t best = 4;
+  for (const auto& s : specs_) {
+    const std::size_t dist = edit_distance(name, s.full_name());
+    if (dist < best) { best = dist; hint = s.full_name(); }
+  }
+  if (hint.empty()) {
+    const auto dot = name.find('.');
+    const std::string key = dot == std::string::npos ? name : name.substr(dot + 1);
+    for (const auto& s : specs_)
+      if (s.key == key) { hint = s.full_name(); break; }
+  }
+  return "unknown key" + (hint.empty() ? std::string() : " (did you mean " + hint + "?)");
+}
+
 void ParamSet::load(const IniDocument& doc) {
   source_ = doc.source;
   for (const auto& e : doc.entries) {
     const std::string name = e.section + "." + e.key;
     const auto it = index_.find(name);
-    if (it == index_.end()) {
-      std::string hint;
-      std::size_t best = 4;
-      for (const auto& s : specs_) {
-        const std::size_t dist = edit_distance(name, s.full_name());
-        if (dist < best) { best = dist; hint = s.full_name(); }
-      }
-      if (hint.empty()) {
-        for (const auto& s : specs_)
-          if (s.key == e.key) { hint = s.full_name(); break; }
-      }
-      throw InputError(doc.source, e.line, name,
-                       "unknown key" + (hint.empty() ? std::string() : " (did you mean " + hint + "?)"));
-    }
+    if (it == index_.end()) throw InputError(doc.source, e.line, name, unknown_key_message(name));
     set(specs_[it->second], e.value, ParamOrigin{doc.source, e.line});
   }
 }
@@ -158,10 +164,15 @@ void ParamSet::apply_override(const std::string& assignment) {
   if (eq == std::string::npos) {
     throw InputError("--set", 0, assignment, "expected section.key=value");
   }
-  const std::string name = assignment.substr(0, eq);
+  auto trim = [](std::string s) {
+    const auto b = s.find_first_not_of(" \t");
+    const auto e = s.find_last_not_of(" \t");
+    return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+  };
+  const std::string name = trim(assignment.substr(0, eq));
   const auto it = index_.find(name);
-  if (it == index_.end()) throw InputError("--set", 0, name, "unknown key");
-  set(specs_[it->second], assignment.substr(eq + 1), ParamOrigin{"--set", 0});
+  if (it == index_.end()) throw InputError("--set", 0, name, unknown_key_message(name));
+  set(specs_[it->second], trim(assignment.substr(eq + 1)), ParamOrigin{"--set", 0});
 }
 
 void ParamSet::require_all() const {

@@ -72,6 +72,7 @@ class ParamSet {
     ParamOrigin origin;
   };
   const ParamSpec& spec(const std::string& full_name) const;
+  std::string unknown_key_message(const std::string& full_name) const;
   void set(const ParamSpec& s, const std::string& value, const ParamOrigin& origin);
   std::optional<std::string> raw(const std::string& full_name) const;
 

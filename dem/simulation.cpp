@@ -167,7 +167,11 @@ Simulation::Simulation(const DemConfig& config, SimulationState state)
   law_ = ContactParams{c.k_n, c.k_t, c.mu_p, c.gamma_n, c.damping == DampingModel::PairMass, c.m_char};
   neighbour_ = NeighbourSettings{c.skin, 0.5 * (1.0 + c.polydispersity)};
   // Forces and torques of the last step are part of the stored state, so the
-  // next half kick is exactly the one the uninterrupted run would make.
+  // next half kick is exactly the one the uninterrupted run would make. The
+  // per-pair results are not stored (they are rebuilt by the next step);
+  // until then they read as "no pair touching".
+  pair_forces_.resize(s_.pairs.size());
+  std::fill(pair_forces_.touching.begin(), pair_forces_.touching.end(), std::uint8_t{0});
 }
 
 void Simulation::initialise_forces() {

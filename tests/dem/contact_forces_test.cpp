@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -185,8 +186,10 @@ TEST(HeadOnCollision, DefaultTimeStepAccuracy) {
     const PhaseScan s = scan_phases(dim, 0.06, 1.0, 1.0, "characteristic", Theory{0.24, c.tau_c}, 16);
     EXPECT_LT(std::fabs(s.mean_e_err), 0.10) << "dim " << dim;
     EXPECT_LT(std::fabs(s.mean_t_err), 0.05) << "dim " << dim;
-    EXPECT_LT(s.mean_e_err, 0.0);  // the lagged dashpot dissipates more, never less
-    EXPECT_LT(s.mean_t_err, 0.0);  // and stiffens the contact
+    // Signs: averaged over phases, the lagged dashpot dissipates more (single
+    // phases can give e above 0.24) and stiffens the contact (shorter).
+    EXPECT_LT(s.mean_e_err, 0.0);
+    EXPECT_LT(s.mean_t_err, 0.0);
   }
 }
 
@@ -200,8 +203,12 @@ TEST(HeadOnCollision, ErrorConvergesFirstOrderInTimeStep) {
   const DemConfig c = test::periodic_config(3);
   const Theory theory{0.24, c.tau_c};
   std::vector<PhaseScan> scans;
-  for (double dt : {0.06, 0.03, 0.015, 0.0075, 0.00375, 0.001875})
+  for (double dt : {0.06, 0.03, 0.015, 0.0075, 0.00375, 0.001875}) {
     scans.push_back(scan_phases(3, dt, 1.0, 1.0, "characteristic", theory, 16));
+    std::printf("[collision] dt/tau_c %.6f: e mean %+.3f%% worst %.3f%%, duration mean %+.3f%% worst %.3f%%\n", dt,
+                100 * scans.back().mean_e_err, 100 * scans.back().worst_e_err, 100 * scans.back().mean_t_err,
+                100 * scans.back().worst_t_err);
+  }
   for (std::size_t k = 1; k < scans.size(); ++k) {
     const double re = std::fabs(scans[k - 1].mean_e_err) / std::fabs(scans[k].mean_e_err);
     const double rt = std::fabs(scans[k - 1].mean_t_err) / std::fabs(scans[k].mean_t_err);
@@ -220,7 +227,7 @@ TEST(HeadOnCollision, PairMassDampingGivesTheSameRestitutionForUnequalMasses) {
   // pair-mass convention gamma = gamma_n sqrt(2 m_eff / m_char), so that
   // beta / w0 and hence e are those of the characteristic pair, while the
   // duration scales with sqrt(m_eff). The characteristic convention gives
-  // this pair a different e (0.146 in theory), which the same code must also
+  // this pair a different e (0.192 in theory), which the same code must also
   // reproduce. Tolerance 1% at dt/tau_c = 0.001875 as above (worst measured
   // 0.6% in e for this pair).
   const DemConfig c = test::periodic_config(3, {"contact.damping=pair_mass"});
@@ -228,12 +235,15 @@ TEST(HeadOnCollision, PairMassDampingGivesTheSameRestitutionForUnequalMasses) {
   const Theory pair_mass = spring_dashpot(m_eff, c.k_n, c.gamma_n * std::sqrt(2.0 * m_eff / c.m_char));
   ASSERT_NEAR(pair_mass.e, 0.24, 1e-12);  // the convention's promise, analytically
   const Theory characteristic = spring_dashpot(m_eff, c.k_n, c.gamma_n);
-  ASSERT_LT(characteristic.e, 0.2);  // so the two checks below are distinguishable
+  ASSERT_LT(characteristic.e, 0.22);  // 20% below 0.24: far outside the 1% tolerance
 
   const PhaseScan pm = scan_phases(3, 0.001875, 0.8, 1.2, "pair_mass", pair_mass, 8);
   EXPECT_LT(pm.worst_e_err, 0.01);
   EXPECT_LT(pm.worst_t_err, 0.01);
   const PhaseScan ch = scan_phases(3, 0.001875, 0.8, 1.2, "characteristic", characteristic, 8);
+  std::printf("[collision] d 0.8/1.2 at dt/tau_c 0.001875: pair_mass e worst %.3f%% duration worst %.3f%%; "
+              "characteristic (e_theory %.4f) e worst %.3f%% duration worst %.3f%%\n",
+              100 * pm.worst_e_err, 100 * pm.worst_t_err, characteristic.e, 100 * ch.worst_e_err, 100 * ch.worst_t_err);
   EXPECT_LT(ch.worst_e_err, 0.01);
   EXPECT_LT(ch.worst_t_err, 0.01);
   // And in 2D (disk masses): same restitution with pair-mass damping.
