@@ -6,8 +6,10 @@
 // Preparation = Simulation construction (insertion of shrunken particles) +
 // the compaction phase (compaction_time = 20 t0: the particles grow to full
 // size, then settle) + kProductionSteps steps of shear at shear_rate 0.1.
-// It is done with every available OpenMP thread and is not timed; each
-// benchmark then sets its own thread count with omp_set_num_threads.
+// It is not timed, and runs with GR_BENCH_PREP_THREADS OpenMP threads (default
+// 1: on a shared 2-core machine a second thread that gets descheduled stalls
+// every parallel region, which can make 2 threads many times slower than 1).
+// Each benchmark then sets its own thread count with omp_set_num_threads.
 //
 // Reported per benchmark (all as state.counters, so they reach the JSON):
 //   ns_per_particle_step  wall-clock ns per (particle x call of the kernel)
@@ -21,6 +23,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -102,6 +105,12 @@ inline std::string case_text(const PackingKey& key) {
   return t.str();
 }
 
+inline int prep_threads() {
+  const char* e = std::getenv("GR_BENCH_PREP_THREADS");
+  const int t = e ? std::atoi(e) : 1;
+  return t > 0 ? t : 1;
+}
+
 inline std::size_t touching_pairs(const dem::PairForces& pf) {
   std::size_t c = 0;
   for (auto t : pf.touching) c += t;
@@ -114,7 +123,7 @@ inline PreparedPacking& prepared_packing(const PackingKey& key) {
   if (it != cache.end()) return it->second;
 
   const auto t0 = std::chrono::steady_clock::now();
-  omp_set_num_threads(omp_get_num_procs());
+  omp_set_num_threads(prep_threads());
   PreparedPacking p;
   p.config = dem::load_case(parse_ini_text(case_text(key), "bench.ini"), {}).config;
   const dem::DemConfig& c = p.config;
@@ -129,9 +138,9 @@ inline PreparedPacking& prepared_packing(const PackingKey& key) {
   const auto& s = sim.state();
   const double np = static_cast<double>(s.particles.size());
   std::fprintf(stderr,
-               "# prepared dim=%d n=%d: box %.1f x %.1f x %.2f, %lld steps (dt = %.3g), %.1f s; "
+               "# prepared dim=%d n=%d (%d threads): box %.1f x %.1f x %.2f, %lld steps (dt = %.3g), %.1f s; "
                "pairs/particle %.2f, contacts/particle %.2f, max overlap %.4f d\n",
-               key.dim, key.n, s.box.Lx, s.box.Ly, s.box.Lz, static_cast<long long>(s.step), c.dt,
+               key.dim, key.n, prep_threads(), s.box.Lx, s.box.Ly, s.box.Lz, static_cast<long long>(s.step), c.dt,
                p.prepare_seconds, static_cast<double>(s.pairs.size()) / np,
                2.0 * static_cast<double>(touching_pairs(sim.pair_forces())) / np, sim.last_max_overlap());
   return cache.emplace(key, std::move(p)).first->second;
