@@ -35,8 +35,9 @@ if(NOT GR_GIT_DESCRIBE)
 endif()
 configure_file(common/version.hpp.in ${CMAKE_BINARY_DIR}/generated/common/version.hpp @ONLY)
 
-# Libraries, in dependency order: common <- dem.
+# Libraries, in dependency order: common <- coarsegrain, common <- dem (dem-run links both).
 add_subdirectory(common)
+add_subdirectory(coarsegrain)
 add_subdirectory(dem)
 
 if(GR_BUILD_TESTS)

@@ -135,6 +135,11 @@ std::vector<ParamSpec> dem_param_specs() {
       real("run", "skin", "0.2", "d", 0, 2, true, false, "Verlet-list skin"),
       integer("run", "sort_every", "20", 0, 1e9,
               "neighbour rebuilds between spatial re-sorts of the particle arrays (0: never)"),
+      // [coarsegrain]
+      choice("coarsegrain", "planar", "auto", {"auto", "on", "off"},
+             "in-situ planar coarse-graining at every output (auto: on for every planar geometry)"),
+      real("coarsegrain", "plane_spacing", "0.25", "d", 0, 0.5, true, false,
+           "spacing of the coarse-graining planes z_k (SPEC: at most 0.5 d)"),
       // [output]
       integer("output", "dump_every", "0", 0, 9e15,
               "outputs between H5MD particle dumps (0: no dumps)"),
@@ -199,6 +204,9 @@ DemCase load_case(const IniDocument& doc, const std::vector<std::string>& overri
   c.skin = p.real("run.skin");
   c.sort_every = p.integer("run.sort_every");
   c.dump_every = p.integer("output.dump_every");
+  const std::string planar = p.text("coarsegrain.planar");
+  c.cg_planar = planar == "on" || (planar == "auto" && c.geometry != Geometry::InclinedChute);
+  c.cg_plane_spacing = p.real("coarsegrain.plane_spacing");
 
   // Geometry-specific requirements: a key that the geometry needs, or one it
   // would silently ignore, is an error rather than a surprise.

@@ -54,6 +54,9 @@ struct DemConfig {
   std::int64_t checkpoint_every = 0;// steps between checkpoints (0: none)
   double skin = 0.2;                // Verlet skin, d
   std::int64_t sort_every = 20;     // neighbour rebuilds between spatial re-sorts
+  // [coarsegrain]
+  bool cg_planar = true;            // in-situ planar fields
+  double cg_plane_spacing = 0.25;   // d
   // [output]
   std::int64_t dump_every = 0;      // outputs between particle dumps (0: none)
 

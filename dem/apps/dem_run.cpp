@@ -14,6 +14,7 @@
 #include "common/version.hpp"
 #include "dem/case_config.hpp"
 #include "dem/run_driver.hpp"
+#include "insitu_planar.hpp"
 #include "progress_line.hpp"
 
 namespace {
@@ -82,6 +83,8 @@ int run(int argc, char** argv) {
                c.dimension, gr::dem::to_string(c.geometry), c.n_particles, seed, c.dt, c.dt_over_tc,
                omp_get_max_threads());
   }
+  gr::dem::InSituPlanar planar(c.cg_plane_spacing);
+  if (c.cg_planar) req.observers.push_back(&planar);
   const gr::dem::RunResult result = gr::dem::run_case(req);
   line.finish();
   if (result.resumed_from_checkpoint) fmt::print("resumed: from step {}\n", result.resumed_at_step);

@@ -1,0 +1,30 @@
+#pragma once
+// What the coarse-grainer sees of a simulation at one instant: plain arrays,
+// no dependence on the DEM's internals (dem/ builds a frame from its state; an
+// offline reader builds one from an H5MD dump). Units as everywhere: d = 1,
+// rho_s = 1, P0 = 1.
+#include <cstddef>
+#include <cstdint>
+
+namespace gr::cg {
+
+struct ParticleFrame {
+  int dimension = 3;
+  double Lx = 0, Ly = 0;          // periodic lengths (Ly unused in 2D)
+  bool periodic_z = false;        // Lees-Edwards box: z periodic over Lz
+  double Lz = 0;
+  double le_velocity = 0;         // x velocity of the image above (z + Lz) relative to the box
+  std::size_t n = 0;
+  const double* x = nullptr;      // positions (any periodic image)
+  const double* y = nullptr;
+  const double* z = nullptr;
+  const double* vx = nullptr;     // velocities
+  const double* vy = nullptr;
+  const double* vz = nullptr;
+  const double* radius = nullptr;
+  const std::uint8_t* kind = nullptr;   // 0 free, otherwise a frozen wall particle
+  const double* contact_stress = nullptr;  // sigma_i, 3x3 row-major per particle (tension positive)
+  double time = 0;
+};
+
+}  // namespace gr::cg

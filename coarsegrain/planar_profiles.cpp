@@ -1,0 +1,204 @@
+#include "coarsegrain/planar_profiles.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "coarsegrain/time_statistics.hpp"
+
+namespace gr::cg {
+namespace {
+
+// The derived profiles, computed from per-plane means of the components.
+struct Derived {
+  std::vector<std::vector<double>> v;  // [field][plane]
+};
+
+const std::vector<std::array<const char*, 3>>& field_table() {
+  static const std::vector<std::array<const char*, 3>> t = {
+      {"phi", "1", "packing fraction"},
+      {"vx", "sqrt(P0/rho_s)", "mean flow velocity <v_x>"},
+      {"Txx", "P0/rho_s", "granular temperature T_xx about the instantaneous velocity field"},
+      {"Tyy", "P0/rho_s", "T_yy"},
+      {"Tzz", "P0/rho_s", "T_zz"},
+      {"sigma_xz", "P0", "symmetrised shear stress (tension positive), kinetic + contact"},
+      {"sigma_zz", "P0", "normal stress (tension positive), kinetic + contact"},
+      {"sigma_xx", "P0", "normal stress (tension positive), kinetic + contact"},
+      {"P", "P0", "pressure -sigma_zz"},
+      {"tau", "P0", "shear stress |sigma_xz|"},
+      {"gamma_dot", "1/t0", "shear rate |d<v_x>/dz| (central differences)"},
+      {"mu", "1", "stress ratio tau/P"},
+      {"I", "1", "inertial number (3D: gamma_dot d/sqrt(P/rho_s); 2D: gamma_dot/sqrt(P/m))"},
+      {"Theta", "1", "dimensionless temperature rho_s T_xx / P"},
+  };
+  return t;
+}
+
+Derived derive(const std::vector<double>& mean, std::size_t nk, double h, int dimension) {
+  const std::size_t nc = kPlanarComponents;
+  Derived d;
+  d.v.assign(field_table().size(), std::vector<double>(nk, 0.0));
+  auto m = [&](std::size_t k, std::size_t c) { return mean[k * nc + c]; };
+  const double m_disk = std::numbers::pi / 4.0;  // 2D characteristic mass
+  for (std::size_t k = 0; k < nk; ++k) {
+    const double sxz = 0.5 * (m(k, kSxz) + m(k, kSzx));
+    const double P = -m(k, kSzz);
+    double dv = 0;
+    if (nk > 1) {
+      const std::size_t a = k == 0 ? 0 : k - 1, b = k + 1 < nk ? k + 1 : nk - 1;
+      dv = (m(b, kVx) - m(a, kVx)) / (h * static_cast<double>(b - a));
+    }
+    const double gd = std::fabs(dv);
+    const double tau = std::fabs(sxz);
+    const bool ok = P > 0;
+    const double I = ok ? (dimension == 3 ? gd / std::sqrt(P) : gd * std::sqrt(m_disk / P)) : 0.0;
+    const double vals[] = {m(k, kPhi), m(k, kVx), m(k, kTxx), m(k, kTyy), m(k, kTzz), sxz, m(k, kSzz),
+                           m(k, kSxx), P, tau, gd, ok ? tau / P : 0.0, I, ok ? m(k, kTxx) / P : 0.0};
+    for (std::size_t f = 0; f < field_table().size(); ++f) d.v[f][k] = vals[f];
+  }
+  return d;
+}
+
+std::vector<double> mean_over(const PlanarSeries& s, std::size_t first, std::size_t last,
+                              std::size_t skip_first = 0, std::size_t skip_last = 0) {
+  const std::size_t stride = s.grid.count * kPlanarComponents;
+  std::vector<double> m(stride, 0.0);
+  std::size_t n = 0;
+  for (std::size_t t = first; t < last; ++t) {
+    if (t >= skip_first && t < skip_last) continue;
+    const double* row = &s.values[t * stride];
+    for (std::size_t c = 0; c < stride; ++c) m[c] += row[c];
+    ++n;
+  }
+  if (n > 0)
+    for (double& v : m) v /= static_cast<double>(n);
+  return m;
+}
+
+// Scalar indicators of the transient: the slope of the velocity profile
+// (first moment), and the plane-averaged shear stress, temperature and phi.
+std::vector<std::pair<std::string, std::vector<double>>> indicators(const PlanarSeries& s) {
+  const std::size_t nk = s.grid.count, ns = s.snapshots();
+  std::vector<std::pair<std::string, std::vector<double>>> out = {
+      {"velocity profile slope", std::vector<double>(ns)},
+      {"mean shear stress", std::vector<double>(ns)},
+      {"mean temperature", std::vector<double>(ns)},
+      {"mean packing fraction", std::vector<double>(ns)}};
+  double zbar = 0;
+  for (std::size_t k = 0; k < nk; ++k) zbar += s.grid.z(k);
+  zbar /= static_cast<double>(nk);
+  double zz = 0;
+  for (std::size_t k = 0; k < nk; ++k) zz += (s.grid.z(k) - zbar) * (s.grid.z(k) - zbar);
+  for (std::size_t t = 0; t < ns; ++t) {
+    double slope = 0, sxz = 0, txx = 0, phi = 0;
+    for (std::size_t k = 0; k < nk; ++k) {
+      slope += s.at(t, k, kVx) * (s.grid.z(k) - zbar);
+      sxz += 0.5 * (s.at(t, k, kSxz) + s.at(t, k, kSzx));
+      txx += s.at(t, k, kTxx);
+      phi += s.at(t, k, kPhi);
+    }
+    out[0].second[t] = zz > 0 ? slope / zz : 0.0;
+    out[1].second[t] = sxz / static_cast<double>(nk);
+    out[2].second[t] = txx / static_cast<double>(nk);
+    out[3].second[t] = phi / static_cast<double>(nk);
+  }
+  return out;
+}
+
+}  // namespace
+
+const Profile& PlanarProfiles::field(const std::string& name) const {
+  for (const auto& f : fields)
+    if (f.name == name) return f;
+  throw std::out_of_range("no profile named " + name);
+}
+
+PlanarProfiles planar_profiles(const PlanarSeries& s, const ProfileOptions& o) {
+  const std::size_t ns = s.snapshots(), nk = s.grid.count;
+  if (ns < 2) throw std::invalid_argument("coarse-graining needs at least two snapshots");
+  PlanarProfiles out;
+  out.z.resize(nk);
+  for (std::size_t k = 0; k < nk; ++k) out.z[k] = s.grid.z(k);
+
+  // Transient: the latest start any indicator asks for.
+  const auto ind = indicators(s);
+  out.start = 0;
+  out.start_indicator = "none (given)";
+  if (o.start == static_cast<std::size_t>(-1)) {
+    out.start_indicator = ind[0].first;
+    for (const auto& [name, series] : ind) {
+      const Equilibration e = detect_equilibration(series);
+      if (e.start > out.start) {
+        out.start = e.start;
+        out.start_indicator = name;
+      }
+    }
+  } else {
+    out.start = std::min(o.start, ns - 2);
+  }
+  out.snapshots_used = ns - out.start;
+  for (const auto& [name, series] : ind) {
+    const std::vector<double> tail(series.begin() + static_cast<long>(out.start), series.end());
+    out.inefficiency = std::max(out.inefficiency, statistical_inefficiency(tail));
+  }
+  out.averaging_time = s.time.back() - s.time[out.start] +
+                       (ns > 1 ? (s.time.back() - s.time.front()) / static_cast<double>(ns - 1) : 0.0);
+
+  // Block jackknife: blocks at least two correlation times long.
+  const std::size_t used = out.snapshots_used;
+  const std::size_t min_len = static_cast<std::size_t>(std::ceil(2.0 * out.inefficiency));
+  out.blocks = std::clamp<std::size_t>(used / std::max<std::size_t>(1, min_len), 2, o.max_blocks);
+  out.blocks = std::min(out.blocks, used);
+
+  const std::vector<double> mean = mean_over(s, out.start, ns);
+  const Derived full = derive(mean, nk, s.grid.spacing, s.dimension);
+  std::vector<std::vector<double>> var(full.v.size(), std::vector<double>(nk, 0.0));
+  std::vector<Derived> jack;
+  for (std::size_t b = 0; b < out.blocks; ++b) {
+    const std::size_t b0 = out.start + used * b / out.blocks, b1 = out.start + used * (b + 1) / out.blocks;
+    jack.push_back(derive(mean_over(s, out.start, ns, b0, b1), nk, s.grid.spacing, s.dimension));
+  }
+  const double B = static_cast<double>(out.blocks);
+  for (std::size_t f = 0; f < full.v.size(); ++f) {
+    for (std::size_t k = 0; k < nk; ++k) {
+      double avg = 0;
+      for (const auto& j : jack) avg += j.v[f][k];
+      avg /= B;
+      double ss = 0;
+      for (const auto& j : jack) ss += (j.v[f][k] - avg) * (j.v[f][k] - avg);
+      var[f][k] = (B - 1.0) / B * ss;
+    }
+  }
+  for (std::size_t f = 0; f < full.v.size(); ++f) {
+    Profile p;
+    p.name = field_table()[f][0];
+    p.unit = field_table()[f][1];
+    p.description = field_table()[f][2];
+    p.value = full.v[f];
+    p.error.resize(nk);
+    for (std::size_t k = 0; k < nk; ++k) p.error[k] = std::sqrt(var[f][k]);
+    out.fields.push_back(std::move(p));
+  }
+
+  // Walls: the mean surfaces over the averaged snapshots.
+  out.wall_bottom = mean[kWallBottom];
+  out.wall_top = mean[kWallTop];
+  out.cut.assign(nk, 0);
+  const auto& gd = out.field("gamma_dot").value;
+  const auto& phi = out.field("phi").value;
+  const auto& P = out.field("P").value;
+  for (std::size_t k = 0; k < nk; ++k) {
+    std::uint8_t c = 0;
+    if (gd[k] * out.averaging_time < o.min_total_shear) c |= kCutLowShear;
+    if (phi[k] < o.min_phi) c |= kCutDilute;
+    if (!s.periodic_z && (out.z[k] - out.wall_bottom < o.wall_distance || out.wall_top - out.z[k] < o.wall_distance))
+      c |= kCutNearWall;
+    if (!(P[k] > 0)) c |= kCutNoPressure;
+    out.cut[k] = c;
+  }
+  return out;
+}
+
+}  // namespace gr::cg

@@ -1,0 +1,61 @@
+#pragma once
+// Planar coarse-graining (SPEC section 4; Kim & Kamrin, "When steady state is
+// reached"): at each snapshot, instantaneous fields on planes z_k from exact
+// particle cross-sections, kept as a series so that time averages, their
+// correlation-aware errors and the transient can be computed afterwards.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "coarsegrain/particle_frame.hpp"
+
+namespace gr::cg {
+
+struct PlanarGrid {
+  double z0 = 0;          // height of plane 0
+  double spacing = 0.25;  // d; SPEC: at most 0.5 d
+  std::size_t count = 0;
+  double z(std::size_t k) const { return z0 + spacing * static_cast<double>(k); }
+};
+
+// Planes every `spacing` over the frame's free particles, from the lowest to
+// the highest centre, padded by one diameter: used at the first snapshot.
+// In a periodic (Lees-Edwards) box the planes tile [0, Lz) instead.
+PlanarGrid planar_grid_for(const ParticleFrame& frame, double spacing);
+
+
+// Components stored per plane and snapshot.
+enum PlanarComponent : std::size_t {
+  kWeight = 0,          // sum_i A_ki (area in 3D, length in 2D)
+  kPhi,                 // sum_i A_ki / A
+  kVx, kVy, kVz,        // instantaneous velocity field
+  kTxx, kTyy, kTzz, kTxy, kTxz, kTyz,  // temperature tensor about that field
+  kSxx, kSyy, kSzz, kSxy, kSxz, kSzx, kSyz,  // total stress (kinetic + contact); Sxz and Szx kept apart
+  kWallBottom, kWallTop,  // wall surfaces of this snapshot (same value on every plane)
+  kPlanarComponents
+};
+
+const char* planar_component_name(std::size_t c);
+
+struct PlanarSeries {
+  PlanarGrid grid;
+  int dimension = 3;
+  double area = 0;                  // A = Lx Ly (3D) or Lx (2D)
+  bool periodic_z = false;          // Lees-Edwards: planes cover [0, Lz) and see images
+  std::vector<double> time;         // one per snapshot
+  std::vector<double> values;       // [snapshot][plane][component]
+  std::size_t snapshots() const { return time.size(); }
+  double at(std::size_t s, std::size_t k, std::size_t c) const {
+    return values[(s * grid.count + k) * kPlanarComponents + c];
+  }
+};
+
+// An empty series on the grid for this frame.
+PlanarSeries make_planar_series(const ParticleFrame& frame, double spacing);
+
+// Adds one snapshot. Only free particles (kind 0) contribute; the wall
+// surfaces are the highest bottom-wall particle top and the lowest top-wall
+// particle bottom (NaN-free: absent walls give the grid's ends).
+void add_planar_snapshot(PlanarSeries& series, const ParticleFrame& frame);
+
+}  // namespace gr::cg
