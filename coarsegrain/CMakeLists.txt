@@ -9,3 +9,10 @@ add_library(gr_coarsegrain
   fields_file.cpp
 )
 target_link_libraries(gr_coarsegrain PUBLIC gr_common PRIVATE PkgConfig::FFTW3)
+target_sources(gr_coarsegrain PRIVATE dump_reader.cpp)
+
+add_executable(cg apps/cg.cpp)
+target_link_libraries(cg PRIVATE gr_coarsegrain fmt::fmt)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(cg PRIVATE CLI11::CLI11)
+endif()

@@ -270,6 +270,26 @@ void append_rows(hid_t loc, const std::string& path, const std::vector<T>& data)
         "append " + path);
 }
 
+template <class T>
+std::vector<T> read_rows(hid_t loc, const std::string& path, hsize_t first, hsize_t count) {
+  Handle d = open_dataset(loc, path);
+  Handle fspace(check(H5Dget_space(d.id()), "space " + path), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(fspace.id());
+  std::vector<hsize_t> dims(rank);
+  H5Sget_simple_extent_dims(fspace.id(), dims.data(), nullptr);
+  if (rank < 1 || first + count > dims[0]) throw IoError("HDF5: rows out of range in " + path);
+  std::vector<hsize_t> start(rank, 0), cnt = dims;
+  start[0] = first;
+  cnt[0] = count;
+  check(H5Sselect_hyperslab(fspace.id(), H5S_SELECT_SET, start.data(), nullptr, cnt.data(), nullptr), "select " + path);
+  hsize_t n = 1;
+  for (auto c : cnt) n *= c;
+  std::vector<T> out(n);
+  Handle mspace(check(H5Screate_simple(rank, cnt.data(), nullptr), "mem space"), H5Sclose);
+  if (n > 0) check(H5Dread(d.id(), native_type<T>(), mspace.id(), fspace.id(), H5P_DEFAULT, out.data()), "read " + path);
+  return out;
+}
+
 void set_rows(hid_t loc, const std::string& path, hsize_t n) {
   Handle d = open_dataset(loc, path);
   Handle space(check(H5Dget_space(d.id()), "space " + path), H5Sclose);
@@ -317,7 +337,8 @@ std::string read_string(hid_t loc, const std::string& path) {
                                const std::vector<hsize_t>&);                                           \
   template std::vector<T> read_array<T>(hid_t, const std::string&, std::vector<hsize_t>*);            \
   template void create_extendible<T>(hid_t, const std::string&, const std::vector<hsize_t>&, hsize_t); \
-  template void append_rows<T>(hid_t, const std::string&, const std::vector<T>&);
+  template void append_rows<T>(hid_t, const std::string&, const std::vector<T>&);                     \
+  template std::vector<T> read_rows<T>(hid_t, const std::string&, hsize_t, hsize_t);
 GR_H5_INSTANTIATE(double)
 GR_H5_INSTANTIATE(float)
 GR_H5_INSTANTIATE(std::int32_t)

@@ -72,6 +72,11 @@ void create_extendible(hid_t loc, const std::string& path, const std::vector<hsi
                        hsize_t chunk_rows);
 template <class T>
 void append_rows(hid_t loc, const std::string& path, const std::vector<T>& data);
+// Reads `count` rows starting at `first` of an array whose first dimension
+// indexes rows (for example one frame of a particle dump).
+template <class T>
+std::vector<T> read_rows(hid_t loc, const std::string& path, hsize_t first, hsize_t count);
+
 // Shrinks (or grows) the first dimension: used to drop rows written after the
 // checkpoint that a restart continues from.
 void set_rows(hid_t loc, const std::string& path, hsize_t rows);

@@ -20,7 +20,8 @@ std::string base_name(const std::string& path) {
 
 }  // namespace
 
-H5mdDump::H5mdDump(const std::string& path, const SimulationState& s, bool restart, std::int64_t keep_frames)
+H5mdDump::H5mdDump(const std::string& path, const SimulationState& s, bool restart, std::int64_t keep_frames,
+                   double lees_edwards_velocity)
     : path_(path), n_(s.particles.size()), dimension_(s.box.dimension) {
   const std::string part = partial_name(path);
   if (restart) {
@@ -56,6 +57,10 @@ H5mdDump::H5mdDump(const std::string& path, const SimulationState& s, bool resta
   {
     h5::Handle box = h5::ensure_group(root, "particles/all/box");
     h5::write_attribute(box.id(), "dimension", static_cast<long long>(3));
+    // Not H5MD: the Lees-Edwards image velocity, needed to coarse-grain across z.
+    h5::write_attribute(box.id(), "lees_edwards_velocity", lees_edwards_velocity);
+    h5::write_attribute(box.id(), "spatial_dimension", static_cast<long long>(s.box.dimension));
+    h5::write_attribute(box.id(), "periodic_z", static_cast<long long>(s.box.periodic_z ? 1 : 0));
     h5::write_attribute(box.id(), "boundary",
                         std::vector<std::string>{"periodic", s.box.dimension == 3 ? "periodic" : "none",
                                                  s.box.periodic_z ? "periodic" : "none"});

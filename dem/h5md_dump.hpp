@@ -18,7 +18,9 @@ class H5mdDump {
  public:
   // Opens <path>.part: creates it, or (restart) reopens it and drops frames
   // beyond keep_frames, which the checkpoint does not know of.
-  H5mdDump(const std::string& path, const SimulationState& s, bool restart, std::int64_t keep_frames);
+  // lees_edwards_velocity: production shear rate times Lz (0 without LE).
+  H5mdDump(const std::string& path, const SimulationState& s, bool restart, std::int64_t keep_frames,
+           double lees_edwards_velocity);
   void append(const SimulationState& s, double time, const std::vector<double>& contact_stress);
   std::int64_t frames() const { return frames_; }
   void flush();

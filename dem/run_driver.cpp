@@ -70,7 +70,8 @@ RunResult run_case(const RunRequest& r) {
   const RunMetadata meta = metadata(r, *sim);
   std::unique_ptr<H5mdDump> dump;
   if (c.dump_every > 0) {
-    dump = std::make_unique<H5mdDump>(r.paths.dump_file, sim->state(), r.restart, dump_frames);
+    const double le_velocity = c.geometry == Geometry::LeesEdwards ? c.shear_rate * sim->state().box.Lz : 0.0;
+    dump = std::make_unique<H5mdDump>(r.paths.dump_file, sim->state(), r.restart, dump_frames, le_velocity);
   }
   auto run_file_extras = [&]() {
     std::vector<RunFileExtra> extras;

@@ -1,0 +1,130 @@
+// cg: offline coarse-graining of a dem-run's particle dumps into fields.h5
+// (+ CSV), or a readable summary of a fields file. A thin shell over the
+// coarsegrain library; the same code computes dem-run's in-situ fields.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "coarsegrain/dump_reader.hpp"
+#include "coarsegrain/fields_file.hpp"
+#include "coarsegrain/planar_profiles.hpp"
+#include "common/atomic_file.hpp"
+#include "common/errors.hpp"
+#include "common/hdf5_file.hpp"
+#include "common/version.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The dump that belongs to a run file (PREFIX.run.h5 -> PREFIX.dump.h5), or
+// the input itself when it is a dump.
+std::string dump_path_for(const std::string& input) {
+  const std::string suffix = ".run.h5";
+  if (input.size() > suffix.size() && input.compare(input.size() - suffix.size(), suffix.size(), suffix) == 0)
+    return input.substr(0, input.size() - suffix.size()) + ".dump.h5";
+  return input;
+}
+
+void copy_provenance(const std::string& run_file, hid_t out) {
+  if (!fs::exists(run_file)) return;
+  gr::h5::File in(run_file, gr::h5::Mode::ReadOnly);
+  for (const char* name : {"case_source", "case_text", "geometry", "units", "version"}) {
+    if (H5Aexists(in.id(), name) > 0)
+      gr::h5::write_attribute(out, std::string("run_") + name, gr::h5::read_string_attribute(in.id(), name));
+  }
+  for (const char* name : {"seed", "dimension"}) {
+    if (H5Aexists(in.id(), name) > 0)
+      gr::h5::write_attribute(out, std::string("run_") + name, gr::h5::read_integer_attribute(in.id(), name));
+  }
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"cg: coarse-grain dem-run particle dumps into planar profiles of phi, v, T, sigma, mu, I, Theta"};
+  std::string input, output, summary;
+  double spacing = 0.25;
+  long long start = -1;
+  bool in_situ = false, show_version = false;
+  app.add_option("input", input, "PREFIX.run.h5 (its PREFIX.dump.h5 is read) or a dump file");
+  app.add_option("-o,--output", output, "fields file to write (a CSV is written beside it)");
+  app.add_option("--spacing", spacing, "plane spacing in d (at most 0.5)")->check(CLI::Range(1e-6, 0.5));
+  app.add_option("--start", start, "first snapshot to average (default: detected, Chodera 2016)");
+  app.add_flag("--in-situ", in_situ, "re-derive from the series dem-run stored in the run file instead of the dumps");
+  app.add_option("--summary", summary, "print a short table of a fields file, then exit");
+  app.add_flag("--version", show_version, "print the version, then exit");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : gr::kExitBadInput;
+  }
+  if (show_version) {
+    fmt::print("cg {} ({})\n", gr::kVersion, gr::kGitDescribe);
+    return 0;
+  }
+  gr::cg::ProfileOptions options;
+  if (start >= 0) options.start = static_cast<std::size_t>(start);
+  if (!summary.empty()) {
+    if (!fs::exists(summary)) throw gr::InputError(summary, 0, "--summary", "no such file");
+    gr::h5::File f(summary, gr::h5::Mode::ReadOnly);
+    const gr::cg::PlanarSeries s = gr::cg::read_planar_series(f.id(), "planar");
+    gr::h5::Handle g(H5Gopen2(f.id(), "planar", H5P_DEFAULT), H5Gclose);
+    options.start = static_cast<std::size_t>(gr::h5::read_integer_attribute(g.id(), "start_snapshot"));
+    fmt::print("{}", gr::cg::planar_summary(gr::cg::planar_profiles(s, options)));
+    return 0;
+  }
+  if (input.empty() || output.empty()) throw gr::InputError("cg", 0, "", "needs an input and -o fields.h5 (see --help)");
+  if (!fs::exists(input)) throw gr::InputError(input, 0, "input", "no such file");
+
+  gr::cg::PlanarSeries series;
+  if (in_situ) {
+    gr::h5::File f(input, gr::h5::Mode::ReadOnly);
+    series = gr::cg::read_planar_series(f.id(), "fields/planar");
+  } else {
+    const std::string dump = dump_path_for(input);
+    if (!fs::exists(dump))
+      throw gr::InputError(dump, 0, "input", "no particle dump: run dem-run with output.dump_every > 0, or use --in-situ");
+    gr::cg::DumpReader reader(dump);
+    if (reader.frames() < 2) throw gr::InputError(dump, 0, "input", "fewer than two frames to average");
+    for (std::size_t k = 0; k < reader.frames(); ++k) {
+      const gr::cg::ParticleFrame& frame = reader.frame(k);
+      if (k == 0) series = gr::cg::make_planar_series(frame, spacing);
+      gr::cg::add_planar_snapshot(series, frame);
+    }
+  }
+  const gr::cg::PlanarProfiles profiles = gr::cg::planar_profiles(series, options);
+  {
+    gr::h5::File out(gr::partial_name(output), gr::h5::Mode::Truncate);
+    gr::h5::write_attribute(out.id(), "program", std::string("cg"));
+    gr::h5::write_attribute(out.id(), "version", std::string(gr::kGitDescribe));
+    gr::h5::write_attribute(out.id(), "source", input);
+    gr::h5::write_attribute(out.id(), "units",
+                            std::string("d = 1, rho_s = 1, P0 = 1; t0 = d sqrt(rho_s/P0); units per dataset"));
+    copy_provenance(in_situ ? input : (input.size() > 7 ? input : ""), out.id());
+    gr::cg::write_planar_group(out.id(), "planar", profiles, series, true);
+  }
+  gr::commit_partial(output);
+  const std::string csv = fs::path(output).replace_extension(".csv").string();
+  gr::cg::write_planar_csv(csv, profiles);
+  fmt::print("{}fields: {}\ncsv: {}\n", gr::cg::planar_summary(profiles), output, csv);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const gr::InputError& e) {
+    std::fprintf(stderr, "cg: error: %s\n", e.what());
+    return gr::kExitBadInput;
+  } catch (const gr::IoError& e) {
+    std::fprintf(stderr, "cg: I/O error: %s\n", e.what());
+    return gr::kExitIo;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cg: error: %s\n", e.what());
+    return gr::kExitInternal;
+  }
+}
