@@ -7,6 +7,9 @@ add_library(gr_coarsegrain
   planar_profiles.cpp
   time_statistics.cpp
   fields_file.cpp
+  block_jackknife.cpp
+  line_series.cpp
+  line_fields.cpp
 )
 target_link_libraries(gr_coarsegrain PUBLIC gr_common PRIVATE PkgConfig::FFTW3)
 target_sources(gr_coarsegrain PRIVATE dump_reader.cpp)

@@ -89,6 +89,72 @@ PlanarSeries read_planar_series(hid_t loc, const std::string& group) {
   return s;
 }
 
+void write_line_group(hid_t loc, const std::string& group, const LineFields& p, const LineSeries& s,
+                      bool with_series) {
+  h5::Handle g = h5::ensure_group(loc, group);
+  const LineGrid& grid = s.grid;
+  std::vector<double> y(grid.ny), z(grid.nz);
+  for (std::size_t j = 0; j < grid.ny; ++j) y[j] = grid.y(j);
+  for (std::size_t k = 0; k < grid.nz; ++k) z[k] = grid.z(k);
+  h5::write_array(g.id(), "y", y, {grid.ny});
+  h5::write_array(g.id(), "z", z, {grid.nz});
+  for (const auto& f : p.fields) {
+    h5::write_array(g.id(), f.name, f.value, {grid.ny, grid.nz});
+    h5::write_array(g.id(), f.name + "_error", f.error, {grid.ny, grid.nz});
+    for (const std::string& name : {f.name, f.name + "_error"}) {
+      h5::Handle d = h5::open_dataset(g.id(), name);
+      h5::write_attribute(d.id(), "unit", f.unit);
+      h5::write_attribute(d.id(), "description", name == f.name ? f.description : "block-jackknife standard error of " + f.name);
+    }
+  }
+  h5::write_array(g.id(), "cut", p.cut, {grid.ny, grid.nz});
+  h5::write_attribute(g.id(), "start_snapshot", static_cast<long long>(p.start));
+  h5::write_attribute(g.id(), "start_indicator", p.start_indicator);
+  h5::write_attribute(g.id(), "snapshots_used", static_cast<long long>(p.snapshots_used));
+  h5::write_attribute(g.id(), "jackknife_blocks", static_cast<long long>(p.blocks));
+  h5::write_attribute(g.id(), "statistical_inefficiency", p.inefficiency);
+  h5::write_attribute(g.id(), "averaging_time", p.averaging_time);
+  h5::write_attribute(g.id(), "floor", p.floor);
+  h5::write_attribute(g.id(), "basis", std::string("Depken et al. 2007 shearing-plane basis: n = grad<v_x>/|grad<v_x>|"));
+  if (with_series) write_line_series(loc, group, s);
+}
+
+void write_line_series(hid_t loc, const std::string& group, const LineSeries& s) {
+  h5::Handle g = h5::ensure_group(loc, group);
+  h5::write_array(g.id(), "series/time", s.time, {s.time.size()});
+  h5::write_array(g.id(), "series/values", s.values, {s.snapshots(), s.grid.lines(), kLineComponents});
+  h5::Handle sg = h5::ensure_group(g.id(), "series");
+  std::vector<std::string> names;
+  for (std::size_t c = 0; c < kLineComponents; ++c) names.push_back(line_component_name(c));
+  h5::write_attribute(sg.id(), "components", names);
+  h5::write_attribute(sg.id(), "ny", static_cast<long long>(s.grid.ny));
+  h5::write_attribute(sg.id(), "nz", static_cast<long long>(s.grid.nz));
+  h5::write_attribute(sg.id(), "Ly", s.grid.Ly);
+  h5::write_attribute(sg.id(), "z0", s.grid.z0);
+  h5::write_attribute(sg.id(), "dz", s.grid.dz);
+  h5::write_attribute(sg.id(), "Lx", s.Lx);
+  h5::write_attribute(sg.id(), "floor", s.floor);
+}
+
+LineSeries read_line_series(hid_t loc, const std::string& group) {
+  LineSeries s;
+  const std::string sg_path = group + "/series";
+  h5::Handle sg(H5Gopen2(loc, sg_path.c_str(), H5P_DEFAULT), H5Gclose);
+  if (!sg) throw IoError("no line series at " + sg_path);
+  s.grid.ny = static_cast<std::size_t>(h5::read_integer_attribute(sg.id(), "ny"));
+  s.grid.nz = static_cast<std::size_t>(h5::read_integer_attribute(sg.id(), "nz"));
+  s.grid.Ly = h5::read_double_attribute(sg.id(), "Ly");
+  s.grid.z0 = h5::read_double_attribute(sg.id(), "z0");
+  s.grid.dz = h5::read_double_attribute(sg.id(), "dz");
+  s.Lx = h5::read_double_attribute(sg.id(), "Lx");
+  s.floor = h5::read_double_attribute(sg.id(), "floor");
+  s.time = h5::read_array<double>(sg.id(), "time");
+  s.values = h5::read_array<double>(sg.id(), "values");
+  if (s.values.size() != s.time.size() * s.grid.lines() * kLineComponents)
+    throw IoError("line series at " + sg_path + " has an unexpected size");
+  return s;
+}
+
 void write_planar_csv(const std::string& path, const PlanarProfiles& p) {
   {
     std::ofstream o(partial_name(path));

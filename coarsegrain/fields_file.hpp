@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <string>
 
+#include "coarsegrain/line_fields.hpp"
+#include "coarsegrain/line_series.hpp"
 #include "coarsegrain/planar_profiles.hpp"
 #include "coarsegrain/planar_series.hpp"
 
@@ -23,6 +25,12 @@ void write_planar_series(hid_t loc, const std::string& group, const PlanarSeries
 
 // Reads a series stored by write_planar_group(..., with_series = true).
 PlanarSeries read_planar_series(hid_t loc, const std::string& group);
+
+// The two-dimensional (line) fields: datasets of shape (ny, nz) plus y and z.
+void write_line_group(hid_t loc, const std::string& group, const LineFields& fields, const LineSeries& series,
+                      bool with_series);
+void write_line_series(hid_t loc, const std::string& group, const LineSeries& series);
+LineSeries read_line_series(hid_t loc, const std::string& group);
 
 // A CSV with one row per plane: z, every field and its error, the cut flags.
 void write_planar_csv(const std::string& path, const PlanarProfiles& profiles);

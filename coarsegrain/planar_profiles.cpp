@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "coarsegrain/block_jackknife.hpp"
 #include "coarsegrain/time_statistics.hpp"
 
 namespace gr::cg {
@@ -59,22 +60,6 @@ Derived derive(const std::vector<double>& mean, std::size_t nk, double h, int di
     for (std::size_t f = 0; f < field_table().size(); ++f) d.v[f][k] = vals[f];
   }
   return d;
-}
-
-std::vector<double> mean_over(const PlanarSeries& s, std::size_t first, std::size_t last,
-                              std::size_t skip_first = 0, std::size_t skip_last = 0) {
-  const std::size_t stride = s.grid.count * kPlanarComponents;
-  std::vector<double> m(stride, 0.0);
-  std::size_t n = 0;
-  for (std::size_t t = first; t < last; ++t) {
-    if (t >= skip_first && t < skip_last) continue;
-    const double* row = &s.values[t * stride];
-    for (std::size_t c = 0; c < stride; ++c) m[c] += row[c];
-    ++n;
-  }
-  if (n > 0)
-    for (double& v : m) v /= static_cast<double>(n);
-  return m;
 }
 
 // Scalar indicators of the transient: the slope of the velocity profile
@@ -152,33 +137,17 @@ PlanarProfiles planar_profiles(const PlanarSeries& s, const ProfileOptions& o) {
   out.blocks = std::clamp<std::size_t>(used / std::max<std::size_t>(1, min_len), 2, o.max_blocks);
   out.blocks = std::min(out.blocks, used);
 
-  const std::vector<double> mean = mean_over(s, out.start, ns);
-  const Derived full = derive(mean, nk, s.grid.spacing, s.dimension);
-  std::vector<std::vector<double>> var(full.v.size(), std::vector<double>(nk, 0.0));
-  std::vector<Derived> jack;
-  for (std::size_t b = 0; b < out.blocks; ++b) {
-    const std::size_t b0 = out.start + used * b / out.blocks, b1 = out.start + used * (b + 1) / out.blocks;
-    jack.push_back(derive(mean_over(s, out.start, ns, b0, b1), nk, s.grid.spacing, s.dimension));
-  }
-  const double B = static_cast<double>(out.blocks);
-  for (std::size_t f = 0; f < full.v.size(); ++f) {
-    for (std::size_t k = 0; k < nk; ++k) {
-      double avg = 0;
-      for (const auto& j : jack) avg += j.v[f][k];
-      avg /= B;
-      double ss = 0;
-      for (const auto& j : jack) ss += (j.v[f][k] - avg) * (j.v[f][k] - avg);
-      var[f][k] = (B - 1.0) / B * ss;
-    }
-  }
-  for (std::size_t f = 0; f < full.v.size(); ++f) {
+  const JackknifeResult jk = block_jackknife(
+      s.values, nk * kPlanarComponents, out.start, ns, out.blocks,
+      [&](const std::vector<double>& mean) { return derive(mean, nk, s.grid.spacing, s.dimension).v; });
+  const std::vector<double>& mean = jk.mean;
+  for (std::size_t f = 0; f < jk.value.size(); ++f) {
     Profile p;
     p.name = field_table()[f][0];
     p.unit = field_table()[f][1];
     p.description = field_table()[f][2];
-    p.value = full.v[f];
-    p.error.resize(nk);
-    for (std::size_t k = 0; k < nk; ++k) p.error[k] = std::sqrt(var[f][k]);
+    p.value = jk.value[f];
+    p.error = jk.error[f];
     out.fields.push_back(std::move(p));
   }
 

@@ -140,6 +140,10 @@ std::vector<ParamSpec> dem_param_specs() {
              "in-situ planar coarse-graining at every output (auto: on for every planar geometry)"),
       real("coarsegrain", "plane_spacing", "0.25", "d", 0, 0.5, true, false,
            "spacing of the coarse-graining planes z_k (SPEC: at most 0.5 d)"),
+      choice("coarsegrain", "lines", "auto", {"auto", "on", "off"},
+             "in-situ two-dimensional fields on lines along x (auto: on for the inclined chute; 3D only)"),
+      integer("coarsegrain", "lines_y", "50", 2, 100000, "number of line positions across y (paper: 50)"),
+      integer("coarsegrain", "lines_z", "60", 2, 100000, "number of line positions across z (paper: 60)"),
       // [output]
       integer("output", "dump_every", "0", 0, 9e15,
               "outputs between H5MD particle dumps (0: no dumps)"),
@@ -207,6 +211,11 @@ DemCase load_case(const IniDocument& doc, const std::vector<std::string>& overri
   const std::string planar = p.text("coarsegrain.planar");
   c.cg_planar = planar == "on" || (planar == "auto" && c.geometry != Geometry::InclinedChute);
   c.cg_plane_spacing = p.real("coarsegrain.plane_spacing");
+  const std::string lines = p.text("coarsegrain.lines");
+  c.cg_lines = lines == "on" || (lines == "auto" && c.geometry == Geometry::InclinedChute);
+  if (c.cg_lines && c.dimension != 3) p.fail("coarsegrain.lines", "line fields need a 3D case");
+  c.cg_lines_y = p.integer("coarsegrain.lines_y");
+  c.cg_lines_z = p.integer("coarsegrain.lines_z");
 
   // Geometry-specific requirements: a key that the geometry needs, or one it
   // would silently ignore, is an error rather than a surprise.

@@ -57,6 +57,8 @@ struct DemConfig {
   // [coarsegrain]
   bool cg_planar = true;            // in-situ planar fields
   double cg_plane_spacing = 0.25;   // d
+  bool cg_lines = false;            // in-situ line (y, z) fields
+  std::int64_t cg_lines_y = 50, cg_lines_z = 60;
   // [output]
   std::int64_t dump_every = 0;      // outputs between particle dumps (0: none)
 

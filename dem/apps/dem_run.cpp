@@ -85,6 +85,8 @@ int run(int argc, char** argv) {
   }
   gr::dem::InSituPlanar planar(c.cg_plane_spacing);
   if (c.cg_planar) req.observers.push_back(&planar);
+  gr::dem::InSituLines lines(static_cast<std::size_t>(c.cg_lines_y), static_cast<std::size_t>(c.cg_lines_z));
+  if (c.cg_lines) req.observers.push_back(&lines);
   const gr::dem::RunResult result = gr::dem::run_case(req);
   line.finish();
   if (result.resumed_from_checkpoint) fmt::print("resumed: from step {}\n", result.resumed_at_step);

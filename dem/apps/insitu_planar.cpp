@@ -55,4 +55,28 @@ void InSituPlanar::restore(hid_t group) {
   if (started_) series_ = cg::read_planar_series(group, "planar");
 }
 
+void InSituLines::on_output(const OutputContext& ctx) {
+  const cg::ParticleFrame f = frame_of(ctx.sim, ctx.contact_stress);
+  if (!started_) {
+    series_ = cg::make_line_series(f, ny_, nz_);
+    started_ = true;
+  }
+  cg::add_line_snapshot(series_, f);
+}
+
+void InSituLines::write_results(hid_t run_file) const {
+  if (series_.snapshots() < 2) return;
+  cg::write_line_group(run_file, "fields/lines", cg::line_fields(series_), series_, true);
+}
+
+void InSituLines::save(hid_t group) const {
+  h5::write_attribute(group, "started", static_cast<long long>(started_ ? 1 : 0));
+  if (started_) cg::write_line_series(group, "lines", series_);
+}
+
+void InSituLines::restore(hid_t group) {
+  started_ = h5::read_integer_attribute(group, "started") != 0;
+  if (started_) series_ = cg::read_line_series(group, "lines");
+}
+
 }  // namespace gr::dem

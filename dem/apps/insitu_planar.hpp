@@ -3,6 +3,7 @@
 // state to coarsegrain's ParticleFrame at every output, keeps the snapshot
 // series (saved in checkpoints, so restarts stay bitwise identical) and writes
 // the profiles into the run file under /fields/planar.
+#include "coarsegrain/line_series.hpp"
 #include "coarsegrain/planar_series.hpp"
 #include "dem/run_driver.hpp"
 
@@ -24,6 +25,21 @@ class InSituPlanar : public RunObserver {
   double spacing_;
   bool started_ = false;
   cg::PlanarSeries series_;
+};
+
+// The inclined chute's (y, z) fields on lines along x, in situ.
+class InSituLines : public RunObserver {
+ public:
+  InSituLines(std::size_t ny, std::size_t nz) : ny_(ny), nz_(nz) {}
+  void on_output(const OutputContext& ctx) override;
+  void write_results(hid_t run_file) const override;
+  void save(hid_t group) const override;
+  void restore(hid_t group) override;
+
+ private:
+  std::size_t ny_, nz_;
+  bool started_ = false;
+  cg::LineSeries series_;
 };
 
 }  // namespace gr::dem

@@ -1,0 +1,122 @@
+#include "coarsegrain/line_fields.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "coarsegrain/block_jackknife.hpp"
+#include "coarsegrain/time_statistics.hpp"
+
+namespace gr::cg {
+namespace {
+
+const std::vector<std::array<const char*, 3>>& line_field_table() {
+  static const std::vector<std::array<const char*, 3>> t = {
+      {"phi", "1", "packing fraction"},
+      {"vx", "sqrt(P0/rho_s)", "mean flow velocity <v_x>"},
+      {"Txx", "P0/rho_s", "granular temperature T_xx"},
+      {"P", "P0", "pressure -n.sigma.n in the shearing-plane basis"},
+      {"tau", "P0", "shear stress |x.sigma.n|"},
+      {"gamma_dot", "1/t0", "shear rate |grad <v_x>|"},
+      {"mu", "1", "stress ratio tau/P"},
+      {"I", "1", "inertial number gamma_dot d / sqrt(P/rho_s)"},
+      {"Theta", "1", "dimensionless temperature rho_s T_xx / P"},
+      {"n_y", "1", "gradient direction, y component"},
+      {"n_z", "1", "gradient direction, z component"},
+  };
+  return t;
+}
+
+std::vector<std::vector<double>> derive(const std::vector<double>& m, const LineGrid& g) {
+  const std::size_t nc = kLineComponents, ny = g.ny, nz = g.nz;
+  auto at = [&](std::size_t j, std::size_t k, std::size_t c) { return m[(j * nz + k) * nc + c]; };
+  std::vector<std::vector<double>> v(line_field_table().size(), std::vector<double>(ny * nz, 0.0));
+  const double hy = g.Ly / static_cast<double>(ny);
+  for (std::size_t j = 0; j < ny; ++j) {
+    const std::size_t jm = (j + ny - 1) % ny, jp = (j + 1) % ny;  // y periodic
+    for (std::size_t k = 0; k < nz; ++k) {
+      const std::size_t km = k == 0 ? 0 : k - 1, kp = k + 1 < nz ? k + 1 : nz - 1;
+      const double gy = (at(jp, k, kLVx) - at(jm, k, kLVx)) / (2.0 * hy);
+      const double gz = (at(j, kp, kLVx) - at(j, km, kLVx)) / (g.dz * static_cast<double>(kp - km));
+      const double gd = std::sqrt(gy * gy + gz * gz);
+      const double ny_ = gd > 0 ? gy / gd : 0.0, nz_ = gd > 0 ? gz / gd : 1.0;
+      const double P = -(ny_ * ny_ * at(j, k, kLSyy) + 2.0 * ny_ * nz_ * at(j, k, kLSyz) + nz_ * nz_ * at(j, k, kLSzz));
+      const double tau = std::fabs(ny_ * at(j, k, kLSxy) + nz_ * at(j, k, kLSxz));
+      const bool ok = P > 0;
+      const double vals[] = {at(j, k, kLPhi), at(j, k, kLVx), at(j, k, kLTxx), P, tau, gd,
+                             ok ? tau / P : 0.0, ok ? gd / std::sqrt(P) : 0.0, ok ? at(j, k, kLTxx) / P : 0.0,
+                             ny_, nz_};
+      for (std::size_t f = 0; f < v.size(); ++f) v[f][j * nz + k] = vals[f];
+    }
+  }
+  return v;
+}
+
+}  // namespace
+
+const Profile& LineFields::field(const std::string& name) const {
+  for (const auto& f : fields)
+    if (f.name == name) return f;
+  throw std::out_of_range("no field named " + name);
+}
+
+LineFields line_fields(const LineSeries& s, const ProfileOptions& o) {
+  const std::size_t ns = s.snapshots(), nl = s.grid.lines(), nc = kLineComponents;
+  if (ns < 2) throw std::invalid_argument("coarse-graining needs at least two snapshots");
+  LineFields out;
+  out.grid = s.grid;
+  out.floor = s.floor;
+  // Transient indicators: mean |v_x| and mean phi over all lines.
+  std::vector<double> speed(ns, 0.0), phi(ns, 0.0);
+  for (std::size_t t = 0; t < ns; ++t) {
+    for (std::size_t l = 0; l < nl; ++l) {
+      speed[t] += std::fabs(s.values[(t * nl + l) * nc + kLVx]);
+      phi[t] += s.values[(t * nl + l) * nc + kLPhi];
+    }
+  }
+  if (o.start == static_cast<std::size_t>(-1)) {
+    const Equilibration a = detect_equilibration(speed), b = detect_equilibration(phi);
+    out.start = std::max(a.start, b.start);
+    out.start_indicator = a.start >= b.start ? "mean speed" : "mean packing fraction";
+  } else {
+    out.start = std::min(o.start, ns - 2);
+    out.start_indicator = "none (given)";
+  }
+  out.snapshots_used = ns - out.start;
+  for (const auto* series : {&speed, &phi}) {
+    const std::vector<double> tail(series->begin() + static_cast<long>(out.start), series->end());
+    out.inefficiency = std::max(out.inefficiency, statistical_inefficiency(tail));
+  }
+  out.averaging_time = s.time.back() - s.time[out.start] +
+                       (s.time.back() - s.time.front()) / static_cast<double>(ns - 1);
+  const std::size_t min_len = static_cast<std::size_t>(std::ceil(2.0 * out.inefficiency));
+  out.blocks = std::clamp<std::size_t>(out.snapshots_used / std::max<std::size_t>(1, min_len), 2, o.max_blocks);
+  const JackknifeResult jk = block_jackknife(s.values, nl * nc, out.start, ns, out.blocks,
+                                             [&](const std::vector<double>& m) { return derive(m, s.grid); });
+  for (std::size_t f = 0; f < jk.value.size(); ++f) {
+    Profile p;
+    p.name = line_field_table()[f][0];
+    p.unit = line_field_table()[f][1];
+    p.description = line_field_table()[f][2];
+    p.value = jk.value[f];
+    p.error = jk.error[f];
+    out.fields.push_back(std::move(p));
+  }
+  out.cut.assign(nl, 0);
+  const auto &gd = out.field("gamma_dot").value, &ph = out.field("phi").value, &P = out.field("P").value;
+  for (std::size_t j = 0; j < s.grid.ny; ++j) {
+    for (std::size_t k = 0; k < s.grid.nz; ++k) {
+      const std::size_t l = j * s.grid.nz + k;
+      std::uint8_t c = 0;
+      if (gd[l] * out.averaging_time < o.min_total_shear) c |= kCutLowShear;
+      if (ph[l] < o.min_phi) c |= kCutDilute;
+      if (s.grid.z(k) - s.floor < o.wall_distance) c |= kCutNearWall;
+      if (!(P[l] > 0)) c |= kCutNoPressure;
+      out.cut[l] = c;
+    }
+  }
+  return out;
+}
+
+}  // namespace gr::cg

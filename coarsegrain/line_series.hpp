@@ -1,0 +1,49 @@
+#pragma once
+// Two-dimensional fields for flows that vary in y and z (the inclined chute):
+// instantaneous fields on lines parallel to x at (y_j, z_k), weighted by the
+// exact overlap length of each line with each sphere, 2 sqrt(r^2 - dy^2 - dz^2)
+// (Kim & Kamrin: 50 x 60 lines). y is periodic.
+#include <cstddef>
+#include <vector>
+
+#include "coarsegrain/particle_frame.hpp"
+
+namespace gr::cg {
+
+struct LineGrid {
+  std::size_t ny = 50, nz = 60;
+  double Ly = 0;            // y_j = (j + 1/2) Ly / ny
+  double z0 = 0, dz = 0.5;  // z_k = z0 + (k + 1/2) dz
+  double y(std::size_t j) const { return (static_cast<double>(j) + 0.5) * Ly / static_cast<double>(ny); }
+  double z(std::size_t k) const { return z0 + (static_cast<double>(k) + 0.5) * dz; }
+  std::size_t lines() const { return ny * nz; }
+};
+
+// ny x nz lines over y in [0, Ly) and z from the floor (the highest bottom-wall
+// particle top, or the lowest free particle) to one diameter above the highest
+// free particle.
+LineGrid line_grid_for(const ParticleFrame& frame, std::size_t ny, std::size_t nz);
+
+enum LineComponent : std::size_t {
+  kLWeight = 0, kLPhi,
+  kLVx, kLVy, kLVz,
+  kLTxx, kLTyy, kLTzz, kLTxy, kLTxz, kLTyz,
+  kLSxx, kLSyy, kLSzz, kLSxy, kLSxz, kLSyz,  // symmetrised total stress (kinetic + contact)
+  kLineComponents
+};
+
+const char* line_component_name(std::size_t c);
+
+struct LineSeries {
+  LineGrid grid;
+  double Lx = 0;
+  double floor = 0;                 // floor surface of the first snapshot
+  std::vector<double> time;
+  std::vector<double> values;       // [snapshot][j * nz + k][component]
+  std::size_t snapshots() const { return time.size(); }
+};
+
+LineSeries make_line_series(const ParticleFrame& frame, std::size_t ny, std::size_t nz);
+void add_line_snapshot(LineSeries& series, const ParticleFrame& frame);
+
+}  // namespace gr::cg
