@@ -16,6 +16,7 @@ golden_runs=(
   "shear3d|cases/small/shear3d-small.ini|3|prepare.compaction_time=4 run.n_out=4"
   "chute2d|cases/small/chute2d-small.ini|2|prepare.compaction_time=8 run.n_out=5"
   "lees-edwards3d|cases/small/lees-edwards3d-small.ini|4|prepare.compaction_time=4 run.n_out=4"
+  "inclined3d|cases/small/inclined3d-small.ini|5|prepare.compaction_time=3 run.n_out=3 coarsegrain.lines_y=20 coarsegrain.lines_z=20"
 )
 
 for entry in "${golden_runs[@]}"; do
@@ -36,7 +37,8 @@ json.dump({
     "set": overrides,
     "fingerprint": fp,
     "run_file": name + ".run.h5",
-    "tolerance": "bitwise: fingerprint and every time series (SPEC section 3 determinism contract)",
+    "tolerance": "bitwise: fingerprint, every time series and every in-situ coarse-grained field "
+                 "(SPEC section 3 determinism contract)",
     "regenerate": "golden/regenerate.sh",
 }, open(path, "w"), indent=2)
 open(path, "a").write("\n")

@@ -63,6 +63,22 @@ TEST_P(DemGoldenRun, RerunMatchesBitForBit) {
     const std::string path = std::string("timeseries/") + col.name;
     EXPECT_EQ(gr::h5::read_array<double>(fresh.id(), path), gr::h5::read_array<double>(golden.id(), path)) << path;
   }
+  // The in-situ coarse-grained fields (issue 3): bitwise too, every dataset.
+  int compared = 0;
+  for (const char* group : {"fields/planar", "fields/lines"}) {
+    if (!gr::h5::exists(golden.id(), group)) continue;
+    ASSERT_TRUE(gr::h5::exists(fresh.id(), group)) << group;
+    for (const char* name : {"z", "phi", "vx", "Txx", "P", "tau", "gamma_dot", "mu", "I", "Theta", "mu_error",
+                             "P_error", "Theta_error", "series/values", "series/time"}) {
+      const std::string path = std::string(group) + "/" + name;
+      if (!gr::h5::exists(golden.id(), path)) continue;
+      EXPECT_EQ(gr::h5::read_array<double>(fresh.id(), path), gr::h5::read_array<double>(golden.id(), path)) << path;
+      ++compared;
+    }
+    EXPECT_EQ(gr::h5::read_array<std::uint8_t>(fresh.id(), std::string(group) + "/cut"),
+              gr::h5::read_array<std::uint8_t>(golden.id(), std::string(group) + "/cut"));
+  }
+  EXPECT_GT(compared, 0) << "golden run without in-situ fields";
 }
 
 INSTANTIATE_TEST_SUITE_P(Golden, DemGoldenRun, ::testing::ValuesIn(manifests()),
