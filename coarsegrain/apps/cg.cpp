@@ -41,16 +41,54 @@ void copy_provenance(const std::string& run_file, hid_t out) {
   }
 }
 
+// The inclined chute's (y, z) fields: written to group /lines of the output.
+int run_lines(const std::string& input, const std::string& output, std::size_t ny, std::size_t nz, bool in_situ,
+              const gr::cg::ProfileOptions& options) {
+  gr::cg::LineSeries series;
+  if (in_situ) {
+    gr::h5::File f(input, gr::h5::Mode::ReadOnly);
+    series = gr::cg::read_line_series(f.id(), "fields/lines");
+  } else {
+    const std::string dump = dump_path_for(input);
+    if (!fs::exists(dump)) throw gr::InputError(dump, 0, "input", "no particle dump (output.dump_every > 0), or use --in-situ");
+    gr::cg::DumpReader reader(dump);
+    if (reader.frames() < 2) throw gr::InputError(dump, 0, "input", "fewer than two frames to average");
+    for (std::size_t k = 0; k < reader.frames(); ++k) {
+      const gr::cg::ParticleFrame& frame = reader.frame(k);
+      if (k == 0) series = gr::cg::make_line_series(frame, ny, nz);
+      gr::cg::add_line_snapshot(series, frame);
+    }
+  }
+  const gr::cg::LineFields fields = gr::cg::line_fields(series, options);
+  {
+    gr::h5::File out(gr::partial_name(output), gr::h5::Mode::Truncate);
+    gr::h5::write_attribute(out.id(), "program", std::string("cg"));
+    gr::h5::write_attribute(out.id(), "version", std::string(gr::kGitDescribe));
+    gr::h5::write_attribute(out.id(), "source", input);
+    copy_provenance(input, out.id());
+    gr::cg::write_line_group(out.id(), "lines", fields, series, true);
+  }
+  gr::commit_partial(output);
+  std::size_t kept = 0;
+  for (auto c : fields.cut) kept += c == 0;
+  fmt::print("lines: {} x {}, steady from snapshot {} ({}), {} of {} points kept\nfields: {}\n", ny, nz, fields.start,
+             fields.start_indicator, kept, fields.cut.size(), output);
+  return 0;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"cg: coarse-grain dem-run particle dumps into planar profiles of phi, v, T, sigma, mu, I, Theta"};
   std::string input, output, summary;
   double spacing = 0.25;
   long long start = -1;
   bool in_situ = false, show_version = false;
+  std::vector<std::size_t> lines;
   app.add_option("input", input, "PREFIX.run.h5 (its PREFIX.dump.h5 is read) or a dump file");
   app.add_option("-o,--output", output, "fields file to write (a CSV is written beside it)");
   app.add_option("--spacing", spacing, "plane spacing in d (at most 0.5)")->check(CLI::Range(1e-6, 0.5));
   app.add_option("--start", start, "first snapshot to average (default: detected, Chodera 2016)");
+  app.add_option("--lines", lines, "two-dimensional fields on NY x NZ lines along x (inclined chute; paper: 50 60)")
+      ->expected(2);
   app.add_flag("--in-situ", in_situ, "re-derive from the series dem-run stored in the run file instead of the dumps");
   app.add_option("--summary", summary, "print a short table of a fields file, then exit");
   app.add_flag("--version", show_version, "print the version, then exit");
@@ -78,6 +116,7 @@ int run(int argc, char** argv) {
   if (input.empty() || output.empty()) throw gr::InputError("cg", 0, "", "needs an input and -o fields.h5 (see --help)");
   if (!fs::exists(input)) throw gr::InputError(input, 0, "input", "no such file");
 
+  if (!lines.empty()) return run_lines(input, output, lines[0], lines[1], in_situ, options);
   gr::cg::PlanarSeries series;
   if (in_situ) {
     gr::h5::File f(input, gr::h5::Mode::ReadOnly);
@@ -102,7 +141,7 @@ int run(int argc, char** argv) {
     gr::h5::write_attribute(out.id(), "source", input);
     gr::h5::write_attribute(out.id(), "units",
                             std::string("d = 1, rho_s = 1, P0 = 1; t0 = d sqrt(rho_s/P0); units per dataset"));
-    copy_provenance(in_situ ? input : (input.size() > 7 ? input : ""), out.id());
+    copy_provenance(input, out.id());
     gr::cg::write_planar_group(out.id(), "planar", profiles, series, true);
   }
   gr::commit_partial(output);
