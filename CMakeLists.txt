@@ -39,6 +39,7 @@ configure_file(common/version.hpp.in ${CMAKE_BINARY_DIR}/generated/common/versio
 add_subdirectory(common)
 add_subdirectory(coarsegrain)
 add_subdirectory(dem)
+add_subdirectory(fit)
 
 if(GR_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,9 @@
+# fit: GSL Levenberg-Marquardt curve fits, the collapse analysis, and the
+# Rheology type that continuum/ uses (depends on common only).
+find_package(GSL REQUIRED)
+find_package(nlohmann_json REQUIRED)
+add_library(gr_fit
+  least_squares.cpp
+  rheology.cpp
+)
+target_link_libraries(gr_fit PUBLIC gr_common PRIVATE GSL::gsl nlohmann_json::nlohmann_json)
