@@ -5,5 +5,6 @@ find_package(nlohmann_json REQUIRED)
 add_library(gr_fit
   least_squares.cpp
   rheology.cpp
+  collapse.cpp
 )
 target_link_libraries(gr_fit PUBLIC gr_common PRIVATE GSL::gsl nlohmann_json::nlohmann_json)

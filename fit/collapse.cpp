@@ -1,0 +1,204 @@
+#include "fit/collapse.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "common/errors.hpp"
+#include "common/rng.hpp"
+#include "fit/curve_models.hpp"
+
+namespace gr::fit {
+namespace {
+
+std::vector<double> p_grid(const CollapseOptions& o) {
+  std::vector<double> g;
+  const auto n = static_cast<std::size_t>(std::floor((o.p_max - o.p_min) / o.p_step + 0.5));
+  for (std::size_t k = 0; k <= n; ++k) g.push_back(o.p_min + o.p_step * static_cast<double>(k));
+  return g;
+}
+
+// Refines the minimum of samples on a grid with the parabola through the
+// lowest point and its neighbours.
+double parabolic_minimum(const std::vector<double>& x, const std::vector<double>& y) {
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < y.size(); ++i)
+    if (y[i] < y[k]) k = i;
+  if (k == 0 || k + 1 >= y.size()) return x[k];
+  const double y0 = y[k - 1], y1 = y[k], y2 = y[k + 1], h = x[k + 1] - x[k];
+  const double denom = y0 - 2 * y1 + y2;
+  if (!(denom > 0)) return x[k];
+  return x[k] + 0.5 * h * (y0 - y2) / denom;
+}
+
+double chi2_at(const std::vector<RheologyPoint>& pts, double p, const CollapseOptions& o, std::string* failure,
+               FitResult* out = nullptr) {
+  const FitData d = collapsed_data(pts, p, o.min_relative_error);
+  try {
+    const MultiStartFit m = fit_curve_multistart(master_curve_model(), d, master_curve_starts());
+    if (out) *out = m.best;
+    return m.best.chi2_per_dof;
+  } catch (const InputError& e) {
+    if (failure) *failure = e.what();
+    return -1.0;
+  }
+}
+
+std::vector<RheologyPoint> resample_runs(const std::vector<RheologyPoint>& pts, std::size_t runs, Rng& rng) {
+  std::map<std::size_t, std::vector<const RheologyPoint*>> by_run;
+  for (const auto& p : pts) by_run[p.run].push_back(&p);
+  std::vector<std::size_t> ids;
+  for (const auto& [id, v] : by_run) ids.push_back(id);
+  std::vector<RheologyPoint> out;
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const std::size_t pick = ids[std::min(ids.size() - 1, static_cast<std::size_t>(rng.uniform() * ids.size()))];
+    for (const RheologyPoint* p : by_run[pick]) {
+      RheologyPoint q = *p;
+      q.run = k;  // a run drawn twice counts as two curves
+      out.push_back(q);
+    }
+  }
+  (void)runs;
+  return out;
+}
+
+double stddev(const std::vector<double>& v) {
+  if (v.size() < 2) return 0;
+  double m = 0;
+  for (double x : v) m += x;
+  m /= static_cast<double>(v.size());
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+}  // namespace
+
+FitData collapsed_data(const std::vector<RheologyPoint>& pts, double p, double min_rel) {
+  FitData d;
+  for (const auto& q : pts) {
+    const double tp = std::pow(q.theta, p);
+    const double y = q.mu * tp;
+    // Error propagation of y = mu Theta^p (mu and Theta errors taken as independent).
+    const double e_mu = tp * q.mu_err, e_th = q.mu * p * std::pow(q.theta, p - 1.0) * q.theta_err;
+    const double e = std::max(std::sqrt(e_mu * e_mu + e_th * e_th), min_rel * std::fabs(y));
+    d.x.push_back(q.I);
+    d.y.push_back(y);
+    d.sigma.push_back(e);
+  }
+  return d;
+}
+
+double bhattacharjee_seno(const std::vector<RheologyPoint>& pts, const std::vector<double>& x,
+                          const std::vector<double>& y) {
+  // Curves in log-log, sorted by x.
+  std::map<std::size_t, std::vector<std::pair<double, double>>> curves;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (x[i] > 0 && y[i] > 0) curves[pts[i].run].emplace_back(std::log(x[i]), std::log(y[i]));
+  }
+  for (auto& [id, c] : curves) std::sort(c.begin(), c.end());
+  double sum = 0;
+  std::size_t n = 0;
+  for (const auto& [ref_id, ref] : curves) {
+    if (ref.size() < 2) continue;
+    const double lo = ref.front().first, hi = ref.back().first;
+    for (const auto& [id, c] : curves) {
+      if (id == ref_id) continue;
+      for (const auto& [lx, ly] : c) {
+        if (lx < lo || lx > hi) continue;
+        const auto it = std::lower_bound(ref.begin(), ref.end(), std::make_pair(lx, -1e300));
+        const auto b = (it == ref.end()) ? ref.end() - 1 : (it == ref.begin() ? it + 1 : it);
+        const auto a = b - 1;
+        const double t = b->first > a->first ? (lx - a->first) / (b->first - a->first) : 0.0;
+        const double e = a->second + t * (b->second - a->second);
+        sum += std::fabs(ly - e);
+        ++n;
+      }
+    }
+  }
+  return n > 0 ? sum / static_cast<double>(n) : 1e300;
+}
+
+std::vector<std::vector<double>> master_curve_starts() {
+  return {{0.2, 0.25, 0.3, 0.7}, {0.3, 0.1, 0.5, 1.0}, {0.1, 0.3, 0.2, 0.5},
+          {0.35, 0.05, 0.3, 0.8}, {0.2, 0.2, 1.0, 1.5}, {0.5, 0.5, 0.1, 0.1}};
+}
+
+CollapseResult analyse_collapse(const std::vector<RheologyPoint>& pts, std::size_t runs, const CollapseOptions& o) {
+  if (runs < 2) throw InputError("collapse: a collapse needs at least two runs (got " + std::to_string(runs) + ")");
+  if (pts.size() < 8) throw InputError("collapse: only " + std::to_string(pts.size()) + " points kept");
+  for (const auto& q : pts)
+    if (!(q.I > 0 && q.mu > 0 && q.theta > 0) || !std::isfinite(q.I + q.mu + q.theta))
+      throw InputError("collapse: every point needs finite I, mu, Theta > 0");
+  CollapseResult r;
+  r.points = pts.size();
+  r.runs = runs;
+  const std::vector<double> grid = p_grid(o);
+
+  auto profile = [&](const std::vector<RheologyPoint>& data, CollapseProfile* prof, bool with_fit) {
+    std::vector<double> I(data.size()), y(data.size()), x(data.size()), mu(data.size());
+    for (std::size_t i = 0; i < data.size(); ++i) {
+      I[i] = data[i].I;
+      mu[i] = data[i].mu;
+    }
+    for (double p : grid) {
+      for (std::size_t i = 0; i < data.size(); ++i) {
+        y[i] = data[i].mu * std::pow(data[i].theta, p);
+        x[i] = data[i].I * std::pow(data[i].theta, p);
+      }
+      if (prof) prof->p.push_back(p);
+      if (with_fit) {
+        std::string failure;
+        const double c = chi2_at(data, p, o, &failure);
+        if (c < 0 && prof) prof->failures.push_back("p = " + std::to_string(p) + ": " + failure);
+        if (prof) prof->chi2_per_dof.push_back(c < 0 ? 1e300 : c);
+      }
+      if (prof) prof->fit_free.push_back(bhattacharjee_seno(data, I, y));
+      (void)x;
+    }
+  };
+  profile(pts, &r.mu_rescaled, true);
+  // The rejected alternative: mu against I Theta^q.
+  {
+    std::vector<double> I(pts.size()), mu(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) mu[i] = pts[i].mu;
+    for (double q : grid) {
+      for (std::size_t i = 0; i < pts.size(); ++i) I[i] = pts[i].I * std::pow(pts[i].theta, q);
+      r.i_rescaled.p.push_back(q);
+      r.i_rescaled.fit_free.push_back(bhattacharjee_seno(pts, I, mu));
+    }
+  }
+  r.p_best_fit = parabolic_minimum(grid, r.mu_rescaled.chi2_per_dof);
+  r.p_best_free = parabolic_minimum(grid, r.mu_rescaled.fit_free);
+  r.q_best_free = parabolic_minimum(grid, r.i_rescaled.fit_free);
+  r.quality_mu_rescaled = *std::min_element(r.mu_rescaled.fit_free.begin(), r.mu_rescaled.fit_free.end());
+  r.quality_i_rescaled = *std::min_element(r.i_rescaled.fit_free.begin(), r.i_rescaled.fit_free.end());
+  std::string failure;
+  if (chi2_at(pts, r.p_best_fit, o, &failure, &r.master_curve) < 0)
+    throw InputError("collapse: the master curve could not be fitted at p = " + std::to_string(r.p_best_fit) + ": " +
+                     failure);
+
+  // Bootstrap over whole runs: the spread of the minimising exponents.
+  Rng rng(o.seed, RngStream::TestData);
+  std::vector<double> bp_fit, bp_free, bq_free;
+  for (std::size_t b = 0; b < o.bootstrap; ++b) {
+    const std::vector<RheologyPoint> sample = resample_runs(pts, runs, rng);
+    CollapseProfile prof;
+    profile(sample, &prof, b < o.bootstrap_fits);
+    bp_free.push_back(parabolic_minimum(grid, prof.fit_free));
+    if (!prof.chi2_per_dof.empty()) bp_fit.push_back(parabolic_minimum(grid, prof.chi2_per_dof));
+    std::vector<double> I(sample.size()), mu(sample.size()), qual;
+    for (std::size_t i = 0; i < sample.size(); ++i) mu[i] = sample[i].mu;
+    for (double q : grid) {
+      for (std::size_t i = 0; i < sample.size(); ++i) I[i] = sample[i].I * std::pow(sample[i].theta, q);
+      qual.push_back(bhattacharjee_seno(sample, I, mu));
+    }
+    bq_free.push_back(parabolic_minimum(grid, qual));
+  }
+  r.p_best_free_err = stddev(bp_free);
+  r.q_best_free_err = stddev(bq_free);
+  r.p_best_fit_err = bp_fit.empty() ? r.p_best_free_err : stddev(bp_fit);
+  return r;
+}
+
+}  // namespace gr::fit
