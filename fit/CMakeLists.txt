@@ -6,5 +6,13 @@ add_library(gr_fit
   least_squares.cpp
   rheology.cpp
   collapse.cpp
+  fields_input.cpp
+  rheology_fit.cpp
 )
 target_link_libraries(gr_fit PUBLIC gr_common PRIVATE GSL::gsl nlohmann_json::nlohmann_json)
+
+add_executable(fit apps/fit.cpp)
+target_link_libraries(fit PRIVATE gr_fit fmt::fmt)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(fit PRIVATE CLI11::CLI11)
+endif()

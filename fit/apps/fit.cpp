@@ -1,0 +1,95 @@
+// fit: from coarse-grained fields of many runs, the rheology of one family:
+// p, f(I), mu_loc(I), phi(mu), with errors, into rheology.json (+ a points CSV
+// for the figures, workflow/plot_rheology.py). A thin shell over fit/.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "common/atomic_file.hpp"
+#include "common/errors.hpp"
+#include "common/version.hpp"
+#include "fit/rheology_fit.hpp"
+
+namespace {
+
+void write_text(const std::string& path, const std::string& text) {
+  {
+    std::ofstream o(gr::partial_name(path));
+    o << text;
+    if (!o) throw gr::IoError(path + ": write failed");
+  }
+  gr::commit_partial(path);
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"fit: the power-law rheology mu Theta^p = f(I) of one family of runs, with errors"};
+  std::vector<std::string> inputs;
+  std::string family, output = "rheology.json";
+  gr::fit::CollapseOptions o;
+  bool show_version = false;
+  app.add_option("fields", inputs, "run files of dem-run or fields files of cg");
+  app.add_option("--family", family, "which runs: DIMd-mupMU, e.g. 3d-mup0.4");
+  app.add_option("-o,--output", output, "rheology JSON (a .points.csv is written beside it)");
+  app.add_option("--p-max", o.p_max, "largest exponent scanned");
+  app.add_option("--p-step", o.p_step, "exponent grid step")->check(CLI::PositiveNumber);
+  app.add_option("--bootstrap", o.bootstrap, "bootstrap resamples of whole runs");
+  app.add_flag("--version", show_version, "print the version, then exit");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : gr::kExitBadInput;
+  }
+  if (show_version) {
+    fmt::print("fit {} ({})\n", gr::kVersion, gr::kGitDescribe);
+    return 0;
+  }
+  if (inputs.empty() || family.empty()) throw gr::InputError("fit", 0, "", "needs fields files and --family (see --help)");
+  int dim = 0;
+  double mu_p = 0;
+  gr::fit::parse_family(family, &dim, &mu_p);
+  gr::fit::FieldsInput all;
+  for (const auto& f : inputs) {
+    if (!std::filesystem::exists(f)) throw gr::InputError(f, 0, "input", "no such file");
+    gr::fit::read_fields_file(f, all);
+  }
+  const gr::fit::FieldsInput fam = gr::fit::select_family(all, dim, mu_p);
+  const gr::fit::RheologyFitReport rep = gr::fit::fit_rheology(fam, family, o);
+  write_text(output, gr::fit::report_to_json(rep));
+  const std::string csv = std::filesystem::path(output).replace_extension(".points.csv").string();
+  write_text(csv, gr::fit::points_csv(rep));
+  const auto& c = rep.collapse;
+  fmt::print("family {}: {} runs, {} points\n", family, fam.runs.size(), fam.points.size());
+  fmt::print("p (min chi2/dof of f)   = {:.4f} +- {:.4f}\n", c.p_best_fit, c.p_best_fit_err);
+  fmt::print("p (fit-free, B&S 2001)  = {:.4f} +- {:.4f}  quality {:.4g}\n", c.p_best_free, c.p_best_free_err,
+             c.quality_mu_rescaled);
+  fmt::print("rescaled I instead: q   = {:.4f} +- {:.4f}  quality {:.4g}\n", c.q_best_free, c.q_best_free_err,
+             c.quality_i_rescaled);
+  const auto& f = c.master_curve;
+  fmt::print("f(I) = ({:.3g}+-{:.2g}) I^({:.3g}+-{:.2g}) + ({:.3g}+-{:.2g}) I^({:.3g}+-{:.2g}),  chi2/dof {:.3g}\n",
+             f.params[0], f.errors[0], f.params[1], f.errors[1], f.params[2], f.errors[2], f.params[3], f.errors[3],
+             f.chi2_per_dof);
+  if (!rep.mu_loc_note.empty()) fmt::print("mu_loc: {}\n", rep.mu_loc_note);
+  fmt::print("rheology: {}\npoints: {}\n", output, csv);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const gr::InputError& e) {
+    std::fprintf(stderr, "fit: error: %s\n", e.what());
+    return gr::kExitBadInput;
+  } catch (const gr::IoError& e) {
+    std::fprintf(stderr, "fit: I/O error: %s\n", e.what());
+    return gr::kExitIo;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fit: error: %s\n", e.what());
+    return gr::kExitInternal;
+  }
+}

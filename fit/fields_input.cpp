@@ -1,0 +1,96 @@
+#include "fit/fields_input.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "common/errors.hpp"
+#include "common/hdf5_file.hpp"
+#include "common/ini_file.hpp"
+
+namespace gr::fit {
+namespace {
+
+std::string string_attr(hid_t f, const std::vector<std::string>& names) {
+  for (const auto& n : names)
+    if (H5Aexists(f, n.c_str()) > 0) return h5::read_string_attribute(f, n);
+  return "";
+}
+
+double case_value(const std::string& case_text, const std::string& section, const std::string& key) {
+  const IniDocument doc = parse_ini_text(case_text, "case");
+  for (const auto& e : doc.entries)
+    if (e.section == section && e.key == key) return std::stod(e.value);
+  return std::nan("");
+}
+
+}  // namespace
+
+void parse_family(const std::string& family, int* dimension, double* mu_p) {
+  int d = 0;
+  double m = 0;
+  char tail = 0;
+  if (std::sscanf(family.c_str(), "%dd-mup%lf%c", &d, &m, &tail) != 2 || (d != 2 && d != 3) || m < 0)
+    throw InputError("--family", 0, family, "expected DIMd-mupMU, for example 3d-mup0.4");
+  *dimension = d;
+  *mu_p = m;
+}
+
+void read_fields_file(const std::string& path, FieldsInput& into) {
+  h5::File f(path, h5::Mode::ReadOnly);
+  const hid_t root = f.id();
+  RunInfo run;
+  run.source = path;
+  const std::string case_text = string_attr(root, {"case_text", "run_case_text"});
+  if (case_text.empty()) throw InputError(path, 0, "", "no case text: not a dem-run run file or a cg fields file");
+  run.geometry = string_attr(root, {"geometry", "run_geometry"});
+  run.dimension = static_cast<int>(case_value(case_text, "system", "dimension"));
+  run.mu_p = case_value(case_text, "contact", "mu_p");
+  if (!std::isfinite(run.mu_p)) throw InputError(path, 0, "contact.mu_p", "missing from the stored case text");
+
+  int groups = 0;
+  const std::size_t id = into.runs.size();
+  for (const std::string g : {"fields/planar", "planar", "fields/lines", "lines"}) {
+    if (!h5::exists(root, g + "/I")) continue;
+    ++groups;
+    const auto I = h5::read_array<double>(root, g + "/I"), mu = h5::read_array<double>(root, g + "/mu");
+    const auto th = h5::read_array<double>(root, g + "/Theta"), phi = h5::read_array<double>(root, g + "/phi");
+    const auto Ie = h5::read_array<double>(root, g + "/I_error"), mue = h5::read_array<double>(root, g + "/mu_error");
+    const auto the = h5::read_array<double>(root, g + "/Theta_error");
+    const auto phie = h5::read_array<double>(root, g + "/phi_error");
+    const auto cut = h5::read_array<std::uint8_t>(root, g + "/cut");
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < I.size(); ++k) {
+      if (cut[k] != 0 || !(I[k] > 0 && mu[k] > 0 && th[k] > 0)) continue;
+      into.points.push_back(RheologyPoint{id, I[k], mu[k], th[k], phi[k], Ie[k], mue[k], the[k], phie[k]});
+      ++kept;
+    }
+    if (kept == 0) into.skipped.push_back(path + ":" + g + ": every point is cut");
+  }
+  if (groups == 0) throw InputError(path, 0, "", "no coarse-grained fields (fields/planar, planar, lines)");
+  into.runs.push_back(run);
+}
+
+FieldsInput select_family(const FieldsInput& all, int dimension, double mu_p) {
+  FieldsInput out;
+  std::vector<long> remap(all.runs.size(), -1);
+  for (std::size_t r = 0; r < all.runs.size(); ++r) {
+    const RunInfo& run = all.runs[r];
+    if (run.dimension == dimension && std::fabs(run.mu_p - mu_p) < 1e-9) {
+      remap[r] = static_cast<long>(out.runs.size());
+      out.runs.push_back(run);
+    } else {
+      out.skipped.push_back(run.source + ": not in the family (" + std::to_string(run.dimension) + "D, mu_p = " +
+                            std::to_string(run.mu_p) + ")");
+    }
+  }
+  for (const auto& p : all.points) {
+    if (remap[p.run] < 0) continue;
+    RheologyPoint q = p;
+    q.run = static_cast<std::size_t>(remap[p.run]);
+    out.points.push_back(q);
+  }
+  out.skipped.insert(out.skipped.end(), all.skipped.begin(), all.skipped.end());
+  return out;
+}
+
+}  // namespace gr::fit

@@ -1,0 +1,29 @@
+#pragma once
+// Reads the kept points (cut == 0) of coarse-grained fields files for the
+// fits: dem-run run files (/fields/planar, /fields/lines) and cg fields files
+// (/planar, /lines), with the run's dimension, geometry and mu_p taken from
+// the case text stored in the file.
+#include <string>
+#include <vector>
+
+#include "fit/collapse.hpp"
+
+namespace gr::fit {
+
+struct FieldsInput {
+  std::vector<RunInfo> runs;
+  std::vector<RheologyPoint> points;
+  std::vector<std::string> skipped;  // files or groups left out, with the reason
+};
+
+// Adds the file's points; throws InputError naming the file when it holds no
+// coarse-grained fields or no case information.
+void read_fields_file(const std::string& path, FieldsInput& into);
+
+// "3d-mup0.4" -> dimension 3, mu_p 0.4; throws InputError otherwise.
+void parse_family(const std::string& family, int* dimension, double* mu_p);
+
+// Only the runs (and their points) of one family, renumbered.
+FieldsInput select_family(const FieldsInput& all, int dimension, double mu_p);
+
+}  // namespace gr::fit
