@@ -25,15 +25,14 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(fmt REQUIRED)
 find_package(CLI11 QUIET CONFIG)  # header-only; Debian's libcli11-dev
 
-# The version string stamped into every output file (SPEC section 7).
-execute_process(COMMAND git describe --always --dirty --tags
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE GR_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT GR_GIT_DESCRIBE)
-  set(GR_GIT_DESCRIBE "unknown")
-endif()
-configure_file(common/version.hpp.in ${CMAKE_BINARY_DIR}/generated/common/version.hpp @ONLY)
+# The version string stamped into every output file (SPEC section 7), taken
+# from git at every build, not only at configure time.
+set(GR_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/common/version.hpp)
+add_custom_target(gr_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${GR_VERSION_HEADER}
+          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/common/make_version.cmake
+  BYPRODUCTS ${GR_VERSION_HEADER}
+  COMMENT "Stamping the git version")
 
 # Libraries, in dependency order: common <- coarsegrain, common <- dem (dem-run links both).
 add_subdirectory(common)

@@ -44,6 +44,7 @@ void write_planar_group(hid_t loc, const std::string& group, const PlanarProfile
                       std::string("Chodera 2016 (J. Chem. Theory Comput. 12, 1799): maximal effective sample "
                                   "count, latest over the indicators"));
   h5::write_attribute(g.id(), "start_indicator", p.start_indicator);
+  h5::write_attribute(g.id(), "steady_state_doubtful", static_cast<long long>(p.steady_state_doubtful ? 1 : 0));
   h5::write_attribute(g.id(), "snapshots_used", static_cast<long long>(p.snapshots_used));
   h5::write_attribute(g.id(), "snapshots_total", static_cast<long long>(s.snapshots()));
   h5::write_attribute(g.id(), "jackknife_blocks", static_cast<long long>(p.blocks));
@@ -185,6 +186,9 @@ std::string planar_summary(const PlanarProfiles& p) {
                 "steady from snapshot %zu (%s), %zu snapshots averaged over %.4g t0, g = %.3g, %zu jackknife blocks\n",
                 p.start, p.start_indicator.c_str(), p.snapshots_used, p.averaging_time, p.inefficiency, p.blocks);
   o << line;
+  if (p.steady_state_doubtful)
+    o << "WARNING: the transient detection hit its search limit (3/4 of the series): the run may not have "
+         "reached steady state; run longer\n";
   std::size_t kept = 0;
   for (auto c : p.cut) kept += c == 0;
   std::snprintf(line, sizeof line, "%zu of %zu planes kept (walls at z = %.3g and %.3g)\n", kept, p.z.size(),

@@ -28,9 +28,27 @@ const std::vector<std::array<const char*, 3>>& line_field_table() {
   return t;
 }
 
+// As for planes: time averages of v and T are phi-weighted, so that empty
+// snapshots of a line do not count as zero velocity.
+bool is_weighted(std::size_t c) { return (c >= kLVx && c <= kLVz) || (c >= kLTxx && c <= kLTyz); }
+
+std::vector<double> weighted_values(const LineSeries& s) {
+  std::vector<double> w = s.values;
+  for (std::size_t r = 0; r < w.size() / kLineComponents; ++r) {
+    double* p = &w[r * kLineComponents];
+    for (std::size_t c = 0; c < kLineComponents; ++c)
+      if (is_weighted(c)) p[c] *= p[kLPhi];
+  }
+  return w;
+}
+
 std::vector<std::vector<double>> derive(const std::vector<double>& m, const LineGrid& g) {
   const std::size_t nc = kLineComponents, ny = g.ny, nz = g.nz;
-  auto at = [&](std::size_t j, std::size_t k, std::size_t c) { return m[(j * nz + k) * nc + c]; };
+  auto at = [&](std::size_t j, std::size_t k, std::size_t c) {
+    const std::size_t base = (j * nz + k) * nc;
+    if (!is_weighted(c)) return m[base + c];
+    return m[base + kLPhi] > 0 ? m[base + c] / m[base + kLPhi] : 0.0;
+  };
   std::vector<std::vector<double>> v(line_field_table().size(), std::vector<double>(ny * nz, 0.0));
   const double hy = g.Ly / static_cast<double>(ny);
   for (std::size_t j = 0; j < ny; ++j) {
@@ -92,7 +110,7 @@ LineFields line_fields(const LineSeries& s, const ProfileOptions& o) {
                        (s.time.back() - s.time.front()) / static_cast<double>(ns - 1);
   const std::size_t min_len = static_cast<std::size_t>(std::ceil(2.0 * out.inefficiency));
   out.blocks = std::clamp<std::size_t>(out.snapshots_used / std::max<std::size_t>(1, min_len), 2, o.max_blocks);
-  const JackknifeResult jk = block_jackknife(s.values, nl * nc, out.start, ns, out.blocks,
+  const JackknifeResult jk = block_jackknife(weighted_values(s), nl * nc, out.start, ns, out.blocks,
                                              [&](const std::vector<double>& m) { return derive(m, s.grid); });
   for (std::size_t f = 0; f < jk.value.size(); ++f) {
     Profile p;

@@ -37,19 +37,43 @@ const std::vector<std::array<const char*, 3>>& field_table() {
   return t;
 }
 
+// The averaged rows hold phi-weighted velocity and temperature (see
+// weighted_values), so that snapshots in which a plane is empty do not count
+// as zero velocity: <v> = <phi v>/<phi>, <T> = <phi T>/<phi>.
+bool is_weighted(std::size_t c) { return (c >= kVx && c <= kVz) || (c >= kTxx && c <= kTyz); }
+
+std::vector<double> weighted_values(const PlanarSeries& s) {
+  std::vector<double> w = s.values;
+  const std::size_t rows = w.size() / kPlanarComponents;
+  for (std::size_t r = 0; r < rows; ++r) {
+    double* p = &w[r * kPlanarComponents];
+    for (std::size_t c = 0; c < kPlanarComponents; ++c)
+      if (is_weighted(c)) p[c] *= p[kPhi];
+  }
+  return w;
+}
+
 Derived derive(const std::vector<double>& mean, std::size_t nk, double h, int dimension) {
   const std::size_t nc = kPlanarComponents;
   Derived d;
   d.v.assign(field_table().size(), std::vector<double>(nk, 0.0));
-  auto m = [&](std::size_t k, std::size_t c) { return mean[k * nc + c]; };
+  auto m = [&](std::size_t k, std::size_t c) {
+    if (!is_weighted(c)) return mean[k * nc + c];
+    const double phi = mean[k * nc + kPhi];
+    return phi > 0 ? mean[k * nc + c] / phi : 0.0;
+  };
+  // Empty planes (outside the material) take no part in the differences.
+  auto occupied = [&](std::size_t k) { return mean[k * nc + kPhi] > 0; };
   const double m_disk = std::numbers::pi / 4.0;  // 2D characteristic mass
   for (std::size_t k = 0; k < nk; ++k) {
     const double sxz = 0.5 * (m(k, kSxz) + m(k, kSzx));
     const double P = -m(k, kSzz);
     double dv = 0;
-    if (nk > 1) {
-      const std::size_t a = k == 0 ? 0 : k - 1, b = k + 1 < nk ? k + 1 : nk - 1;
-      dv = (m(b, kVx) - m(a, kVx)) / (h * static_cast<double>(b - a));
+    if (nk > 1 && occupied(k)) {
+      std::size_t a = k == 0 ? 0 : k - 1, b = k + 1 < nk ? k + 1 : nk - 1;
+      if (!occupied(a)) a = k;
+      if (!occupied(b)) b = k;
+      if (b > a) dv = (m(b, kVx) - m(a, kVx)) / (h * static_cast<double>(b - a));
     }
     const double gd = std::fabs(dv);
     const double tau = std::fabs(sxz);
@@ -115,6 +139,7 @@ PlanarProfiles planar_profiles(const PlanarSeries& s, const ProfileOptions& o) {
     out.start_indicator = ind[0].first;
     for (const auto& [name, series] : ind) {
       const Equilibration e = detect_equilibration(series);
+      out.steady_state_doubtful = out.steady_state_doubtful || e.at_limit;
       if (e.start > out.start) {
         out.start = e.start;
         out.start_indicator = name;
@@ -138,7 +163,7 @@ PlanarProfiles planar_profiles(const PlanarSeries& s, const ProfileOptions& o) {
   out.blocks = std::min(out.blocks, used);
 
   const JackknifeResult jk = block_jackknife(
-      s.values, nk * kPlanarComponents, out.start, ns, out.blocks,
+      weighted_values(s), nk * kPlanarComponents, out.start, ns, out.blocks,
       [&](const std::vector<double>& mean) { return derive(mean, nk, s.grid.spacing, s.dimension).v; });
   const std::vector<double>& mean = jk.mean;
   for (std::size_t f = 0; f < jk.value.size(); ++f) {

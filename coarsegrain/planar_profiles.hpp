@@ -42,6 +42,7 @@ struct PlanarProfiles {
   std::vector<std::uint8_t> cut;       // CutFlag bits per plane
   std::size_t start = 0;               // first snapshot averaged
   std::string start_indicator;         // which indicator set the start
+  bool steady_state_doubtful = false;  // the start sits at the search limit: the run is too short
   std::size_t snapshots_used = 0;
   std::size_t blocks = 0;              // jackknife blocks
   double inefficiency = 1;             // largest g among the indicators (steady part)

@@ -93,12 +93,16 @@ Equilibration detect_equilibration(const std::vector<double>& series, std::size_
   }
   if (stride == 0) stride = std::max<std::size_t>(1, n / 50);
   best.effective_samples = -1;
-  for (std::size_t t0 = 0; t0 <= n / 2; t0 += stride) {
+  const std::size_t limit = 3 * n / 4;
+  std::size_t last = 0;
+  for (std::size_t t0 = 0; t0 <= limit; t0 += stride) {
     const std::vector<double> tail(series.begin() + static_cast<long>(t0), series.end());
     const double g = statistical_inefficiency(tail);
     const double neff = static_cast<double>(n - t0) / g;
-    if (neff > best.effective_samples) best = Equilibration{t0, g, neff};
+    if (neff > best.effective_samples) best = Equilibration{t0, g, neff, false};
+    last = t0;
   }
+  best.at_limit = best.start == last && last > 0;
   return best;
 }
 

@@ -32,10 +32,12 @@ struct Equilibration {
   std::size_t start = 0;   // first sample of the steady part
   double inefficiency = 1; // g of the steady part
   double effective_samples = 0;  // (n - start) / g, the quantity maximised
+  bool at_limit = false;         // the best start was the last candidate
 };
 // Chodera (2016): the start t0 maximising the effective number of
 // uncorrelated samples of series[t0:], over candidates every `stride` samples
-// (0: about n/50) and never beyond n/2.
+// (0: about n/50) up to 3n/4. A start at that limit means the series never
+// settled: the run is too short (Equilibration::at_limit).
 Equilibration detect_equilibration(const std::vector<double>& series, std::size_t stride = 0);
 
 }  // namespace gr::cg

@@ -8,3 +8,4 @@ target_include_directories(gr_common PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINA
 target_include_directories(gr_common SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(gr_common PUBLIC ${HDF5_C_LIBRARIES})
 target_compile_definitions(gr_common PUBLIC ${HDF5_DEFINITIONS})
+add_dependencies(gr_common gr_version)
