@@ -105,6 +105,10 @@ std::vector<ParamSpec> dem_param_specs() {
            "normal stress the top wall holds (geometries with walls)"),
       real("load", "V_wall_over_V0", "0", "V0", -kInf, kInf, false, false,
            "top-wall velocity in x (V0 = 8.8 sqrt(P0/rho_s) in 3D, 4.8 in 2D)"),
+      real("load", "V_wall_ramp_time", "10", "t0", 0, kInf, false, false,
+           "the top wall's x velocity rises linearly from 0 to V_wall over this time at the start of "
+           "production (a sudden start hits the first layer hard enough to fail the overlap limit "
+           "with soft particles); the transient is discarded by the coarse-graining"),
       real("load", "G_over_G0", "0", "G0", 0, kInf, false, false,
            "body-force strength G (G0 = P0/(50 rho_s d) in 3D, P0/(75 rho_s d) in 2D)"),
       real("load", "theta_deg", "0", "degree", 0, 90, false, false,
@@ -189,6 +193,7 @@ DemCase load_case(const IniDocument& doc, const std::vector<std::string>& overri
   c.G0 = three_d ? 1.0 / 50.0 : 1.0 / 75.0;
   c.P_wall = p.real("load.P_wall_over_P0");
   c.V_wall = p.real("load.V_wall_over_V0") * c.V0;
+  c.V_wall_ramp_time = p.real("load.V_wall_ramp_time");
   c.G = p.real("load.G_over_G0") * c.G0;
   c.theta_deg = p.real("load.theta_deg");
   c.tan_theta = p.real("load.tan_theta");

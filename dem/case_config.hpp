@@ -37,6 +37,7 @@ struct DemConfig {
   // [load], converted to simulation units
   double P_wall = 0;                // P0
   double V_wall = 0;                // sqrt(P0/rho_s)
+  double V_wall_ramp_time = 10;     // t0
   double G = 0;                     // P0/(rho_s d)
   double theta_deg = 0;             // chute: gravity angle from -z
   double tan_theta = 0;             // inclined chute slope

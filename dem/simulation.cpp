@@ -232,6 +232,13 @@ void Simulation::top_wall_feedback_kick() {
 
 void Simulation::drift() {
   ParticleState& p = s_.particles;
+  if (config_.has_top_wall() && s_.phase == Phase::Production) {
+    // V_wall ramps up over V_wall_ramp_time; the ramp uses the step count, so
+    // it is the same after a restart.
+    const double t = static_cast<double>(s_.phase_step + 1) * config_.dt;
+    const double ramp = config_.V_wall_ramp_time > 0 ? std::min(1.0, t / config_.V_wall_ramp_time) : 1.0;
+    s_.top_wall.vx = ramp * config_.V_wall;
+  }
   const double dt = config_.dt;
   const std::size_t n = p.size();
   const TopWallBody& w = s_.top_wall;
@@ -349,11 +356,7 @@ void Simulation::advance_phase() {
     s_.phase = Phase::Production;
     s_.phase_step = 0;
     ParticleState& p = s_.particles;
-    if (config_.has_top_wall()) {
-      s_.top_wall.vx = config_.V_wall;
-      for (std::size_t k = 0; k < p.size(); ++k)
-        if (p.kind[k] == TopWall) p.vx[k] = config_.V_wall;
-    }
+    // The top wall's x velocity is ramped up from here on (drift()).
     if (config_.geometry == Geometry::LeesEdwards) {
       // Switch the shear on with the matching linear profile, which shortens
       // the start-up transient; the images then slide at shear_rate * Lz.

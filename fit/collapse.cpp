@@ -11,10 +11,10 @@
 namespace gr::fit {
 namespace {
 
-std::vector<double> p_grid(const CollapseOptions& o) {
+std::vector<double> grid_of(double lo, double hi, double step) {
   std::vector<double> g;
-  const auto n = static_cast<std::size_t>(std::floor((o.p_max - o.p_min) / o.p_step + 0.5));
-  for (std::size_t k = 0; k <= n; ++k) g.push_back(o.p_min + o.p_step * static_cast<double>(k));
+  const auto n = static_cast<std::size_t>(std::floor((hi - lo) / step + 0.5));
+  for (std::size_t k = 0; k <= n; ++k) g.push_back(lo + step * static_cast<double>(k));
   return g;
 }
 
@@ -124,7 +124,15 @@ std::vector<std::vector<double>> master_curve_starts() {
           {0.35, 0.05, 0.3, 0.8}, {0.2, 0.2, 1.0, 1.5}, {0.5, 0.5, 0.1, 0.1}};
 }
 
-CollapseResult analyse_collapse(const std::vector<RheologyPoint>& pts, std::size_t runs, const CollapseOptions& o) {
+CollapseResult analyse_collapse(const std::vector<RheologyPoint>& pts, std::size_t claimed_runs,
+                                const CollapseOptions& o) {
+  // Count the runs that actually have points: a run whose points were all cut
+  // does not make a collapse.
+  std::vector<std::size_t> ids;
+  for (const auto& q : pts) ids.push_back(q.run);
+  std::sort(ids.begin(), ids.end());
+  const std::size_t runs = static_cast<std::size_t>(std::unique(ids.begin(), ids.end()) - ids.begin());
+  (void)claimed_runs;
   if (runs < 2) throw InputError("collapse: a collapse needs at least two runs (got " + std::to_string(runs) + ")");
   if (pts.size() < 8) throw InputError("collapse: only " + std::to_string(pts.size()) + " points kept");
   for (const auto& q : pts)
@@ -133,7 +141,8 @@ CollapseResult analyse_collapse(const std::vector<RheologyPoint>& pts, std::size
   CollapseResult r;
   r.points = pts.size();
   r.runs = runs;
-  const std::vector<double> grid = p_grid(o);
+  const std::vector<double> grid = grid_of(o.p_min, o.p_max, o.p_step);
+  const std::vector<double> qgrid = grid_of(o.q_min, o.q_max, o.p_step);
 
   auto profile = [&](const std::vector<RheologyPoint>& data, CollapseProfile* prof, bool with_fit) {
     std::vector<double> I(data.size()), y(data.size()), x(data.size()), mu(data.size());
@@ -162,7 +171,7 @@ CollapseResult analyse_collapse(const std::vector<RheologyPoint>& pts, std::size
   {
     std::vector<double> I(pts.size()), mu(pts.size());
     for (std::size_t i = 0; i < pts.size(); ++i) mu[i] = pts[i].mu;
-    for (double q : grid) {
+    for (double q : qgrid) {
       for (std::size_t i = 0; i < pts.size(); ++i) I[i] = pts[i].I * std::pow(pts[i].theta, q);
       r.i_rescaled.p.push_back(q);
       r.i_rescaled.fit_free.push_back(bhattacharjee_seno(pts, I, mu));
@@ -170,7 +179,7 @@ CollapseResult analyse_collapse(const std::vector<RheologyPoint>& pts, std::size
   }
   r.p_best_fit = parabolic_minimum(grid, r.mu_rescaled.chi2_per_dof);
   r.p_best_free = parabolic_minimum(grid, r.mu_rescaled.fit_free);
-  r.q_best_free = parabolic_minimum(grid, r.i_rescaled.fit_free);
+  r.q_best_free = parabolic_minimum(qgrid, r.i_rescaled.fit_free);
   r.quality_mu_rescaled = *std::min_element(r.mu_rescaled.fit_free.begin(), r.mu_rescaled.fit_free.end());
   r.quality_i_rescaled = *std::min_element(r.i_rescaled.fit_free.begin(), r.i_rescaled.fit_free.end());
   std::string failure;
@@ -189,11 +198,11 @@ CollapseResult analyse_collapse(const std::vector<RheologyPoint>& pts, std::size
     if (!prof.chi2_per_dof.empty()) bp_fit.push_back(parabolic_minimum(grid, prof.chi2_per_dof));
     std::vector<double> I(sample.size()), mu(sample.size()), qual;
     for (std::size_t i = 0; i < sample.size(); ++i) mu[i] = sample[i].mu;
-    for (double q : grid) {
+    for (double q : qgrid) {
       for (std::size_t i = 0; i < sample.size(); ++i) I[i] = sample[i].I * std::pow(sample[i].theta, q);
       qual.push_back(bhattacharjee_seno(sample, I, mu));
     }
-    bq_free.push_back(parabolic_minimum(grid, qual));
+    bq_free.push_back(parabolic_minimum(qgrid, qual));
   }
   r.p_best_free_err = stddev(bp_free);
   r.q_best_free_err = stddev(bq_free);

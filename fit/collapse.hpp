@@ -34,6 +34,7 @@ struct RunInfo {
 
 struct CollapseOptions {
   double p_min = 0.0, p_max = 0.4, p_step = 0.005;
+  double q_min = -1.0, q_max = 1.0;   // the rescaled-I alternative may need either sign
   std::size_t bootstrap = 200;        // resamples for the fit-free minimum
   std::size_t bootstrap_fits = 30;    // of which the first this many also refit f(I) at every p
   std::uint64_t seed = 1;

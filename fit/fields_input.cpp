@@ -16,11 +16,20 @@ std::string string_attr(hid_t f, const std::vector<std::string>& names) {
   return "";
 }
 
-double case_value(const std::string& case_text, const std::string& section, const std::string& key) {
-  const IniDocument doc = parse_ini_text(case_text, "case");
-  for (const auto& e : doc.entries)
-    if (e.section == section && e.key == key) return std::stod(e.value);
-  return std::nan("");
+// A number from the case text stored in a fields file; InputError naming the
+// file when it is absent or not a number.
+double case_value(const std::string& path, const std::string& case_text, const std::string& section,
+                  const std::string& key) {
+  const IniDocument doc = parse_ini_text(case_text, path + " (stored case)");
+  for (const auto& e : doc.entries) {
+    if (e.section != section || e.key != key) continue;
+    char* end = nullptr;
+    const double v = std::strtod(e.value.c_str(), &end);
+    if (end == e.value.c_str() || *end != '\0' || !std::isfinite(v))
+      throw InputError(path, 0, section + "." + key, "'" + e.value + "' in the stored case is not a number");
+    return v;
+  }
+  throw InputError(path, 0, section + "." + key, "missing from the stored case text");
 }
 
 }  // namespace
@@ -29,7 +38,8 @@ void parse_family(const std::string& family, int* dimension, double* mu_p) {
   int d = 0;
   double m = 0;
   char tail = 0;
-  if (std::sscanf(family.c_str(), "%dd-mup%lf%c", &d, &m, &tail) != 2 || (d != 2 && d != 3) || m < 0)
+  if (std::sscanf(family.c_str(), "%dd-mup%lf%c", &d, &m, &tail) != 2 || (d != 2 && d != 3) || !std::isfinite(m) ||
+      m < 0)
     throw InputError("--family", 0, family, "expected DIMd-mupMU, for example 3d-mup0.4");
   *dimension = d;
   *mu_p = m;
@@ -43,9 +53,10 @@ void read_fields_file(const std::string& path, FieldsInput& into) {
   const std::string case_text = string_attr(root, {"case_text", "run_case_text"});
   if (case_text.empty()) throw InputError(path, 0, "", "no case text: not a dem-run run file or a cg fields file");
   run.geometry = string_attr(root, {"geometry", "run_geometry"});
-  run.dimension = static_cast<int>(case_value(case_text, "system", "dimension"));
-  run.mu_p = case_value(case_text, "contact", "mu_p");
-  if (!std::isfinite(run.mu_p)) throw InputError(path, 0, "contact.mu_p", "missing from the stored case text");
+  const double dim = case_value(path, case_text, "system", "dimension");
+  if (dim != 2 && dim != 3) throw InputError(path, 0, "system.dimension", "must be 2 or 3");
+  run.dimension = static_cast<int>(dim);
+  run.mu_p = case_value(path, case_text, "contact", "mu_p");
 
   int groups = 0;
   const std::size_t id = into.runs.size();
@@ -58,6 +69,9 @@ void read_fields_file(const std::string& path, FieldsInput& into) {
     const auto the = h5::read_array<double>(root, g + "/Theta_error");
     const auto phie = h5::read_array<double>(root, g + "/phi_error");
     const auto cut = h5::read_array<std::uint8_t>(root, g + "/cut");
+    for (const auto* v : {&mu, &th, &phi, &Ie, &mue, &the, &phie})
+      if (v->size() != I.size()) throw InputError(path, 0, g, "datasets of different lengths");
+    if (cut.size() != I.size()) throw InputError(path, 0, g, "datasets of different lengths");
     std::size_t kept = 0;
     for (std::size_t k = 0; k < I.size(); ++k) {
       if (cut[k] != 0 || !(I[k] > 0 && mu[k] > 0 && th[k] > 0)) continue;

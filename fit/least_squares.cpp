@@ -138,11 +138,17 @@ FitResult fit_curve(const CurveModel& model, const FitData& data, const std::vec
     r.errors[a] = std::sqrt(std::max(0.0, r.covariance[a * np + a]));
     finite = finite && std::isfinite(r.params[a]) && std::isfinite(r.errors[a]);
   }
-  r.converged = status == GSL_SUCCESS && cstatus == GSL_SUCCESS && finite;
+  // A fit on a degenerate ridge (e.g. alpha = beta in f(I)) "converges" with
+  // absurd errors: the parameters are not determined, so it is a failure.
+  bool determined = true;
+  for (std::size_t a = 0; a < np; ++a)
+    if (r.errors[a] > 1e6 * (std::fabs(r.params[a]) + 1.0)) determined = false;
+  r.converged = status == GSL_SUCCESS && cstatus == GSL_SUCCESS && finite && determined;
   if (!r.converged) {
     std::ostringstream m;
     m << "did not converge after " << r.iterations << " iterations: " << gsl_strerror(status);
     if (!finite) m << " (non-finite parameters or errors)";
+    else if (!determined) m << " (parameters not determined: degenerate fit)";
     r.message = m.str();
   }
   return r;

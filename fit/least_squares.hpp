@@ -28,7 +28,9 @@ struct FitData {
 struct FitOptions {
   std::size_t max_iterations = 1000;
   double xtol = 1e-10, gtol = 1e-10, ftol = 0.0;
-  bool geodesic_acceleration = true;
+  // Off by default: on the master curve, plain LM reached the optimum from
+  // more poor starts (91% against 74% of a 1296-start grid, tests/fit).
+  bool geodesic_acceleration = false;
 };
 
 struct FitResult {

@@ -72,7 +72,8 @@ Rheology load_rheology_json(const std::string& path) {
   nlohmann::json j;
   try {
     in >> j;
-    const auto& rj = j.at("rheology");
+    // Either a fit report (the law under "rheology") or a bare law object.
+    const auto& rj = j.contains("rheology") ? j.at("rheology") : j;
     Rheology r;
     r.name = rj.value("name", path);
     r.dimension = rj.at("dimension").get<int>();

@@ -1,0 +1,286 @@
+// fit/fields_input.hpp: family names, reading the kept points of a cg fields
+// file (written here with gr::h5 in cg's layout: root attributes run_case_text
+// and run_geometry copied from the run file, group /planar with the fields,
+// their *_error and the uint8 cut flags), and selecting one family.
+#include "fit/fields_input.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "common/hdf5_file.hpp"
+#include "fit/gaussian.hpp"
+
+namespace {
+
+using gr::fit::FieldsInput;
+using gr::fit::testing::expect_input_error;
+
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string temp_path(const std::string& name) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return (std::filesystem::path(::testing::TempDir()) /
+          (std::string("gr_fit_fields_") + info->name() + "_" + name + ".fields.h5"))
+      .string();
+}
+
+std::string case_text(int dimension, double mu_p) {
+  return "# tiny case\n[system]\ndimension = " + std::to_string(dimension) +
+         "\ngeometry = simple_shear\n\n[contact]\nmu_p = " + std::to_string(mu_p) + "\nkappa = 1e4\n";
+}
+
+// The planar group of a cg fields file: point k has I = 0.01 (k + 1),
+// mu = 0.3 + 0.01 k, Theta = 1e-3 (k + 1), phi = 0.6 - 0.001 k, each error 1%
+// of its value, and cut == 0; tests change single values before writing.
+struct Planar {
+  std::vector<double> I, mu, theta, phi;
+  std::vector<std::uint8_t> cut;
+};
+
+Planar planar(std::size_t n) {
+  Planar p;
+  for (std::size_t k = 0; k < n; ++k) {
+    p.I.push_back(0.01 * static_cast<double>(k + 1));
+    p.mu.push_back(0.3 + 0.01 * static_cast<double>(k));
+    p.theta.push_back(1e-3 * static_cast<double>(k + 1));
+    p.phi.push_back(0.6 - 0.001 * static_cast<double>(k));
+    p.cut.push_back(0);
+  }
+  return p;
+}
+
+std::vector<double> percent(const std::vector<double>& v) {
+  std::vector<double> e;
+  for (double x : v) e.push_back(0.01 * x);
+  return e;
+}
+
+void write_fields_file(const std::string& path, const std::string* text, const std::string& geometry,
+                       const Planar* p, const std::string& group = "planar") {
+  gr::h5::File f(path, gr::h5::Mode::Truncate);
+  if (text) gr::h5::write_attribute(f.id(), "run_case_text", *text);
+  gr::h5::write_attribute(f.id(), "run_geometry", geometry);
+  gr::h5::write_attribute(f.id(), "program", std::string("cg"));
+  if (!p) return;
+  const hsize_t n = p->I.size();
+  const auto put = [&](const std::string& name, const std::vector<double>& v) {
+    gr::h5::write_array(f.id(), group + "/" + name, v, {n});
+    gr::h5::write_array(f.id(), group + "/" + name + "_error", percent(v), {n});
+  };
+  put("I", p->I);
+  put("mu", p->mu);
+  put("Theta", p->theta);
+  put("phi", p->phi);
+  gr::h5::write_array(f.id(), group + "/z", std::vector<double>(n, 1.0), {n});
+  gr::h5::write_array(f.id(), group + "/cut", p->cut, {p->cut.size()});
+}
+
+TEST(FieldsInput, ParseFamily) {
+  int d = 0;
+  double mu_p = 0;
+  gr::fit::parse_family("3d-mup0.4", &d, &mu_p);
+  EXPECT_EQ(d, 3);
+  EXPECT_DOUBLE_EQ(mu_p, 0.4);
+  gr::fit::parse_family("2d-mup0.1", &d, &mu_p);
+  EXPECT_EQ(d, 2);
+  EXPECT_DOUBLE_EQ(mu_p, 0.1);
+  for (const std::string bad : {"4d-mup0.4", "3d", "3d-mupx", "1d-mup0.4", "3d-mu0.4", "3d-mup-0.4",
+                                "3d-mup0.4x", "", "d-mup0.4"}) {
+    d = -7;
+    expect_input_error([&] { gr::fit::parse_family(bad, &d, &mu_p); }, "expected DIMd-mupMU");
+    EXPECT_EQ(d, -7) << bad << ": outputs written on failure";
+  }
+}
+
+TEST(FieldsInput, KeepsExactlyTheUncutPointsWithPositiveIMuTheta) {
+  Planar p = planar(10);
+  p.cut[1] = 1;        // too little total shear
+  p.cut[2] = 4 | 2;    // near a wall, loose
+  p.I[3] = 0.0;        // not flowing
+  p.mu[4] = -0.1;      // sign trouble
+  p.theta[5] = 0.0;
+  p.I[6] = kNaN;
+  p.cut[9] = 8;        // P <= 0
+  const std::vector<std::size_t> kept = {0, 7, 8};
+  const std::string text = case_text(2, 0.4);
+  const std::string path = temp_path("a");
+  write_fields_file(path, &text, "simple_shear", &p);
+
+  FieldsInput in;
+  gr::fit::read_fields_file(path, in);
+  ASSERT_EQ(in.runs.size(), 1u);
+  EXPECT_EQ(in.runs[0].source, path);
+  EXPECT_EQ(in.runs[0].geometry, "simple_shear");
+  EXPECT_EQ(in.runs[0].dimension, 2);
+  EXPECT_DOUBLE_EQ(in.runs[0].mu_p, 0.4);
+  ASSERT_EQ(in.points.size(), kept.size());
+  for (std::size_t j = 0; j < kept.size(); ++j) {
+    const auto& q = in.points[j];
+    const std::size_t k = kept[j];
+    SCOPED_TRACE("point " + std::to_string(k));
+    EXPECT_EQ(q.run, 0u);
+    EXPECT_EQ(q.I, p.I[k]);  // read back bit for bit
+    EXPECT_EQ(q.mu, p.mu[k]);
+    EXPECT_EQ(q.theta, p.theta[k]);
+    EXPECT_EQ(q.phi, p.phi[k]);
+    EXPECT_EQ(q.I_err, 0.01 * p.I[k]);
+    EXPECT_EQ(q.mu_err, 0.01 * p.mu[k]);
+    EXPECT_EQ(q.theta_err, 0.01 * p.theta[k]);
+    EXPECT_EQ(q.phi_err, 0.01 * p.phi[k]);
+  }
+  EXPECT_TRUE(in.skipped.empty());
+
+  // A second file is a second run, appended.
+  const std::string text3 = case_text(3, 0.1);
+  const std::string path2 = temp_path("b");
+  Planar p2 = planar(4);
+  write_fields_file(path2, &text3, "inclined_plane", &p2);
+  gr::fit::read_fields_file(path2, in);
+  ASSERT_EQ(in.runs.size(), 2u);
+  EXPECT_EQ(in.runs[1].dimension, 3);
+  EXPECT_DOUBLE_EQ(in.runs[1].mu_p, 0.1);
+  EXPECT_EQ(in.runs[1].geometry, "inclined_plane");
+  ASSERT_EQ(in.points.size(), kept.size() + 4);
+  for (std::size_t j = kept.size(); j < in.points.size(); ++j) EXPECT_EQ(in.points[j].run, 1u);
+  std::filesystem::remove(path);
+  std::filesystem::remove(path2);
+}
+
+TEST(FieldsInput, AllCutGroupIsListedAsSkipped) {
+  Planar p = planar(3);
+  for (auto& c : p.cut) c = 1;
+  const std::string text = case_text(3, 0.4);
+  const std::string path = temp_path("a");
+  write_fields_file(path, &text, "simple_shear", &p);
+  FieldsInput in;
+  gr::fit::read_fields_file(path, in);
+  EXPECT_TRUE(in.points.empty());
+  ASSERT_EQ(in.skipped.size(), 1u);
+  EXPECT_NE(in.skipped[0].find(path), std::string::npos);
+  EXPECT_NE(in.skipped[0].find("every point is cut"), std::string::npos);
+  std::filesystem::remove(path);
+}
+
+TEST(FieldsInput, FileWithoutCaseTextOrFieldsIsAnInputErrorNamingIt) {
+  const Planar p = planar(3);
+  {
+    const std::string path = temp_path("nocase");
+    write_fields_file(path, nullptr, "simple_shear", &p);
+    FieldsInput in;
+    expect_input_error([&] { gr::fit::read_fields_file(path, in); }, path + ": no case text");
+    EXPECT_TRUE(in.runs.empty());
+    EXPECT_TRUE(in.points.empty());
+    std::filesystem::remove(path);
+  }
+  {
+    // Case text without [contact] mu_p.
+    const std::string text = "[system]\ndimension = 3\n";
+    const std::string path = temp_path("nomup");
+    write_fields_file(path, &text, "simple_shear", &p);
+    FieldsInput in;
+    expect_input_error([&] { gr::fit::read_fields_file(path, in); }, path + ": contact.mu_p");
+    std::filesystem::remove(path);
+  }
+  {
+    // Case text but no fields group.
+    const std::string text = case_text(3, 0.4);
+    const std::string path = temp_path("nofields");
+    write_fields_file(path, &text, "simple_shear", nullptr);
+    FieldsInput in;
+    expect_input_error([&] { gr::fit::read_fields_file(path, in); }, path + ": no coarse-grained fields");
+    EXPECT_TRUE(in.runs.empty());
+    std::filesystem::remove(path);
+  }
+}
+
+TEST(FieldsInput, SelectFamilyFiltersAndRenumbersRuns) {
+  // Four runs: 3D 0.4, 2D 0.4, 2D 0.1, 2D 0.4 with 2, 3, 4, 5 points.
+  const std::vector<std::pair<int, double>> families = {{3, 0.4}, {2, 0.4}, {2, 0.1}, {2, 0.4}};
+  FieldsInput all;
+  std::vector<std::string> paths;
+  for (std::size_t r = 0; r < families.size(); ++r) {
+    const std::string text = case_text(families[r].first, families[r].second);
+    paths.push_back(temp_path(std::to_string(r)));
+    const Planar p = planar(r + 2);
+    write_fields_file(paths.back(), &text, r == 3 ? "inclined_plane" : "simple_shear", &p);
+    gr::fit::read_fields_file(paths.back(), all);
+  }
+  ASSERT_EQ(all.points.size(), 2u + 3 + 4 + 5);
+  all.skipped.push_back("earlier: kept");
+
+  const FieldsInput two = gr::fit::select_family(all, 2, 0.4);
+  ASSERT_EQ(two.runs.size(), 2u);
+  EXPECT_EQ(two.runs[0].source, paths[1]);
+  EXPECT_EQ(two.runs[1].source, paths[3]);
+  EXPECT_EQ(two.runs[1].geometry, "inclined_plane");
+  ASSERT_EQ(two.points.size(), 3u + 5);
+  for (std::size_t j = 0; j < two.points.size(); ++j) {
+    EXPECT_EQ(two.points[j].run, j < 3 ? 0u : 1u);  // runs 1 and 3 become 0 and 1
+    EXPECT_EQ(two.points[j].I, 0.01 * static_cast<double>(j < 3 ? j + 1 : j - 3 + 1));
+  }
+  // The runs left out are listed, and earlier skips are carried over.
+  ASSERT_EQ(two.skipped.size(), 3u);
+  EXPECT_NE(two.skipped[0].find(paths[0]), std::string::npos);
+  EXPECT_NE(two.skipped[1].find(paths[2]), std::string::npos);
+  EXPECT_EQ(two.skipped[2], "earlier: kept");
+
+  const FieldsInput three = gr::fit::select_family(all, 3, 0.4);
+  ASSERT_EQ(three.runs.size(), 1u);
+  ASSERT_EQ(three.points.size(), 2u);
+  EXPECT_EQ(three.points[1].run, 0u);
+  EXPECT_TRUE(gr::fit::select_family(all, 3, 0.1).runs.empty());
+  EXPECT_TRUE(gr::fit::select_family(all, 3, 0.1).points.empty());
+  for (const auto& path : paths) std::filesystem::remove(path);
+}
+
+// Known gaps, disabled until fields_input.cpp is fixed (run them with
+// --gtest_also_run_disabled_tests):
+//  - parse_family accepts "3d-mupnan" and "3d-mupinf" (sscanf's %lf reads
+//    them; only m < 0 is rejected);
+//  - a non-numeric case value escapes as std::invalid_argument from std::stod
+//    (fit then exits 1, "internal", instead of 2, "bad input");
+//  - a case text without [system] dimension gives static_cast<int>(NaN)
+//    (undefined; INT_MIN on x86) instead of an error;
+//  - datasets of different lengths are indexed by I's length (out of bounds).
+TEST(FieldsInput, ParseFamilyRejectsNonFiniteMuP) {
+  int d = 0;
+  double mu_p = 0;
+  for (const std::string bad : {"3d-mupnan", "3d-mupinf"})
+    expect_input_error([&] { gr::fit::parse_family(bad, &d, &mu_p); }, "expected DIMd-mupMU");
+}
+
+TEST(FieldsInput, BadCaseValuesAreInputErrorsNamingTheFile) {
+  const Planar p = planar(3);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"[system]\ndimension = 3\n[contact]\nmu_p = abc\n", "mu_p"},
+      {"[contact]\nmu_p = 0.4\n", "dimension"},
+      {"[system]\ndimension = 4\n[contact]\nmu_p = 0.4\n", "dimension"},
+  };
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const std::string path = temp_path(std::to_string(k));
+    write_fields_file(path, &cases[k].first, "simple_shear", &p);
+    FieldsInput in;
+    expect_input_error([&] { gr::fit::read_fields_file(path, in); }, path);
+    expect_input_error([&] { gr::fit::read_fields_file(path, in); }, cases[k].second);
+    std::filesystem::remove(path);
+  }
+}
+
+TEST(FieldsInput, DatasetsOfDifferentLengthsAreAnInputError) {
+  Planar p = planar(6);
+  p.cut.resize(2);  // 6 values of I, mu, ... but 2 cut flags
+  const std::string text = case_text(3, 0.4);
+  const std::string path = temp_path("a");
+  write_fields_file(path, &text, "simple_shear", &p);
+  FieldsInput in;
+  expect_input_error([&] { gr::fit::read_fields_file(path, in); }, path);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
