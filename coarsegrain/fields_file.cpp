@@ -71,6 +71,33 @@ void write_planar_series(hid_t loc, const std::string& group, const PlanarSeries
   h5::write_attribute(sg.id(), "periodic_z", static_cast<long long>(s.periodic_z ? 1 : 0));
 }
 
+PlanarProfiles read_planar_profiles(hid_t loc, const std::string& group) {
+  PlanarProfiles p;
+  if (!h5::exists(loc, group + "/z")) throw IoError("no planar profiles at " + group);
+  h5::Handle g(H5Gopen2(loc, group.c_str(), H5P_DEFAULT), H5Gclose);
+  p.z = h5::read_array<double>(g.id(), "z");
+  for (const char* name : {"phi", "vx", "Txx", "Tyy", "Tzz", "sigma_xz", "sigma_zz", "sigma_xx", "P", "tau",
+                           "gamma_dot", "mu", "I", "Theta"}) {
+    Profile f;
+    f.name = name;
+    f.value = h5::read_array<double>(g.id(), name);
+    f.error = h5::read_array<double>(g.id(), std::string(name) + "_error");
+    p.fields.push_back(std::move(f));
+  }
+  p.cut = h5::read_array<std::uint8_t>(g.id(), "cut");
+  p.start = static_cast<std::size_t>(h5::read_integer_attribute(g.id(), "start_snapshot"));
+  p.start_indicator = h5::read_string_attribute(g.id(), "start_indicator");
+  p.steady_state_doubtful = H5Aexists(g.id(), "steady_state_doubtful") > 0 &&
+                            h5::read_integer_attribute(g.id(), "steady_state_doubtful") != 0;
+  p.snapshots_used = static_cast<std::size_t>(h5::read_integer_attribute(g.id(), "snapshots_used"));
+  p.blocks = static_cast<std::size_t>(h5::read_integer_attribute(g.id(), "jackknife_blocks"));
+  p.inefficiency = h5::read_double_attribute(g.id(), "statistical_inefficiency");
+  p.averaging_time = h5::read_double_attribute(g.id(), "averaging_time");
+  p.wall_bottom = h5::read_double_attribute(g.id(), "wall_bottom");
+  p.wall_top = h5::read_double_attribute(g.id(), "wall_top");
+  return p;
+}
+
 PlanarSeries read_planar_series(hid_t loc, const std::string& group) {
   PlanarSeries s;
   const std::string sg_path = group + "/series";

@@ -20,6 +20,9 @@ namespace gr::cg {
 void write_planar_group(hid_t loc, const std::string& group, const PlanarProfiles& profiles,
                         const PlanarSeries& series, bool with_series);
 
+// Reads the stored profiles back (as written, not re-derived).
+PlanarProfiles read_planar_profiles(hid_t loc, const std::string& group);
+
 // Stores only the snapshot series (checkpoints), under group/series.
 void write_planar_series(hid_t loc, const std::string& group, const PlanarSeries& series);
 

@@ -67,14 +67,14 @@ void add_planar_snapshot(PlanarSeries& s, const ParticleFrame& f) {
   // Pass 1: weights, velocity field, contact stress.
   for (std::size_t i = 0; i < f.n; ++i) {
     const double r = f.radius[i];
-    if (f.kind[i] == 1) {
-      wall_bottom = has_bottom ? std::max(wall_bottom, f.z[i] + r) : f.z[i] + r;
-      has_bottom = true;
-      continue;
-    }
-    if (f.kind[i] == 2) {
-      wall_top = has_top ? std::min(wall_top, f.z[i] - r) : f.z[i] - r;
-      has_top = true;
+    if (f.kind[i] != 0) {  // frozen wall particles: they locate the walls only
+      if (f.kind[i] == 1) {
+        wall_bottom = has_bottom ? std::max(wall_bottom, f.z[i] + r) : f.z[i] + r;
+        has_bottom = true;
+      } else if (f.kind[i] == 2) {
+        wall_top = has_top ? std::min(wall_top, f.z[i] - r) : f.z[i] - r;
+        has_top = true;
+      }
       continue;
     }
     const double* sig = f.contact_stress ? f.contact_stress + 9 * i : nullptr;

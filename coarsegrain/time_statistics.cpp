@@ -28,8 +28,15 @@ std::vector<double> autocorrelation(const std::vector<double>& series) {
   double mean = 0;
   for (double v : series) mean += v;
   mean /= static_cast<double>(n);
-  // Zero-pad to 2n so the circular correlation equals the linear one.
-  const std::size_t m = 2 * n;
+  // A series constant to round-off (its mean need not be exact in floating
+  // point) has no correlation structure: report rho = 0.
+  double max_dev = 0;
+  for (double v : series) max_dev = std::max(max_dev, std::fabs(v - mean));
+  if (max_dev <= 1e-13 * std::max(std::fabs(mean), 1e-300)) return rho;
+  // Zero-pad to at least 2n (a power of two: fast for every n) so the circular
+  // correlation equals the linear one.
+  std::size_t m = 1;
+  while (m < 2 * n) m *= 2;
   std::unique_ptr<double, FftwFree> buf(static_cast<double*>(fftw_malloc(sizeof(double) * m)));
   std::unique_ptr<fftw_complex, FftwFree> spec(
       static_cast<fftw_complex*>(fftw_malloc(sizeof(fftw_complex) * (m / 2 + 1))));
@@ -102,7 +109,8 @@ Equilibration detect_equilibration(const std::vector<double>& series, std::size_
     if (neff > best.effective_samples) best = Equilibration{t0, g, neff, false};
     last = t0;
   }
-  best.at_limit = best.start == last && last > 0;
+  // Within two candidates of the limit: the series has not settled.
+  best.at_limit = last > 0 && best.start + 2 * stride > last;
   return best;
 }
 

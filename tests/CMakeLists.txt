@@ -12,16 +12,21 @@ function(gr_test_binary name folder)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     GR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    GR_DEM_RUN="$<TARGET_FILE:dem-run>")
+    GR_DEM_RUN="$<TARGET_FILE:dem-run>"
+    GR_CG="$<TARGET_FILE:cg>")
   add_dependencies(${name} dem-run)
+  add_dependencies(${name} cg)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
 gr_test_binary(test_common common gr_common)
 gr_test_binary(test_dem dem gr_dem)
 gr_test_binary(test_dem_cli dem_cli gr_dem)
+gr_test_binary(test_coarsegrain coarsegrain gr_coarsegrain)
+gr_test_binary(test_coarsegrain_cli coarsegrain_cli gr_coarsegrain)
 find_package(nlohmann_json REQUIRED)
 gr_test_binary(test_regression regression gr_dem nlohmann_json::nlohmann_json)
+gr_test_binary(test_fit fit gr_fit)
 
 # The case files must be exactly what the generator makes from the paper's table.
 add_test(NAME cases_match_generator

@@ -43,7 +43,7 @@ void copy_provenance(const std::string& run_file, hid_t out) {
 
 // The inclined chute's (y, z) fields: written to group /lines of the output.
 int run_lines(const std::string& input, const std::string& output, std::size_t ny, std::size_t nz, bool in_situ,
-              const gr::cg::ProfileOptions& options) {
+              const gr::cg::ProfileOptions& options, bool with_series) {
   gr::cg::LineSeries series;
   if (in_situ) {
     gr::h5::File f(input, gr::h5::Mode::ReadOnly);
@@ -66,7 +66,7 @@ int run_lines(const std::string& input, const std::string& output, std::size_t n
     gr::h5::write_attribute(out.id(), "version", std::string(gr::kGitDescribe));
     gr::h5::write_attribute(out.id(), "source", input);
     copy_provenance(input, out.id());
-    gr::cg::write_line_group(out.id(), "lines", fields, series, true);
+    gr::cg::write_line_group(out.id(), "lines", fields, series, with_series);
   }
   gr::commit_partial(output);
   std::size_t kept = 0;
@@ -81,7 +81,7 @@ int run(int argc, char** argv) {
   std::string input, output, summary;
   double spacing = 0.25;
   long long start = -1;
-  bool in_situ = false, show_version = false;
+  bool in_situ = false, show_version = false, no_series = false;
   std::vector<std::size_t> lines;
   app.add_option("input", input, "PREFIX.run.h5 (its PREFIX.dump.h5 is read) or a dump file");
   app.add_option("-o,--output", output, "fields file to write (a CSV is written beside it)");
@@ -90,6 +90,7 @@ int run(int argc, char** argv) {
   app.add_option("--lines", lines, "two-dimensional fields on NY x NZ lines along x (inclined chute; paper: 50 60)")
       ->expected(2);
   app.add_flag("--in-situ", in_situ, "re-derive from the series dem-run stored in the run file instead of the dumps");
+  app.add_flag("--no-series", no_series, "leave the snapshot series out of the output (small files; --summary then cannot re-derive)");
   app.add_option("--summary", summary, "print a short table of a fields file, then exit");
   app.add_flag("--version", show_version, "print the version, then exit");
   try {
@@ -107,16 +108,15 @@ int run(int argc, char** argv) {
   if (!summary.empty()) {
     if (!fs::exists(summary)) throw gr::InputError(summary, 0, "--summary", "no such file");
     gr::h5::File f(summary, gr::h5::Mode::ReadOnly);
-    const gr::cg::PlanarSeries s = gr::cg::read_planar_series(f.id(), "planar");
-    gr::h5::Handle g(H5Gopen2(f.id(), "planar", H5P_DEFAULT), H5Gclose);
-    options.start = static_cast<std::size_t>(gr::h5::read_integer_attribute(g.id(), "start_snapshot"));
-    fmt::print("{}", gr::cg::planar_summary(gr::cg::planar_profiles(s, options)));
+    const std::string group = gr::h5::exists(f.id(), "planar/z") ? "planar" : "fields/planar";
+    if (!gr::h5::exists(f.id(), group + "/z")) throw gr::InputError(summary, 0, "--summary", "no planar profiles in this file");
+    fmt::print("{}", gr::cg::planar_summary(gr::cg::read_planar_profiles(f.id(), group)));
     return 0;
   }
   if (input.empty() || output.empty()) throw gr::InputError("cg", 0, "", "needs an input and -o fields.h5 (see --help)");
   if (!fs::exists(input)) throw gr::InputError(input, 0, "input", "no such file");
 
-  if (!lines.empty()) return run_lines(input, output, lines[0], lines[1], in_situ, options);
+  if (!lines.empty()) return run_lines(input, output, lines[0], lines[1], in_situ, options, !no_series);
   gr::cg::PlanarSeries series;
   if (in_situ) {
     gr::h5::File f(input, gr::h5::Mode::ReadOnly);
@@ -142,7 +142,7 @@ int run(int argc, char** argv) {
     gr::h5::write_attribute(out.id(), "units",
                             std::string("d = 1, rho_s = 1, P0 = 1; t0 = d sqrt(rho_s/P0); units per dataset"));
     copy_provenance(input, out.id());
-    gr::cg::write_planar_group(out.id(), "planar", profiles, series, true);
+    gr::cg::write_planar_group(out.id(), "planar", profiles, series, !no_series);
   }
   gr::commit_partial(output);
   const std::string csv = fs::path(output).replace_extension(".csv").string();
