@@ -58,6 +58,15 @@ void read_fields_file(const std::string& path, FieldsInput& into) {
   run.dimension = static_cast<int>(dim);
   run.mu_p = case_value(path, case_text, "contact", "mu_p");
 
+  // A dem-run run file is rewritten at every checkpoint: until the run has
+  // finished its fields are partial averages, so they are left out.
+  if (h5::exists(root, "run")) {
+    h5::Handle g(H5Gopen2(root, "run", H5P_DEFAULT), H5Gclose);
+    if (H5Aexists(g.id(), "finished") > 0 && h5::read_integer_attribute(g.id(), "finished") == 0) {
+      into.skipped.push_back(path + ": run not finished (partial fields of its last checkpoint)");
+      return;
+    }
+  }
   int groups = 0;
   const std::size_t id = into.runs.size();
   for (const std::string g : {"fields/planar", "planar", "fields/lines", "lines"}) {

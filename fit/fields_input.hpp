@@ -17,7 +17,8 @@ struct FieldsInput {
 };
 
 // Adds the file's points; throws InputError naming the file when it holds no
-// coarse-grained fields or no case information.
+// coarse-grained fields or no case information. An unfinished dem-run run
+// file is skipped (listed in `skipped`).
 void read_fields_file(const std::string& path, FieldsInput& into);
 
 // "3d-mup0.4" -> dimension 3, mu_p 0.4; throws InputError otherwise.

@@ -63,6 +63,7 @@ int run(int argc, char** argv) {
   write_text(csv, gr::fit::points_csv(rep));
   const auto& c = rep.collapse;
   fmt::print("family {}: {} runs, {} points\n", family, fam.runs.size(), fam.points.size());
+  for (const auto& s : fam.skipped) fmt::print("skipped: {}\n", s);
   fmt::print("p (min chi2/dof of f)   = {:.4f} +- {:.4f}\n", c.p_best_fit, c.p_best_fit_err);
   fmt::print("p (fit-free, B&S 2001)  = {:.4f} +- {:.4f}  quality {:.4g}\n", c.p_best_free, c.p_best_free_err,
              c.quality_mu_rescaled);
