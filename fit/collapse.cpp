@@ -31,11 +31,17 @@ double parabolic_minimum(const std::vector<double>& x, const std::vector<double>
   return x[k] + 0.5 * h * (y0 - y2) / denom;
 }
 
+// chi^2/dof of f(I) at p. `previous` (the best parameters at the neighbouring
+// p, if any) is tried as one more start, so that the profile follows one
+// branch of solutions instead of jumping between local minima.
 double chi2_at(const std::vector<RheologyPoint>& pts, double p, const CollapseOptions& o, std::string* failure,
-               FitResult* out = nullptr) {
+               FitResult* out = nullptr, std::vector<double>* previous = nullptr) {
   const FitData d = collapsed_data(pts, p, o.min_relative_error);
   try {
-    const MultiStartFit m = fit_curve_multistart(master_curve_model(), d, master_curve_starts());
+    std::vector<std::vector<double>> starts = master_curve_starts();
+    if (previous && !previous->empty()) starts.push_back(*previous);
+    const MultiStartFit m = fit_curve_multistart(master_curve_model(), d, starts);
+    if (previous) *previous = m.best.params;
     if (out) *out = m.best;
     return m.best.chi2_per_dof;
   } catch (const InputError& e) {
@@ -150,6 +156,7 @@ CollapseResult analyse_collapse(const std::vector<RheologyPoint>& pts, std::size
       I[i] = data[i].I;
       mu[i] = data[i].mu;
     }
+    std::vector<double> previous;
     for (double p : grid) {
       for (std::size_t i = 0; i < data.size(); ++i) {
         y[i] = data[i].mu * std::pow(data[i].theta, p);
@@ -158,7 +165,7 @@ CollapseResult analyse_collapse(const std::vector<RheologyPoint>& pts, std::size
       if (prof) prof->p.push_back(p);
       if (with_fit) {
         std::string failure;
-        const double c = chi2_at(data, p, o, &failure);
+        const double c = chi2_at(data, p, o, &failure, nullptr, &previous);
         if (c < 0 && prof) prof->failures.push_back("p = " + std::to_string(p) + ": " + failure);
         if (prof) prof->chi2_per_dof.push_back(c < 0 ? 1e300 : c);
       }
@@ -178,6 +185,11 @@ CollapseResult analyse_collapse(const std::vector<RheologyPoint>& pts, std::size
     }
   }
   r.p_best_fit = parabolic_minimum(grid, r.mu_rescaled.chi2_per_dof);
+  auto at_edge = [&](const std::vector<double>& y) {
+    const auto k = static_cast<std::size_t>(std::min_element(y.begin(), y.end()) - y.begin());
+    return k == 0 || k + 1 == y.size();
+  };
+  r.minimum_at_edge = at_edge(r.mu_rescaled.chi2_per_dof) || at_edge(r.mu_rescaled.fit_free);
   r.p_best_free = parabolic_minimum(grid, r.mu_rescaled.fit_free);
   r.q_best_free = parabolic_minimum(qgrid, r.i_rescaled.fit_free);
   r.quality_mu_rescaled = *std::min_element(r.mu_rescaled.fit_free.begin(), r.mu_rescaled.fit_free.end());

@@ -33,7 +33,9 @@ struct RunInfo {
 };
 
 struct CollapseOptions {
-  double p_min = 0.0, p_max = 0.4, p_step = 0.005;
+  // p is scanned past 0 so that a minimum at p = 0 (no Theta dependence) is
+  // located, not pinned to the edge of the scan.
+  double p_min = -0.1, p_max = 0.4, p_step = 0.005;
   double q_min = -1.0, q_max = 1.0;   // the rescaled-I alternative may need either sign
   std::size_t bootstrap = 200;        // resamples for the fit-free minimum
   std::size_t bootstrap_fits = 30;    // of which the first this many also refit f(I) at every p
@@ -56,6 +58,7 @@ struct CollapseResult {
   double q_best_free = 0, q_best_free_err = 0;    // the rejected alternative
   double quality_mu_rescaled = 0, quality_i_rescaled = 0;  // fit-free measure at the minima
   FitResult master_curve;             // f(I) at p_best_fit
+  bool minimum_at_edge = false;       // a minimum on the edge of the scan: p is not determined there
   std::size_t points = 0, runs = 0;
 };
 

@@ -99,6 +99,7 @@ std::string report_to_json(const RheologyFitReport& rep) {
       {"fit_free_measure", "Bhattacharjee & Seno, J. Phys. A 34, 6375 (2001): mean |ln y - ln E_r(I)| between runs"},
       {"uncertainty", "standard deviation of the minimising exponent over bootstrap resamples of whole runs"},
       {"quality_at_best_p", c.quality_mu_rescaled},
+      {"minimum_at_edge_of_scan", c.minimum_at_edge},
       {"rescaled_I_alternative", {{"q_best", c.q_best_free}, {"q_error", c.q_best_free_err}, {"quality_at_best_q", c.quality_i_rescaled}}},
       {"profile", {{"p", c.mu_rescaled.p}, {"chi2_per_dof", c.mu_rescaled.chi2_per_dof}, {"fit_free", c.mu_rescaled.fit_free}}},
       {"profile_rescaled_I", {{"q", c.i_rescaled.p}, {"fit_free", c.i_rescaled.fit_free}}},

@@ -13,9 +13,10 @@ function(gr_test_binary name folder)
   target_compile_definitions(${name} PRIVATE
     GR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GR_DEM_RUN="$<TARGET_FILE:dem-run>"
-    GR_CG="$<TARGET_FILE:cg>")
+    GR_CG="$<TARGET_FILE:cg>"
+    GR_FIT="$<TARGET_FILE:fit>")
   add_dependencies(${name} dem-run)
-  add_dependencies(${name} cg)
+  add_dependencies(${name} cg fit)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

@@ -74,7 +74,7 @@ def main():
 
     ax = axes[0, 1]
     scatter_by_geometry(ax, pts, I, pts["Theta"], yerr=pts["Theta_err"])
-    if law.get("mu_loc"):
+    if law.get("mu_loc") and p > 0:
         ax.plot(Igrid, (f_of(law, Igrid) / mu_loc_of(law, Igrid)) ** (1 / p), "k--", lw=1,
                 label=r"$\Theta_{loc}=(f/\mu_{loc})^{1/p}$")
         ax.legend(fontsize=7)

@@ -35,7 +35,9 @@ int run(int argc, char** argv) {
   app.add_option("-o,--output", output, "rheology JSON (a .points.csv is written beside it)");
   app.add_option("--p-max", o.p_max, "largest exponent scanned");
   app.add_option("--p-step", o.p_step, "exponent grid step")->check(CLI::PositiveNumber);
-  app.add_option("--bootstrap", o.bootstrap, "bootstrap resamples of whole runs");
+  app.add_option("--bootstrap", o.bootstrap, "bootstrap resamples of whole runs (fit-free minimum)");
+  app.add_option("--bootstrap-fits", o.bootstrap_fits, "of those, how many also refit f(I) at every p");
+  app.add_option("--seed", o.seed, "seed of the bootstrap resampling");
   app.add_flag("--version", show_version, "print the version, then exit");
   try {
     app.parse(argc, argv);
@@ -67,6 +69,7 @@ int run(int argc, char** argv) {
   fmt::print("p (min chi2/dof of f)   = {:.4f} +- {:.4f}\n", c.p_best_fit, c.p_best_fit_err);
   fmt::print("p (fit-free, B&S 2001)  = {:.4f} +- {:.4f}  quality {:.4g}\n", c.p_best_free, c.p_best_free_err,
              c.quality_mu_rescaled);
+  if (c.minimum_at_edge) fmt::print("WARNING: a collapse minimum lies on the edge of the scanned p range: p is not determined\n");
   fmt::print("rescaled I instead: q   = {:.4f} +- {:.4f}  quality {:.4g}\n", c.q_best_free, c.q_best_free_err,
              c.quality_i_rescaled);
   const auto& f = c.master_curve;

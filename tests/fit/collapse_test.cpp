@@ -110,12 +110,17 @@ TEST_F(CollapseSynthetic, UncollapsedDataDoNotCollapse) {
   const CollapseResult& r = *result_;
   ASSERT_EQ(r.points, kRuns * kPerRun);
   ASSERT_EQ(r.runs, kRuns);
-  ASSERT_EQ(r.mu_rescaled.p.front(), 0.0);
+  // The scan includes p = 0 (it starts below it).
+  std::size_t k0 = r.mu_rescaled.p.size();
+  for (std::size_t k = 0; k < r.mu_rescaled.p.size(); ++k)
+    if (std::fabs(r.mu_rescaled.p[k]) < 1e-12) k0 = k;
+  ASSERT_LT(k0, r.mu_rescaled.p.size());
+  EXPECT_FALSE(r.minimum_at_edge);
   // At p = 0 (mu against I) the runs differ by up to ln 2.2 = 0.77, far above
   // the 2% noise: the measure there is many times its minimum (12 seeds:
   // 14-17x for the fit-free measure, 120-170x for chi^2/dof).
-  EXPECT_GT(r.mu_rescaled.fit_free.front(), 5.0 * r.quality_mu_rescaled);
-  EXPECT_GT(r.mu_rescaled.chi2_per_dof.front(), 50.0 * r.master_curve.chi2_per_dof);
+  EXPECT_GT(r.mu_rescaled.fit_free[k0], 5.0 * r.quality_mu_rescaled);
+  EXPECT_GT(r.mu_rescaled.chi2_per_dof[k0], 50.0 * r.master_curve.chi2_per_dof);
   EXPECT_TRUE(r.mu_rescaled.failures.empty());
 }
 

@@ -1,0 +1,87 @@
+// Golden regression of the rheology fit (SPEC section 8; issue 4 item 7):
+// `fit` on the golden fields files must reproduce golden/fit/rheology.json.
+// The computation is deterministic (fixed bootstrap seed, fixed grid), so the
+// stated tolerance is a relative 1e-9 on every number: room for a different
+// libm or GSL build, none for a change of method.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/subprocess.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kGolden = fs::path(GR_SOURCE_DIR) / "golden" / "fit";
+constexpr double kRelTol = 1e-9;
+
+void expect_close(const nlohmann::json& a, const nlohmann::json& b, const std::string& where) {
+  if (a.is_number() && b.is_number()) {
+    const double x = a.get<double>(), y = b.get<double>();
+    EXPECT_LE(std::fabs(x - y), kRelTol * std::max({std::fabs(x), std::fabs(y), 1e-300})) << where << ": " << x << " vs " << y;
+  } else if (a.is_object() && b.is_object()) {
+    for (auto it = b.begin(); it != b.end(); ++it) {
+      ASSERT_TRUE(a.contains(it.key())) << where << "." << it.key();
+      expect_close(a.at(it.key()), it.value(), where + "." + it.key());
+    }
+  } else if (a.is_array() && b.is_array()) {
+    ASSERT_EQ(a.size(), b.size()) << where;
+    for (std::size_t k = 0; k < a.size(); ++k) expect_close(a[k], b[k], where + "[" + std::to_string(k) + "]");
+  } else {
+    EXPECT_EQ(a, b) << where;
+  }
+}
+
+TEST(FitGolden, RefitMatchesGoldenRheology) {
+  ASSERT_TRUE(fs::exists(kGolden / "rheology.json")) << "run golden/regenerate_fit.sh";
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(kGolden))
+    if (e.path().string().size() > 10 && e.path().string().rfind(".fields.h5") == e.path().string().size() - 10)
+      files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 2u);
+  gr::testing::ScratchDir dir("fitgolden");
+  std::vector<std::string> argv = {GR_FIT};
+  argv.insert(argv.end(), files.begin(), files.end());
+  for (const char* a : {"--family", "2d-mup0.4", "--p-step", "0.01", "--bootstrap", "20", "--bootstrap-fits", "3",
+                        "--seed", "7", "-o"})
+    argv.push_back(a);
+  argv.push_back((dir / "rheology.json").string());
+  const auto r = gr::testing::run_process(argv, kGolden);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto fresh = nlohmann::json::parse(std::ifstream(dir / "rheology.json"));
+  const auto golden = nlohmann::json::parse(std::ifstream(kGolden / "rheology.json"));
+  for (const char* key : {"rheology", "collapse", "f", "mu_loc", "phi_of_mu", "regime_slopes"})
+    expect_close(fresh.at(key), golden.at(key), key);
+  EXPECT_EQ(fresh.at("data").at("points"), golden.at("data").at("points"));
+}
+
+TEST(FitCli, OneRunIsNotACollapse) {
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(kGolden))
+    if (e.path().extension() == ".h5") files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  ASSERT_FALSE(files.empty());
+  gr::testing::ScratchDir dir("fitone");
+  const auto r = gr::testing::run_process(
+      {GR_FIT, files.front(), "--family", "2d-mup0.4", "-o", (dir / "x.json").string()}, kGolden);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("at least two runs"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "x.json"));
+}
+
+TEST(FitCli, WrongFamilyAndMissingFileAreBadInput) {
+  gr::testing::ScratchDir dir("fitbad");
+  auto r = gr::testing::run_process({GR_FIT, "nothing.h5", "--family", "2d-mup0.4"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("nothing.h5"), std::string::npos) << r.err;
+  r = gr::testing::run_process({GR_FIT, "x.h5", "--family", "4d-mup0.4"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("expected DIMd-mupMU"), std::string::npos) << r.err;
+}
+
+}  // namespace
