@@ -88,8 +88,10 @@ def main():
             label=r"$f(I)={:.3g}I^{{{:.3g}}}+{:.3g}I^{{{:.3g}}}$".format(fr["a"]["value"], fr["alpha"]["value"],
                                                                        fr["b"]["value"], fr["beta"]["value"]))
     c = rep["collapse"]
-    ax.set(xscale="log", yscale="log", xlabel="$I$", ylabel=r"$\mu\Theta^{p}$",
-           title=r"(c) collapse at $p = {:.3f} \pm {:.3f}$".format(c["p_best_chi2"]["value"], c["p_best_chi2"]["error"]))
+    title = r"(c) collapse at $p = {:.3f} \pm {:.3f}$".format(c["p_best_chi2"]["value"], c["p_best_chi2"]["error"])
+    if c.get("minimum_at_edge_of_scan"):
+        title += "\n(minimum on the scan edge: p not determined)"
+    ax.set(xscale="log", yscale="log", xlabel="$I$", ylabel=r"$\mu\Theta^{p}$", title=title)
     ax.legend(fontsize=7)
 
     ax = axes[1, 0]
