@@ -12,6 +12,7 @@
 #include "coarsegrain/planar_profiles.hpp"
 #include "common/atomic_file.hpp"
 #include "common/errors.hpp"
+#include "common/program_main.hpp"
 #include "common/hdf5_file.hpp"
 #include "common/version.hpp"
 
@@ -153,17 +154,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const gr::InputError& e) {
-    std::fprintf(stderr, "cg: error: %s\n", e.what());
-    return gr::kExitBadInput;
-  } catch (const gr::IoError& e) {
-    std::fprintf(stderr, "cg: I/O error: %s\n", e.what());
-    return gr::kExitIo;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "cg: error: %s\n", e.what());
-    return gr::kExitInternal;
-  }
-}
+int main(int argc, char** argv) { return gr::program_main("cg", run, argc, argv); }

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "common/errors.hpp"
+#include "common/program_main.hpp"
 #include "common/params.hpp"
 #include "common/version.hpp"
 #include "dem/case_config.hpp"
@@ -100,20 +101,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const gr::InputError& e) {
-    std::fprintf(stderr, "dem-run: error: %s\n", e.what());
-    return gr::kExitBadInput;
-  } catch (const gr::InstabilityError& e) {
-    std::fprintf(stderr, "\ndem-run: UNSTABLE: %s\n  (the last good checkpoint and run file are kept)\n", e.what());
-    return gr::kExitUnstable;
-  } catch (const gr::IoError& e) {
-    std::fprintf(stderr, "dem-run: I/O error: %s\n", e.what());
-    return gr::kExitIo;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "dem-run: internal error: %s\n", e.what());
-    return gr::kExitInternal;
-  }
-}
+int main(int argc, char** argv) { return gr::program_main("dem-run", run, argc, argv); }

@@ -10,6 +10,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/errors.hpp"
+#include "common/program_main.hpp"
 #include "common/version.hpp"
 #include "fit/rheology_fit.hpp"
 
@@ -83,17 +84,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const gr::InputError& e) {
-    std::fprintf(stderr, "fit: error: %s\n", e.what());
-    return gr::kExitBadInput;
-  } catch (const gr::IoError& e) {
-    std::fprintf(stderr, "fit: I/O error: %s\n", e.what());
-    return gr::kExitIo;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "fit: error: %s\n", e.what());
-    return gr::kExitInternal;
-  }
-}
+int main(int argc, char** argv) { return gr::program_main("fit", run, argc, argv); }

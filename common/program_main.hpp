@@ -1,0 +1,31 @@
+#pragma once
+// The one place where a program turns the project's typed errors into
+// messages on stderr and distinct exit codes (README.md, "Exit codes"):
+//   int main(int argc, char** argv) { return gr::program_main("cg", run, argc, argv); }
+#include <cstdio>
+#include <exception>
+
+#include "common/errors.hpp"
+
+namespace gr {
+
+template <class Run>
+int program_main(const char* program, Run&& run, int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s: error: %s\n", program, e.what());
+    return kExitBadInput;
+  } catch (const InstabilityError& e) {
+    std::fprintf(stderr, "\n%s: UNSTABLE: %s\n  (the last good checkpoint and run file are kept)\n", program, e.what());
+    return kExitUnstable;
+  } catch (const IoError& e) {
+    std::fprintf(stderr, "%s: I/O error: %s\n", program, e.what());
+    return kExitIo;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: internal error: %s\n", program, e.what());
+    return kExitInternal;
+  }
+}
+
+}  // namespace gr
