@@ -268,6 +268,34 @@ def paper_case(row, table_name):
     return render(header, sections)
 
 
+# Reduced stiffness: the smallest kappa on this ladder that is at least
+# 1e4 max(1, (V_wall / 8 sqrt(P0/rho_s))^2, P / 4 P0). At kappa = 1e4 the fast
+# and highly loaded rows overlapped by more than the 5% d limit (measured:
+# reduced S3-09, -10, -13, -14 with V_wall >= 15 sqrt(P0/rho_s), and S3-26 at
+# P_wall = 16, all stopped with exit code 3; S3-08 at V_wall = 7.7 ran).
+# Collision overlaps scale as v sqrt(m/kappa), hence the square.
+KAPPA_LADDER = [1e4, 3e4, 1e5, 3e5, 1e6]
+
+
+def reduced_kappa(row):
+    def number(key):
+        text = row.load.get(key)
+        if text is None:
+            return 0.0
+        return float(Fraction(text))
+    v0 = 8.8 if row.dimension == 3 else 4.8
+    g0 = 1.0 / 50 if row.dimension == 3 else 1.0 / 75
+    v_wall = abs(number("V_wall_over_V0")) * v0
+    pressure = number("P_wall_over_P0")
+    if row.geometry == "inclined_chute":
+        pressure = 0.6 * number("G_over_G0") * g0 * 20.0  # floor pressure of a 20 d deep layer
+    need = 1e4 * max(1.0, (v_wall / 8.0) ** 2, pressure / 4.0)
+    for k in KAPPA_LADDER:
+        if k >= need * (1 - 1e-12):
+            return k
+    return KAPPA_LADDER[-1]
+
+
 def reduced_case(row, table_name):
     kind = row.box_kind
     Lx0, Ly0 = PAPER_BOX[kind]
@@ -281,15 +309,19 @@ def reduced_case(row, table_name):
         ratio_text = "(%d*%d)/(%d*%d)" % (Lx, Ly, Lx0, Ly0)
         box_key, box, box0 = "Lx, Ly", "%d, %d" % (Lx, Ly), "%d, %d" % (Lx0, Ly0)
     n = round_half_up(row.n * ratio)
-    kappa0, kappa = float(PAPER_KAPPA), float(REDUCED_KAPPA)
+    kappa0, kappa = float(PAPER_KAPPA), reduced_kappa(row)
+    kappa_str = ("%g" % kappa).replace("e+0", "e").replace("e+", "e")
     delta_n = max(1, round_half_up(row.delta_n * math.sqrt(kappa / kappa0)))
     n_out = min(row.n_out, REDUCED_MAX_OUTPUTS)
     dt0, dt = time_step(row.dimension, kappa0), time_step(row.dimension, kappa)
     changes = [
-        ("kappa", REDUCED_KAPPA, PAPER_KAPPA,
+        ("kappa", kappa_str, PAPER_KAPPA,
          ["the usual rigid-limit shortcut: dt ~ kappa^-1/2 is %sx" % g4(dt / dt0),
           "larger (%s t0, paper %s t0). Its effect on the" % (g4(dt), g4(dt0)),
-          "rheology must be measured (SPEC sections 2, 9), not assumed."]),
+          "rheology must be measured (SPEC sections 2, 9), not assumed.",
+          "1e4 unless the wall speed or load needs stiffer particles",
+          "to keep overlaps under the 5% d limit (generate_cases.py,",
+          "reduced_kappa)."]),
         (box_key, box, box0,
          ["a smaller periodic box, to fit a 2-core machine."]
          + (["The flow is uniform in x (SPEC section 3)."] if kind == "inclined_chute" else [])),
@@ -297,7 +329,7 @@ def reduced_case(row, table_name):
          ["N times the area ratio %s, rounded:" % ratio_text,
           "the same height, so the same stress profile across the layer."]),
         ("delta_n", str(delta_n), str(row.delta_n),
-         ["max(1, round(Delta n sqrt(1e4/3.2e6))): the same",
+         ["max(1, round(Delta n sqrt(kappa/3.2e6))): the same",
           "simulated time per output, %s t0 (paper %s t0)." % (g4(delta_n * dt), g4(row.delta_n * dt0))]),
         ("n_out", str(n_out), str(row.n_out),
          ["min(N_out, %d): %s t0 of production" % (REDUCED_MAX_OUTPUTS, g4(n_out * delta_n * dt)),
@@ -321,7 +353,7 @@ def reduced_case(row, table_name):
         header.extend(" " * len(lead) + w for w in why[1:])
     header.append("Everything else is the paper's; keys not written take the defaults of "
                   "`dem-run --print-params`.")
-    sections = case_sections(row.dimension, row.geometry, n, Lx, Ly, REDUCED_KAPPA, row.mu_p, row.load,
+    sections = case_sections(row.dimension, row.geometry, n, Lx, Ly, kappa_str, row.mu_p, row.load,
                              delta_n, n_out, checkpoint_every=delta_n * REDUCED_CHECKPOINT_OUTPUTS)
     return render(header, sections)
 
