@@ -39,6 +39,7 @@ add_subdirectory(common)
 add_subdirectory(coarsegrain)
 add_subdirectory(dem)
 add_subdirectory(fit)
+add_subdirectory(continuum)
 
 if(GR_BUILD_TESTS)
   enable_testing()

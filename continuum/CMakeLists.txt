@@ -1,0 +1,10 @@
+# continuum: the finite-volume chute solver (depends on common and fit, for the
+# Rheology type). CHOLMOD from Debian's libsuitesparse-dev (no CMake config).
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+add_library(gr_continuum
+  spd_solver.cpp
+  cross_section_operator.cpp
+)
+target_include_directories(gr_continuum SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(gr_continuum PUBLIC gr_fit gr_common PRIVATE ${CHOLMOD_LIBRARY})

@@ -1,0 +1,74 @@
+#include "continuum/spd_solver.hpp"
+
+#include <cholmod.h>
+
+#include <cstring>
+#include <string>
+
+namespace gr::continuum {
+
+struct SpdSolver::Impl {
+  cholmod_common common;
+  cholmod_sparse* A = nullptr;
+  cholmod_factor* L = nullptr;
+  std::size_t n = 0;
+  Impl() {
+    cholmod_start(&common);
+    common.print = 0;
+    // LL^T, not LDL^T: a simplicial LDL^T factorises indefinite matrices
+    // without complaint, LL^T fails on the first non-positive pivot.
+    common.final_ll = 1;
+  }
+  ~Impl() {
+    if (L) cholmod_free_factor(&L, &common);
+    if (A) cholmod_free_sparse(&A, &common);
+    cholmod_finish(&common);
+  }
+  void check(const char* what) const {
+    if (common.status < CHOLMOD_OK) throw std::runtime_error(std::string("CHOLMOD: ") + what + " failed");
+  }
+};
+
+SpdSolver::SpdSolver(const SparsePattern& p) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.n = p.n;
+  const std::size_t nnz = p.row_index.size();
+  m.A = cholmod_allocate_sparse(p.n, p.n, nnz, 1, 1, -1 /* lower triangle stored */, CHOLMOD_REAL, &m.common);
+  m.check("allocate");
+  std::memcpy(m.A->p, p.col_start.data(), sizeof(int) * (p.n + 1));
+  std::memcpy(m.A->i, p.row_index.data(), sizeof(int) * nnz);
+  std::memset(m.A->x, 0, sizeof(double) * nnz);
+  // The pattern is analysed once; only numeric factorisations follow.
+  m.L = cholmod_analyze(m.A, &m.common);
+  m.check("analyze");
+}
+
+SpdSolver::~SpdSolver() = default;
+
+void SpdSolver::factorize(const std::vector<double>& values) {
+  Impl& m = *impl_;
+  std::memcpy(m.A->x, values.data(), sizeof(double) * values.size());
+  cholmod_factorize(m.A, m.L, &m.common);
+  // CHOLMOD reports a failed pivot as a warning (status NOT_POSDEF) and marks
+  // the factor as incomplete (minor < n): either means "not positive definite".
+  if (m.common.status == CHOLMOD_NOT_POSDEF || m.L->minor < m.L->n)
+    throw NotPositiveDefinite("CHOLMOD: the linearised system is not positive definite");
+  m.check("factorize");
+  ++numeric_;
+}
+
+std::vector<double> SpdSolver::solve(const std::vector<double>& rhs) const {
+  Impl& m = *impl_;
+  cholmod_dense* b = cholmod_allocate_dense(m.n, 1, m.n, CHOLMOD_REAL, &m.common);
+  std::memcpy(b->x, rhs.data(), sizeof(double) * m.n);
+  cholmod_dense* x = cholmod_solve(CHOLMOD_A, m.L, b, &m.common);
+  std::vector<double> out(m.n);
+  if (x) std::memcpy(out.data(), x->x, sizeof(double) * m.n);
+  cholmod_free_dense(&b, &m.common);
+  const bool ok = x != nullptr && m.common.status >= CHOLMOD_OK;
+  if (x) cholmod_free_dense(&x, &m.common);
+  if (!ok) throw std::runtime_error("CHOLMOD: solve failed");
+  return out;
+}
+
+}  // namespace gr::continuum
