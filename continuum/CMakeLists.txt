@@ -5,6 +5,7 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 add_library(gr_continuum
   spd_solver.cpp
   cross_section_operator.cpp
+  chute_flow.cpp
 )
 target_include_directories(gr_continuum SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(gr_continuum PUBLIC gr_fit gr_common PRIVATE ${CHOLMOD_LIBRARY})
