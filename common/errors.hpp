@@ -13,6 +13,19 @@ enum ExitCode : int {
   kExitBadInput = 2,   // the case file, an option or an input file is wrong
   kExitUnstable = 3,   // the simulation went unstable (NaN, excessive overlap)
   kExitIo = 4,         // a file could not be read or written
+  kExitNoSteadyState = 5,  // the continuum problem has no steady solution
+  kExitNotConverged = 6,   // an iterative solver did not converge
+};
+
+// A continuum problem without a steady state (e.g. a slope above the law's
+// largest friction), or a solver that did not converge.
+class NoSteadyState : public std::runtime_error {
+ public:
+  explicit NoSteadyState(const std::string& message) : std::runtime_error(message) {}
+};
+class NotConverged : public std::runtime_error {
+ public:
+  explicit NotConverged(const std::string& message) : std::runtime_error(message) {}
 };
 
 // Bad input: message is already "FILE:LINE: key: what is wrong".

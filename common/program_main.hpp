@@ -19,6 +19,12 @@ int program_main(const char* program, Run&& run, int argc, char** argv) {
   } catch (const InstabilityError& e) {
     std::fprintf(stderr, "\n%s: UNSTABLE: %s\n  (the last good checkpoint and run file are kept)\n", program, e.what());
     return kExitUnstable;
+  } catch (const NoSteadyState& e) {
+    std::fprintf(stderr, "%s: no steady state: %s\n", program, e.what());
+    return kExitNoSteadyState;
+  } catch (const NotConverged& e) {
+    std::fprintf(stderr, "%s: not converged: %s\n", program, e.what());
+    return kExitNotConverged;
   } catch (const IoError& e) {
     std::fprintf(stderr, "%s: I/O error: %s\n", program, e.what());
     return kExitIo;

@@ -14,9 +14,10 @@ function(gr_test_binary name folder)
     GR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GR_DEM_RUN="$<TARGET_FILE:dem-run>"
     GR_CG="$<TARGET_FILE:cg>"
-    GR_FIT="$<TARGET_FILE:fit>")
+    GR_FIT="$<TARGET_FILE:fit>"
+    GR_FV_CHUTE="$<TARGET_FILE:fv-chute>")
   add_dependencies(${name} dem-run)
-  add_dependencies(${name} cg fit)
+  add_dependencies(${name} cg fit fv-chute)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
