@@ -1,7 +1,6 @@
 // cg: offline coarse-graining of a dem-run's particle dumps into fields.h5
 // (+ CSV), or a readable summary of a fields file. A thin shell over the
 // coarsegrain library; the same code computes dem-run's in-situ fields.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
 #include <cstdio>
@@ -11,6 +10,7 @@
 #include "coarsegrain/fields_file.hpp"
 #include "coarsegrain/planar_profiles.hpp"
 #include "common/atomic_file.hpp"
+#include "common/command_line.hpp"
 #include "common/errors.hpp"
 #include "common/program_main.hpp"
 #include "common/hdf5_file.hpp"
@@ -82,7 +82,7 @@ int run(int argc, char** argv) {
   std::string input, output, summary;
   double spacing = 0.25;
   long long start = -1;
-  bool in_situ = false, show_version = false, no_series = false;
+  bool in_situ = false, no_series = false;
   std::vector<std::size_t> lines;
   app.add_option("input", input, "PREFIX.run.h5 (its PREFIX.dump.h5 is read) or a dump file");
   app.add_option("-o,--output", output, "fields file to write (a CSV is written beside it)");
@@ -93,17 +93,7 @@ int run(int argc, char** argv) {
   app.add_flag("--in-situ", in_situ, "re-derive from the series dem-run stored in the run file instead of the dumps");
   app.add_flag("--no-series", no_series, "leave the snapshot series out of the output (small files; --summary then cannot re-derive)");
   app.add_option("--summary", summary, "print a short table of a fields file, then exit");
-  app.add_flag("--version", show_version, "print the version, then exit");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : gr::kExitBadInput;
-  }
-  if (show_version) {
-    fmt::print("cg {} ({})\n", gr::kVersion, gr::kGitDescribe);
-    return 0;
-  }
+  if (const auto code = gr::parse_command_line(app, "cg", argc, argv)) return *code;
   gr::cg::ProfileOptions options;
   if (start >= 0) options.start = static_cast<std::size_t>(start);
   if (!summary.empty()) {

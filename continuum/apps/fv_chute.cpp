@@ -1,12 +1,12 @@
 // fv-chute: steady inclined-chute flow on the cross-section under a chosen
 // rheology (SPEC section 6). A thin shell over continuum/: parse, check that a
 // steady state can exist, solve (Picard on CHOLMOD), write chute.h5.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
 #include <cmath>
 
 #include "common/atomic_file.hpp"
+#include "common/command_line.hpp"
 #include "common/errors.hpp"
 #include "common/hdf5_file.hpp"
 #include "common/program_main.hpp"
@@ -23,7 +23,6 @@ int run(int argc, char** argv) {
   double W = 20, H = 20, theta_constant = 0, eta = 1, K = 1, n = 0.5;
   gr::continuum::PicardOptions o;
   o.max_iterations = 5000;  // Picard is slow where mu_loc creeps (paper grid, tan 0.5: ~2000)
-  bool show_version = false;
   app.add_option("--mu-model", model, "local | theta | newtonian | power-law")
       ->check(CLI::IsMember({"local", "theta", "newtonian", "power-law"}));
   app.add_option("--rheology", rheology_file, "rheology.json from `fit` (default: --builtin)");
@@ -43,17 +42,7 @@ int run(int argc, char** argv) {
   app.add_option("--tolerance", o.tolerance, "relative velocity change that ends the iteration")->check(CLI::PositiveNumber);
   app.add_option("--max-iterations", o.max_iterations, "Picard iterations at most");
   app.add_option("-o,--output", output, "output HDF5 file");
-  app.add_flag("--version", show_version, "print the version, then exit");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : gr::kExitBadInput;
-  }
-  if (show_version) {
-    fmt::print("fv-chute {} ({})\n", gr::kVersion, gr::kGitDescribe);
-    return 0;
-  }
+  if (const auto code = gr::parse_command_line(app, "fv-chute", argc, argv)) return *code;
   pr.grid = gr::continuum::ChuteGrid(ny, nz, W, H);
   const gr::fit::Rheology rheology =
       rheology_file.empty() ? gr::fit::builtin_rheology(builtin) : gr::fit::load_rheology_json(rheology_file);

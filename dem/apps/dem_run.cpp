@@ -1,7 +1,6 @@
 // dem-run: runs one DEM case. A thin shell over the dem library: parse the
 // command line, load and validate the case, run, print the fingerprint, and
 // turn typed errors into distinct exit codes (README.md, "Exit codes").
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 #include <omp.h>
 #include <unistd.h>
@@ -9,10 +8,10 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "common/command_line.hpp"
 #include "common/errors.hpp"
 #include "common/program_main.hpp"
 #include "common/params.hpp"
-#include "common/version.hpp"
 #include "dem/case_config.hpp"
 #include "dem/run_driver.hpp"
 #include "insitu_planar.hpp"
@@ -26,7 +25,7 @@ int run(int argc, char** argv) {
   std::uint64_t seed = 1;
   std::vector<std::string> overrides;
   int threads = 0;
-  bool restart = false, quiet = false, print_params = false, show_version = false;
+  bool restart = false, quiet = false, print_params = false;
   std::string output;
   double log_interval = 10;
   app.add_option("case", case_path, "case file (INI); every key is listed by --print-params");
@@ -45,17 +44,7 @@ int run(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "no progress line");
   app.add_option("--log-interval", log_interval, "seconds between progress lines when stderr is not a terminal");
   app.add_flag("--print-params", print_params, "print a case file documenting every key, then exit");
-  app.add_flag("--version", show_version, "print the version, then exit");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : gr::kExitBadInput;
-  }
-  if (show_version) {
-    fmt::print("dem-run {} ({})\n", gr::kVersion, gr::kGitDescribe);
-    return 0;
-  }
+  if (const auto code = gr::parse_command_line(app, "dem-run", argc, argv)) return *code;
   if (print_params) {
     gr::ParamSet p(gr::dem::dem_param_specs());
     fmt::print("# dem-run case file: every key, with its default, range, unit and meaning.\n{}",

@@ -1,7 +1,6 @@
 // fit: from coarse-grained fields of many runs, the rheology of one family:
 // p, f(I), mu_loc(I), phi(mu), with errors, into rheology.json (+ a points CSV
 // for the figures, workflow/plot_rheology.py). A thin shell over fit/.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
 #include <cstdio>
@@ -9,9 +8,9 @@
 #include <fstream>
 
 #include "common/atomic_file.hpp"
+#include "common/command_line.hpp"
 #include "common/errors.hpp"
 #include "common/program_main.hpp"
-#include "common/version.hpp"
 #include "fit/rheology_fit.hpp"
 
 namespace {
@@ -30,7 +29,6 @@ int run(int argc, char** argv) {
   std::vector<std::string> inputs;
   std::string family, output = "rheology.json";
   gr::fit::CollapseOptions o;
-  bool show_version = false;
   app.add_option("fields", inputs, "run files of dem-run or fields files of cg");
   app.add_option("--family", family, "which runs: DIMd-mupMU, e.g. 3d-mup0.4");
   app.add_option("-o,--output", output, "rheology JSON (a .points.csv is written beside it)");
@@ -39,17 +37,7 @@ int run(int argc, char** argv) {
   app.add_option("--bootstrap", o.bootstrap, "bootstrap resamples of whole runs (fit-free minimum)");
   app.add_option("--bootstrap-fits", o.bootstrap_fits, "of those, how many also refit f(I) at every p");
   app.add_option("--seed", o.seed, "seed of the bootstrap resampling");
-  app.add_flag("--version", show_version, "print the version, then exit");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : gr::kExitBadInput;
-  }
-  if (show_version) {
-    fmt::print("fit {} ({})\n", gr::kVersion, gr::kGitDescribe);
-    return 0;
-  }
+  if (const auto code = gr::parse_command_line(app, "fit", argc, argv)) return *code;
   if (inputs.empty() || family.empty()) throw gr::InputError("fit", 0, "", "needs fields files and --family (see --help)");
   int dim = 0;
   double mu_p = 0;
