@@ -62,6 +62,21 @@ void add_planar_snapshot(PlanarSeries& s, const ParticleFrame& f) {
   // In a periodic box a particle near z = 0 or Lz also cuts the planes of its
   // neighbouring image (moving with the Lees-Edwards image velocity).
   const int images = s.periodic_z ? 1 : 0;
+  // Visits every plane that free particle i (or its image) cuts, with the
+  // weight and the particle's x velocity as seen on that side.
+  auto for_planes = [&](std::size_t i, auto&& fn) {
+    const double r = f.radius[i];
+    for (int image = -images; image <= images; ++image) {
+      const double zi = f.z[i] + image * f.Lz;
+      const double vxi = f.vx[i] + image * f.le_velocity;
+      std::size_t k0, k1;
+      if (!plane_range(zi, r, &k0, &k1)) continue;
+      for (std::size_t k = k0; k <= k1; ++k) {
+        const double a = plane_weight(f.dimension, r, zi - s.grid.z(k));
+        if (a != 0.0) fn(&row[k * nc], a, vxi);
+      }
+    }
+  };
   double wall_bottom = s.grid.z(0), wall_top = s.grid.z(nk - 1);
   bool has_bottom = false, has_top = false;
   // Pass 1: weights, velocity field, contact stress.
@@ -78,15 +93,7 @@ void add_planar_snapshot(PlanarSeries& s, const ParticleFrame& f) {
       continue;
     }
     const double* sig = f.contact_stress ? f.contact_stress + 9 * i : nullptr;
-    for (int image = -images; image <= images; ++image) {
-    const double zi = f.z[i] + image * f.Lz;
-    const double vxi = f.vx[i] + image * f.le_velocity;
-    std::size_t k0, k1;
-    if (!plane_range(zi, r, &k0, &k1)) continue;
-    for (std::size_t k = k0; k <= k1; ++k) {
-      const double a = plane_weight(f.dimension, r, zi - s.grid.z(k));
-      if (a == 0.0) continue;
-      double* p = &row[k * nc];
+    for_planes(i, [&](double* p, double a, double vxi) {
       p[kWeight] += a;
       p[kVx] += a * vxi;
       p[kVy] += a * f.vy[i];
@@ -100,8 +107,7 @@ void add_planar_snapshot(PlanarSeries& s, const ParticleFrame& f) {
         p[kSyz] += a * sig[5];
         p[kSzz] += a * sig[8];
       }
-    }
-    }
+    });
   }
   for (std::size_t k = 0; k < nk; ++k) {
     double* p = &row[k * nc];
@@ -118,16 +124,7 @@ void add_planar_snapshot(PlanarSeries& s, const ParticleFrame& f) {
   // cancellation of <v v> - <v><v>).
   for (std::size_t i = 0; i < f.n; ++i) {
     if (f.kind[i] != 0) continue;
-    const double r = f.radius[i];
-    for (int image = -images; image <= images; ++image) {
-    const double zi = f.z[i] + image * f.Lz;
-    const double vxi = f.vx[i] + image * f.le_velocity;
-    std::size_t k0, k1;
-    if (!plane_range(zi, r, &k0, &k1)) continue;
-    for (std::size_t k = k0; k <= k1; ++k) {
-      const double a = plane_weight(f.dimension, r, zi - s.grid.z(k));
-      if (a == 0.0) continue;
-      double* p = &row[k * nc];
+    for_planes(i, [&](double* p, double a, double vxi) {
       const double dx = vxi - p[kVx], dy = f.vy[i] - p[kVy], dz = f.vz[i] - p[kVz];
       p[kTxx] += a * dx * dx;
       p[kTyy] += a * dy * dy;
@@ -135,8 +132,7 @@ void add_planar_snapshot(PlanarSeries& s, const ParticleFrame& f) {
       p[kTxy] += a * dx * dy;
       p[kTxz] += a * dx * dz;
       p[kTyz] += a * dy * dz;
-    }
-    }
+    });
   }
   for (std::size_t k = 0; k < nk; ++k) {
     double* p = &row[k * nc];
