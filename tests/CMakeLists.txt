@@ -15,9 +15,10 @@ function(gr_test_binary name folder)
     GR_DEM_RUN="$<TARGET_FILE:dem-run>"
     GR_CG="$<TARGET_FILE:cg>"
     GR_FIT="$<TARGET_FILE:fit>"
-    GR_FV_CHUTE="$<TARGET_FILE:fv-chute>")
+    GR_FV_CHUTE="$<TARGET_FILE:fv-chute>"
+    GR_FV_PLANAR="$<TARGET_FILE:fv-planar>")
   add_dependencies(${name} dem-run)
-  add_dependencies(${name} cg fit fv-chute)
+  add_dependencies(${name} cg fit fv-chute fv-planar)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

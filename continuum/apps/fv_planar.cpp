@@ -1,0 +1,257 @@
+// fv-planar: the algebraic prediction of a planar DEM flow (SPEC section 6,
+// last paragraph). Reads the coarse-grained planar profiles of a dem-run run
+// file (/fields/planar) or a cg fields file (/planar), turns P, sigma_xz and
+// Theta into I(z) under mu Theta^p = f(I) and under mu_loc(I), integrates the
+// shear rate into v(z) and compares with the DEM's <v_x>(z) over the uncut
+// planes. A thin shell over continuum/planar_predictor.
+#include <fmt/core.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "coarsegrain/fields_file.hpp"
+#include "coarsegrain/planar_profiles.hpp"
+#include "common/atomic_file.hpp"
+#include "common/command_line.hpp"
+#include "common/errors.hpp"
+#include "common/hdf5_file.hpp"
+#include "common/ini_file.hpp"
+#include "common/program_main.hpp"
+#include "common/version.hpp"
+#include "continuum/planar_predictor.hpp"
+
+namespace {
+
+namespace gc = gr::continuum;
+
+std::string string_attr(hid_t obj, std::initializer_list<const char*> names) {
+  for (const char* n : names)
+    if (H5Aexists(obj, n) > 0) return gr::h5::read_string_attribute(obj, n);
+  return "";
+}
+
+// The run's dimension and mu_p: from the root attributes and the stored case
+// text of a run file ("dimension", "case_text") or of a cg output ("run_...").
+void run_family(const std::string& path, hid_t root, int* dimension, double* mu_p) {
+  const std::string text = string_attr(root, {"case_text", "run_case_text"});
+  if (text.empty()) throw gr::InputError(path, 0, "", "no stored case text: not a dem-run run file or a cg fields file");
+  const gr::IniDocument doc = gr::parse_ini_text(text, path + " (stored case)");
+  auto value = [&](const std::string& section, const std::string& key) {
+    for (const auto& e : doc.entries)
+      if (e.section == section && e.key == key) {
+        char* end = nullptr;
+        const double v = std::strtod(e.value.c_str(), &end);
+        if (end == e.value.c_str() || *end != '\0' || !std::isfinite(v))
+          throw gr::InputError(path, 0, section + "." + key, "'" + e.value + "' in the stored case is not a number");
+        return v;
+      }
+    throw gr::InputError(path, 0, section + "." + key, "missing from the stored case text");
+  };
+  const double d = value("system", "dimension");
+  if (d != 2 && d != 3) throw gr::InputError(path, 0, "system.dimension", "must be 2 or 3");
+  *dimension = static_cast<int>(d);
+  *mu_p = value("contact", "mu_p");
+}
+
+void put(hid_t root, const std::string& name, const std::vector<double>& data, const std::string& unit,
+         const std::string& description) {
+  for (double x : data)
+    if (!std::isfinite(x)) throw std::logic_error("fv-planar: non-finite value in " + name);  // never written
+  gr::h5::write_array(root, name, data, {data.size()});
+  const gr::h5::Handle d = gr::h5::open_dataset(root, name);
+  gr::h5::write_attribute(d.id(), "unit", unit);
+  gr::h5::write_attribute(d.id(), "description", description);
+}
+
+void put_flags(hid_t root, const std::string& name, const std::vector<std::uint8_t>& data,
+               const std::string& description) {
+  gr::h5::write_array(root, name, data, {data.size()});
+  const gr::h5::Handle d = gr::h5::open_dataset(root, name);
+  gr::h5::write_attribute(d.id(), "description", description);
+}
+
+const char* kStatusDoc =
+    "per plane: 0 flowing, 1 no stress (P <= 0 or Theta <= 0: gamma_dot = 0), 2 below the law's range (no flow: "
+    "gamma_dot = 0), 3 above the law's range (no steady state at this stress: gamma_dot set to 0)";
+
+void write_law(hid_t root, const std::string& tag, const std::string& law, const gc::LawPrediction& p) {
+  put(root, "v_" + tag, p.v, "sqrt(P0/rho_s)", "predicted <v_x> under " + law + ", v = v_dem at the anchor plane");
+  put(root, "I_" + tag, p.I, "1", "inertial number from " + law + " (0 where the plane does not flow)");
+  put(root, "gamma_dot_" + tag, p.gamma_dot, "1/t0", "predicted dv_x/dz, signed like sigma_xz");
+  put_flags(root, "status_" + tag, p.status, kStatusDoc);
+  gr::h5::write_attribute(root, tag + "_relative_l2_error", p.relative_l2_error);
+  gr::h5::write_attribute(root, tag + "_planes_below_range", static_cast<long long>(p.below_range));
+  gr::h5::write_attribute(root, tag + "_planes_above_range", static_cast<long long>(p.above_range));
+  gr::h5::write_attribute(root, tag + "_planes_above_range_uncut", static_cast<long long>(p.above_range_uncut));
+}
+
+void write_csv(const std::string& path, const std::vector<double>& z, const gr::cg::PlanarProfiles& prof,
+               const gc::PlanarPrediction& pr) {
+  {
+    std::ofstream o(gr::partial_name(path));
+    if (!o) throw gr::IoError(path + ": cannot create " + gr::partial_name(path));
+    const bool loc = pr.local.available;
+    o << "z,v_dem,v_dem_error,v_theta" << (loc ? ",v_local" : "") << ",I_theta" << (loc ? ",I_local" : "")
+      << ",gamma_dot_theta" << (loc ? ",gamma_dot_local" : "") << ",status_theta" << (loc ? ",status_local" : "")
+      << ",cut\n";
+    const auto& v = prof.field("vx");
+    for (std::size_t k = 0; k < z.size(); ++k) {
+      o << fmt::format("{:.6g},{:.9g},{:.3g},{:.9g}", z[k], v.value[k], v.error[k], pr.theta.v[k]);
+      if (loc) o << fmt::format(",{:.9g}", pr.local.v[k]);
+      o << fmt::format(",{:.9g}", pr.theta.I[k]);
+      if (loc) o << fmt::format(",{:.9g}", pr.local.I[k]);
+      o << fmt::format(",{:.9g}", pr.theta.gamma_dot[k]);
+      if (loc) o << fmt::format(",{:.9g}", pr.local.gamma_dot[k]);
+      o << "," << static_cast<int>(pr.theta.status[k]);
+      if (loc) o << "," << static_cast<int>(pr.local.status[k]);
+      o << "," << static_cast<int>(prof.cut[k]) << "\n";
+    }
+    if (!o) throw gr::IoError(path + ": write failed");
+  }
+  gr::commit_partial(path);
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"fv-planar: predict a planar DEM flow's velocity profile from its coarse-grained stress and Theta "
+               "under mu Theta^p = f(I) and mu_loc(I)"};
+  std::string input, rheology_file, builtin, output = "planar.h5", csv;
+  double anchor_z = std::nan("");
+  app.add_option("FIELDS", input, "dem-run run file (/fields/planar) or cg fields file (/planar)")->required();
+  auto* rh = app.add_option("--rheology", rheology_file, "rheology.json from `fit`");
+  app.add_option("--builtin", builtin,
+                 "the paper's published fit: 3d-mup0.4, 3d-mup0.1, 2d-mup0.4, 2d-mup0.1 (default: the run's dimension "
+                 "and mu_p)")
+      ->excludes(rh);
+  app.add_option("--anchor-z", anchor_z,
+                 "z of the plane where v_pred = v_dem (nearest plane; default: the lowest uncut plane)");
+  app.add_option("-o,--output", output, "output HDF5 file");
+  app.add_option("--csv", csv, "also write a CSV, one row per plane");
+  if (const auto code = gr::parse_command_line(app, "fv-planar", argc, argv)) return *code;
+
+  gr::h5::File in(input, gr::h5::Mode::ReadOnly);  // IoError (exit 4) when missing or not HDF5
+  const hid_t root = in.id();
+  int dimension = 0;
+  double mu_p = 0;
+  run_family(input, root, &dimension, &mu_p);
+  std::string group;
+  for (const char* g : {"planar", "fields/planar"})
+    if (gr::h5::exists(root, std::string(g) + "/z")) {
+      group = g;
+      break;
+    }
+  if (group.empty())
+    throw gr::InputError(input, 0, "", "no planar profiles (groups planar, fields/planar): fv-planar needs a planar flow");
+  if (gr::h5::exists(root, "run")) {
+    const gr::h5::Handle g(H5Gopen2(root, "run", H5P_DEFAULT), H5Gclose);
+    if (H5Aexists(g.id(), "finished") > 0 && gr::h5::read_integer_attribute(g.id(), "finished") == 0)
+      fmt::print(stderr, "fv-planar: warning: {}: the run has not finished: its fields are partial averages\n", input);
+  }
+  const gr::cg::PlanarProfiles prof = gr::cg::read_planar_profiles(root, group);
+  const std::string source_version = string_attr(root, {"version"});
+  in.close();
+
+  if (builtin.empty() && rheology_file.empty()) builtin = fmt::format("{}d-mup{:g}", dimension, mu_p);
+  const gr::fit::Rheology rheology =
+      rheology_file.empty() ? gr::fit::builtin_rheology(builtin) : gr::fit::load_rheology_json(rheology_file);
+  if (rheology.dimension != dimension)
+    throw gr::InputError(rheology_file.empty() ? "--builtin" : rheology_file, 0, rheology.name,
+                         fmt::format("a {}D rheology for a {}D run", rheology.dimension, dimension));
+
+  gc::PlanarInput pin;
+  pin.dimension = dimension;
+  pin.z = prof.z;
+  pin.P = prof.field("P").value;
+  pin.sigma_xz = prof.field("sigma_xz").value;  // signed: its sign is that of d<v_x>/dz
+  pin.theta = prof.field("Theta").value;
+  pin.v_dem = prof.field("vx").value;
+  pin.cut = prof.cut;
+  const std::size_t n = pin.z.size();
+  for (const auto* v : {&pin.P, &pin.sigma_xz, &pin.theta, &pin.v_dem})
+    if (v->size() != n) throw gr::InputError(input, 0, group, "profiles of different lengths");
+  if (pin.cut.size() != n) throw gr::InputError(input, 0, group + "/cut", "length differs from z");
+  if (n < 2) throw gr::InputError(input, 0, group, "fewer than two planes");
+  for (std::size_t k = 1; k < n; ++k)
+    if (!(pin.z[k] > pin.z[k - 1])) throw gr::InputError(input, 0, group + "/z", "plane positions do not increase");
+  std::size_t uncut = 0;
+  for (auto c : pin.cut) uncut += c == 0 ? 1 : 0;
+  if (uncut == 0)
+    throw gr::InputError(input, 0, group + "/cut",
+                         "every plane is cut (too short a run, or no trusted plane): nothing to compare the prediction "
+                         "with");
+  gc::PlanarOptions opt;
+  if (!std::isnan(anchor_z)) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < n; ++k)
+      if (std::fabs(pin.z[k] - anchor_z) < std::fabs(pin.z[best] - anchor_z)) best = k;
+    opt.anchor = best;
+  }
+  const gc::PlanarPrediction pr = gc::predict_planar(pin, rheology, opt);
+
+  {
+    gr::h5::File f(gr::partial_name(output), gr::h5::Mode::Truncate);
+    const hid_t out = f.id();
+    gr::h5::write_attribute(out, "program", std::string("fv-planar"));
+    gr::h5::write_attribute(out, "version", std::string(gr::kGitDescribe));
+    gr::h5::write_attribute(out, "source", input);
+    gr::h5::write_attribute(out, "source_group", group);
+    gr::h5::write_attribute(out, "source_version", source_version);
+    gr::h5::write_attribute(out, "units", std::string("d = rho_s = P0 = 1"));
+    gr::h5::write_attribute(out, "dimension", static_cast<long long>(dimension));
+    gr::h5::write_attribute(out, "rheology", rheology.name);
+    gr::h5::write_attribute(out, "rheology_json", gr::fit::rheology_to_json(rheology));
+    gr::h5::write_attribute(out, "anchor_index", static_cast<long long>(pr.anchor));
+    gr::h5::write_attribute(out, "anchor_z", pin.z[pr.anchor]);
+    gr::h5::write_attribute(out, "anchor_rule", std::string(opt.anchor ? "--anchor-z (nearest plane)"
+                                                                        : "lowest uncut plane"));
+    gr::h5::write_attribute(out, "uncut_planes", static_cast<long long>(pr.uncut));
+    gr::h5::write_attribute(out, "error_definition",
+                            std::string("relative L2 error sqrt(sum (v - v_dem)^2 / sum v_dem^2) over the uncut "
+                                        "planes (cut == 0) only; every plane is predicted"));
+    put(out, "z", pin.z, "d", "plane position");
+    put(out, "v_dem", pin.v_dem, "sqrt(P0/rho_s)", "DEM <v_x>");
+    put(out, "v_dem_error", prof.field("vx").error, "sqrt(P0/rho_s)", "standard error of <v_x> (block jackknife)");
+    put(out, "P", pin.P, "P0", "DEM pressure -sigma_zz");
+    put(out, "sigma_xz", pin.sigma_xz, "P0", "DEM signed shear stress (tension positive)");
+    put(out, "Theta", pin.theta, "1", "DEM rho_s T_xx / P");
+    put(out, "I_dem", prof.field("I").value, "1", "DEM inertial number");
+    put(out, "gamma_dot_dem", prof.field("gamma_dot").value, "1/t0", "DEM |d<v_x>/dz|");
+    put_flags(out, "cut", pin.cut, "coarsegrain cut flags: 1 low total shear, 2 phi < 0.4, 4 within 3 d of a wall, "
+                                   "8 P <= 0; 0 = trusted plane");
+    write_law(out, "theta", "mu Theta^p = f(I)", pr.theta);
+    gr::h5::write_attribute(out, "local_law",
+                            pr.local.available ? std::string("available") : "unavailable: " + pr.local.unavailable_reason);
+    if (pr.local.available) write_law(out, "local", "mu = mu_loc(I)", pr.local);
+  }
+  gr::commit_partial(output);
+  if (!csv.empty()) write_csv(csv, pin.z, prof, pr);
+
+  fmt::print("fv-planar: {} ({}), {}D, rheology {}\n", input, group, dimension, rheology.name);
+  fmt::print("{} planes, {} uncut (errors over these only); anchor v = v_dem at z = {:.4g} ({})\n", n, pr.uncut,
+             pin.z[pr.anchor], opt.anchor ? "--anchor-z" : "lowest uncut plane");
+  fmt::print("{:<20} {:>22} {:>15} {:>20}\n", "law", "rel. L2 error (uncut)", "no-flow planes",
+             "above range (uncut)");
+  auto row = [&](const char* name, const gc::LawPrediction& p) {
+    if (!p.available) {
+      fmt::print("{:<20} {:>22}   ({})\n", name, "unavailable", p.unavailable_reason);
+      return;
+    }
+    fmt::print("{:<20} {:>22.4g} {:>15} {:>20}\n", name, p.relative_l2_error, p.below_range,
+               fmt::format("{} ({})", p.above_range, p.above_range_uncut));
+  };
+  row("mu Theta^p = f(I)", pr.theta);
+  row("mu_loc(I)", pr.local);
+  for (const auto* p : {&pr.theta, &pr.local})
+    if (p->available && p->above_range_uncut > 0)
+      fmt::print(stderr,
+                 "fv-planar: warning: {} uncut planes lie above the {} law's range (no steady state there); their "
+                 "shear rate was set to 0\n",
+                 p->above_range_uncut, p == &pr.theta ? "theta" : "local");
+  fmt::print("output: {}{}\n", output, csv.empty() ? "" : "\ncsv: " + csv);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return gr::program_main("fv-planar", run, argc, argv); }

@@ -1,0 +1,99 @@
+// fv-planar from the command line, on a golden fields file (golden/fit: a
+// reduced 2D shear-with-gravity run, cg output, group /planar): it writes the
+// prediction, all finite, with the two errors as attributes; a missing file is
+// an I/O error (4), a bad rheology or input without planar profiles bad input
+// (2), and nothing is written on failure.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "common/hdf5_file.hpp"
+#include "support/subprocess.hpp"
+
+namespace {
+
+using gr::testing::run_process;
+using gr::testing::ScratchDir;
+
+const std::string kGolden = std::string(GR_SOURCE_DIR) + "/golden/fit/S3-16-2d-mup0.4-shear_gravity.seed1.fields.h5";
+
+void expect_finite(hid_t f, const std::string& name, std::size_t n) {
+  const auto v = gr::h5::read_array<double>(f, name);
+  ASSERT_EQ(v.size(), n) << name;
+  for (double x : v) ASSERT_TRUE(std::isfinite(x)) << name;
+}
+
+TEST(FvPlanarCli, PredictsTheGoldenShearGravityProfile) {
+  ScratchDir dir("fvp");
+  const auto r = run_process({GR_FV_PLANAR, kGolden, "-o", "p.h5", "--csv", "p.csv"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("mu Theta^p = f(I)"), std::string::npos) << r.out;
+  ASSERT_TRUE(std::filesystem::exists(dir / "p.h5"));
+  ASSERT_TRUE(std::filesystem::exists(dir / "p.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "p.h5.part"));
+  gr::h5::File f((dir / "p.h5").string(), gr::h5::Mode::ReadOnly);
+  const auto z = gr::h5::read_array<double>(f.id(), "z");
+  ASSERT_GT(z.size(), 100u);
+  for (const char* name : {"v_dem", "v_dem_error", "v_theta", "I_theta", "gamma_dot_theta"})
+    expect_finite(f.id(), name, z.size());
+  EXPECT_EQ(gr::h5::read_array<std::uint8_t>(f.id(), "cut").size(), z.size());
+  EXPECT_EQ(gr::h5::read_string_attribute(f.id(), "rheology"), "kim-kamrin-2020/2d-mup0.4");  // the run's family
+  // The paper's 2D fits have no mu_loc: the local law is said to be absent.
+  EXPECT_NE(gr::h5::read_string_attribute(f.id(), "local_law").find("unavailable"), std::string::npos);
+  EXPECT_FALSE(gr::h5::exists(f.id(), "v_local"));
+  // Regression: measured on this golden file with the paper's 2D f(I)
+  // (0.1613; the flowing layer is predicted slightly too slow).
+  const double e = gr::h5::read_double_attribute(f.id(), "theta_relative_l2_error");
+  EXPECT_NEAR(e, 0.1613, 0.002);
+  EXPECT_EQ(gr::h5::read_integer_attribute(f.id(), "uncut_planes"), 78);
+}
+
+TEST(FvPlanarCli, BothLawsWithARheologyFileThatHasALocalLaw) {
+  ScratchDir dir("fvp");
+  // The paper's 2D f(I) with the mu_loc(I) that `fit` makes of the golden
+  // simple-shear runs (golden/fit/rheology.json; its p itself is not usable).
+  std::ofstream(dir / "r.json") << R"({"rheology": {"name": "test-2d", "dimension": 2, "mu_p": 0.4, "p": 0.125,
+    "f": {"a": 0.21, "alpha": 0.17, "b": 0.55, "beta": 0.75},
+    "mu_loc": {"mu_s": 0.24310160822784996, "c": 15.824793320068718, "beta": 0.9777052466903661,
+               "gamma": -3.931409098706653, "delta": 0.5378878877117127}}})";
+  const auto r = run_process({GR_FV_PLANAR, kGolden, "--rheology", "r.json", "-o", "p.h5"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  gr::h5::File f((dir / "p.h5").string(), gr::h5::Mode::ReadOnly);
+  const std::size_t n = gr::h5::read_array<double>(f.id(), "z").size();
+  for (const char* name : {"v_theta", "v_local", "I_local", "gamma_dot_local"}) expect_finite(f.id(), name, n);
+  const double e_local = gr::h5::read_double_attribute(f.id(), "local_relative_l2_error");
+  EXPECT_TRUE(std::isfinite(e_local));
+  EXPECT_GT(e_local, 0.0);
+  EXPECT_EQ(gr::h5::read_string_attribute(f.id(), "rheology"), "test-2d");
+}
+
+TEST(FvPlanarCli, MissingFileIsAnIoError) {
+  ScratchDir dir("fvp");
+  const auto r = run_process({GR_FV_PLANAR, "no-such-file.h5", "-o", "p.h5"}, dir.path());
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "p.h5"));
+}
+
+TEST(FvPlanarCli, BadRheologyOrInputIsBadInput) {
+  ScratchDir dir("fvp");
+  auto run = [&](const std::vector<std::string>& args) {
+    std::vector<std::string> argv = {GR_FV_PLANAR};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return run_process(argv, dir.path());
+  };
+  EXPECT_EQ(run({kGolden, "--builtin", "5d-magic", "-o", "p.h5"}).exit_code, 2);
+  // A 3D law for a 2D run.
+  const auto mismatch = run({kGolden, "--builtin", "3d-mup0.4", "-o", "p.h5"});
+  EXPECT_EQ(mismatch.exit_code, 2);
+  EXPECT_NE(mismatch.err.find("2D run"), std::string::npos) << mismatch.err;
+  // --rheology and --builtin exclude each other; no input at all.
+  EXPECT_EQ(run({kGolden, "--builtin", "2d-mup0.4", "--rheology", "r.json"}).exit_code, 2);
+  EXPECT_EQ(run({}).exit_code, 2);
+  // A run file with only the inclined chute's line fields.
+  EXPECT_EQ(run({std::string(GR_SOURCE_DIR) + "/golden/dem/inclined3d.run.h5", "-o", "p.h5"}).exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "p.h5"));
+}
+
+}  // namespace
