@@ -1,7 +1,13 @@
-# Google Benchmark programs: one per file, named after it.
+# Benchmark programs, one per file and named after it: bench_dem_* are Google
+# Benchmark programs over the DEM kernels; bench_chute_* time whole continuum
+# solves (seconds each, so a plain program that prints a table).
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE gr_dem benchmark::benchmark)
+  if(name MATCHES "^bench_chute")
+    target_link_libraries(${name} PRIVATE gr_continuum)
+  else()
+    target_link_libraries(${name} PRIVATE gr_dem benchmark::benchmark)
+  endif()
 endforeach()

@@ -366,6 +366,7 @@ QUICK_PREPARE = []
 
 def small_cases():
     inclined_n = round_half_up(Fraction(115619 * 10 * 20, 120 * 40))  # S5's N per floor area, on 10 x 20
+    compare_n = round_half_up(Fraction(115619 * 10 * 40, 120 * 40))  # the same, on 10 x 40
     return [
         ("shear2d-small.ini",
          "2D simple shear, 800 disks: the quickest end-to-end run (meant to take ~30 s on one core).",
@@ -397,6 +398,15 @@ def small_cases():
           "Ly = 20 instead of 40 halves the width of the two counter-driven halves."],
          dict(dimension=3, geometry="inclined_chute", n=inclined_n, Lx=10, Ly=20, mu_p="0.4",
               load={"G_over_G0": "64", "tan_theta": "0.5"}, delta_n=200, n_out=20)),
+        ("inclined3d-compare.ini",
+         "3D inclined chute (S5 row 1) on the paper's full 40 d width: the DEM side of fv-chute --compare.",
+         ["N = %d is S5's N per floor area on a 10 x 40 floor (the paper's Lx = 120 cut to 10; the"
+          % compare_n,
+          "flow is uniform in x). Ly = 40 keeps the two counter-driven halves 20 d wide, the continuum",
+          "solver's W. delta_n = 2236 keeps the paper's 2.369 t0 per output at kappa = 1e4;",
+          "300 outputs are 711 t0 (paper 8527 t0), enough for the flow to settle and be averaged."],
+         dict(dimension=3, geometry="inclined_chute", n=compare_n, Lx=10, Ly=40, mu_p="0.4",
+              load={"G_over_G0": "64", "tan_theta": "0.5"}, delta_n=2236, n_out=300)),
         ("lees-edwards3d-small.ini",
          "3D wall-free homogeneous shear (Lees-Edwards), 1000 spheres: mu_loc(I) without walls.",
          ["Fixed volume at packing_fraction 0.56, below the jamming fraction of mu_p = 0.4 spheres",

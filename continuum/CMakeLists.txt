@@ -5,7 +5,10 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 add_library(gr_continuum
   spd_solver.cpp
   cross_section_operator.cpp
+  viscosity_laws.cpp
+  chute_energy.cpp
   chute_flow.cpp
+  dem_section.cpp
   planar_predictor.cpp
 )
 target_include_directories(gr_continuum SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})

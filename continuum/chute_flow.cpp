@@ -1,9 +1,11 @@
 #include "continuum/chute_flow.hpp"
 
+#include <chrono>
 #include <cmath>
-#include <numbers>
+#include <limits>
 #include <stdexcept>
 
+#include "continuum/chute_energy.hpp"
 #include "continuum/cross_section_operator.hpp"
 #include "continuum/spd_solver.hpp"
 
@@ -16,14 +18,80 @@ double norm(const std::vector<double>& a) {
   return std::sqrt(s);
 }
 
-// Inertial number from shear rate and pressure (d = rho_s = 1): 3D
-// gamma_dot / sqrt(P), 2D gamma_dot sqrt(m/P), m = pi/4.
-double inertial(double gd, double P, int dimension) {
-  if (!(P > 0)) return 1e300;
-  return dimension == 3 ? gd / std::sqrt(P) : gd * std::sqrt(std::numbers::pi / 4.0 / P);
+double dot(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  return s;
+}
+
+std::vector<double> axpy(const std::vector<double>& u, double alpha, const std::vector<double>& d) {
+  std::vector<double> w(u.size());
+  for (std::size_t i = 0; i < u.size(); ++i) w[i] = u[i] + alpha * d[i];
+  return w;
+}
+
+struct LineSearchResult {
+  double alpha;
+  std::size_t evaluations;
+};
+
+// Minimises the convex phi(alpha) = E(u + alpha d) through its derivative
+// phi'(alpha) = grad E(u + alpha d).d, which increases with alpha. A step is
+// accepted when c phi'(0) <= phi'(alpha) <= 0: still on the descending side,
+// so the energy has fallen (phi decreases on [0, alpha]), and close enough to
+// the minimum (a strong-Wolfe-like curvature test). The full step is tried
+// first, then the zero of phi' is bracketed (by doubling) and closed in by
+// regula falsi (Illinois variant). Accepting points just past the minimum
+// would be cheaper but can raise the energy where tau is steep (the
+// regularised yield), which was measured.
+LineSearchResult line_minimise(const ChuteEnergy& energy, const std::vector<double>& u, const std::vector<double>& d,
+                               double slope0) {
+  constexpr double c = 0.25;
+  constexpr std::size_t max_evaluations = 60;
+  auto slope = [&](double alpha) { return dot(energy.gradient(axpy(u, alpha, d)), d); };
+  auto accept = [&](double s) { return s <= 0 && s >= c * slope0; };
+  std::size_t n = 0;
+  double lo = 0, s_lo = slope0, hi = 1, s_hi = slope(hi);
+  ++n;
+  if (accept(s_hi)) return {1.0, n};
+  while (s_hi < 0 && n < max_evaluations) {  // still descending: expand
+    lo = hi;
+    s_lo = s_hi;
+    hi *= 2;
+    s_hi = slope(hi);
+    ++n;
+    if (accept(s_hi)) return {hi, n};
+  }
+  int side = 0;
+  while (n < max_evaluations) {
+    const double a = (lo * s_hi - hi * s_lo) / (s_hi - s_lo);
+    const double s = slope(a);
+    ++n;
+    if (accept(s)) return {a, n};
+    if (s < 0) {
+      lo = a;
+      s_lo = s;
+      if (side == -1) s_hi *= 0.5;
+      side = -1;
+    } else {
+      hi = a;
+      s_hi = s;
+      if (side == 1) s_lo *= 0.5;
+      side = 1;
+    }
+  }
+  return {lo, n};  // the best point known on the descending side
 }
 
 }  // namespace
+
+Method parse_method(const std::string& name) {
+  if (name == "picard") return Method::Picard;
+  if (name == "newton") return Method::Newton;
+  throw std::invalid_argument("unknown method '" + name + "' (picard | newton)");
+}
+
+const char* method_name(Method m) { return m == Method::Picard ? "picard" : "newton"; }
 
 std::vector<double> cell_pressure(const ChuteProblem& pr) {
   const ChuteGrid& g = pr.grid;
@@ -35,86 +103,90 @@ std::vector<double> cell_pressure(const ChuteProblem& pr) {
   return P;
 }
 
-ChuteSolution solve_chute_picard(const ChuteProblem& pr, const ViscosityLaw& law, const PicardOptions& o) {
-  const ChuteGrid& g = pr.grid;
-  CrossSectionOperator op(g);
-  SpdSolver solver(op.pattern());
+double body_force(const ChuteProblem& pr) {
   const double cos_t = 1.0 / std::sqrt(1.0 + pr.tan_theta * pr.tan_theta);
-  const double f = pr.phi * pr.G * pr.tan_theta * cos_t;  // rho_s phi G sin(theta)
-  const std::vector<double> b = op.rhs(f);
+  return pr.phi * pr.G * pr.tan_theta * cos_t;
+}
+
+ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const SolverOptions& o) {
+  const ChuteGrid& g = pr.grid;
+  const ChuteEnergy energy(g, law, cell_pressure(pr), body_force(pr), o.gamma_dot_floor);
+  const std::vector<double>& b = energy.load();
+  const double b_norm = norm(b);
+  const std::size_t max_iterations = o.max_iterations ? o.max_iterations : (o.method == Method::Newton ? 200 : 5000);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   ChuteSolution s;
   s.pressure = cell_pressure(pr);
-  // Start from the Newtonian flow of unit viscosity.
-  std::vector<double> eta(g.cells(), 1.0);
-  solver.factorize(op.matrix(eta));
-  std::vector<double> u = solver.solve(b);
-  std::vector<double> gy, gz;
-  for (std::size_t it = 1; it <= o.max_iterations; ++it) {
-    cell_gradient(g, op.to_nodes(u), gy, gz);
-    s.gamma_dot.resize(g.cells());
-    for (std::size_t c = 0; c < g.cells(); ++c) {
-      s.gamma_dot[c] = std::sqrt(gy[c] * gy[c] + gz[c] * gz[c]);
-      eta[c] = law(c, s.pressure[c], std::max(s.gamma_dot[c], o.gamma_dot_floor));
-      if (!(eta[c] > 0) || !std::isfinite(eta[c])) throw std::runtime_error("non-positive or non-finite viscosity");
-    }
-    const std::vector<double> values = op.matrix(eta);
-    // Residual of the current iterate under the frozen viscosity.
-    {
-      std::vector<double> Au(u.size(), 0.0);
-      const auto& p = op.pattern();
-      for (std::size_t col = 0; col < p.n; ++col) {
-        for (int e = p.col_start[col]; e < p.col_start[col + 1]; ++e) {
-          const auto r = static_cast<std::size_t>(p.row_index[e]);
-          Au[r] += values[static_cast<std::size_t>(e)] * u[col];
-          if (r != col) Au[col] += values[static_cast<std::size_t>(e)] * u[r];
-        }
-      }
-      for (std::size_t i = 0; i < Au.size(); ++i) Au[i] -= b[i];
-      s.history.push_back({it, 0.0, norm(Au) / norm(b)});
-    }
-    solver.factorize(values);
-    const std::vector<double> u_new = solver.solve(b);
-    std::vector<double> du(u.size());
-    for (std::size_t i = 0; i < u.size(); ++i) du[i] = u_new[i] - u[i];
-    const double change = norm(du) / std::max(norm(u_new), 1e-300);
-    s.history.back().change = change;
-    for (std::size_t i = 0; i < u.size(); ++i) u[i] += o.relaxation * du[i];
-    if (change < o.tolerance) {
-      s.converged = true;
-      break;
-    }
+  const auto started = std::chrono::steady_clock::now();
+  auto out_of_time = [&] {
+    return o.time_limit_seconds > 0 &&
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > o.time_limit_seconds;
+  };
+
+  // Start from the Newtonian flow of unit viscosity, scaled to the minimum of
+  // the energy along it (a good start whatever the law's viscosity scale).
+  CrossSectionOperator op(g);
+  SpdSolver picard_solver(op.pattern());
+  picard_solver.factorize(op.matrix(std::vector<double>(g.cells(), 1.0)));
+  std::vector<double> u = picard_solver.solve(b);
+  {
+    const std::vector<double> zero(u.size(), 0.0);
+    const LineSearchResult start = line_minimise(energy, zero, u, -dot(b, u));
+    for (double& x : u) x *= start.alpha;
   }
+
+  if (o.method == Method::Picard) {
+    for (std::size_t it = 1; it <= max_iterations; ++it) {
+      std::vector<double> eta;
+      const std::vector<double> grad = energy.gradient(u, &eta);
+      picard_solver.factorize(op.matrix(eta));
+      const std::vector<double> u_new = picard_solver.solve(b);
+      std::vector<double> du(u.size());
+      for (std::size_t i = 0; i < u.size(); ++i) du[i] = u_new[i] - u[i];
+      const double change = norm(du) / std::max(norm(u_new), 1e-300);
+      for (std::size_t i = 0; i < u.size(); ++i) u[i] += o.relaxation * du[i];
+      s.history.push_back({it, norm(grad) / b_norm, change, o.record_energy ? energy.energy(u) : nan, o.relaxation, 0});
+      if (change < o.tolerance) {
+        s.converged = true;
+        break;
+      }
+      if (out_of_time()) break;
+    }
+    s.factorizations = picard_solver.numeric_factorizations();
+  } else {
+    SpdSolver newton_solver(energy.hessian_pattern());
+    for (std::size_t it = 1; it <= max_iterations; ++it) {
+      const std::vector<double> grad = energy.gradient(u);
+      newton_solver.factorize(energy.hessian(u));
+      std::vector<double> d = newton_solver.solve(grad);
+      for (double& x : d) x = -x;
+      const double slope0 = dot(grad, d);
+      if (!(slope0 < 0)) {  // the gradient vanished to round-off: nothing left to do
+        s.history.push_back({it, norm(grad) / b_norm, 0.0, o.record_energy ? energy.energy(u) : nan, 0.0, 0});
+        s.converged = true;
+        break;
+      }
+      const LineSearchResult ls = line_minimise(energy, u, d, slope0);
+      u = axpy(u, ls.alpha, d);
+      const double change = std::abs(ls.alpha) * norm(d) / std::max(norm(u), 1e-300);
+      s.history.push_back({it, norm(grad) / b_norm, change, o.record_energy ? energy.energy(u) : nan, ls.alpha,
+                           ls.evaluations});
+      if (change < o.tolerance) {
+        s.converged = true;
+        break;
+      }
+      if (out_of_time()) break;
+    }
+    s.factorizations = newton_solver.numeric_factorizations();
+  }
+
   s.v = op.to_nodes(u);
-  s.eta = eta;
+  s.gamma_dot = energy.shear_rates(u);
+  s.eta.resize(g.cells());
+  for (std::size_t c = 0; c < g.cells(); ++c) s.eta[c] = energy.viscosity(c, s.gamma_dot[c]);
+  for (double x : s.v)
+    if (!std::isfinite(x)) throw std::runtime_error("the chute solver produced a non-finite velocity");
   return s;
-}
-
-ViscosityLaw newtonian_law(double eta) {
-  return [eta](std::size_t, double, double) { return eta; };
-}
-
-ViscosityLaw power_law(double K, double n) {
-  return [K, n](std::size_t, double, double gd) { return K * std::pow(gd, n - 1.0); };
-}
-
-ViscosityLaw local_law(const fit::Rheology& r, int dimension) {
-  if (!r.mu_loc) throw std::invalid_argument("the local law needs mu_loc(I)");
-  const fit::LocalRheology mu_loc = *r.mu_loc;
-  return [mu_loc, dimension](std::size_t, double P, double gd) {
-    const double I = inertial(gd, P, dimension);
-    // Smooth step in log I from 0 at I = 1e-8 to 1 at I = 1e-5 (paper Fig. S7).
-    const double x = std::clamp((std::log10(I) + 8.0) / 3.0, 0.0, 1.0);
-    const double step = x * x * (3.0 - 2.0 * x);
-    const double mu = mu_loc(std::max(I, 1e-5)) * step;
-    return std::max(mu, 1e-12) * P / gd;
-  };
-}
-
-ViscosityLaw theta_law(const fit::Rheology& r, std::vector<double> theta, int dimension) {
-  return [r, theta = std::move(theta), dimension](std::size_t c, double P, double gd) {
-    const double I = inertial(gd, P, dimension);
-    return r.mu(I, theta[c]) * P / gd;
-  };
 }
 
 }  // namespace gr::continuum

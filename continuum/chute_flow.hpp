@@ -3,17 +3,22 @@
 //   d/dy(eta v_y) + d/dz(eta v_z) + rho_s phi G sin(theta) = 0,
 //   eta = mu P / gamma_dot,  gamma_dot = |grad v|,  P = rho_s phi G cos(theta) (H - z),
 // with the co-directional flow rule, v = 0 on the walls and floor and a
-// traction-free surface. Solved by Picard iteration with relaxation: freeze
-// eta at the current velocity, solve the SPD linear system (CHOLMOD, pattern
-// analysed once), relax, repeat until the relative Frobenius norm of the
-// velocity change is small. Units: d = rho_s = 1.
-#include <functional>
-#include <optional>
+// traction-free surface. Two solvers of the same discrete problem (the
+// minimiser of the convex energy of chute_energy.hpp), both on CHOLMOD with the
+// pattern analysed once:
+//  - Picard: freeze eta at the current velocity, solve the 5-point SPD system,
+//    relax; linear convergence, slow where the law is nearly rigid.
+//  - Newton: solve with the energy's 9-point Hessian, then minimise the energy
+//    along the step (a line search on the convex function of one variable);
+//    quadratic convergence near the solution.
+// Both stop when the relative norm of the velocity change falls below the
+// tolerance. Units: d = rho_s = 1.
+#include <cstddef>
 #include <string>
 #include <vector>
 
 #include "continuum/chute_grid.hpp"
-#include "fit/rheology.hpp"
+#include "continuum/viscosity_laws.hpp"
 
 namespace gr::continuum {
 
@@ -24,42 +29,42 @@ struct ChuteProblem {
   double phi = 0.60;
 };
 
-// The constitutive law as a stress magnitude: tau(gamma_dot; cell) = eta gamma_dot.
-// Given the cell's pressure P and shear rate, returns the effective viscosity.
-using ViscosityLaw = std::function<double(std::size_t cell, double P, double gamma_dot)>;
+enum class Method { Picard, Newton };
+Method parse_method(const std::string& name);  // "picard" | "newton"; throws std::invalid_argument
+const char* method_name(Method method);
 
-struct PicardOptions {
-  double relaxation = 0.5;
-  double tolerance = 1e-8;        // relative Frobenius norm of the velocity change
-  std::size_t max_iterations = 500;
-  double gamma_dot_floor = 1e-10; // regularises eta = tau / gamma_dot at rest
+struct SolverOptions {
+  Method method = Method::Newton;
+  double tolerance = 1e-8;          // relative Frobenius norm of the velocity change
+  std::size_t max_iterations = 0;   // 0: 200 for Newton, 5000 for Picard
+  double relaxation = 0.5;          // Picard only
+  double gamma_dot_floor = 1e-10;   // below it the law continues as Newtonian (eta finite at rest)
+  bool record_energy = true;        // the energy costs ~50 law evaluations per cell
+  double time_limit_seconds = 0;    // stop (not converged) once exceeded; 0: no limit
 };
 
 struct IterationRecord {
   std::size_t iteration;
-  double change;    // ||v_new - v|| / ||v||
-  double residual;  // ||A(v) v - b|| / ||b||
+  double residual;   // ||grad E(v)|| / ||b|| at the iterate the step starts from
+  double change;     // ||v_new - v|| / ||v_new||
+  double energy;     // E after the step (NaN when not recorded)
+  double step;       // Newton: line-search step length; Picard: the relaxation
+  std::size_t line_search_evaluations;
 };
 
 struct ChuteSolution {
-  std::vector<double> v;          // nodes
-  std::vector<double> gamma_dot, eta, pressure;  // cells
+  std::vector<double> v;                          // nodes, node(j, k)
+  std::vector<double> gamma_dot, eta, pressure;   // cells, cell(j, k)
   std::vector<IterationRecord> history;
   bool converged = false;
+  std::size_t factorizations = 0;
 };
 
-ChuteSolution solve_chute_picard(const ChuteProblem& problem, const ViscosityLaw& law, const PicardOptions& options);
+ChuteSolution solve_chute(const ChuteProblem& problem, const ViscosityLaw& law, const SolverOptions& options);
 
-// Pressure at the cell centres: lithostatic.
+// Lithostatic pressure at the cell centres.
 std::vector<double> cell_pressure(const ChuteProblem& problem);
-
-// Laws for the verification fluids and the granular rheologies.
-ViscosityLaw newtonian_law(double eta);
-ViscosityLaw power_law(double K, double n);
-// mu_loc(I) regularised below I_hi = 1e-5 to vanish smoothly by I_lo = 1e-8
-// (paper SM S3, Fig. S7): mu = mu_loc(I) s(I), s a smooth step in log I.
-ViscosityLaw local_law(const fit::Rheology& rheology, int dimension);
-// mu = Theta^-p f(I), Theta given per cell.
-ViscosityLaw theta_law(const fit::Rheology& rheology, std::vector<double> theta_cells, int dimension);
+// rho_s phi G sin(theta).
+double body_force(const ChuteProblem& problem);
 
 }  // namespace gr::continuum

@@ -1,9 +1,14 @@
 // fv-chute: steady inclined-chute flow on the cross-section under a chosen
 // rheology (SPEC section 6). A thin shell over continuum/: parse, check that a
-// steady state can exist, solve (Picard on CHOLMOD), write chute.h5.
+// steady state can exist, solve (Newton or Picard on CHOLMOD), optionally
+// compare with the DEM, write chute.h5 (written under a temporary name,
+// renamed when complete).
 #include <fmt/core.h>
 
 #include <cmath>
+#include <chrono>
+#include <limits>
+#include <optional>
 
 #include "common/atomic_file.hpp"
 #include "common/command_line.hpp"
@@ -12,105 +17,202 @@
 #include "common/program_main.hpp"
 #include "common/version.hpp"
 #include "continuum/chute_flow.hpp"
+#include "continuum/dem_section.hpp"
+#include "continuum/spd_solver.hpp"
 
 namespace {
 
-int run(int argc, char** argv) {
-  CLI::App app{"fv-chute: steady chute flow under mu(I), mu(I, Theta), Newtonian or power-law rheology"};
-  std::string model = "local", rheology_file, builtin = "3d-mup0.4", output = "chute.h5";
-  gr::continuum::ChuteProblem pr;
+using namespace gr::continuum;
+
+struct Arguments {
+  std::string model = "local", method = "newton", rheology_file, builtin = "3d-mup0.4", output = "chute.h5";
+  std::string theta_file, compare_file;
+  ChuteProblem problem;
   std::size_t ny = 41, nz = 50;
   double W = 20, H = 20, theta_constant = 0, eta = 1, K = 1, n = 0.5;
-  gr::continuum::PicardOptions o;
-  o.max_iterations = 5000;  // Picard is slow where mu_loc creeps (paper grid, tan 0.5: ~2000)
-  app.add_option("--mu-model", model, "local | theta | newtonian | power-law")
-      ->check(CLI::IsMember({"local", "theta", "newtonian", "power-law"}));
-  app.add_option("--rheology", rheology_file, "rheology.json from `fit` (default: --builtin)");
-  app.add_option("--builtin", builtin, "the paper's published fit: 3d-mup0.4, 3d-mup0.1, 2d-mup0.4, 2d-mup0.1");
-  app.add_option("--tan-theta", pr.tan_theta, "slope tan(theta)")->check(CLI::PositiveNumber);
-  app.add_option("--G", pr.G, "gravity in P0/(rho_s d) (paper S5: 64/50)")->check(CLI::PositiveNumber);
-  app.add_option("--phi", pr.phi, "packing fraction of the weight term (paper: 0.60)")->check(CLI::Range(0.01, 1.0));
-  app.add_option("--ny", ny, "velocity nodes across y (paper: 41)")->check(CLI::Range(3, 100000));
-  app.add_option("--nz", nz, "velocity nodes across z (paper: 50)")->check(CLI::Range(2, 100000));
-  app.add_option("--W", W, "width between the no-slip planes, d (paper: 20)")->check(CLI::PositiveNumber);
-  app.add_option("--H", H, "depth, d (paper: 20)")->check(CLI::PositiveNumber);
-  app.add_option("--theta-constant", theta_constant, "theta model: a uniform Theta (the DEM field input is not in yet)");
-  app.add_option("--eta", eta, "newtonian: viscosity")->check(CLI::PositiveNumber);
-  app.add_option("--K", K, "power-law: consistency")->check(CLI::PositiveNumber);
-  app.add_option("--n", n, "power-law: exponent")->check(CLI::PositiveNumber);
-  app.add_option("--relaxation", o.relaxation, "Picard relaxation")->check(CLI::Range(0.01, 1.0));
-  app.add_option("--tolerance", o.tolerance, "relative velocity change that ends the iteration")->check(CLI::PositiveNumber);
-  app.add_option("--max-iterations", o.max_iterations, "Picard iterations at most");
-  app.add_option("-o,--output", output, "output HDF5 file");
-  if (const auto code = gr::parse_command_line(app, "fv-chute", argc, argv)) return *code;
-  pr.grid = gr::continuum::ChuteGrid(ny, nz, W, H);
-  const gr::fit::Rheology rheology =
-      rheology_file.empty() ? gr::fit::builtin_rheology(builtin) : gr::fit::load_rheology_json(rheology_file);
-  gr::continuum::ViscosityLaw law;
-  if (model == "newtonian") {
-    law = gr::continuum::newtonian_law(eta);
-  } else if (model == "power-law") {
-    law = gr::continuum::power_law(K, n);
-  } else if (model == "local") {
+  SolverOptions solver;
+};
+
+// The section spans one DEM half, between two planes of zero mean velocity.
+void check_width(const Arguments& a, const DemLineFields& dem) {
+  if (std::fabs(dem.Ly / 2 - a.problem.grid.W) > 1e-9 * dem.Ly)
+    throw gr::InputError(dem.path, 0, "--W",
+                         fmt::format("is {}, but the DEM halves are Ly/2 = {} wide; pass --W {}", a.problem.grid.W,
+                                     dem.Ly / 2, dem.Ly / 2));
+}
+
+ViscosityLaw make_law(const Arguments& a, const gr::fit::Rheology& rheology, std::vector<double>* theta_cells) {
+  if (a.model == "newtonian") return newtonian_law(a.eta);
+  if (a.model == "power-law") return power_law(a.K, a.n);
+  if (a.model == "local") {
     if (!rheology.mu_loc) throw gr::InputError("--rheology", 0, rheology.name, "has no mu_loc(I) for --mu-model local");
-    // A steady state needs tan(theta) below the largest friction of the law.
-    double mu_max = 0;
-    for (double lg = -8; lg <= 3; lg += 0.01) mu_max = std::max(mu_max, (*rheology.mu_loc)(std::pow(10.0, lg)));
-    if (pr.tan_theta > mu_max)
+    const double mu_max = largest_local_friction(rheology);
+    if (a.problem.tan_theta > mu_max)
       throw gr::NoSteadyState(fmt::format("tan(theta) = {} exceeds the largest mu_loc(I) = {:.4f} of {}: the layer "
-                                          "accelerates without bound", pr.tan_theta, mu_max, rheology.name));
-    law = gr::continuum::local_law(rheology, rheology.dimension);
+                                          "accelerates without bound", a.problem.tan_theta, mu_max, rheology.name));
+    return local_law(rheology);
+  }
+  // theta: from the DEM, or uniform.
+  if (!a.theta_file.empty() && a.theta_constant > 0)
+    throw gr::InputError("--theta-constant", 0, "theta", "give either --theta-file or --theta-constant, not both");
+  if (!a.theta_file.empty()) {
+    const DemLineFields dem = read_dem_line_fields(a.theta_file);
+    check_width(a, dem);
+    *theta_cells = theta_at_cells(dem, a.problem.grid);
   } else {
-    if (!(theta_constant > 0)) throw gr::InputError("--theta-constant", 0, "theta", "the theta model needs Theta > 0");
-    law = gr::continuum::theta_law(rheology, std::vector<double>(pr.grid.cells(), theta_constant), rheology.dimension);
+    if (!(a.theta_constant > 0))
+      throw gr::InputError("--theta-file", 0, "theta", "the theta model needs --theta-file FIELDS.h5 or --theta-constant > 0");
+    theta_cells->assign(a.problem.grid.cells(), a.theta_constant);
   }
-  const gr::continuum::ChuteSolution s = gr::continuum::solve_chute_picard(pr, law, o);
+  return theta_law(rheology, *theta_cells);
+}
+
+void print_history(const ChuteSolution& s, Method method) {
+  fmt::print(stderr, "{:>6} {:>11} {:>11} {:>16} {:>8} {:>4}\n", "iter", "residual", "change", "energy", "step", "ls");
+  const std::size_t every = method == Method::Newton ? 1 : 50;
   for (const auto& h : s.history)
-    if (h.iteration % 20 == 1 || &h == &s.history.back())
-      fmt::print(stderr, "picard {:4d}  change {:.3e}  residual {:.3e}\n", h.iteration, h.change, h.residual);
-  if (!s.converged)
-    throw gr::NotConverged(fmt::format("Picard stopped after {} iterations at a relative change of {:.3e} (tolerance {:.1e})",
-                                       s.history.size(), s.history.back().change, o.tolerance));
-  {
-    gr::h5::File f(gr::partial_name(output), gr::h5::Mode::Truncate);
-    const hid_t root = f.id();
-    gr::h5::write_attribute(root, "program", std::string("fv-chute"));
-    gr::h5::write_attribute(root, "version", std::string(gr::kGitDescribe));
-    gr::h5::write_attribute(root, "mu_model", model);
-    gr::h5::write_attribute(root, "rheology", gr::fit::rheology_to_json(rheology));
-    gr::h5::write_attribute(root, "tan_theta", pr.tan_theta);
-    gr::h5::write_attribute(root, "G", pr.G);
-    gr::h5::write_attribute(root, "phi", pr.phi);
-    gr::h5::write_attribute(root, "units", std::string("d = rho_s = P0 = 1"));
-    std::vector<double> y(ny), z(nz);
-    for (std::size_t j = 0; j < ny; ++j) y[j] = pr.grid.y(j);
-    for (std::size_t k = 0; k < nz; ++k) z[k] = pr.grid.z(k);
-    gr::h5::write_array(root, "y", y, {ny});
-    gr::h5::write_array(root, "z", z, {nz});
-    gr::h5::write_array(root, "velocity", s.v, {ny, nz});
-    const std::size_t cy = pr.grid.cells_y(), cz = pr.grid.cells_z();
-    std::vector<double> I(s.gamma_dot.size()), mu(s.gamma_dot.size());
-    for (std::size_t c = 0; c < I.size(); ++c) {
-      I[c] = s.gamma_dot[c] / std::sqrt(s.pressure[c]);
-      mu[c] = s.eta[c] * s.gamma_dot[c] / s.pressure[c];
-    }
-    gr::h5::write_array(root, "cells/gamma_dot", s.gamma_dot, {cy, cz});
-    gr::h5::write_array(root, "cells/eta", s.eta, {cy, cz});
-    gr::h5::write_array(root, "cells/P", s.pressure, {cy, cz});
-    gr::h5::write_array(root, "cells/I", I, {cy, cz});
-    gr::h5::write_array(root, "cells/mu", mu, {cy, cz});
-    std::vector<double> change, residual;
-    for (const auto& h : s.history) {
-      change.push_back(h.change);
-      residual.push_back(h.residual);
-    }
-    gr::h5::write_array(root, "history/change", change, {change.size()});
-    gr::h5::write_array(root, "history/residual", residual, {residual.size()});
+    if (h.iteration % every == 1 || every == 1 || &h == &s.history.back())
+      fmt::print(stderr, "{:6d} {:11.3e} {:11.3e} {:16.9e} {:8.4f} {:4d}\n", h.iteration, h.residual, h.change, h.energy,
+                 h.step, h.line_search_evaluations);
+}
+
+void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const ChuteSolution& s,
+                  const std::vector<double>& theta_cells, const SectionComparison* cmp, double elapsed_s) {
+  const ChuteGrid& g = a.problem.grid;
+  gr::h5::File f(gr::partial_name(a.output), gr::h5::Mode::Truncate);
+  const hid_t root = f.id();
+  gr::h5::write_attribute(root, "program", std::string("fv-chute"));
+  gr::h5::write_attribute(root, "version", std::string(gr::kGitDescribe));
+  gr::h5::write_attribute(root, "mu_model", a.model);
+  gr::h5::write_attribute(root, "method", a.method);
+  gr::h5::write_attribute(root, "rheology", gr::fit::rheology_to_json(rheology));
+  gr::h5::write_attribute(root, "tan_theta", a.problem.tan_theta);
+  gr::h5::write_attribute(root, "G", a.problem.G);
+  gr::h5::write_attribute(root, "phi", a.problem.phi);
+  gr::h5::write_attribute(root, "theta_file", a.theta_file);
+  gr::h5::write_attribute(root, "units", std::string("d = rho_s = P0 = 1; velocity in sqrt(P0/rho_s)"));
+  gr::h5::write_attribute(root, "solve_seconds", elapsed_s);
+  std::vector<double> y(g.ny), z(g.nz);
+  for (std::size_t j = 0; j < g.ny; ++j) y[j] = g.y(j);
+  for (std::size_t k = 0; k < g.nz; ++k) z[k] = g.z(k);
+  gr::h5::write_array(root, "y", y, {g.ny});
+  gr::h5::write_array(root, "z", z, {g.nz});
+  gr::h5::write_array(root, "velocity", s.v, {g.ny, g.nz});
+  const std::size_t cy = g.cells_y(), cz = g.cells_z();
+  std::vector<double> I(s.gamma_dot.size()), mu(s.gamma_dot.size());
+  for (std::size_t c = 0; c < I.size(); ++c) {
+    I[c] = inertial_number(s.gamma_dot[c], s.pressure[c], rheology.dimension);
+    mu[c] = s.eta[c] * s.gamma_dot[c] / s.pressure[c];
   }
-  gr::commit_partial(output);
+  gr::h5::write_array(root, "cells/gamma_dot", s.gamma_dot, {cy, cz});
+  gr::h5::write_array(root, "cells/eta", s.eta, {cy, cz});
+  gr::h5::write_array(root, "cells/P", s.pressure, {cy, cz});
+  gr::h5::write_array(root, "cells/I", I, {cy, cz});
+  gr::h5::write_array(root, "cells/mu", mu, {cy, cz});
+  if (!theta_cells.empty()) gr::h5::write_array(root, "cells/Theta", theta_cells, {cy, cz});
+  std::vector<double> residual, change, energy, step, evaluations;
+  for (const auto& h : s.history) {
+    residual.push_back(h.residual);
+    change.push_back(h.change);
+    energy.push_back(h.energy);
+    step.push_back(h.step);
+    evaluations.push_back(static_cast<double>(h.line_search_evaluations));
+  }
+  gr::h5::write_array(root, "history/residual", residual, {residual.size()});
+  gr::h5::write_array(root, "history/change", change, {change.size()});
+  gr::h5::write_array(root, "history/energy", energy, {energy.size()});
+  gr::h5::write_array(root, "history/step", step, {step.size()});
+  gr::h5::write_array(root, "history/line_search_evaluations", evaluations, {evaluations.size()});
+  if (cmp) {
+    gr::h5::write_array(root, "compare/v_dem", cmp->v_dem, {g.ny, g.nz});
+    gr::h5::write_array(root, "compare/v_dem_error", cmp->v_dem_error, {g.ny, g.nz});
+    gr::h5::Handle grp = gr::h5::ensure_group(root, "compare");
+    gr::h5::write_attribute(grp.id(), "relative_l2", cmp->relative_l2);
+    gr::h5::write_attribute(grp.id(), "nodes_compared", static_cast<long long>(cmp->nodes_compared));
+    gr::h5::write_attribute(grp.id(), "dem_file", a.compare_file);
+    // Centre plane y = W/2 (the node nearest to it).
+    const std::size_t jc = g.ny / 2;
+    std::vector<double> vm(g.nz), vd(g.nz), ve(g.nz);
+    for (std::size_t k = 0; k < g.nz; ++k) {
+      vm[k] = s.v[g.node(jc, k)];
+      vd[k] = cmp->v_dem[g.node(jc, k)];
+      ve[k] = cmp->v_dem_error[g.node(jc, k)];
+    }
+    gr::h5::write_array(root, "compare/centre_z", z, {g.nz});
+    gr::h5::write_array(root, "compare/centre_v_model", vm, {g.nz});
+    gr::h5::write_array(root, "compare/centre_v_dem", vd, {g.nz});
+    gr::h5::write_array(root, "compare/centre_v_dem_error", ve, {g.nz});
+    gr::h5::Handle grp2 = gr::h5::ensure_group(root, "compare");
+    gr::h5::write_attribute(grp2.id(), "centre_y", g.y(jc));
+  }
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"fv-chute: steady chute flow under mu(I), mu(I, Theta), Newtonian or power-law rheology"};
+  Arguments a;
+  app.add_option("--mu-model", a.model, "local | theta | newtonian | power-law")
+      ->check(CLI::IsMember({"local", "theta", "newtonian", "power-law"}));
+  app.add_option("--method", a.method, "newton (line search on the convex energy) | picard (relaxed)")
+      ->check(CLI::IsMember({"newton", "picard"}));
+  app.add_option("--rheology", a.rheology_file, "rheology.json from `fit` (default: --builtin)");
+  app.add_option("--builtin", a.builtin, "the paper's published fit: 3d-mup0.4, 3d-mup0.1, 2d-mup0.4, 2d-mup0.1");
+  app.add_option("--tan-theta", a.problem.tan_theta, "slope tan(theta)")->check(CLI::PositiveNumber);
+  app.add_option("--G", a.problem.G, "gravity in P0/(rho_s d) (paper S5: 64/50)")->check(CLI::PositiveNumber);
+  app.add_option("--phi", a.problem.phi, "packing fraction of the weight term (paper: 0.60)")->check(CLI::Range(0.01, 1.0));
+  app.add_option("--ny", a.ny, "velocity nodes across y (paper: 41)")->check(CLI::Range(3, 100000));
+  app.add_option("--nz", a.nz, "velocity nodes across z (paper: 50)")->check(CLI::Range(2, 100000));
+  app.add_option("--W", a.W, "width between the no-slip planes, d (paper: 20)")->check(CLI::PositiveNumber);
+  app.add_option("--H", a.H, "depth, d (paper: 20)")->check(CLI::PositiveNumber);
+  app.add_option("--theta-file", a.theta_file, "theta model: DEM fields file (dem-run run file or cg output) with line fields");
+  app.add_option("--theta-constant", a.theta_constant, "theta model: a uniform Theta instead of the DEM field");
+  app.add_option("--compare", a.compare_file, "DEM fields file: store its velocity on the grid, the relative L2 error and "
+                                              "the centre-plane profiles");
+  app.add_option("--eta", a.eta, "newtonian: viscosity")->check(CLI::PositiveNumber);
+  app.add_option("--K", a.K, "power-law: consistency")->check(CLI::PositiveNumber);
+  app.add_option("--n", a.n, "power-law: exponent")->check(CLI::PositiveNumber);
+  app.add_option("--relaxation", a.solver.relaxation, "Picard relaxation")->check(CLI::Range(0.01, 1.0));
+  app.add_option("--tolerance", a.solver.tolerance, "relative velocity change that ends the iteration")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--max-iterations", a.solver.max_iterations, "iterations at most (0: 200 Newton, 5000 Picard)");
+  app.add_option("-o,--output", a.output, "output HDF5 file");
+  if (const auto code = gr::parse_command_line(app, "fv-chute", argc, argv)) return *code;
+  a.problem.grid = ChuteGrid(a.ny, a.nz, a.W, a.H);
+  a.solver.method = parse_method(a.method);
+  const gr::fit::Rheology rheology =
+      a.rheology_file.empty() ? gr::fit::builtin_rheology(a.builtin) : gr::fit::load_rheology_json(a.rheology_file);
+  std::vector<double> theta_cells;
+  const ViscosityLaw law = make_law(a, rheology, &theta_cells);
+  // Read the DEM comparison before solving: a bad file fails fast.
+  std::optional<DemLineFields> dem;
+  if (!a.compare_file.empty()) {
+    dem = read_dem_line_fields(a.compare_file);
+    check_width(a, *dem);
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  ChuteSolution s;
+  try {
+    s = solve_chute(a.problem, law, a.solver);
+  } catch (const NotPositiveDefinite& e) {
+    throw gr::NotConverged(std::string(e.what()) + ": the law is not monotone in the shear rate here");
+  }
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  print_history(s, a.solver.method);
+  if (!s.converged)
+    throw gr::NotConverged(fmt::format("{} stopped after {} iterations at a relative change of {:.3e} (tolerance {:.1e})",
+                                       a.method, s.history.size(), s.history.back().change, a.solver.tolerance));
+  std::optional<SectionComparison> cmp;
+  if (dem) cmp = compare_with_dem(*dem, a.problem.grid, s.v);
+  write_output(a, rheology, s, theta_cells, cmp ? &*cmp : nullptr, elapsed);
+  gr::commit_partial(a.output);
   double vmax = 0;
   for (double v : s.v) vmax = std::max(vmax, v);
-  fmt::print("converged in {} Picard iterations; max velocity {:.6g}\noutput: {}\n", s.history.size(), vmax, output);
+  fmt::print("{} converged in {} iterations ({} factorisations, {:.3f} s); max velocity {:.6g}\n", a.method,
+             s.history.size(), s.factorizations, elapsed, vmax);
+  if (cmp)
+    fmt::print("against the DEM ({}): relative L2 error {:.4f} over {} nodes\n", a.compare_file, cmp->relative_l2,
+               cmp->nodes_compared);
+  fmt::print("output: {}\n", a.output);
   return 0;
 }
 

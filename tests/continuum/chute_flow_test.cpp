@@ -1,7 +1,8 @@
-// The nonlinear chute solver (Picard on CHOLMOD) against exact flows:
-// a power-law fluid and the mu(I) rheology (Bagnold profile) in the wide-chute
-// limit, where the centre plane of a chute much wider than deep carries the
-// one-dimensional solution; no flow below mu_s; Newtonian in one step.
+// The nonlinear chute solvers (Picard and Newton, both on CHOLMOD) against
+// exact flows: a power-law fluid and the mu(I) rheology (Bagnold profile) in
+// the wide-chute limit, where the centre plane of a chute much wider than deep
+// carries the one-dimensional solution; no flow below mu_s; Newtonian in one
+// step. Then the two solvers against each other, and the regularisation.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,30 +27,56 @@ double centre_velocity(const ChuteProblem& p, const ChuteSolution& s, std::size_
   return s.v[p.grid.node(p.grid.ny / 2, k)];
 }
 
-TEST(ChuteFlow, NewtonianConvergesInOneStepToTheLinearSolution) {
+double relative_l2(const std::vector<double>& a, const std::vector<double>& b) {
+  double num = 0, den = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    num += (a[i] - b[i]) * (a[i] - b[i]);
+    den += b[i] * b[i];
+  }
+  return std::sqrt(num / den);
+}
+
+// The Bagnold inertial number: mu_loc(I*) = tan(theta).
+double bagnold_inertial_number(const gr::fit::Rheology& r, double tan_theta) {
+  double lo = 1e-6, hi = 10;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = std::sqrt(lo * hi);
+    ((*r.mu_loc)(mid) < tan_theta ? lo : hi) = mid;
+  }
+  return std::sqrt(lo * hi);
+}
+
+class BothMethods : public ::testing::TestWithParam<Method> {
+ protected:
+  SolverOptions options(double tolerance = 1e-9) const {
+    SolverOptions o;
+    o.method = GetParam();
+    o.tolerance = tolerance;
+    o.record_energy = false;
+    return o;
+  }
+};
+
+TEST_P(BothMethods, NewtonianConvergesInOneStepToTheLinearSolution) {
   ChuteProblem p;
   p.grid = ChuteGrid(41, 50, 20.0, 20.0);
-  PicardOptions o;
+  SolverOptions o = options(1e-8);
   o.relaxation = 1.0;
-  const ChuteSolution s = solve_chute_picard(p, newtonian_law(3.0), o);
+  const ChuteSolution s = solve_chute(p, newtonian_law(3.0), o);
   ASSERT_TRUE(s.converged);
   EXPECT_LE(s.history.size(), 2u);
-  const double cos_t = 1.0 / std::sqrt(1.0 + p.tan_theta * p.tan_theta);
-  const double f = p.phi * p.G * p.tan_theta * cos_t;
+  const double f = body_force(p);
   const std::size_t j = 20, k = 30;
   const double exact = newtonian_chute(p.grid.y(j), p.grid.z(k), p.grid.W, p.grid.H, f / 3.0);
   EXPECT_NEAR(s.v[p.grid.node(j, k)], exact, 2e-3 * exact);
 }
 
-TEST(ChuteFlow, PowerLawFluidMatchesTheWideChuteProfile) {
+TEST_P(BothMethods, PowerLawFluidMatchesTheWideChuteProfile) {
   const ChuteProblem p = wide_chute(0.5);
   const double K = 0.8, n = 0.5;
-  PicardOptions o;
-  o.tolerance = 1e-9;
-  const ChuteSolution s = solve_chute_picard(p, power_law(K, n), o);
+  const ChuteSolution s = solve_chute(p, power_law(K, n), options());
   ASSERT_TRUE(s.converged) << s.history.size() << " iterations";
-  const double cos_t = 1.0 / std::sqrt(1.0 + p.tan_theta * p.tan_theta);
-  const double f = p.phi * p.G * p.tan_theta * cos_t;
+  const double f = body_force(p);
   const double H = p.grid.H, m = (n + 1.0) / n;
   for (std::size_t k = 5; k < p.grid.nz; k += 5) {
     const double z = p.grid.z(k);
@@ -60,21 +87,12 @@ TEST(ChuteFlow, PowerLawFluidMatchesTheWideChuteProfile) {
   }
 }
 
-TEST(ChuteFlow, LocalRheologyGivesTheBagnoldProfile) {
+TEST_P(BothMethods, LocalRheologyGivesTheBagnoldProfile) {
   const ChuteProblem p = wide_chute(0.5);
   const gr::fit::Rheology r = gr::fit::builtin_rheology("3d-mup0.4");
-  PicardOptions o;
-  o.tolerance = 1e-9;
-  o.max_iterations = 2000;
-  const ChuteSolution s = solve_chute_picard(p, local_law(r, 3), o);
+  const ChuteSolution s = solve_chute(p, local_law(r), options());
   ASSERT_TRUE(s.converged) << s.history.size() << " iterations";
-  // mu_loc(I*) = tan(theta) everywhere; gamma_dot = I* sqrt(P).
-  double lo = 1e-6, hi = 10;
-  for (int it = 0; it < 200; ++it) {
-    const double mid = std::sqrt(lo * hi);
-    ((*r.mu_loc)(mid) < 0.5 ? lo : hi) = mid;
-  }
-  const double I_star = std::sqrt(lo * hi);
+  const double I_star = bagnold_inertial_number(r, p.tan_theta);
   const double cos_t = 1.0 / std::sqrt(1.0 + p.tan_theta * p.tan_theta);
   const double H = p.grid.H, A = p.phi * p.G * cos_t;
   for (std::size_t k = 5; k < p.grid.nz; k += 5) {
@@ -84,15 +102,14 @@ TEST(ChuteFlow, LocalRheologyGivesTheBagnoldProfile) {
   }
 }
 
-TEST(ChuteFlow, NoFlowBelowTheYieldSlope) {
+TEST_P(BothMethods, NoFlowBelowTheYieldSlope) {
   // tan(theta) = 0.3 < mu_s = 0.35: the regularised law creeps (I < 1e-5).
   ChuteProblem p;
   p.grid = ChuteGrid(21, 21, 20.0, 20.0);
   p.tan_theta = 0.3;
   const gr::fit::Rheology r = gr::fit::builtin_rheology("3d-mup0.4");
-  PicardOptions o;
-  o.max_iterations = 3000;
-  const ChuteSolution s = solve_chute_picard(p, local_law(r, 3), o);
+  const ChuteSolution s = solve_chute(p, local_law(r), options(1e-8));
+  EXPECT_TRUE(s.converged) << s.history.size() << " iterations";
   double vmax = 0;
   for (double v : s.v) {
     ASSERT_TRUE(std::isfinite(v));
@@ -100,6 +117,91 @@ TEST(ChuteFlow, NoFlowBelowTheYieldSlope) {
   }
   // Creep: gamma_dot <= 1e-5 sqrt(P) ~ 3e-5 over 20 d gives at most ~1e-3.
   EXPECT_LT(vmax, 1e-3);
+}
+
+INSTANTIATE_TEST_SUITE_P(ChuteFlow, BothMethods, ::testing::Values(Method::Picard, Method::Newton),
+                         [](const auto& info) { return std::string(method_name(info.param)); });
+
+// The paper's case: local mu(I) at tan(theta) = 0.5 on the 41 x 50 grid,
+// where parts of the section creep.
+ChuteProblem paper_chute() {
+  ChuteProblem p;
+  p.grid = ChuteGrid(41, 50, 20.0, 20.0);
+  p.tan_theta = 0.5;
+  return p;
+}
+
+TEST(ChuteFlow, PicardAndNewtonAgreeOnThePaperGrid) {
+  const ChuteProblem p = paper_chute();
+  const gr::fit::Rheology r = gr::fit::builtin_rheology("3d-mup0.4");
+  SolverOptions o;
+  o.record_energy = false;
+  o.tolerance = 1e-11;
+  o.method = Method::Newton;
+  o.record_energy = true;
+  const ChuteSolution newton = solve_chute(p, local_law(r), o);
+  // The line search only accepts steps on the descending side: the energy
+  // never rises, even across the steep regularised yield.
+  for (std::size_t i = 1; i < newton.history.size(); ++i)
+    EXPECT_LE(newton.history[i].energy, newton.history[i - 1].energy + 1e-13 * std::fabs(newton.history[i - 1].energy))
+        << "iteration " << i + 1;  // round-off allowance once converged
+  o.record_energy = false;
+  o.method = Method::Picard;
+  o.tolerance = 1e-9;
+  o.max_iterations = 20000;
+  const ChuteSolution picard = solve_chute(p, local_law(r), o);
+  ASSERT_TRUE(newton.converged);
+  ASSERT_TRUE(picard.converged);
+  // Picard's error after its stop is ~ change / (1 - contraction); with its
+  // slow contraction here that is ~1e-7..1e-6.
+  EXPECT_LT(relative_l2(picard.v, newton.v), 1e-5);
+  EXPECT_LT(newton.history.size(), picard.history.size() / 10);
+}
+
+TEST(ChuteFlow, NewtonConvergesSuperlinearlyUnderTheThetaLaw) {
+  const ChuteProblem p = paper_chute();
+  const gr::fit::Rheology r = gr::fit::builtin_rheology("3d-mup0.4");
+  // A Theta falling with depth, as in the DEM (hot near the surface).
+  std::vector<double> theta(p.grid.cells());
+  for (std::size_t j = 0; j < p.grid.cells_y(); ++j)
+    for (std::size_t k = 0; k < p.grid.cells_z(); ++k)
+      theta[p.grid.cell(j, k)] = 1e-3 * std::exp(3.0 * p.grid.z(k) / p.grid.H);
+  SolverOptions o;
+  o.tolerance = 1e-12;
+  const ChuteSolution s = solve_chute(p, theta_law(r, theta), o);
+  ASSERT_TRUE(s.converged);
+  EXPECT_LT(s.history.size(), 30u);
+  // The energy never rises (line search on a convex function).
+  for (std::size_t i = 1; i < s.history.size(); ++i)
+    EXPECT_LE(s.history[i].energy, s.history[i - 1].energy + 1e-12 * std::fabs(s.history[i - 1].energy));
+  // Superlinear tail: each full step cuts the change by a growing factor
+  // (measured: 3.5e-5, 6.1e-7, 8.6e-10, 2e-15 on this case).
+  const std::size_t n = s.history.size();
+  ASSERT_GE(n, 4u);
+  const double r1 = s.history[n - 2].change / s.history[n - 3].change;
+  const double r2 = s.history[n - 1].change / s.history[n - 2].change;
+  EXPECT_LT(r1, 1e-2);
+  EXPECT_LT(r2, r1);
+}
+
+TEST(ChuteFlow, LocalFlowDoesNotDependOnTheRegularisation) {
+  // Moving the regularisation window a decade either way, or the creep term
+  // by 10x, changes the velocity field by well under 1e-3 (relative L2):
+  // the regularised zone carries only creep.
+  const ChuteProblem p = paper_chute();
+  const gr::fit::Rheology r = gr::fit::builtin_rheology("3d-mup0.4");
+  SolverOptions o;
+  o.record_energy = false;
+  o.tolerance = 1e-10;
+  const ChuteSolution base = solve_chute(p, local_law(r, Regularisation{1e-5, 1e-8, 1e-4}), o);
+  ASSERT_TRUE(base.converged);
+  for (const Regularisation reg : {Regularisation{1e-6, 1e-9, 1e-4}, Regularisation{1e-4, 1e-7, 1e-4},
+                                   Regularisation{1e-5, 1e-8, 1e-5}, Regularisation{1e-5, 1e-8, 1e-3}}) {
+    const ChuteSolution s = solve_chute(p, local_law(r, reg), o);
+    ASSERT_TRUE(s.converged);
+    EXPECT_LT(relative_l2(s.v, base.v), 1e-3)
+        << "I_high " << reg.I_high << " I_low " << reg.I_low << " creep " << reg.creep;
+  }
 }
 
 }  // namespace

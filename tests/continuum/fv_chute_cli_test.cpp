@@ -3,6 +3,7 @@
 // nothing.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "common/hdf5_file.hpp"
@@ -47,6 +48,63 @@ TEST(FvChuteCli, BadOptionIsBadInput) {
   ScratchDir dir("fv");
   EXPECT_EQ(run_process({GR_FV_CHUTE, "--mu-model", "magic"}, dir.path()).exit_code, 2);
   EXPECT_EQ(run_process({GR_FV_CHUTE, "--mu-model", "theta"}, dir.path()).exit_code, 2);
+}
+
+// The golden inclined-chute run (Ly = 20, so W = 10): Theta from its line
+// fields, and the comparison with its velocity.
+const std::string kGoldenChute = std::string(GR_SOURCE_DIR) + "/golden/dem/inclined3d.run.h5";
+
+TEST(FvChuteCli, ThetaFromTheDemAndTheComparison) {
+  ScratchDir dir("fv");
+  const auto r = run_process({GR_FV_CHUTE, "--mu-model", "theta", "--theta-file", kGoldenChute, "--compare", kGoldenChute,
+                              "--W", "10", "-o", "c.h5"},
+                             dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("relative L2 error"), std::string::npos) << r.out;
+  gr::h5::File f((dir / "c.h5").string(), gr::h5::Mode::ReadOnly);
+  const auto theta = gr::h5::read_array<double>(f.id(), "cells/Theta");
+  ASSERT_EQ(theta.size(), 40u * 49u);
+  for (double t : theta) ASSERT_TRUE(std::isfinite(t) && t > 0);
+  {
+    gr::h5::Handle g(H5Gopen2(f.id(), "compare", H5P_DEFAULT), H5Gclose);
+    EXPECT_TRUE(std::isfinite(gr::h5::read_double_attribute(g.id(), "relative_l2")));
+  }
+  const auto centre = gr::h5::read_array<double>(f.id(), "compare/centre_v_model");
+  EXPECT_EQ(centre.size(), 50u);
+}
+
+TEST(FvChuteCli, SectionWiderThanTheDemHalfIsBadInput) {
+  ScratchDir dir("fv");
+  const auto r = run_process({GR_FV_CHUTE, "--mu-model", "theta", "--theta-file", kGoldenChute, "-o", "c.h5"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--W 10"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "c.h5"));
+}
+
+TEST(FvChuteCli, FieldsFileWithoutLinesIsAnIoError) {
+  ScratchDir dir("fv");
+  const std::string planar = std::string(GR_SOURCE_DIR) + "/golden/dem/shear2d.run.h5";
+  const auto r = run_process({GR_FV_CHUTE, "--mu-model", "theta", "--theta-file", planar, "-o", "c.h5"}, dir.path());
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_NE(r.err.find("line fields"), std::string::npos) << r.err;
+}
+
+TEST(FvChuteCli, PicardAndNewtonGiveTheSameFlow) {
+  ScratchDir dir("fv");
+  for (const char* m : {"picard", "newton"})
+    ASSERT_EQ(run_process({GR_FV_CHUTE, "--mu-model", "theta", "--theta-constant", "1e-3", "--method", m, "--ny", "21",
+                           "--nz", "25", "--tolerance", "1e-10", "-o", std::string(m) + ".h5"},
+                          dir.path())
+                  .exit_code,
+              0);
+  gr::h5::File a((dir / "picard.h5").string(), gr::h5::Mode::ReadOnly), b((dir / "newton.h5").string(), gr::h5::Mode::ReadOnly);
+  const auto va = gr::h5::read_array<double>(a.id(), "velocity"), vb = gr::h5::read_array<double>(b.id(), "velocity");
+  double num = 0, den = 0;
+  for (std::size_t i = 0; i < va.size(); ++i) {
+    num += (va[i] - vb[i]) * (va[i] - vb[i]);
+    den += vb[i] * vb[i];
+  }
+  EXPECT_LT(std::sqrt(num / den), 1e-7);
 }
 
 }  // namespace

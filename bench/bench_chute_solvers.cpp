@@ -1,0 +1,135 @@
+// Speed and accuracy of the chute solvers (issue 5, SPEC section 9): solve
+// time, iterations and factorisations of Picard and Newton on grids from the
+// paper's 41 x 50 nodes to 400 x 500, for the local mu(I) law and the
+// mu(I, Theta) law (a Theta rising with height, like the DEM's), and the
+// discretisation error of each grid against the finest Newton solution.
+// Prints a markdown table (and writes it as CSV with --csv FILE).
+//
+//   bench_chute_solvers [--time-limit S] [--csv FILE] [--largest NY NZ]
+//
+// Picard is cut off at the time limit (default 300 s per solve) and reported
+// as not converged, with the velocity change it had reached.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "continuum/chute_flow.hpp"
+
+namespace {
+
+using namespace gr::continuum;
+
+struct Grid {
+  std::size_t ny, nz;
+};
+
+// Bilinear interpolation of a node field of grid f at (y, z).
+double sample(const ChuteGrid& f, const std::vector<double>& v, double y, double z) {
+  const double fy = std::min(y / f.hy(), static_cast<double>(f.ny - 1) - 1e-12);
+  const double fz = std::min(z / f.hz(), static_cast<double>(f.nz - 1) - 1e-12);
+  const auto j = static_cast<std::size_t>(fy), k = static_cast<std::size_t>(fz);
+  const double ty = fy - j, tz = fz - k;
+  return (1 - ty) * (1 - tz) * v[f.node(j, k)] + ty * (1 - tz) * v[f.node(j + 1, k)] +
+         (1 - ty) * tz * v[f.node(j, k + 1)] + ty * tz * v[f.node(j + 1, k + 1)];
+}
+
+double error_against(const ChuteGrid& g, const std::vector<double>& v, const ChuteGrid& fine,
+                     const std::vector<double>& vf) {
+  double num = 0, den = 0;
+  for (std::size_t j = 0; j < g.ny; ++j)
+    for (std::size_t k = 0; k < g.nz; ++k) {
+      const double r = sample(fine, vf, g.y(j), g.z(k));
+      num += (v[g.node(j, k)] - r) * (v[g.node(j, k)] - r);
+      den += r * r;
+    }
+  return std::sqrt(num / den);
+}
+
+ViscosityLaw make_law(const std::string& name, const ChuteGrid& g) {
+  const gr::fit::Rheology r = gr::fit::builtin_rheology("3d-mup0.4");
+  if (name == "local") return local_law(r);
+  std::vector<double> theta(g.cells());
+  for (std::size_t j = 0; j < g.cells_y(); ++j)
+    for (std::size_t k = 0; k < g.cells_z(); ++k)
+      theta[g.cell(j, k)] = 1e-3 * std::exp(3.0 * (g.z(k) + 0.5 * g.hz()) / g.H);
+  return theta_law(r, theta);
+}
+
+struct Row {
+  std::string law, method;
+  Grid grid;
+  double seconds, change, error;
+  std::size_t iterations, factorizations;
+  bool converged;
+  ChuteGrid g;
+  std::vector<double> v;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double time_limit = 300;
+  std::string csv;
+  std::vector<Grid> grids = {{41, 50}, {81, 100}, {161, 200}, {400, 500}};
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--time-limit") && i + 1 < argc) time_limit = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--csv") && i + 1 < argc) csv = argv[++i];
+    else if (!std::strcmp(argv[i], "--largest") && i + 2 < argc) {
+      grids.back() = {static_cast<std::size_t>(std::atol(argv[i + 1])), static_cast<std::size_t>(std::atol(argv[i + 2]))};
+      i += 2;
+    } else {
+      std::fprintf(stderr, "usage: %s [--time-limit S] [--csv FILE] [--largest NY NZ]\n", argv[0]);
+      return 2;
+    }
+  }
+  std::sort(grids.begin(), grids.end(), [](const Grid& a, const Grid& b) { return a.ny * a.nz < b.ny * b.nz; });
+  std::vector<Row> rows;
+  for (const std::string law : {"local", "theta"}) {
+    for (const Grid& gr : grids) {
+      for (const Method m : {Method::Newton, Method::Picard}) {
+        ChuteProblem p;
+        p.grid = ChuteGrid(gr.ny, gr.nz, 20.0, 20.0);
+        p.tan_theta = 0.5;
+        SolverOptions o;
+        o.method = m;
+        o.tolerance = 1e-8;
+        o.record_energy = false;
+        o.time_limit_seconds = time_limit;
+        o.max_iterations = m == Method::Picard ? 100000 : 500;
+        const auto t0 = std::chrono::steady_clock::now();
+        ChuteSolution s = solve_chute(p, make_law(law, p.grid), o);
+        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        rows.push_back({law, method_name(m), gr, secs, s.history.back().change, 0, s.history.size(), s.factorizations,
+                        s.converged, p.grid, std::move(s.v)});
+        std::fprintf(stderr, "%s %s %zux%zu: %.2f s, %zu iterations%s\n", law.c_str(), method_name(m), gr.ny, gr.nz,
+                     secs, rows.back().iterations, rows.back().converged ? "" : " (not converged)");
+      }
+    }
+  }
+  // Discretisation error against the finest Newton solution of the same law.
+  for (Row& r : rows) {
+    for (const Row& f : rows)
+      if (f.law == r.law && f.method == "newton" && f.grid.ny == grids.back().ny && f.grid.nz == grids.back().nz)
+        r.error = error_against(r.g, r.v, f.g, f.v);
+  }
+  std::printf("| law | grid (nodes) | method | seconds | iterations | factorisations | converged | final change | "
+              "error vs finest Newton |\n|---|---|---|---|---|---|---|---|---|\n");
+  for (const Row& r : rows)
+    std::printf("| %s | %zu x %zu | %s | %.3f | %zu | %zu | %s | %.2e | %.2e |\n", r.law.c_str(), r.grid.ny, r.grid.nz,
+                r.method.c_str(), r.seconds, r.iterations, r.factorizations, r.converged ? "yes" : "no", r.change,
+                r.error);
+  if (!csv.empty()) {
+    std::ofstream o(csv);
+    o << "law,ny,nz,method,seconds,iterations,factorizations,converged,final_change,error_vs_finest\n";
+    for (const Row& r : rows)
+      o << r.law << "," << r.grid.ny << "," << r.grid.nz << "," << r.method << "," << r.seconds << "," << r.iterations
+        << "," << r.factorizations << "," << (r.converged ? 1 : 0) << "," << r.change << "," << r.error << "\n";
+  }
+  return 0;
+}

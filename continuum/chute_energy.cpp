@@ -1,0 +1,180 @@
+#include "continuum/chute_energy.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace gr::continuum {
+namespace {
+
+// Five-point Gauss-Legendre on [-1, 1].
+constexpr std::array<double, 5> kGaussX = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                                           0.9061798459386640};
+constexpr std::array<double, 5> kGaussW = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                           0.4786286704993665, 0.2369268850561891};
+
+}  // namespace
+
+ChuteEnergy::ChuteEnergy(const ChuteGrid& g, ViscosityLaw law, std::vector<double> pressure, double body_force,
+                         double gamma_dot_floor)
+    : grid_(g), law_(std::move(law)), pressure_(std::move(pressure)), floor_(gamma_dot_floor) {
+  if (pressure_.size() != g.cells()) throw std::invalid_argument("pressure needs one value per cell");
+  if (!(floor_ > 0)) throw std::invalid_argument("gamma_dot_floor must be positive");
+  auto unknown_or_wall = [&](std::size_t j, std::size_t k) {
+    return g.is_unknown(j, k) ? static_cast<long>(g.unknown(j, k)) : -1L;
+  };
+  cells_.resize(g.cells());
+  for (std::size_t j = 0; j < g.cells_y(); ++j)
+    for (std::size_t k = 0; k < g.cells_z(); ++k)
+      cells_[g.cell(j, k)].unknown = {unknown_or_wall(j, k), unknown_or_wall(j + 1, k), unknown_or_wall(j, k + 1),
+                                      unknown_or_wall(j + 1, k + 1)};
+  // Load: body force times the dual-cell area (half cells on the free surface).
+  b_.assign(g.unknowns(), 0.0);
+  for (std::size_t j = 1; j + 1 < g.ny; ++j)
+    for (std::size_t k = 1; k < g.nz; ++k)
+      b_[g.unknown(j, k)] = body_force * g.hy() * g.hz() * (k + 1 == g.nz ? 0.5 : 1.0);
+  // Lower-triangle 9-point pattern, rows sorted within each column.
+  pattern_.n = g.unknowns();
+  pattern_.col_start.assign(pattern_.n + 1, 0);
+  for (std::size_t j = 1; j + 1 < g.ny; ++j) {
+    for (std::size_t k = 1; k < g.nz; ++k) {
+      const std::size_t c = g.unknown(j, k);
+      auto add = [&](std::size_t jj, std::size_t kk) {
+        if (g.is_unknown(jj, kk) && kk < g.nz) pattern_.row_index.push_back(static_cast<int>(g.unknown(jj, kk)));
+      };
+      add(j, k);
+      add(j, k + 1);
+      add(j + 1, k - 1);
+      add(j + 1, k);
+      add(j + 1, k + 1);
+      pattern_.col_start[c + 1] = static_cast<int>(pattern_.row_index.size());
+    }
+  }
+}
+
+void ChuteEnergy::cell_form(const Cell& cell, const std::vector<double>& u, std::array<double, 4>& Mu,
+                            double& q) const {
+  std::array<double, 4> v{};
+  for (int n = 0; n < 4; ++n) v[n] = cell.unknown[n] >= 0 ? u[static_cast<std::size_t>(cell.unknown[n])] : 0.0;
+  const double wy = 0.5 / (grid_.hy() * grid_.hy()), wz = 0.5 / (grid_.hz() * grid_.hz());
+  const double dy1 = v[1] - v[0], dy2 = v[3] - v[2], dz1 = v[2] - v[0], dz2 = v[3] - v[1];
+  q = wy * (dy1 * dy1 + dy2 * dy2) + wz * (dz1 * dz1 + dz2 * dz2);
+  Mu[0] = -wy * dy1 - wz * dz1;
+  Mu[1] = wy * dy1 - wz * dz2;
+  Mu[2] = -wy * dy2 + wz * dz1;
+  Mu[3] = wy * dy2 + wz * dz2;
+}
+
+std::vector<double> ChuteEnergy::shear_rates(const std::vector<double>& u) const {
+  std::vector<double> gamma(cells_.size());
+  std::array<double, 4> Mu;
+  double q;
+  for (std::size_t c = 0; c < cells_.size(); ++c) {
+    cell_form(cells_[c], u, Mu, q);
+    gamma[c] = std::sqrt(q);
+  }
+  return gamma;
+}
+
+double ChuteEnergy::viscosity(std::size_t c, double gamma) const {
+  const double eta = law_(c, pressure_[c], std::max(gamma, floor_));
+  if (!(eta > 0) || !std::isfinite(eta))
+    throw std::runtime_error("the law gives a non-positive or non-finite viscosity");
+  return eta;
+}
+
+double ChuteEnergy::tau(std::size_t c, double gamma) const {
+  return gamma <= floor_ ? viscosity(c, floor_) * gamma : viscosity(c, gamma) * gamma;
+}
+
+double ChuteEnergy::tau_slope(std::size_t c, double gamma) const {
+  if (gamma <= floor_) return viscosity(c, floor_);
+  constexpr double eps = 1e-4;  // relative step of the central difference: O(eps^2) error
+  return (tau(c, gamma * (1 + eps)) - tau(c, gamma * (1 - eps))) / (2 * eps * gamma);
+}
+
+double ChuteEnergy::potential(std::size_t c, double gamma) const {
+  const double eta_floor = viscosity(c, floor_);
+  if (gamma <= floor_) return 0.5 * eta_floor * gamma * gamma;
+  // int_floor^gamma tau ds = int tau(e^x) e^x dx, one Gauss panel per decade.
+  const double x0 = std::log(floor_), x1 = std::log(gamma);
+  const int panels = std::max(1, static_cast<int>(std::ceil((x1 - x0) / std::log(10.0))));
+  const double h = (x1 - x0) / panels;
+  double integral = 0;
+  for (int p = 0; p < panels; ++p) {
+    const double mid = x0 + (p + 0.5) * h;
+    for (std::size_t i = 0; i < kGaussX.size(); ++i) {
+      const double s = std::exp(mid + 0.5 * h * kGaussX[i]);
+      integral += 0.5 * h * kGaussW[i] * tau(c, s) * s;
+    }
+  }
+  return 0.5 * eta_floor * floor_ * floor_ + integral;
+}
+
+double ChuteEnergy::energy(const std::vector<double>& u) const {
+  const double area = grid_.hy() * grid_.hz();
+  const std::vector<double> gamma = shear_rates(u);
+  double e = 0;
+  for (std::size_t c = 0; c < cells_.size(); ++c) e += area * potential(c, gamma[c]);
+  for (std::size_t i = 0; i < u.size(); ++i) e -= b_[i] * u[i];
+  return e;
+}
+
+std::vector<double> ChuteEnergy::gradient(const std::vector<double>& u, std::vector<double>* eta_out) const {
+  const double area = grid_.hy() * grid_.hz();
+  std::vector<double> g(u.size());
+  for (std::size_t i = 0; i < u.size(); ++i) g[i] = -b_[i];
+  if (eta_out) eta_out->resize(cells_.size());
+  std::array<double, 4> Mu;
+  double q;
+  for (std::size_t c = 0; c < cells_.size(); ++c) {
+    cell_form(cells_[c], u, Mu, q);
+    const double eta = viscosity(c, std::sqrt(q));
+    if (eta_out) (*eta_out)[c] = eta;
+    for (int n = 0; n < 4; ++n)
+      if (cells_[c].unknown[n] >= 0) g[static_cast<std::size_t>(cells_[c].unknown[n])] += area * eta * Mu[n];
+  }
+  return g;
+}
+
+std::size_t ChuteEnergy::entry(long row, long col) const {
+  for (int e = pattern_.col_start[static_cast<std::size_t>(col)]; e < pattern_.col_start[static_cast<std::size_t>(col) + 1]; ++e)
+    if (pattern_.row_index[static_cast<std::size_t>(e)] == row) return static_cast<std::size_t>(e);
+  throw std::logic_error("Hessian entry outside the 9-point pattern");
+}
+
+std::vector<double> ChuteEnergy::hessian(const std::vector<double>& u, double slope_floor) const {
+  const double area = grid_.hy() * grid_.hz();
+  const double wy = 0.5 / (grid_.hy() * grid_.hy()), wz = 0.5 / (grid_.hz() * grid_.hz());
+  // The cell's edges and weights of M_c.
+  constexpr std::array<std::array<int, 2>, 4> edges = {{{0, 1}, {2, 3}, {0, 2}, {1, 3}}};
+  const std::array<double, 4> weight = {wy, wy, wz, wz};
+  std::vector<double> H(pattern_.row_index.size(), 0.0);
+  auto add = [&](long a, long b, double value) {
+    if (a < 0 || b < 0) return;
+    H[entry(std::max(a, b), std::min(a, b))] += value;
+  };
+  std::array<double, 4> Mu;
+  double q;
+  for (std::size_t c = 0; c < cells_.size(); ++c) {
+    const Cell& cell = cells_[c];
+    cell_form(cell, u, Mu, q);
+    const double gamma = std::sqrt(q);
+    const double eta = viscosity(c, gamma);
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      const long a = cell.unknown[edges[e][0]], b = cell.unknown[edges[e][1]];
+      const double t = area * eta * weight[e];
+      add(a, a, t);
+      add(b, b, t);
+      if (a >= 0 && b >= 0) add(a, b, -t);
+    }
+    if (gamma <= floor_) continue;  // Newtonian continuation: no rank-one term
+    const double slope = std::max(tau_slope(c, gamma), slope_floor * eta);
+    const double kappa = area * (slope - eta) / q;
+    for (int m = 0; m < 4; ++m)
+      for (int n = 0; n <= m; ++n)
+        if (cell.unknown[m] >= 0 && cell.unknown[n] >= 0) add(cell.unknown[m], cell.unknown[n], kappa * Mu[m] * Mu[n]);
+  }
+  return H;
+}
+
+}  // namespace gr::continuum
