@@ -145,7 +145,11 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
       for (std::size_t i = 0; i < u.size(); ++i) du[i] = u_new[i] - u[i];
       const double change = norm(du) / std::max(norm(u_new), 1e-300);
       for (std::size_t i = 0; i < u.size(); ++i) u[i] += o.relaxation * du[i];
-      s.history.push_back({it, norm(grad) / b_norm, change, o.record_energy ? energy.energy(u) : nan, o.relaxation, 0});
+      // The energy costs ~50 law evaluations per cell, several times a Picard
+      // step: recorded every 50th iteration and at the end.
+      const bool last = change < o.tolerance || it == max_iterations;
+      const bool with_energy = o.record_energy && (it % 50 == 0 || it == 1 || last);
+      s.history.push_back({it, norm(grad) / b_norm, change, with_energy ? energy.energy(u) : nan, o.relaxation, 0});
       if (change < o.tolerance) {
         s.converged = true;
         break;

@@ -39,7 +39,7 @@ struct SolverOptions {
   std::size_t max_iterations = 0;   // 0: 200 for Newton, 5000 for Picard
   double relaxation = 0.5;          // Picard only
   double gamma_dot_floor = 1e-10;   // below it the law continues as Newtonian (eta finite at rest)
-  bool record_energy = true;        // the energy costs ~50 law evaluations per cell
+  bool record_energy = true;        // every Newton step; Picard: every 50th and the last
   double time_limit_seconds = 0;    // stop (not converged) once exceeded; 0: no limit
 };
 
