@@ -63,11 +63,11 @@ DemLineFields read_dem_line_fields(const std::string& path) {
   if (d.ny < 2 || d.nz < 2 || d.theta.size() != d.ny * d.nz || d.vx.size() != d.theta.size() ||
       cut.size() != d.theta.size())
     throw IoError(path + ": " + d.group + " has inconsistent shapes");
-  {
-    h5::Handle series(H5Gopen2(file.id(), (g + "series").c_str(), H5P_DEFAULT), H5Gclose);
-    if (!series) throw IoError(path + ": " + g + "series is missing (Ly and the floor are stored there)");
-    d.Ly = h5::read_double_attribute(series.id(), "Ly");
-  }
+  // Lines sit at y_j = (j + 1/2) Ly / ny (coarsegrain/line_series.hpp), so
+  // the files without the snapshot series (cg --no-series) still give Ly.
+  d.Ly = 2.0 * static_cast<double>(d.ny) * d.y[0];
+  if (!(d.Ly > 0) || std::fabs(d.y[1] - d.y[0] - d.Ly / static_cast<double>(d.ny)) > 1e-9 * d.Ly)
+    throw IoError(path + ": " + d.group + "/y is not the uniform line grid y_j = (j + 1/2) Ly / ny");
   {
     h5::Handle group(H5Gopen2(file.id(), d.group.c_str(), H5P_DEFAULT), H5Gclose);
     d.floor = h5::read_double_attribute(group.id(), "floor");

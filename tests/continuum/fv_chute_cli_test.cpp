@@ -73,6 +73,22 @@ TEST(FvChuteCli, ThetaFromTheDemAndTheComparison) {
   EXPECT_EQ(centre.size(), 50u);
 }
 
+TEST(FvChuteCli, ThetaFromACgLinesFileWithoutSeriesGivesTheSameFlow) {
+  ScratchDir dir("fv");
+  ASSERT_EQ(run_process({GR_CG, kGoldenChute, "--lines", "20", "20", "--in-situ", "--no-series", "-o", "lines.h5"},
+                        dir.path())
+                .exit_code,
+            0);
+  for (const std::string& src : {kGoldenChute, (dir / "lines.h5").string()})
+    ASSERT_EQ(run_process({GR_FV_CHUTE, "--mu-model", "theta", "--theta-file", src, "--W", "10", "-o",
+                           src == kGoldenChute ? "a.h5" : "b.h5"},
+                          dir.path())
+                  .exit_code,
+              0);
+  gr::h5::File a((dir / "a.h5").string(), gr::h5::Mode::ReadOnly), b((dir / "b.h5").string(), gr::h5::Mode::ReadOnly);
+  EXPECT_EQ(gr::h5::read_array<double>(a.id(), "velocity"), gr::h5::read_array<double>(b.id(), "velocity"));
+}
+
 TEST(FvChuteCli, SectionWiderThanTheDemHalfIsBadInput) {
   ScratchDir dir("fv");
   const auto r = run_process({GR_FV_CHUTE, "--mu-model", "theta", "--theta-file", kGoldenChute, "-o", "c.h5"}, dir.path());
