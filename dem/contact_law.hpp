@@ -75,4 +75,14 @@ inline Vec3 tangential_history_force(double k_t, double mu_p, double fn, const V
   return ft;
 }
 
+// The flat plate under a rough floor (the plane z = 0): the normal force on a
+// free particle of radius r at height z moving with vz, 0 without contact.
+// Frictionless, with the pair law's stiffness and damping (the plate counts
+// as infinitely heavy).
+inline double floor_plate_force(const ContactParams& p, double radius, double z, double vz, double inv_mass) {
+  const double overlap = radius - z;
+  if (overlap <= 0) return 0.0;
+  return hooke_normal(p.k_n, pair_damping(p, inv_mass, 0.0), overlap, -vz);
+}
+
 }  // namespace gr::dem

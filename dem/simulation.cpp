@@ -330,6 +330,29 @@ void Simulation::apply_body_forces() {
       bottom_fz += p.fz[k];
     }
   }
+  // A flat plate under the rough floor, level with the lowest wall-particle
+  // centres (z = 0): a free particle that slips through a gap of the RSA layer
+  // rests on it instead of falling for ever (measured: 3 of 9635 spheres fell
+  // through the floor of a 20 d deep inclined chute, and their free fall made
+  // every step a pair-list rebuild). Frictionless Hookean contact with the
+  // pair law's k_n and damping; its reaction counts as floor force. Serial:
+  // a fixed summation order for the reaction.
+  if (c.has_bottom_wall()) {
+    double plate_fz = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (p.kind[k] != Free) continue;
+      if (p.z[k] >= p.radius[k]) continue;
+      if (p.z[k] < -p.radius[k] - 1.0) {
+        std::ostringstream m;
+        m << "particle " << p.id[k] << " is below the floor plate (z = " << p.z[k] << " d) at step " << s_.step;
+        throw InstabilityError(m.str());
+      }
+      const double f = floor_plate_force(law_, p.radius[k], p.z[k], p.vz[k], p.inv_mass[k]);
+      p.fz[k] += f;
+      plate_fz -= f;
+    }
+    bottom_fz += plate_fz;
+  }
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     if (p.kind[k] != Free) continue;

@@ -33,6 +33,17 @@ TEST(PairDamping, PairMassScalesWithSqrtOfEffectiveMass) {
   EXPECT_NEAR(pair_damping(p, 1 / m1, 1 / m2), 12.5 * std::sqrt(2 * me / m_char), 1e-13);
 }
 
+TEST(FloorPlate, PushesOnlyParticlesThatReachTheFloorLevel) {
+  const ContactParams p{1e4, 2e4 / 7, 0.4, 12.5, false, 0.5};
+  EXPECT_EQ(floor_plate_force(p, 0.5, 0.5, -3.0, 2.0), 0.0);   // touching: no overlap yet
+  EXPECT_EQ(floor_plate_force(p, 0.5, 10.0, -3.0, 2.0), 0.0);  // far above
+  // Overlap 0.01 falling at 1: spring 100 plus dashpot 12.5.
+  EXPECT_NEAR(floor_plate_force(p, 0.5, 0.49, -1.0, 2.0), 100.0 + 12.5, 1e-9);
+  // At rest, the overlap that carries a weight W is W / k_n.
+  const double W = 0.5 * 1.28;
+  EXPECT_NEAR(floor_plate_force(p, 0.5, 0.5 - W / 1e4, 0.0, 2.0), W, 1e-12);
+}
+
 TEST(HookeNormal, SpringPlusDashpot) {
   EXPECT_EQ(hooke_normal(100.0, 2.0, 0.01, 0.0), 1.0);
   EXPECT_EQ(hooke_normal(100.0, 2.0, 0.01, 0.5), 2.0);    // approaching: more repulsion
