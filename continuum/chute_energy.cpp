@@ -1,6 +1,7 @@
 #include "continuum/chute_energy.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace gr::continuum {
@@ -77,8 +78,12 @@ std::vector<double> ChuteEnergy::shear_rates(const std::vector<double>& u) const
 
 double ChuteEnergy::viscosity(std::size_t c, double gamma) const {
   const double eta = law_(c, pressure_[c], std::max(gamma, floor_));
-  if (!(eta > 0) || !std::isfinite(eta))
-    throw std::runtime_error("the law gives a non-positive or non-finite viscosity");
+  if (!(eta > 0) || !std::isfinite(eta)) {
+    std::ostringstream m;
+    m << "the law gives eta = " << eta << " at gamma_dot = " << gamma << ", P = " << pressure_[c] << " (cell " << c
+      << "): outside its range";
+    throw InvalidViscosity(m.str());
+  }
   return eta;
 }
 

@@ -13,6 +13,7 @@
 // is positive definite (Cauchy-Schwarz in M_c): a 9-point stencil.
 #include <array>
 #include <cstddef>
+#include <stdexcept>
 #include <vector>
 
 #include "continuum/chute_grid.hpp"
@@ -20,6 +21,13 @@
 #include "continuum/viscosity_laws.hpp"
 
 namespace gr::continuum {
+
+// The law returned a viscosity that is not positive and finite (a law used
+// outside its range): the solve cannot go on.
+class InvalidViscosity : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 class ChuteEnergy {
  public:

@@ -7,6 +7,8 @@
 
 namespace gr::continuum {
 
+double peak_inertial_number(const fit::Rheology& r);
+
 double inertial_number(double gd, double P, int dimension) {
   if (!(P > 0)) return 1e300;  // the free surface: no confinement
   return dimension == 3 ? gd / std::sqrt(P) : gd * std::sqrt(std::numbers::pi / 4.0 / P);
@@ -27,8 +29,12 @@ ViscosityLaw local_law(const fit::Rheology& r, const Regularisation& reg) {
   const fit::LocalRheology mu_loc = *r.mu_loc;
   const int dimension = r.dimension;
   const double lo = std::log10(reg.I_low), span = std::log10(reg.I_high) - lo;
-  return [mu_loc, dimension, reg, lo, span](std::size_t, double P, double gd) {
-    const double I = inertial_number(gd, P, dimension);
+  // Beyond its maximum (I ~ 5 for the paper's 3D fit) mu_loc falls with I; a
+  // falling law has no convex energy and no unique steady flow, so it is held
+  // at its maximum there (tau stays non-decreasing).
+  const double I_peak = peak_inertial_number(r);
+  return [mu_loc, dimension, reg, lo, span, I_peak](std::size_t, double P, double gd) {
+    const double I = std::min(inertial_number(gd, P, dimension), I_peak);
     const double x = std::clamp((std::log10(I) - lo) / span, 0.0, 1.0);
     const double step = x * x * (3.0 - 2.0 * x);
     // The creep term fades out as the step fades in, so mu = mu_loc exactly for
@@ -45,11 +51,31 @@ ViscosityLaw theta_law(const fit::Rheology& r, std::vector<double> theta) {
   };
 }
 
-double largest_local_friction(const fit::Rheology& r) {
+double peak_inertial_number(const fit::Rheology& r) {
   if (!r.mu_loc) throw std::invalid_argument("no mu_loc(I)");
-  double mu_max = 0;
-  for (double lg = -8; lg <= 3; lg += 0.01) mu_max = std::max(mu_max, (*r.mu_loc)(std::pow(10.0, lg)));
-  return mu_max;
+  double mu_max = -1, I_max = 1e3;
+  for (int i = 0; i <= 1100; ++i) {  // log10 I from -8 to 3 in steps of 0.01
+    const double I = std::pow(10.0, -8.0 + 0.01 * i);
+    const double mu = (*r.mu_loc)(I);
+    if (mu > mu_max) {
+      mu_max = mu;
+      I_max = I;
+    }
+  }
+  // Refine between the neighbouring grid points (golden section in log I),
+  // so that mu_loc(I) <= mu_loc(I_peak) holds to round-off below the peak.
+  const fit::LocalRheology& m = *r.mu_loc;
+  double a = std::log10(I_max) - 0.01, b = std::log10(I_max) + 0.01;
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (int it = 0; it < 80; ++it) {
+    const double c = b - g * (b - a), d = a + g * (b - a);
+    if (m(std::pow(10.0, c)) > m(std::pow(10.0, d))) b = d;
+    else a = c;
+  }
+  const double refined = std::pow(10.0, 0.5 * (a + b));
+  return m(refined) >= mu_max ? refined : I_max;
 }
+
+double largest_local_friction(const fit::Rheology& r) { return (*r.mu_loc)(peak_inertial_number(r)); }
 
 }  // namespace gr::continuum

@@ -39,7 +39,9 @@ ViscosityLaw local_law(const fit::Rheology& rheology, const Regularisation& regu
 // regularisation: f(I) -> 0 as I -> 0).
 ViscosityLaw theta_law(const fit::Rheology& rheology, std::vector<double> theta_cells);
 
-// The largest mu_loc(I) over I in [1e-8, 1e3]: above it no steady chute flow exists.
+// The largest mu_loc(I) over I in [1e-8, 1e3] and where it is: above it no
+// steady chute flow exists; beyond it local_law holds mu at the maximum.
 double largest_local_friction(const fit::Rheology& rheology);
+double peak_inertial_number(const fit::Rheology& rheology);
 
 }  // namespace gr::continuum

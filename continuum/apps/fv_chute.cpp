@@ -16,6 +16,7 @@
 #include "common/hdf5_file.hpp"
 #include "common/program_main.hpp"
 #include "common/version.hpp"
+#include "continuum/chute_energy.hpp"
 #include "continuum/chute_flow.hpp"
 #include "continuum/dem_section.hpp"
 #include "continuum/spd_solver.hpp"
@@ -195,6 +196,8 @@ int run(int argc, char** argv) {
     s = solve_chute(a.problem, law, a.solver);
   } catch (const NotPositiveDefinite& e) {
     throw gr::NotConverged(std::string(e.what()) + ": the law is not monotone in the shear rate here");
+  } catch (const InvalidViscosity& e) {
+    throw gr::NotConverged(std::string("the iteration left the law's range: ") + e.what());
   }
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   print_history(s, a.solver.method);
