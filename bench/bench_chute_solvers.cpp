@@ -2,7 +2,9 @@
 // time, iterations and factorisations of Picard and Newton on grids from the
 // paper's 41 x 50 nodes to 400 x 500, for the local mu(I) law and the
 // mu(I, Theta) law (a Theta rising with height, like the DEM's), and the
-// discretisation error of each grid against the finest Newton solution.
+// discretisation error of each grid against the finest converged Newton
+// solution; each method with and without grid sequencing (the start
+// interpolated from the solution on a grid half as fine, recursively).
 // Prints a markdown table (and writes it as CSV with --csv FILE).
 //
 //   bench_chute_solvers [--time-limit S] [--csv FILE] [--largest NY NZ]
@@ -92,7 +94,9 @@ int main(int argc, char** argv) {
   std::vector<Row> rows;
   for (const std::string law : {"local", "theta"}) {
     for (const Grid& gr : grids) {
-      for (const Method m : {Method::Newton, Method::Picard}) {
+      for (const auto& [m, sequenced] : {std::pair{Method::Newton, false}, std::pair{Method::Newton, true},
+                                         std::pair{Method::Picard, false}, std::pair{Method::Picard, true}}) {
+        if (sequenced && gr.ny < 81) continue;  // no coarser grid to start from
         ChuteProblem p;
         p.grid = ChuteGrid(gr.ny, gr.nz, 20.0, 20.0);
         p.tan_theta = 0.5;
@@ -103,11 +107,20 @@ int main(int argc, char** argv) {
         o.time_limit_seconds = time_limit;
         o.max_iterations = m == Method::Picard ? 100000 : 500;
         const auto t0 = std::chrono::steady_clock::now();
-        ChuteSolution s = solve_chute(p, make_law(law, p.grid), o);
+        ChuteSolution s =
+            sequenced ? solve_chute_sequenced(p, [&](const ChuteGrid& g) { return make_law(law, g); }, o)
+                      : solve_chute(p, make_law(law, p.grid), o);
         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        rows.push_back({law, method_name(m), gr, secs, s.history.back().change, 0, s.history.size(), s.factorizations,
+        std::string name = method_name(m);
+        if (sequenced) {
+          name += " + sequencing (";
+          for (const auto& l : s.coarse_levels) name += std::to_string(l.iterations) + " on " + std::to_string(l.ny) + ", ";
+          name.resize(name.size() - 2);
+          name += ")";
+        }
+        rows.push_back({law, name, gr, secs, s.history.back().change, 0, s.history.size(), s.factorizations,
                         s.converged, p.grid, std::move(s.v)});
-        std::fprintf(stderr, "%s %s %zux%zu: %.2f s, %zu iterations%s\n", law.c_str(), method_name(m), gr.ny, gr.nz,
+        std::fprintf(stderr, "%s %s %zux%zu: %.2f s, %zu iterations%s\n", law.c_str(), name.c_str(), gr.ny, gr.nz,
                      secs, rows.back().iterations, rows.back().converged ? "" : " (not converged)");
       }
     }
@@ -115,10 +128,11 @@ int main(int argc, char** argv) {
   // Discretisation error against the finest Newton solution of the same law.
   for (Row& r : rows) {
     for (const Row& f : rows)
-      if (f.law == r.law && f.method == "newton" && f.grid.ny == grids.back().ny && f.grid.nz == grids.back().nz)
+      if (f.law == r.law && f.method.rfind("newton", 0) == 0 && f.converged && f.grid.ny == grids.back().ny &&
+          f.grid.nz == grids.back().nz)
         r.error = error_against(r.g, r.v, f.g, f.v);
   }
-  std::printf("| law | grid (nodes) | method | seconds | iterations | factorisations | converged | final change | "
+  std::printf("| law | grid (nodes) | method | seconds | iterations (finest grid) | factorisations | converged | final change | "
               "error vs finest Newton |\n|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows)
     std::printf("| %s | %zu x %zu | %s | %.3f | %zu | %zu | %s | %.2e | %.2e |\n", r.law.c_str(), r.grid.ny, r.grid.nz,

@@ -123,13 +123,20 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > o.time_limit_seconds;
   };
 
-  // Start from the Newtonian flow of unit viscosity, scaled to the minimum of
-  // the energy along it (a good start whatever the law's viscosity scale).
+  // Start from the given velocities or from the Newtonian flow of unit
+  // viscosity, scaled to the minimum of the energy along it (a good start
+  // whatever the law's viscosity scale).
   CrossSectionOperator op(g);
   SpdSolver picard_solver(op.pattern());
   picard_solver.factorize(op.matrix(std::vector<double>(g.cells(), 1.0)));
   std::vector<double> u = picard_solver.solve(b);
+  if (!o.initial_v.empty()) {
+    if (o.initial_v.size() != g.nodes()) throw std::invalid_argument("initial_v needs one value per node");
+    for (std::size_t j = 1; j + 1 < g.ny; ++j)
+      for (std::size_t k = 1; k < g.nz; ++k) u[g.unknown(j, k)] = o.initial_v[g.node(j, k)];
+  }
   {
+    // Scaled to the minimum of the energy along the start.
     const std::vector<double> zero(u.size(), 0.0);
     const LineSearchResult start = line_minimise(energy, zero, u, -dot(b, u));
     for (double& x : u) x *= start.alpha;
@@ -190,6 +197,45 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
   for (std::size_t c = 0; c < g.cells(); ++c) s.eta[c] = energy.viscosity(c, s.gamma_dot[c]);
   for (double x : s.v)
     if (!std::isfinite(x)) throw std::runtime_error("the chute solver produced a non-finite velocity");
+  return s;
+}
+
+std::vector<double> interpolate_nodes(const ChuteGrid& f, const std::vector<double>& v, const ChuteGrid& t) {
+  std::vector<double> out(t.nodes());
+  for (std::size_t j = 0; j < t.ny; ++j) {
+    for (std::size_t k = 0; k < t.nz; ++k) {
+      const double fy = std::min(t.y(j) / f.hy(), static_cast<double>(f.ny - 1));
+      const double fz = std::min(t.z(k) / f.hz(), static_cast<double>(f.nz - 1));
+      const std::size_t j0 = std::min(static_cast<std::size_t>(fy), f.ny - 2);
+      const std::size_t k0 = std::min(static_cast<std::size_t>(fz), f.nz - 2);
+      const double a = fy - static_cast<double>(j0), c = fz - static_cast<double>(k0);
+      out[t.node(j, k)] = (1 - a) * (1 - c) * v[f.node(j0, k0)] + a * (1 - c) * v[f.node(j0 + 1, k0)] +
+                          (1 - a) * c * v[f.node(j0, k0 + 1)] + a * c * v[f.node(j0 + 1, k0 + 1)];
+    }
+  }
+  return out;
+}
+
+ChuteSolution solve_chute_sequenced(const ChuteProblem& pr, const LawFactory& law, const SolverOptions& o,
+                                    std::size_t min_cells) {
+  const ChuteGrid& g = pr.grid;
+  const std::size_t ny_c = (g.ny + 1) / 2, nz_c = (g.nz + 1) / 2;
+  SolverOptions fine = o;
+  std::vector<ChuteSolution::Level> levels;
+  if (ny_c - 1 >= min_cells && nz_c - 1 >= min_cells && o.initial_v.empty()) {
+    ChuteProblem coarse = pr;
+    coarse.grid = ChuteGrid(ny_c, nz_c, g.W, g.H);
+    SolverOptions co = o;
+    co.tolerance = std::max(o.tolerance, 1e-5);
+    co.record_energy = false;
+    const ChuteSolution cs = solve_chute_sequenced(coarse, law, co, min_cells);
+    levels = cs.coarse_levels;
+    levels.push_back({ny_c, nz_c, cs.history.size()});
+    // A coarse failure only costs its time: the fine solve starts afresh.
+    if (cs.converged) fine.initial_v = interpolate_nodes(coarse.grid, cs.v, g);
+  }
+  ChuteSolution s = solve_chute(pr, law(g), fine);
+  s.coarse_levels = std::move(levels);
   return s;
 }
 

@@ -14,6 +14,7 @@
 // Both stop when the relative norm of the velocity change falls below the
 // tolerance. Units: d = rho_s = 1.
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,7 @@ struct SolverOptions {
   double gamma_dot_floor = 1e-10;   // below it the law continues as Newtonian (eta finite at rest)
   bool record_energy = true;        // every Newton step; Picard: every 50th and the last
   double time_limit_seconds = 0;    // stop (not converged) once exceeded; 0: no limit
+  std::vector<double> initial_v;    // start from these node velocities (empty: the scaled Newtonian flow)
 };
 
 struct IterationRecord {
@@ -58,9 +60,26 @@ struct ChuteSolution {
   std::vector<IterationRecord> history;
   bool converged = false;
   std::size_t factorizations = 0;
+  // Grid sequencing: the coarser solves that made the start (nodes ny x nz,
+  // iterations), coarsest first.
+  struct Level {
+    std::size_t ny, nz, iterations;
+  };
+  std::vector<Level> coarse_levels;
 };
 
 ChuteSolution solve_chute(const ChuteProblem& problem, const ViscosityLaw& law, const SolverOptions& options);
+
+// Grid sequencing: solve on grids coarsened by two (while they keep at least
+// min_cells cells a side), each start interpolated from the one below. The
+// law is made per grid (a DEM Theta field is interpolated anew), hence the
+// factory. The coarse solves stop at a looser tolerance (1e-5).
+using LawFactory = std::function<ViscosityLaw(const ChuteGrid&)>;
+ChuteSolution solve_chute_sequenced(const ChuteProblem& problem, const LawFactory& law, const SolverOptions& options,
+                                    std::size_t min_cells = 40);
+
+// Bilinear interpolation of a node field onto another grid of the same section.
+std::vector<double> interpolate_nodes(const ChuteGrid& from, const std::vector<double>& v, const ChuteGrid& to);
 
 // Lithostatic pressure at the cell centres.
 std::vector<double> cell_pressure(const ChuteProblem& problem);

@@ -6,6 +6,7 @@
 #include <fmt/core.h>
 
 #include <cmath>
+#include <memory>
 #include <chrono>
 #include <limits>
 #include <optional>
@@ -32,6 +33,7 @@ struct Arguments {
   std::size_t ny = 41, nz = 50;
   double W = 20, H = 20, theta_constant = 0, eta = 1, K = 1, n = 0.5;
   SolverOptions solver;
+  bool no_sequencing = false;
 };
 
 // The section spans one DEM half, between two planes of zero mean velocity.
@@ -42,30 +44,34 @@ void check_width(const Arguments& a, const DemLineFields& dem) {
                                      dem.Ly / 2, dem.Ly / 2));
 }
 
-ViscosityLaw make_law(const Arguments& a, const gr::fit::Rheology& rheology, std::vector<double>* theta_cells) {
-  if (a.model == "newtonian") return newtonian_law(a.eta);
-  if (a.model == "power-law") return power_law(a.K, a.n);
+// The law on a given grid (grid sequencing solves on coarser ones too); the
+// Theta of the output grid is kept for the output.
+LawFactory make_law(const Arguments& a, const gr::fit::Rheology& rheology, std::vector<double>* theta_cells) {
+  if (a.model == "newtonian") return [eta = a.eta](const ChuteGrid&) { return newtonian_law(eta); };
+  if (a.model == "power-law") return [K = a.K, n = a.n](const ChuteGrid&) { return power_law(K, n); };
   if (a.model == "local") {
     if (!rheology.mu_loc) throw gr::InputError("--rheology", 0, rheology.name, "has no mu_loc(I) for --mu-model local");
     const double mu_max = largest_local_friction(rheology);
     if (a.problem.tan_theta > mu_max)
       throw gr::NoSteadyState(fmt::format("tan(theta) = {} exceeds the largest mu_loc(I) = {:.4f} of {}: the layer "
                                           "accelerates without bound", a.problem.tan_theta, mu_max, rheology.name));
-    return local_law(rheology);
+    return [rheology](const ChuteGrid&) { return local_law(rheology); };
   }
   // theta: from the DEM, or uniform.
   if (!a.theta_file.empty() && a.theta_constant > 0)
     throw gr::InputError("--theta-constant", 0, "theta", "give either --theta-file or --theta-constant, not both");
   if (!a.theta_file.empty()) {
-    const DemLineFields dem = read_dem_line_fields(a.theta_file);
-    check_width(a, dem);
-    *theta_cells = theta_at_cells(dem, a.problem.grid);
-  } else {
-    if (!(a.theta_constant > 0))
-      throw gr::InputError("--theta-file", 0, "theta", "the theta model needs --theta-file FIELDS.h5 or --theta-constant > 0");
-    theta_cells->assign(a.problem.grid.cells(), a.theta_constant);
+    auto dem = std::make_shared<const DemLineFields>(read_dem_line_fields(a.theta_file));
+    check_width(a, *dem);
+    *theta_cells = theta_at_cells(*dem, a.problem.grid);
+    return [rheology, dem](const ChuteGrid& g) { return theta_law(rheology, theta_at_cells(*dem, g)); };
   }
-  return theta_law(rheology, *theta_cells);
+  if (!(a.theta_constant > 0))
+    throw gr::InputError("--theta-file", 0, "theta", "the theta model needs --theta-file FIELDS.h5 or --theta-constant > 0");
+  theta_cells->assign(a.problem.grid.cells(), a.theta_constant);
+  return [rheology, t = a.theta_constant](const ChuteGrid& g) {
+    return theta_law(rheology, std::vector<double>(g.cells(), t));
+  };
 }
 
 void print_history(const ChuteSolution& s, Method method) {
@@ -175,6 +181,9 @@ int run(int argc, char** argv) {
   app.add_option("--tolerance", a.solver.tolerance, "relative velocity change that ends the iteration")
       ->check(CLI::PositiveNumber);
   app.add_option("--max-iterations", a.solver.max_iterations, "iterations at most (0: 200 Newton, 5000 Picard)");
+  app.add_flag("--no-sequencing", a.no_sequencing,
+               "start from the scaled Newtonian flow, not from the solution on a grid half as fine (used when the grid "
+               "has at least 80 cells a side)");
   app.add_option("-o,--output", a.output, "output HDF5 file");
   if (const auto code = gr::parse_command_line(app, "fv-chute", argc, argv)) return *code;
   a.problem.grid = ChuteGrid(a.ny, a.nz, a.W, a.H);
@@ -182,7 +191,7 @@ int run(int argc, char** argv) {
   const gr::fit::Rheology rheology =
       a.rheology_file.empty() ? gr::fit::builtin_rheology(a.builtin) : gr::fit::load_rheology_json(a.rheology_file);
   std::vector<double> theta_cells;
-  const ViscosityLaw law = make_law(a, rheology, &theta_cells);
+  const LawFactory law = make_law(a, rheology, &theta_cells);
   // Read the DEM comparison before solving: a bad file fails fast.
   std::optional<DemLineFields> dem;
   if (!a.compare_file.empty()) {
@@ -193,13 +202,16 @@ int run(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   ChuteSolution s;
   try {
-    s = solve_chute(a.problem, law, a.solver);
+    s = a.no_sequencing ? solve_chute(a.problem, law(a.problem.grid), a.solver)
+                        : solve_chute_sequenced(a.problem, law, a.solver);
   } catch (const NotPositiveDefinite& e) {
     throw gr::NotConverged(std::string(e.what()) + ": the law is not monotone in the shear rate here");
   } catch (const InvalidViscosity& e) {
     throw gr::NotConverged(std::string("the iteration left the law's range: ") + e.what());
   }
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const auto& l : s.coarse_levels)
+    fmt::print(stderr, "grid sequencing: {} x {} nodes, {} iterations\n", l.ny, l.nz, l.iterations);
   print_history(s, a.solver.method);
   if (!s.converged)
     throw gr::NotConverged(fmt::format("{} stopped after {} iterations at a relative change of {:.3e} (tolerance {:.1e})",

@@ -205,3 +205,36 @@ TEST(ChuteFlow, LocalFlowDoesNotDependOnTheRegularisation) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(GridSequencing, InterpolationIsExactForABilinearField) {
+  const ChuteGrid coarse(11, 9, 20.0, 20.0), fine(41, 50, 20.0, 20.0);
+  std::vector<double> v(coarse.nodes());
+  for (std::size_t j = 0; j < coarse.ny; ++j)
+    for (std::size_t k = 0; k < coarse.nz; ++k) v[coarse.node(j, k)] = 1 + 2 * coarse.y(j) - 0.5 * coarse.z(k);
+  const std::vector<double> w = interpolate_nodes(coarse, v, fine);
+  for (std::size_t j = 0; j < fine.ny; ++j)
+    for (std::size_t k = 0; k < fine.nz; ++k)
+      EXPECT_NEAR(w[fine.node(j, k)], 1 + 2 * fine.y(j) - 0.5 * fine.z(k), 1e-12);
+}
+
+TEST(GridSequencing, SameFlowInFewerFineIterations) {
+  // 81 x 100 nodes: the start comes from the 41 x 50 solution.
+  ChuteProblem p;
+  p.grid = ChuteGrid(81, 100, 20.0, 20.0);
+  const gr::fit::Rheology r = gr::fit::builtin_rheology("3d-mup0.4");
+  SolverOptions o;
+  o.record_energy = false;
+  o.tolerance = 1e-10;
+  const ChuteSolution plain = solve_chute(p, local_law(r), o);
+  const ChuteSolution seq = solve_chute_sequenced(p, [&](const ChuteGrid&) { return local_law(r); }, o);
+  ASSERT_TRUE(plain.converged);
+  ASSERT_TRUE(seq.converged);
+  ASSERT_EQ(seq.coarse_levels.size(), 1u);
+  EXPECT_EQ(seq.coarse_levels[0].ny, 41u);
+  EXPECT_LT(seq.history.size(), plain.history.size() / 2);  // measured: 16 against 39 at tolerance 1e-8
+  EXPECT_LT(relative_l2(seq.v, plain.v), 1e-7);
+}
+
+}  // namespace
