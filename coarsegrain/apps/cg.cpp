@@ -72,8 +72,9 @@ int run_lines(const std::string& input, const std::string& output, std::size_t n
   gr::commit_partial(output);
   std::size_t kept = 0;
   for (auto c : fields.cut) kept += c == 0;
-  fmt::print("lines: {} x {}, steady from snapshot {} ({}), {} of {} points kept\nfields: {}\n", ny, nz, fields.start,
-             fields.start_indicator, kept, fields.cut.size(), output);
+  // The grid used: with --in-situ it is the run's, whatever --lines asked.
+  fmt::print("lines: {} x {}, steady from snapshot {} ({}), {} of {} points kept\nfields: {}\n", fields.grid.ny,
+             fields.grid.nz, fields.start, fields.start_indicator, kept, fields.cut.size(), output);
   return 0;
 }
 

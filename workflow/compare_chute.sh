@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# The paper's test of its law (Fig. 3d-f): from a finished inclined-chute
+# dem-run, take Theta(y, z), predict the velocity under mu(I, Theta) and under
+# mu(I), compare both with the DEM velocity, draw the figure.
+#   usage: workflow/compare_chute.sh RUN.run.h5 OUT_DIR [BUILD_DIR] [extra fv-chute options...]
+# Writes OUT_DIR/lines.fields.h5 (the DEM line fields without the snapshot
+# series: small enough to keep), chute_theta.h5, chute_local.h5 and
+# chute_comparison.png.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+run=$1
+out=$2
+build=${3:-$root/build}
+shift $(( $# >= 3 ? 3 : $# ))
+mkdir -p "$out"
+read -r tan W < <(/usr/bin/python3 - "$run" <<'PY'
+import sys, h5py
+t = h5py.File(sys.argv[1], "r")["case/effective"][()]
+t = t.decode() if isinstance(t, bytes) else str(t)
+kv = dict(l.split(" = ", 1) for l in t.splitlines() if " = " in l)
+print(kv["load.tan_theta"], float(kv["system.Ly"]) / 2)
+PY
+)
+# --in-situ: the line grid is the run's (coarsegrain.lines_y x lines_z), whatever --lines says.
+"$build/coarsegrain/cg" "$run" --lines 50 60 --in-situ --no-series -o "$out/lines.fields.h5"
+for model in theta local; do
+  extra=()
+  [ "$model" = theta ] && extra=(--theta-file "$out/lines.fields.h5")
+  "$build/continuum/fv-chute" --mu-model "$model" "${extra[@]}" --compare "$out/lines.fields.h5" \
+    --tan-theta "$tan" --W "$W" "$@" -o "$out/chute_$model.h5" 2>"$out/chute_$model.log"
+done
+/usr/bin/python3 "$root/workflow/plot_chute_comparison.py" --theta "$out/chute_theta.h5" --local "$out/chute_local.h5" \
+  -o "$out/chute_comparison.png"
