@@ -181,6 +181,8 @@ int run(int argc, char** argv) {
   app.add_option("--tolerance", a.solver.tolerance, "relative velocity change that ends the iteration")
       ->check(CLI::PositiveNumber);
   app.add_option("--max-iterations", a.solver.max_iterations, "iterations at most (0: 200 Newton, 5000 Picard)");
+  app.add_option("--time-limit", a.solver.time_limit_seconds, "seconds of iteration at most on each grid, then not converged (0: none)")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--no-sequencing", a.no_sequencing,
                "start from the scaled Newtonian flow, not from the solution on a grid half as fine (used when the grid "
                "has at least 80 cells a side)");
