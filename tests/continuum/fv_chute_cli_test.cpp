@@ -123,4 +123,25 @@ TEST(FvChuteCli, PicardAndNewtonGiveTheSameFlow) {
   EXPECT_LT(std::sqrt(num / den), 1e-7);
 }
 
+// The paper's claim on our own DEM (results/inclined-chute): with Theta from
+// the DEM, mu(I, Theta) predicts the inclined-chute velocity and mu(I) does not
+// (measured 0.121 and 0.884 relative L2 on the 41 x 50 grid, H = 20).
+TEST(FvChuteCli, ThetaLawPredictsTheDemChuteAndTheLocalLawDoesNot) {
+  ScratchDir dir("fv");
+  const std::string lines = std::string(GR_SOURCE_DIR) + "/results/inclined-chute/tan0.5/lines.fields.h5";
+  auto error_of = [&](const std::string& model) {
+    std::vector<std::string> argv = {GR_FV_CHUTE, "--mu-model", model, "--compare", lines, "-o", model + ".h5"};
+    if (model == "theta") argv.insert(argv.end(), {"--theta-file", lines});
+    const auto r = run_process(argv, dir.path());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    gr::h5::File f((dir / (model + ".h5")).string(), gr::h5::Mode::ReadOnly);
+    gr::h5::Handle g(H5Gopen2(f.id(), "compare", H5P_DEFAULT), H5Gclose);
+    return gr::h5::read_double_attribute(g.id(), "relative_l2");
+  };
+  const double theta = error_of("theta"), local = error_of("local");
+  EXPECT_LT(theta, 0.15);
+  EXPECT_GT(local, 0.6);
+  EXPECT_GT(local, 4 * theta);
+}
+
 }  // namespace
