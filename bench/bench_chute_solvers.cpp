@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
     std::ofstream o(csv);
     o << "law,ny,nz,method,seconds,iterations,factorizations,converged,final_change,error_vs_finest\n";
     for (const Row& r : rows)
-      o << r.law << "," << r.grid.ny << "," << r.grid.nz << "," << r.method << "," << r.seconds << "," << r.iterations
+      o << r.law << "," << r.grid.ny << "," << r.grid.nz << ",\"" << r.method << "\"," << r.seconds << "," << r.iterations
         << "," << r.factorizations << "," << (r.converged ? 1 : 0) << "," << r.change << "," << r.error << "\n";
   }
   return 0;

@@ -1,0 +1,60 @@
+#!/usr/bin/python3
+"""Speed against accuracy of the chute solvers: discretisation error (against
+the finest converged Newton solution) against wall-clock seconds, one marker
+per grid, one line per method; unconverged solves drawn hollow.
+
+usage: bench/plot_chute_solvers.py bench/chute_solvers.csv [-o figures/chute-speed-accuracy.png]
+"""
+import argparse
+import csv
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("csv")
+    ap.add_argument("-o", "--output", default="chute-speed-accuracy.png")
+    a = ap.parse_args()
+    rows = list(csv.DictReader(open(a.csv)))
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), sharey=False)
+    styles = {"newton": ("tab:red", "o"), "picard": ("tab:blue", "s")}
+    for ax, law in zip(axes, ("local", "theta")):
+        for method in ("newton", "picard"):
+            for seq in (False, True):
+                sel = [r for r in rows if r["law"] == law and r["method"].startswith(method)
+                       and ("sequencing" in r["method"]) == seq]
+                sel = [r for r in sel if float(r["error_vs_finest"]) > 1e-10]  # the reference itself
+                if not sel:
+                    continue
+                colour, marker = styles[method]
+                x = [float(r["seconds"]) for r in sel]
+                y = [float(r["error_vs_finest"]) for r in sel]
+                label = method + (" + grid sequencing" if seq else "")
+                ax.plot(x, y, "-" if seq else "--", color=colour, alpha=0.6)
+                for r, xi, yi in zip(sel, x, y):
+                    done = r["converged"] == "1"
+                    ax.plot(xi, yi, marker, color=colour, mfc=colour if done else "white", ms=7)
+                    ax.annotate("%sx%s" % (r["ny"], r["nz"]), (xi, yi), fontsize=7, xytext=(4, 3),
+                                textcoords="offset points")
+                ax.plot([], [], marker + ("-" if seq else "--"), color=colour, label=label)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("wall-clock seconds (1 core)")
+        ax.set_ylabel("relative L2 error against the finest Newton solution")
+        ax.set_title("%s law, tan theta = 0.5 (hollow: not converged in 300 s;\nat 400 x 500 the error is the iteration's alone, the reference being that grid)" %
+                     ("mu_loc(I)" if law == "local" else "mu(I, Theta)"), fontsize=9)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    tmp = a.output + ".part.png"
+    fig.savefig(tmp, dpi=130)
+    os.replace(tmp, a.output)
+    print("wrote", a.output)
+
+
+if __name__ == "__main__":
+    main()
