@@ -1,0 +1,77 @@
+#!/usr/bin/python3
+"""Does the planar law hold in the chute? (Kim & Kamrin 2020, Fig. 3c.)
+
+usage: workflow/plot_chute_collapse.py LINES.h5 [LINES2.h5 ...] [-o collapse.png] [--p 1/6]
+
+Reads inclined-chute line fields (cg --lines or a dem-run run file), keeps the
+points the paper's cut-offs keep (cut == 0), and draws mu Theta^p against I
+with the paper's 3D mu_p = 0.4 master curve f(I) = 0.20 I^0.24 + 0.32 I^0.72
+(SPEC section 5), no refitting; also mu against I with mu_loc(I), to show the
+scatter the Theta factor removes.
+"""
+import argparse
+import os
+from fractions import Fraction
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def f_master(I):
+    return 0.20 * I ** 0.24 + 0.32 * I ** 0.72
+
+
+def mu_loc(I):
+    return 0.35 + 0.36 * I ** (0.88 - 0.42 * I ** 0.25)
+
+
+def read(path):
+    with h5py.File(path, "r") as f:
+        g = f["lines"] if "lines" in f else f["fields/lines"]
+        mu, I, th, cut = (g[k][()].ravel() for k in ("mu", "I", "Theta", "cut"))
+    keep = (cut == 0) & (I > 0) & (th > 0)
+    return mu[keep], I[keep], th[keep]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("inputs", nargs="+")
+    ap.add_argument("-o", "--output", default="chute_collapse.png")
+    ap.add_argument("--p", default="1/6")
+    a = ap.parse_args()
+    p = float(Fraction(a.p))
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    grid = np.logspace(-5, 0, 200)
+    for path in a.inputs:
+        mu, I, th = read(path)
+        lab = "%s (%d points)" % (os.path.basename(os.path.dirname(os.path.abspath(path))), len(mu))
+        ax1.loglog(I, mu, ".", ms=3, label=lab)
+        y = mu * th ** p
+        ax2.loglog(I, y, ".", ms=3, label=lab)
+        rms = np.sqrt(np.mean(np.log(y / f_master(I)) ** 2))
+        rms_loc = np.sqrt(np.mean(np.log(mu / mu_loc(I)) ** 2))
+        print("%s: %d points, rms log deviation: mu Theta^p from f(I) %.3f, mu from mu_loc(I) %.3f"
+              % (path, len(mu), rms, rms_loc))
+    ax1.loglog(grid, mu_loc(grid), "k-", label="$\\mu_{loc}(I)$ (paper)")
+    ax2.loglog(grid, f_master(grid), "k-", label="$f(I)$ (paper, planar flows)")
+    ax1.set_xlabel("I")
+    ax1.set_ylabel("$\\mu$")
+    ax2.set_xlabel("I")
+    ax2.set_ylabel("$\\mu\\Theta^{%s}$" % a.p)
+    ax1.set_title("inclined chute, kept points: $\\mu$ against $I$", fontsize=9)
+    ax2.set_title("$\\mu\\Theta^p$ against $I$, no refitting", fontsize=9)
+    ax1.legend(fontsize=8)
+    ax2.legend(fontsize=8)
+    fig.tight_layout()
+    tmp = a.output + ".part.png"
+    fig.savefig(tmp, dpi=130)
+    os.replace(tmp, a.output)
+    print("wrote", a.output)
+
+
+if __name__ == "__main__":
+    main()
