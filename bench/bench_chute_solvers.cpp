@@ -31,25 +31,14 @@ struct Grid {
   std::size_t ny, nz;
 };
 
-// Bilinear interpolation of a node field of grid f at (y, z).
-double sample(const ChuteGrid& f, const std::vector<double>& v, double y, double z) {
-  const double fy = std::min(y / f.hy(), static_cast<double>(f.ny - 1) - 1e-12);
-  const double fz = std::min(z / f.hz(), static_cast<double>(f.nz - 1) - 1e-12);
-  const auto j = static_cast<std::size_t>(fy), k = static_cast<std::size_t>(fz);
-  const double ty = fy - j, tz = fz - k;
-  return (1 - ty) * (1 - tz) * v[f.node(j, k)] + ty * (1 - tz) * v[f.node(j + 1, k)] +
-         (1 - ty) * tz * v[f.node(j, k + 1)] + ty * tz * v[f.node(j + 1, k + 1)];
-}
-
 double error_against(const ChuteGrid& g, const std::vector<double>& v, const ChuteGrid& fine,
                      const std::vector<double>& vf) {
+  const std::vector<double> reference = interpolate_nodes(fine, vf, g);
   double num = 0, den = 0;
-  for (std::size_t j = 0; j < g.ny; ++j)
-    for (std::size_t k = 0; k < g.nz; ++k) {
-      const double r = sample(fine, vf, g.y(j), g.z(k));
-      num += (v[g.node(j, k)] - r) * (v[g.node(j, k)] - r);
-      den += r * r;
-    }
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    num += (v[i] - reference[i]) * (v[i] - reference[i]);
+    den += reference[i] * reference[i];
+  }
   return std::sqrt(num / den);
 }
 

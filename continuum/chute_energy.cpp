@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "continuum/cross_section_operator.hpp"
+
 namespace gr::continuum {
 namespace {
 
@@ -28,11 +30,7 @@ ChuteEnergy::ChuteEnergy(const ChuteGrid& g, ViscosityLaw law, std::vector<doubl
     for (std::size_t k = 0; k < g.cells_z(); ++k)
       cells_[g.cell(j, k)].unknown = {unknown_or_wall(j, k), unknown_or_wall(j + 1, k), unknown_or_wall(j, k + 1),
                                       unknown_or_wall(j + 1, k + 1)};
-  // Load: body force times the dual-cell area (half cells on the free surface).
-  b_.assign(g.unknowns(), 0.0);
-  for (std::size_t j = 1; j + 1 < g.ny; ++j)
-    for (std::size_t k = 1; k < g.nz; ++k)
-      b_[g.unknown(j, k)] = body_force * g.hy() * g.hz() * (k + 1 == g.nz ? 0.5 : 1.0);
+  b_ = CrossSectionOperator(g).rhs(body_force);
   // Lower-triangle 9-point pattern, rows sorted within each column.
   pattern_.n = g.unknowns();
   pattern_.col_start.assign(pattern_.n + 1, 0);

@@ -110,13 +110,13 @@ double body_force(const ChuteProblem& pr) {
 
 ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const SolverOptions& o) {
   const ChuteGrid& g = pr.grid;
-  const ChuteEnergy energy(g, law, cell_pressure(pr), body_force(pr), o.gamma_dot_floor);
+  ChuteSolution s;
+  s.pressure = cell_pressure(pr);
+  const ChuteEnergy energy(g, law, s.pressure, body_force(pr), o.gamma_dot_floor);
   const std::vector<double>& b = energy.load();
   const double b_norm = norm(b);
   const std::size_t max_iterations = o.max_iterations ? o.max_iterations : (o.method == Method::Newton ? 200 : 5000);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  ChuteSolution s;
-  s.pressure = cell_pressure(pr);
   const auto started = std::chrono::steady_clock::now();
   auto out_of_time = [&] {
     return o.time_limit_seconds > 0 &&

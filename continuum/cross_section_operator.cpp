@@ -55,17 +55,4 @@ std::vector<double> CrossSectionOperator::to_nodes(const std::vector<double>& u)
   return v;
 }
 
-void cell_gradient(const ChuteGrid& g, const std::vector<double>& v, std::vector<double>& gy,
-                   std::vector<double>& gz) {
-  gy.assign(g.cells(), 0.0);
-  gz.assign(g.cells(), 0.0);
-  for (std::size_t j = 0; j + 1 < g.ny; ++j) {
-    for (std::size_t k = 0; k + 1 < g.nz; ++k) {
-      const double a = v[g.node(j, k)], b = v[g.node(j + 1, k)], c = v[g.node(j, k + 1)], d = v[g.node(j + 1, k + 1)];
-      gy[g.cell(j, k)] = 0.5 * ((b - a) + (d - c)) / g.hy();
-      gz[g.cell(j, k)] = 0.5 * ((c - a) + (d - b)) / g.hz();
-    }
-  }
-}
-
 }  // namespace gr::continuum

@@ -32,9 +32,5 @@ class CrossSectionOperator {
   SparsePattern pattern_;
 };
 
-// Cell-centre gradient of a node field: the mean of the two edge differences
-// in each direction (the cell's four nodes). gy, gz have size grid.cells().
-void cell_gradient(const ChuteGrid& grid, const std::vector<double>& v_nodes, std::vector<double>& gy,
-                   std::vector<double>& gz);
 
 }  // namespace gr::continuum

@@ -7,8 +7,6 @@
 
 namespace gr::continuum {
 
-double peak_inertial_number(const fit::Rheology& r);
-
 double inertial_number(double gd, double P, int dimension) {
   if (!(P > 0)) return 1e300;  // the free surface: no confinement
   return dimension == 3 ? gd / std::sqrt(P) : gd * std::sqrt(std::numbers::pi / 4.0 / P);

@@ -320,7 +320,15 @@ void Simulation::apply_body_forces() {
   const bool split = c.geometry == Geometry::InclinedChute && !compaction;
   const double Ly = s_.box.Ly;
   const std::size_t n = p.size();
-  double wall_fx = 0, wall_fz = 0, bottom_fx = 0, bottom_fz = 0;
+  // A flat plate under the rough floor, level with the lowest wall-particle
+  // centres (z = 0): a free particle that slips through a gap of the RSA layer
+  // rests on it instead of falling for ever (measured: 3 of 9635 spheres fell
+  // through the floor of a 20 d deep inclined chute, and their free fall made
+  // every step a pair-list rebuild). Frictionless Hookean contact with the
+  // pair law's k_n and damping; its reaction counts as floor force. Handled in
+  // the serial pass of the wall forces: one pass, a fixed summation order.
+  const bool plate = c.has_bottom_wall();
+  double wall_fx = 0, wall_fz = 0, bottom_fx = 0, bottom_fz = 0, plate_fz = 0;
   for (std::size_t k = 0; k < n; ++k) {  // serial: fixed summation order of the wall forces
     if (p.kind[k] == TopWall) {
       wall_fx += p.fx[k];
@@ -328,20 +336,7 @@ void Simulation::apply_body_forces() {
     } else if (p.kind[k] == BottomWall) {
       bottom_fx += p.fx[k];
       bottom_fz += p.fz[k];
-    }
-  }
-  // A flat plate under the rough floor, level with the lowest wall-particle
-  // centres (z = 0): a free particle that slips through a gap of the RSA layer
-  // rests on it instead of falling for ever (measured: 3 of 9635 spheres fell
-  // through the floor of a 20 d deep inclined chute, and their free fall made
-  // every step a pair-list rebuild). Frictionless Hookean contact with the
-  // pair law's k_n and damping; its reaction counts as floor force. Serial:
-  // a fixed summation order for the reaction.
-  if (c.has_bottom_wall()) {
-    double plate_fz = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      if (p.kind[k] != Free) continue;
-      if (p.z[k] >= p.radius[k]) continue;
+    } else if (plate && p.z[k] < p.radius[k]) {
       if (p.z[k] < -p.radius[k] - 1.0) {
         std::ostringstream m;
         m << "particle " << p.id[k] << " is below the floor plate (z = " << p.z[k] << " d) at step " << s_.step;
@@ -351,8 +346,8 @@ void Simulation::apply_body_forces() {
       p.fz[k] += f;
       plate_fz -= f;
     }
-    bottom_fz += plate_fz;
   }
+  bottom_fz += plate_fz;
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     if (p.kind[k] != Free) continue;

@@ -19,6 +19,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from figure_output import save_png  # noqa: E402
 
 
 def f_master(I):
@@ -67,9 +68,7 @@ def main():
     ax1.legend(fontsize=8)
     ax2.legend(fontsize=8)
     fig.tight_layout()
-    tmp = a.output + ".part.png"
-    fig.savefig(tmp, dpi=130)
-    os.replace(tmp, a.output)
+    save_png(fig, a.output)
     print("wrote", a.output)
 
 

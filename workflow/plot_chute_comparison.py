@@ -11,7 +11,6 @@ error bars and the two models; (e) DEM velocity contours against mu(I);
 (f) against mu(I, Theta). Velocities in units of sqrt(|G| H), as in the paper.
 """
 import argparse
-import os
 
 import h5py
 import matplotlib
@@ -19,6 +18,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from figure_output import save_png  # noqa: E402
 
 
 def read(path):
@@ -78,9 +78,7 @@ def main():
     contours(axes[2], th, unit, "$\\mu(I,\\Theta)$")
     axes[2].set_title("(f) " + axes[2].get_title(), fontsize=9)
     fig.tight_layout()
-    tmp = a.output + ".part.png"
-    fig.savefig(tmp, dpi=130)
-    os.replace(tmp, a.output)
+    save_png(fig, a.output)
     print("wrote", a.output)
 
 

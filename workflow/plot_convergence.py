@@ -8,7 +8,6 @@ relative residual per iteration) is drawn against the iteration number, one
 colour per file, labelled by method and law.
 """
 import argparse
-import os
 
 import h5py
 import matplotlib
@@ -16,6 +15,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from figure_output import save_png  # noqa: E402
 
 
 def attr(f, name):
@@ -45,9 +45,7 @@ def main():
     ax2.set_ylabel("relative residual ||grad E|| / ||b||")
     ax1.legend(fontsize=8)
     fig.tight_layout()
-    tmp = a.output + ".part.png"
-    fig.savefig(tmp, dpi=130)
-    os.replace(tmp, a.output)
+    save_png(fig, a.output)
     print("wrote", a.output)
 
 

@@ -23,7 +23,6 @@ with /usr/bin/python3.
 import argparse
 import os
 import sys
-import tempfile
 
 import h5py
 import matplotlib
@@ -34,6 +33,7 @@ import numpy as np  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter  # noqa: E402
+from figure_output import save_png  # noqa: E402
 
 # Cut bits, as written by coarsegrain/planar_profiles.cpp.
 CUT_LOW_SHEAR, CUT_DILUTE, CUT_NEAR_WALL, CUT_NO_PRESSURE = 1, 2, 4, 8
@@ -387,17 +387,8 @@ def plot(path, out, title):
     rows = (len(handles) + 3) // 4
     fig.subplots_adjust(left=0.05, right=0.985, top=0.85, bottom=0.11 + 0.035 * rows, wspace=0.08)
 
-    out_dir = os.path.dirname(os.path.abspath(out))
-    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(out) + ".", suffix=".part", dir=out_dir)
     try:
-        with os.fdopen(fd, "wb") as fh:
-            fig.savefig(fh, format="png", dpi=150)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, out)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+        save_png(fig, out, dpi=150)
     finally:
         plt.close(fig)
 

@@ -21,7 +21,6 @@ with /usr/bin/python3. Default output: PLANAR.png next to the input.
 import argparse
 import os
 import sys
-import tempfile
 
 import h5py
 import matplotlib
@@ -30,6 +29,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
+from figure_output import save_png  # noqa: E402
 
 DEM_COLOUR, THETA_COLOUR, LOCAL_COLOUR = "k", "C3", "C0"
 
@@ -132,15 +132,7 @@ def main(argv):
         title += f"\n(local law {local_note})"
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
-    # Written beside the target and renamed: a killed script leaves no half PNG.
-    fd, tmp = tempfile.mkstemp(suffix=".png", dir=os.path.dirname(os.path.abspath(out)))
-    os.close(fd)
-    try:
-        fig.savefig(tmp, dpi=130)
-        os.replace(tmp, out)
-    except BaseException:
-        os.unlink(tmp)
-        raise
+    save_png(fig, out)
     print(out)
     return 0
 

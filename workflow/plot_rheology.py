@@ -19,6 +19,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from figure_output import save_png  # noqa: E402
 
 COLOURS = {"simple_shear": "tab:blue", "lees_edwards": "tab:cyan", "shear_gravity": "tab:orange",
            "chute": "tab:green", "concave": "tab:red", "inclined_chute": "tab:purple"}
@@ -128,9 +129,7 @@ def main():
     fig.suptitle("{}: {} runs, {} points  (rheology.json: {})".format(rep["data"]["family"], len(rep["data"]["runs"]),
                                                                       rep["data"]["points"], args.rheology))
     fig.tight_layout()
-    tmp = out + ".part.png"
-    fig.savefig(tmp, dpi=130)
-    os.replace(tmp, out)
+    save_png(fig, out)
     print(out)
 
 

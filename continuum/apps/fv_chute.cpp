@@ -149,8 +149,7 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
     gr::h5::write_array(root, "compare/centre_v_model", vm, {g.nz});
     gr::h5::write_array(root, "compare/centre_v_dem", vd, {g.nz});
     gr::h5::write_array(root, "compare/centre_v_dem_error", ve, {g.nz});
-    gr::h5::Handle grp2 = gr::h5::ensure_group(root, "compare");
-    gr::h5::write_attribute(grp2.id(), "centre_y", g.y(jc));
+    gr::h5::write_attribute(grp.id(), "centre_y", g.y(jc));
   }
 }
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "continuum/analytic_flows.hpp"
 #include "continuum/chute_flow.hpp"
@@ -154,6 +155,8 @@ TEST(ChuteFlow, PicardAndNewtonAgreeOnThePaperGrid) {
   ASSERT_TRUE(picard.converged);
   // Picard's error after its stop is ~ change / (1 - contraction); with its
   // slow contraction here that is ~1e-7..1e-6.
+  std::printf("[picard vs newton] relative L2 %.2e; iterations %zu (newton) %zu (picard)\n",
+              relative_l2(picard.v, newton.v), newton.history.size(), picard.history.size());
   EXPECT_LT(relative_l2(picard.v, newton.v), 1e-5);
   EXPECT_LT(newton.history.size(), picard.history.size() / 10);
 }
@@ -175,8 +178,9 @@ TEST(ChuteFlow, NewtonConvergesSuperlinearlyUnderTheThetaLaw) {
   for (std::size_t i = 1; i < s.history.size(); ++i)
     EXPECT_LE(s.history[i].energy, s.history[i - 1].energy + 1e-12 * std::fabs(s.history[i - 1].energy));
   // Superlinear tail: each full step cuts the change by a growing factor
-  // (measured: 3.5e-5, 6.1e-7, 8.6e-10, 2e-15 on this case).
+  // (measured: 1.6e-5, 1.1e-7, 2.7e-11, 7.7e-17 on this case; printed).
   const std::size_t n = s.history.size();
+  for (const auto& h : s.history) std::printf("[newton, theta law] iteration %zu change %.2e\n", h.iteration, h.change);
   ASSERT_GE(n, 4u);
   const double r1 = s.history[n - 2].change / s.history[n - 3].change;
   const double r2 = s.history[n - 1].change / s.history[n - 2].change;
@@ -199,6 +203,8 @@ TEST(ChuteFlow, LocalFlowDoesNotDependOnTheRegularisation) {
                                    Regularisation{1e-5, 1e-8, 1e-5}, Regularisation{1e-5, 1e-8, 1e-3}}) {
     const ChuteSolution s = solve_chute(p, local_law(r, reg), o);
     ASSERT_TRUE(s.converged);
+    std::printf("[regularisation] I_high %g I_low %g creep %g: relative L2 change %.2e\n", reg.I_high, reg.I_low,
+                reg.creep, relative_l2(s.v, base.v));
     EXPECT_LT(relative_l2(s.v, base.v), 1e-3)
         << "I_high " << reg.I_high << " I_low " << reg.I_low << " creep " << reg.creep;
   }

@@ -3,16 +3,16 @@
 the finest converged Newton solution) against wall-clock seconds, one marker
 per grid, one line per method; unconverged solves drawn hollow.
 
-usage: bench/plot_chute_solvers.py bench/chute_solvers.csv [-o figures/chute-speed-accuracy.png]
+usage: workflow/plot_chute_solvers.py bench/chute_solvers.csv [-o figures/chute-speed-accuracy.png]
 """
 import argparse
 import csv
-import os
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from figure_output import save_png  # noqa: E402
 
 
 def main():
@@ -50,9 +50,7 @@ def main():
                      ("mu_loc(I)" if law == "local" else "mu(I, Theta)"), fontsize=9)
         ax.legend(fontsize=8)
     fig.tight_layout()
-    tmp = a.output + ".part.png"
-    fig.savefig(tmp, dpi=130)
-    os.replace(tmp, a.output)
+    save_png(fig, a.output)
     print("wrote", a.output)
 
 
