@@ -12,7 +12,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-# Determinism contract (SPEC section 3): no fused multiply-add contraction and
+# Determinism contract (docs/dem-model.md): no fused multiply-add contraction and
 # never -ffast-math, so the same binary gives the same bytes for any threads.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
@@ -25,7 +25,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(fmt REQUIRED)
 find_package(CLI11 QUIET CONFIG)  # header-only; Debian's libcli11-dev
 
-# The version string stamped into every output file (SPEC section 7), taken
+# The version string stamped into every output file (docs/file-formats.md), taken
 # from git at every build, not only at configure time.
 set(GR_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/common/version.hpp)
 add_custom_target(gr_version

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Speed against accuracy for the time step (SPEC section 9): runs the small 2D
+# Speed against accuracy for the time step (docs/speed-accuracy.md): runs the small 2D
 # shear case at several dt/tau_c and prints, per dt, the exit code (3 =
 # detected as unstable), wall-clock time, the time-averaged wall stress ratio
 # mu_wall = -<tau_wall>/<P_wall> over the second half of 40 t0 of production

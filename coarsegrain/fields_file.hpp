@@ -1,5 +1,5 @@
 #pragma once
-// fields.h5 and its CSV (SPEC section 7): the time-averaged profiles with
+// fields.h5 and its CSV (docs/file-formats.md): the time-averaged profiles with
 // their errors and cut flags, the snapshot series they came from, and the
 // provenance of the run. The same writer serves the in-situ products inside a
 // run file (group /fields) and the offline `cg` output.

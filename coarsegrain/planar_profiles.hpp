@@ -1,7 +1,7 @@
 #pragma once
 // Time-averaged planar profiles with correlation-aware errors, the derived
 // rheological quantities and the paper's cut-offs (kept as flags, not
-// deletions). SPEC section 4:
+// deletions). docs/coarse-graining.md:
 //   P = -sigma_zz, tau = |sym(sigma)_xz|, gamma_dot = |d<v_x>/dz|, mu = tau/P,
 //   Theta = rho_s T_xx / P, I = gamma_dot d / sqrt(P/rho_s) (3D),
 //   I = gamma_dot / sqrt(P/m) (2D, m = rho_s pi d^2 / 4).

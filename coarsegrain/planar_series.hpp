@@ -1,5 +1,5 @@
 #pragma once
-// Planar coarse-graining (SPEC section 4; Kim & Kamrin, "When steady state is
+// Planar coarse-graining (docs/coarse-graining.md; Kim & Kamrin, "When steady state is
 // reached"): at each snapshot, instantaneous fields on planes z_k from exact
 // particle cross-sections, kept as a series so that time averages, their
 // correlation-aware errors and the transient can be computed afterwards.
@@ -13,7 +13,7 @@ namespace gr::cg {
 
 struct PlanarGrid {
   double z0 = 0;          // height of plane 0
-  double spacing = 0.25;  // d; SPEC: at most 0.5 d
+  double spacing = 0.25;  // d; docs/coarse-graining.md: at most 0.5 d
   std::size_t count = 0;
   double z(std::size_t k) const { return z0 + spacing * static_cast<double>(k); }
 };

@@ -1,5 +1,5 @@
 #pragma once
-// Cross-section weights of the coarse-graining (SPEC section 4): exact
+// Cross-section weights of the coarse-graining (docs/coarse-graining.md): exact
 // intersections of a particle with a plane (planar flows) or a line (the
 // inclined chute's two-dimensional fields). Pure functions.
 #include <cmath>

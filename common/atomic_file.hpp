@@ -1,7 +1,7 @@
 #pragma once
 // Write-then-rename: outputs are written as "<path>.part" and renamed onto
 // <path> only when complete, so a killed run never leaves a truncated file
-// under the final name (SPEC section 7).
+// under the final name (docs/file-formats.md).
 #include <cstdio>
 #include <string>
 

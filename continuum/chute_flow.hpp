@@ -1,5 +1,5 @@
 #pragma once
-// Steady flow down an inclined chute (SPEC section 6):
+// Steady flow down an inclined chute (docs/continuum.md):
 //   d/dy(eta v_y) + d/dz(eta v_z) + rho_s phi G sin(theta) = 0,
 //   eta = mu P / gamma_dot,  gamma_dot = |grad v|,  P = rho_s phi G cos(theta) (H - z),
 // with the co-directional flow rule, v = 0 on the walls and floor and a

@@ -1,5 +1,5 @@
 #pragma once
-// The chute cross-section grid (SPEC section 6; Kim & Kamrin SM S3): velocity
+// The chute cross-section grid (docs/continuum.md; Kim & Kamrin SM S3): velocity
 // v_x on ny x nz nodes over y in [0, W], z in [0, H] (paper: 41 x 50), the
 // stress and viscosity at the (ny-1) x (nz-1) cell centres (paper: 40 x 49).
 // Nodes on y = 0, y = W and z = 0 are no-slip (v = 0); nodes on z = H carry

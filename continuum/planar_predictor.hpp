@@ -1,5 +1,5 @@
 #pragma once
-// The algebraic predictor of planar flows (SPEC section 6, last paragraph).
+// The algebraic predictor of planar flows (docs/continuum.md, last paragraph).
 // In a steady planar flow (simple shear, shear with gravity, vertical chute,
 // concave; fields depend on z only) the stress is statically determined, so
 // the coarse-grained P(z), sigma_xz(z) and Theta(z) of a DEM run give, plane

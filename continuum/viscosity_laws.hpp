@@ -1,7 +1,7 @@
 #pragma once
 // Constitutive laws for the chute cross-section, each as an effective
 // viscosity eta(cell, P, gamma_dot) = tau / gamma_dot: two verification
-// fluids (Newtonian, power law) and the granular laws of SPEC section 6. The
+// fluids (Newtonian, power law) and the granular laws of docs/continuum.md. The
 // solvers need tau(gamma_dot) = eta gamma_dot to increase with gamma_dot (then
 // the flow minimises a convex energy): every law here does.
 #include <cstddef>

@@ -74,7 +74,7 @@ std::vector<ParamSpec> dem_param_specs() {
       integer("system", "dimension", std::nullopt, 2, 3, "2 for disks, 3 for spheres"),
       choice("system", "geometry", std::nullopt,
              {"simple_shear", "shear_gravity", "chute", "concave", "inclined_chute", "lees_edwards"},
-             "flow geometry (SPEC section 3; paper Fig. 1, Table S5; lees_edwards: wall-free homogeneous shear)"),
+             "flow geometry (docs/dem-model.md; paper Fig. 1, Table S5; lees_edwards: wall-free homogeneous shear)"),
       integer("system", "n_particles", std::nullopt, 2, 5e7,
               "number of free particles; wall particles are not counted (the paper's N)"),
       real("system", "Lx", "0", "d", 0, kInf, false, false,
@@ -143,7 +143,7 @@ std::vector<ParamSpec> dem_param_specs() {
       choice("coarsegrain", "planar", "auto", {"auto", "on", "off"},
              "in-situ planar coarse-graining at every output (auto: on for every planar geometry)"),
       real("coarsegrain", "plane_spacing", "0.25", "d", 0, 0.5, true, false,
-           "spacing of the coarse-graining planes z_k (SPEC: at most 0.5 d)"),
+           "spacing of the coarse-graining planes z_k (docs/coarse-graining.md: at most 0.5 d)"),
       choice("coarsegrain", "lines", "auto", {"auto", "on", "off"},
              "in-situ two-dimensional fields on lines along x (auto: on for the inclined chute; 3D only)"),
       integer("coarsegrain", "lines_y", "50", 2, 100000, "number of line positions across y (paper: 50)"),
@@ -188,7 +188,7 @@ DemCase load_case(const IniDocument& doc, const std::vector<std::string>& overri
   c.dt_over_tc = p.real("contact.dt_over_tc");
   c.overlap_limit = p.real("contact.overlap_limit");
 
-  // Units (SPEC section 2): d = rho_s = P0 = 1.
+  // Units (docs/units.md): d = rho_s = P0 = 1.
   c.V0 = three_d ? 8.8 : 4.8;
   c.G0 = three_d ? 1.0 / 50.0 : 1.0 / 75.0;
   c.P_wall = p.real("load.P_wall_over_P0");
@@ -251,7 +251,7 @@ DemCase load_case(const IniDocument& doc, const std::vector<std::string>& overri
   if (g != Geometry::LeesEdwards && p.has("system.packing_fraction"))
     p.fail("system.packing_fraction", "only used by lees_edwards (walled boxes find their height)");
 
-  // Derived contact constants (SPEC section 3; Kim & Kamrin SM section S1).
+  // Derived contact constants (docs/dem-model.md; Kim & Kamrin SM section S1).
   const double pi = std::numbers::pi;
   c.m_char = three_d ? pi / 6.0 : pi / 4.0;
   c.k_n = c.kappa;  // kn = kappa P0 d (3D) or kappa P0 (2D), and P0 = d = 1

@@ -2,7 +2,7 @@
 // The DEM case: every key of a case file is declared in case_config.cpp (the
 // one place keys are documented; `dem-run --print-params` prints them), parsed
 // and validated into a DemConfig of plain values in simulation units
-// (d = 1, rho_s = 1, P0 = 1; SPEC section 2). Physics only ever sees DemConfig.
+// (d = 1, rho_s = 1, P0 = 1; docs/units.md). Physics only ever sees DemConfig.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -63,7 +63,7 @@ struct DemConfig {
   // [output]
   std::int64_t dump_every = 0;      // outputs between particle dumps (0: none)
 
-  // Derived at validation (SPEC section 3).
+  // Derived at validation (docs/dem-model.md).
   double k_n = 0, k_t = 0;          // spring constants
   double m_char = 0;                // characteristic mass
   double gamma_n = 0;               // normal damping with m_char

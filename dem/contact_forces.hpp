@@ -3,7 +3,7 @@
 // loop parallelises without races), its force and torque lever are stored per
 // pair, and each particle then sums its pairs in list order. No atomics, no
 // reduction that depends on scheduling: the sums are bitwise the same for any
-// thread count (SPEC section 3, determinism contract).
+// thread count (docs/dem-model.md, determinism contract).
 #include <cstdint>
 #include <vector>
 
@@ -36,8 +36,8 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
 std::vector<std::uint32_t> contacts_per_particle(const ParticleState& s, const PairList& list,
                                                  const PairForces& pf);
 
-// Per-particle contact stress sigma_i = (1/V_i) sum_c f_c (x) l_c (SPEC
-// section 4; tension positive), l_c from i's centre to the contact point taken
+// Per-particle contact stress sigma_i = (1/V_i) sum_c f_c (x) l_c (docs/coarse-graining.md;
+//  tension positive), l_c from i's centre to the contact point taken
 // in the middle of the overlap. Row-major 3x3 per particle.
 std::vector<double> particle_contact_stress(const ParticleState& s, const Box& box, const PairList& list,
                                             const PairForces& pf);

@@ -1,5 +1,5 @@
 #pragma once
-// The run file (SPEC section 7): metadata, the case text and the time series.
+// The run file (docs/file-formats.md): metadata, the case text and the time series.
 // The series is kept in memory (it is small) and the whole file is rewritten
 // under a temporary name and renamed at every checkpoint and at the end, so the
 // file on disk is always complete and consistent with the last checkpoint.

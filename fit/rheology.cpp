@@ -40,7 +40,7 @@ Rheology builtin_rheology(const std::string& requested) {
   Rheology r;
   r.name = prefix + name;
   // Kim & Kamrin (2020), SM section S2 fits of Fig. 2; mu_loc of simple shear
-  // (3D, mu_p = 0.4); phi(mu) of Fig. 4a. Values as quoted in SPEC section 5.
+  // (3D, mu_p = 0.4); phi(mu) of Fig. 4a. Values as quoted in docs/rheology.md.
   if (name == "3d-mup0.4") {
     r.dimension = 3, r.mu_p = 0.4, r.p = 1.0 / 6.0;
     r.f = {0.20, 0.24, 0.32, 0.72};

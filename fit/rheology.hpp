@@ -41,7 +41,7 @@ struct Rheology {
   double phi(double mu) const { return phi0 - phi_slope * mu; }
 };
 
-// The paper's published fits (SPEC section 5): names "3d-mup0.4", "3d-mup0.1",
+// The paper's published fits (docs/rheology.md): names "3d-mup0.4", "3d-mup0.1",
 // "2d-mup0.4", "2d-mup0.1" (with or without the "kim-kamrin-2020/" prefix).
 std::vector<std::string> builtin_rheology_names();
 Rheology builtin_rheology(const std::string& name);  // throws InputError on an unknown name

@@ -1,5 +1,5 @@
 #pragma once
-// The whole rheology analysis of one family of runs (SPEC section 5): the
+// The whole rheology analysis of one family of runs (docs/rheology.md): the
 // collapse and its exponent p, f(I) at that p, mu_loc(I) from the simple-shear
 // runs, Theta_loc(I), phi(mu) over its range, the fluidity g~ = I/(mu
 // sqrt(3 Theta)), and the local slopes of f in the three regimes of Eq. 3.

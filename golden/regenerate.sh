@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates the DEM golden files (SPEC section 8). Regenerating is a
+# Regenerates the DEM golden files (docs/golden-files.md). Regenerating is a
 # deliberate act: commit the result with the reason the numbers changed.
 #   usage: golden/regenerate.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
@@ -38,7 +38,7 @@ json.dump({
     "fingerprint": fp,
     "run_file": name + ".run.h5",
     "tolerance": "bitwise: fingerprint, every time series and every in-situ coarse-grained field "
-                 "(SPEC section 3 determinism contract)",
+                 "(docs/dem-model.md determinism contract)",
     "regenerate": "golden/regenerate.sh",
 }, open(path, "w"), indent=2)
 open(path, "a").write("\n")

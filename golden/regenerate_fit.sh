@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates the fit golden files (SPEC section 8) from the finished runs of a
+# Regenerates the fit golden files (docs/golden-files.md) from the finished runs of a
 # 2D mu_p = 0.4 family: small fields files (cg --in-situ --no-series) and the
 # rheology.json that `fit` makes of them. Deliberate: commit with the reason.
 #   usage: golden/regenerate_fit.sh RUN_DIR [BUILD_DIR]

@@ -6,7 +6,7 @@ usage: workflow/plot_chute_collapse.py LINES.h5 [LINES2.h5 ...] [-o collapse.png
 Reads inclined-chute line fields (cg --lines or a dem-run run file), keeps the
 points the paper's cut-offs keep (cut == 0), and draws mu Theta^p against I
 with the paper's 3D mu_p = 0.4 master curve f(I) = 0.20 I^0.24 + 0.32 I^0.72
-(SPEC section 5), no refitting; also mu against I with mu_loc(I), to show the
+(docs/rheology.md), no refitting; also mu against I with mu_loc(I), to show the
 scatter the Theta factor removes.
 """
 import argparse

@@ -1,5 +1,5 @@
 // fv-chute: steady inclined-chute flow on the cross-section under a chosen
-// rheology (SPEC section 6). A thin shell over continuum/: parse, check that a
+// rheology (docs/continuum.md). A thin shell over continuum/: parse, check that a
 // steady state can exist, solve (Newton or Picard on CHOLMOD), optionally
 // compare with the DEM, write chute.h5 (written under a temporary name,
 // renamed when complete).

@@ -1,4 +1,4 @@
-// fv-planar: the algebraic prediction of a planar DEM flow (SPEC section 6,
+// fv-planar: the algebraic prediction of a planar DEM flow (docs/continuum.md,
 // last paragraph). Reads the coarse-grained planar profiles of a dem-run run
 // file (/fields/planar) or a cg fields file (/planar), turns P, sigma_xz and
 // Theta into I(z) under mu Theta^p = f(I) and under mu_loc(I), integrates the

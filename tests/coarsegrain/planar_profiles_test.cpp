@@ -1,4 +1,4 @@
-// coarsegrain/planar_profiles (SPEC section 4): time averages of a synthetic
+// coarsegrain/planar_profiles (docs/coarse-graining.md): time averages of a synthetic
 // snapshot series, the derived quantities (P, tau, gamma_dot, mu, I, Theta),
 // the cut flags (kept as flags, set exactly where the rules say), and the
 // block-jackknife errors (zero for a constant series, ~1/sqrt(n) for white

@@ -1,4 +1,4 @@
-// coarsegrain/planar_series (SPEC section 4): instantaneous plane fields from
+// coarsegrain/planar_series (docs/coarse-graining.md): instantaneous plane fields from
 // hand-built particle frames whose answers are known exactly: lattices of
 // known packing fraction, uniform translation, an imposed linear velocity
 // profile on a plane-symmetric lattice, hand-computed contact stresses, wall
@@ -94,7 +94,7 @@ TEST(PlanarSeries, GridCoversTheFreeParticlesPaddedByOneDiameter) {
   EXPECT_GT(g.z(0), 0.5 - 1.0 - 0.25);
   EXPECT_GE(g.z(g.count - 1), 4.5 + 1.0);
   EXPECT_LT(g.z(g.count - 1), 4.5 + 1.0 + 2 * 0.25);
-  EXPECT_THROW(planar_grid_for(p.frame(), 0.6), std::invalid_argument);  // SPEC: at most 0.5 d
+  EXPECT_THROW(planar_grid_for(p.frame(), 0.6), std::invalid_argument);  // docs/coarse-graining.md: at most 0.5 d
   EXPECT_THROW(planar_grid_for(p.frame(), 0.0), std::invalid_argument);
 }
 

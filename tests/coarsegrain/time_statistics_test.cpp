@@ -1,4 +1,4 @@
-// coarsegrain/time_statistics (SPEC section 4: correlation-aware errors and a
+// coarsegrain/time_statistics (docs/coarse-graining.md: correlation-aware errors and a
 // detected, not guessed, transient) against processes with known answers:
 // white noise and the AR(1) process x_t = a x_{t-1} + e_t, whose
 // autocorrelation is a^t and statistical inefficiency (1 + a)/(1 - a).

@@ -1,4 +1,4 @@
-// coarsegrain/weights.hpp (SPEC section 4): the exact cross-sections of a
+// coarsegrain/weights.hpp (docs/coarse-graining.md): the exact cross-sections of a
 // particle with a plane (sphere: disk area; disk: chord) and with a line
 // (sphere: chord along x), their values inside, on the rim and outside, and
 // their integrals, which must give back the particle's volume (area).

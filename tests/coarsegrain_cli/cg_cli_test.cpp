@@ -160,7 +160,7 @@ TEST(CgCli, BadInputExitsWithCodeTwo) {
       {{"--summary", "missing.h5"}, "no such file"},
       {{"nodump.run.h5", "-o", "out.h5"}, "no particle dump"},
       {{"t.run.h5", "-o", "out.h5"}, "fewer than two frames"},
-      {{"t.run.h5", "-o", "out.h5", "--spacing", "0.6"}, ""},  // SPEC: planes at most 0.5 d apart
+      {{"t.run.h5", "-o", "out.h5", "--spacing", "0.6"}, ""},  // docs/coarse-graining.md: planes at most 0.5 d apart
       {{"t.run.h5", "-o", "out.h5", "--no-such-option"}, ""},
   };
   for (const auto& k : cases) {

@@ -3,7 +3,7 @@
 // continued with --restart (here in four pieces, two of them ending inside
 // the production phase, and on two threads) writes exactly the fields of a
 // straight run: /fields/planar/series/values and every profile bitwise equal
-// (SPEC section 3, determinism contract: "coarse-grained fields" included).
+// (docs/dem-model.md, determinism contract: "coarse-grained fields" included).
 #include <gtest/gtest.h>
 
 #include "cli_support.hpp"

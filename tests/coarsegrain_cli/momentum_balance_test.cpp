@@ -1,4 +1,4 @@
-// Momentum balance on real data (SPEC section 4: "a free check"): dem-run's
+// Momentum balance on real data (docs/coarse-graining.md: "a free check"): dem-run's
 // in-situ planar fields of a 2D shear flow under gravity and of a 2D vertical
 // chute must satisfy the steady planar momentum balance in the bulk, and the
 // coarse-grained pressure near the top wall must match the wall's measured
@@ -11,7 +11,7 @@
 //   d sigma_zz/dz = -rho_s phi G_z,   d sigma_xz/dz = -rho_s phi G_x.
 // Gravity G(sin(theta) x - cos(theta) z):
 //   shear_gravity (theta = 0, G_z = -G): d sigma_zz/dz = +rho_s phi G, i.e.
-//     P = -sigma_zz grows downwards by the weight of the layer (the SPEC's
+//     P = -sigma_zz grows downwards by the weight of the layer (the written-up
 //     "d sigma_zz/dz = rho_s phi G_z" is this with G_z meaning +G);
 //   vertical chute (theta = 90, G_x = +G): d sigma_xz/dz = -rho_s phi G, and
 //     sigma_zz is uniform (G_z = -G cos(90 deg) ~ 1e-17 G).

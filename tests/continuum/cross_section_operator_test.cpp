@@ -1,5 +1,5 @@
 // The finite-volume operator and the CHOLMOD solve against exact solutions:
-// Newtonian chute flow (the duct series, SPEC section 6 verification) with an
+// Newtonian chute flow (the duct series, docs/continuum.md verification) with an
 // observed order of accuracy near 2, symmetry and positive definiteness,
 // conservation (the wall shear force balances the weight), and a clear error
 // for a system that is not positive definite.

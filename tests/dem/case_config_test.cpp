@@ -39,7 +39,7 @@ std::string error_of(const std::string& text, const std::vector<std::string>& ov
 }
 
 TEST(CaseConfig, DerivedContactConstants) {
-  // SPEC section 3 formulas, evaluated independently (1e-14 relative).
+  // docs/dem-model.md formulas, evaluated independently (1e-14 relative).
   for (int dim : {3, 2}) {
     const DemConfig c = test::config_from_text(kShear3D, {"system.dimension=" + std::to_string(dim)});
     const double m = dim == 3 ? kPi / 6 : kPi / 4, kn = 3.2e6, e = 0.24, le = std::log(e);

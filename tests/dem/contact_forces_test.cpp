@@ -25,7 +25,7 @@ using test::kPi;
 // ---------------------------------------------------------------------------
 // Head-on collisions.
 //
-// Theory (Hooke spring + linear dashpot, SPEC section 3): for a pair of
+// Theory (Hooke spring + linear dashpot, docs/dem-model.md): for a pair of
 // effective mass m_eff = m_i m_j / (m_i + m_j) the overlap is
 //   delta(t) = (v0 / w) exp(-beta t) sin(w t),  w0^2 = k_n / m_eff,
 //   beta = gamma / (2 m_eff),  w = sqrt(w0^2 - beta^2),

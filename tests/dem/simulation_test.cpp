@@ -338,7 +338,7 @@ TEST(SimulationTopWall, TimeAveragedWallStressEqualsPWall) {
 
 // ---------------------------------------------------------------------------
 // Determinism: same case and seed -> bitwise the same state for any number of
-// threads (SPEC section 3). The runs cross the compaction -> production
+// threads (docs/dem-model.md). The runs cross the compaction -> production
 // switch, neighbour rebuilds and re-sorts.
 
 std::string run_fingerprint(const DemConfig& c, std::uint64_t seed, int threads, int steps) {

@@ -1,5 +1,5 @@
 // fit/curve_models.hpp: the analytic gradients of the three fitted forms equal
-// central finite differences, and the values are the formulas of SPEC section 5.
+// central finite differences, and the values are the formulas of docs/rheology.md.
 #include "fit/curve_models.hpp"
 
 #include <gtest/gtest.h>
@@ -43,7 +43,7 @@ void expect_gradient_matches_finite_differences(const CurveModel& m, const std::
 TEST(CurveModels, MasterCurveGradientEqualsFiniteDifferences) {
   const CurveModel m = gr::fit::master_curve_model();
   ASSERT_EQ(m.parameter_names, (std::vector<std::string>{"a", "alpha", "b", "beta"}));
-  // The paper's four published fits (SPEC section 5) and one with alpha > beta.
+  // The paper's four published fits (docs/rheology.md) and one with alpha > beta.
   for (const auto& p : std::vector<std::vector<double>>{{0.20, 0.24, 0.32, 0.72},
                                                         {0.14, 0.24, 0.30, 0.68},
                                                         {0.21, 0.17, 0.55, 0.75},

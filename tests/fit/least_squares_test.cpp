@@ -27,7 +27,7 @@ using gr::fit::testing::expect_input_error;
 using gr::fit::testing::gaussian;
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
-// The paper's 3D, mu_p = 0.4 master curve (SPEC section 5).
+// The paper's 3D, mu_p = 0.4 master curve (docs/rheology.md).
 const std::vector<double> kTrueF = {0.20, 0.24, 0.32, 0.72};
 
 // y = c0 + c1 x, written here so that the test does not depend on curve_models.

@@ -1,4 +1,4 @@
-// fit/rheology.hpp: the built-in laws carry SPEC section 5's numbers;
+// fit/rheology.hpp: the built-in laws carry docs/rheology.md's numbers;
 // mu(I, Theta) = Theta^-p f(I); inertial_number inverts it (and says when it
 // cannot); Theta_loc = (f/mu_loc)^(1/p) makes Eq. 2 agree with mu_loc; the
 // JSON file round-trips exactly; bad files and names are gr::InputError.
@@ -39,7 +39,7 @@ struct Expected {
 };
 
 TEST(Rheology, BuiltinLawsAreTheSpecNumbers) {
-  // SPEC section 5: f(I) per family; p = 1/6 (3D), 1/8 (2D); phi(mu) = phi0 - a mu
+  // docs/rheology.md: f(I) per family; p = 1/6 (3D), 1/8 (2D); phi(mu) = phi0 - a mu
   // with (0.69, 0.27) in 3D and (0.87, 0.22) in 2D.
   const std::vector<Expected> table = {
       {"3d-mup0.4", 3, 0.4, 1.0 / 6.0, 0.20, 0.24, 0.32, 0.72, 0.69, 0.27},

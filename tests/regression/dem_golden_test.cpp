@@ -1,4 +1,4 @@
-// Golden regression (SPEC section 8): reruns every DEM golden run listed in
+// Golden regression (docs/golden-files.md): reruns every DEM golden run listed in
 // golden/dem/*.json and compares bit for bit, as the determinism contract
 // promises: the fingerprint of the final state and every time series of the
 // run file. A failure means the physics' bytes changed: if that was intended,
