@@ -5,7 +5,7 @@
 namespace gr::cg {
 
 DumpReader::DumpReader(const std::string& path) : file_(path, h5::Mode::ReadOnly) {
-  const hid_t f = file_.id();
+  const h5::Location f = file_.id();
   if (!h5::exists(f, "h5md") || !h5::exists(f, "particles/all/position/value"))
     throw InputError(path, 0, "", "not an H5MD particle dump");
   frames_ = h5::rows(f, "particles/all/position/value");
@@ -15,7 +15,7 @@ DumpReader::DumpReader(const std::string& path) : file_(path, h5::Mode::ReadOnly
   kind_.assign(species.begin(), species.end());
   time_ = h5::read_array<double>(f, "particles/all/position/time");
   const auto edges = h5::read_array<double>(f, "particles/all/box/edges");
-  h5::Handle box(H5Gopen2(f, "particles/all/box", H5P_DEFAULT), H5Gclose);
+  h5::Handle box = h5::open_group(f, "particles/all/box");
   frame_.dimension = static_cast<int>(h5::read_integer_attribute(box.id(), "spatial_dimension"));
   frame_.Lx = edges.at(0);
   frame_.Ly = frame_.dimension == 3 ? edges.at(1) : 0.0;
@@ -27,7 +27,7 @@ DumpReader::DumpReader(const std::string& path) : file_(path, h5::Mode::ReadOnly
 }
 
 const ParticleFrame& DumpReader::frame(std::size_t k) {
-  const hid_t f = file_.id();
+  const h5::Location f = file_.id();
   pos_ = h5::read_rows<double>(f, "particles/all/position/value", k, 1);
   vel_ = h5::read_rows<double>(f, "particles/all/velocity/value", k, 1);
   stress_ = h5::read_rows<double>(f, "particles/all/contact_stress/value", k, 1);

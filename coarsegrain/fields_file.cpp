@@ -10,10 +10,10 @@
 
 namespace gr::cg {
 
-void write_planar_group(hid_t loc, const std::string& group, const PlanarProfiles& p, const PlanarSeries& s,
+void write_planar_group(h5::Location loc, const std::string& group, const PlanarProfiles& p, const PlanarSeries& s,
                         bool with_series) {
   h5::Handle g = h5::ensure_group(loc, group);
-  const hsize_t nk = p.z.size();
+  const h5::Size nk = p.z.size();
   h5::write_array(g.id(), "z", p.z, {nk});
   {
     h5::Handle d = h5::open_dataset(g.id(), "z");
@@ -56,7 +56,7 @@ void write_planar_group(hid_t loc, const std::string& group, const PlanarProfile
   if (with_series) write_planar_series(loc, group, s);
 }
 
-void write_planar_series(hid_t loc, const std::string& group, const PlanarSeries& s) {
+void write_planar_series(h5::Location loc, const std::string& group, const PlanarSeries& s) {
   h5::Handle g = h5::ensure_group(loc, group);
   h5::write_array(g.id(), "series/time", s.time, {s.time.size()});
   h5::write_array(g.id(), "series/values", s.values, {s.snapshots(), s.grid.count, kPlanarComponents});
@@ -71,10 +71,10 @@ void write_planar_series(hid_t loc, const std::string& group, const PlanarSeries
   h5::write_attribute(sg.id(), "periodic_z", static_cast<long long>(s.periodic_z ? 1 : 0));
 }
 
-PlanarProfiles read_planar_profiles(hid_t loc, const std::string& group) {
+PlanarProfiles read_planar_profiles(h5::Location loc, const std::string& group) {
   PlanarProfiles p;
   if (!h5::exists(loc, group + "/z")) throw IoError("no planar profiles at " + group);
-  h5::Handle g(H5Gopen2(loc, group.c_str(), H5P_DEFAULT), H5Gclose);
+  h5::Handle g = h5::open_group(loc, group);
   p.z = h5::read_array<double>(g.id(), "z");
   for (const char* name : {"phi", "vx", "Txx", "Tyy", "Tzz", "sigma_xz", "sigma_zz", "sigma_xx", "P", "tau",
                            "gamma_dot", "mu", "I", "Theta"}) {
@@ -87,7 +87,7 @@ PlanarProfiles read_planar_profiles(hid_t loc, const std::string& group) {
   p.cut = h5::read_array<std::uint8_t>(g.id(), "cut");
   p.start = static_cast<std::size_t>(h5::read_integer_attribute(g.id(), "start_snapshot"));
   p.start_indicator = h5::read_string_attribute(g.id(), "start_indicator");
-  p.steady_state_doubtful = H5Aexists(g.id(), "steady_state_doubtful") > 0 &&
+  p.steady_state_doubtful = h5::has_attribute(g.id(), "steady_state_doubtful") &&
                             h5::read_integer_attribute(g.id(), "steady_state_doubtful") != 0;
   p.snapshots_used = static_cast<std::size_t>(h5::read_integer_attribute(g.id(), "snapshots_used"));
   p.blocks = static_cast<std::size_t>(h5::read_integer_attribute(g.id(), "jackknife_blocks"));
@@ -98,10 +98,10 @@ PlanarProfiles read_planar_profiles(hid_t loc, const std::string& group) {
   return p;
 }
 
-PlanarSeries read_planar_series(hid_t loc, const std::string& group) {
+PlanarSeries read_planar_series(h5::Location loc, const std::string& group) {
   PlanarSeries s;
   const std::string sg_path = group + "/series";
-  h5::Handle sg(H5Gopen2(loc, sg_path.c_str(), H5P_DEFAULT), H5Gclose);
+  h5::Handle sg = h5::open_group(loc, sg_path);
   if (!sg) throw IoError("no coarse-graining series at " + sg_path);
   s.grid.z0 = h5::read_double_attribute(sg.id(), "z0");
   s.grid.spacing = h5::read_double_attribute(sg.id(), "spacing");
@@ -109,7 +109,7 @@ PlanarSeries read_planar_series(hid_t loc, const std::string& group) {
   s.area = h5::read_double_attribute(sg.id(), "area");
   s.periodic_z = h5::read_integer_attribute(sg.id(), "periodic_z") != 0;
   s.time = h5::read_array<double>(sg.id(), "time");
-  std::vector<hsize_t> dims;
+  std::vector<h5::Size> dims;
   s.values = h5::read_array<double>(sg.id(), "values", &dims);
   if (dims.size() != 3 || dims[2] != kPlanarComponents || dims[0] != s.time.size())
     throw IoError("coarse-graining series at " + sg_path + " has an unexpected shape");
@@ -117,7 +117,7 @@ PlanarSeries read_planar_series(hid_t loc, const std::string& group) {
   return s;
 }
 
-void write_line_group(hid_t loc, const std::string& group, const LineFields& p, const LineSeries& s,
+void write_line_group(h5::Location loc, const std::string& group, const LineFields& p, const LineSeries& s,
                       bool with_series) {
   h5::Handle g = h5::ensure_group(loc, group);
   const LineGrid& grid = s.grid;
@@ -147,7 +147,7 @@ void write_line_group(hid_t loc, const std::string& group, const LineFields& p, 
   if (with_series) write_line_series(loc, group, s);
 }
 
-void write_line_series(hid_t loc, const std::string& group, const LineSeries& s) {
+void write_line_series(h5::Location loc, const std::string& group, const LineSeries& s) {
   h5::Handle g = h5::ensure_group(loc, group);
   h5::write_array(g.id(), "series/time", s.time, {s.time.size()});
   h5::write_array(g.id(), "series/values", s.values, {s.snapshots(), s.grid.lines(), kLineComponents});
@@ -164,10 +164,10 @@ void write_line_series(hid_t loc, const std::string& group, const LineSeries& s)
   h5::write_attribute(sg.id(), "floor", s.floor);
 }
 
-LineSeries read_line_series(hid_t loc, const std::string& group) {
+LineSeries read_line_series(h5::Location loc, const std::string& group) {
   LineSeries s;
   const std::string sg_path = group + "/series";
-  h5::Handle sg(H5Gopen2(loc, sg_path.c_str(), H5P_DEFAULT), H5Gclose);
+  h5::Handle sg = h5::open_group(loc, sg_path);
   if (!sg) throw IoError("no line series at " + sg_path);
   s.grid.ny = static_cast<std::size_t>(h5::read_integer_attribute(sg.id(), "ny"));
   s.grid.nz = static_cast<std::size_t>(h5::read_integer_attribute(sg.id(), "nz"));

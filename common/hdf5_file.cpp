@@ -1,10 +1,17 @@
 #include "common/hdf5_file.hpp"
 
+#include <hdf5.h>
+
+#include <algorithm>
 #include <type_traits>
 
 #include "common/errors.hpp"
 
 namespace gr::h5 {
+
+static_assert(std::is_same_v<hid_t, std::int64_t>, "Location stores an hid_t as int64");
+static_assert(std::is_same_v<hsize_t, Size>, "Size is HDF5's hsize_t");
+
 namespace {
 
 // HDF5 prints its own error stack by default; we report through exceptions.
@@ -13,9 +20,38 @@ struct SilenceHdf5 {
 };
 const SilenceHdf5 silence_hdf5;
 
-hid_t check(hid_t id, const std::string& what) {
-  if (id < 0) throw IoError("HDF5: " + what);
+// Owns the short-lived ids of this file (spaces, types, attributes, property
+// lists), each with its matching close call.
+class Temp {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Temp(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+  Temp(const Temp&) = delete;
+  Temp& operator=(const Temp&) = delete;
+  Temp(Temp&& o) noexcept : id_(o.id_), closer_(o.closer_) { o.id_ = -1; }
+  ~Temp() {
+    if (id_ >= 0) closer_(id_);
+  }
+  hid_t id() const { return id_; }
+
+ private:
+  hid_t id_;
+  Closer closer_;
+};
+
+hid_t raw(Location loc) { return static_cast<hid_t>(loc.raw()); }
+
+[[noreturn]] void fail(Location loc, const std::string& what) {
+  throw IoError(file_name(loc) + ": HDF5: " + what);
+}
+
+hid_t check(hid_t id, Location loc, const std::string& what) {
+  if (id < 0) fail(loc, what);
   return id;
+}
+
+void check_status(herr_t status, Location loc, const std::string& what) {
+  if (status < 0) fail(loc, what);
 }
 
 template <class T>
@@ -30,21 +66,97 @@ hid_t native_type() {
   else static_assert(sizeof(T) == 0, "unsupported HDF5 element type");
 }
 
+template <class T>
+H5T_class_t type_class() {
+  if constexpr (std::is_floating_point_v<T>) return H5T_FLOAT;
+  else return H5T_INTEGER;
+}
+
 std::string parent_of(const std::string& path) {
   const auto slash = path.rfind('/');
   return slash == std::string::npos || slash == 0 ? std::string() : path.substr(0, slash);
 }
 
-Handle string_type(std::size_t n) {
-  Handle t(check(H5Tcopy(H5T_C_S1), "copy string type"), H5Tclose);
-  H5Tset_size(t.id(), n == 0 ? 1 : n);
-  H5Tset_strpad(t.id(), H5T_STR_NULLTERM);
-  H5Tset_cset(t.id(), H5T_CSET_UTF8);
+// Variable-length UTF-8: what h5py and most readers expect of text.
+Temp utf8_type(Location loc) {
+  Temp t(check(H5Tcopy(H5T_C_S1), loc, "copy string type"), H5Tclose);
+  check_status(H5Tset_size(t.id(), H5T_VARIABLE), loc, "string type size");
+  check_status(H5Tset_cset(t.id(), H5T_CSET_UTF8), loc, "string type charset");
   return t;
 }
 
-void delete_attribute_if_present(hid_t obj, const std::string& name) {
-  if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
+Temp scalar_space(Location loc) { return Temp(check(H5Screate(H5S_SCALAR), loc, "scalar space"), H5Sclose); }
+
+Temp simple_space(Location loc, const Dims& dims, const Dims* maxdims = nullptr) {
+  return Temp(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims ? maxdims->data() : nullptr),
+                    loc, "data space"),
+              H5Sclose);
+}
+
+Dims extent(hid_t space, Location loc, const std::string& what) {
+  const int rank = H5Sget_simple_extent_ndims(space);
+  if (rank < 0) fail(loc, "rank of " + what);
+  Dims dims(static_cast<std::size_t>(rank));
+  if (rank > 0 && H5Sget_simple_extent_dims(space, dims.data(), nullptr) < 0) fail(loc, "extent of " + what);
+  return dims;
+}
+
+std::string shape_text(const Dims& d) {
+  std::string s = "(";
+  for (std::size_t i = 0; i < d.size(); ++i) s += (i ? ", " : "") + std::to_string(d[i]);
+  return s + ")";
+}
+
+void delete_attribute_if_present(Location obj, const std::string& name) {
+  if (has_attribute(obj, name)) check_status(H5Adelete(raw(obj), name.c_str()), obj, "delete attribute " + name);
+}
+
+Temp create_attribute(Location obj, const std::string& name, hid_t type, hid_t space) {
+  delete_attribute_if_present(obj, name);
+  return Temp(check(H5Acreate2(raw(obj), name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), obj,
+                    "create attribute " + name),
+              H5Aclose);
+}
+
+Temp open_attribute(Location obj, const std::string& name) {
+  if (!has_attribute(obj, name)) fail(obj, "missing attribute " + name);
+  return Temp(check(H5Aopen(raw(obj), name.c_str(), H5P_DEFAULT), obj, "open attribute " + name), H5Aclose);
+}
+
+H5T_class_t attribute_class(const Temp& a, Location obj, const std::string& name) {
+  Temp type(check(H5Aget_type(a.id()), obj, "type of attribute " + name), H5Tclose);
+  return H5Tget_class(type.id());
+}
+
+// Reads n strings (fixed or variable length) from an attribute or dataset.
+template <class ReadFn>
+std::vector<std::string> read_strings(hid_t file_type, std::size_t n, Location loc, const std::string& what,
+                                      ReadFn read) {
+  if (H5Tget_class(file_type) != H5T_STRING) fail(loc, what + " is not a string");
+  std::vector<std::string> out(n);
+  // The memory type copies the file's (HDF5 does not convert between the
+  // ASCII and UTF-8 character sets).
+  if (H5Tis_variable_str(file_type) > 0) {
+    Temp mem(check(H5Tcopy(file_type), loc, "copy string type"), H5Tclose);
+    std::vector<char*> ptrs(n, nullptr);
+    check_status(read(mem.id(), ptrs.data()), loc, "read " + what);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (ptrs[i]) out[i] = ptrs[i];
+      H5free_memory(ptrs[i]);
+    }
+    return out;
+  }
+  const std::size_t width = H5Tget_size(file_type);
+  Temp mem(check(H5Tcopy(file_type), loc, "copy string type"), H5Tclose);
+  std::vector<char> buf(width * n + 1, '\0');
+  check_status(read(mem.id(), buf.data()), loc, "read " + what);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::string s(&buf[i * width], width);
+    const auto z = s.find('\0');
+    if (z != std::string::npos) s.resize(z);
+    out[i] = s;
+  }
+  return out;
 }
 
 }  // namespace
@@ -52,16 +164,15 @@ void delete_attribute_if_present(hid_t obj, const std::string& name) {
 Handle& Handle::operator=(Handle&& o) noexcept {
   if (this != &o) {
     reset();
-    id_ = o.id_;
-    closer_ = o.closer_;
-    o.id_ = -1;
+    raw_ = o.raw_;
+    o.raw_ = -1;
   }
   return *this;
 }
 
 void Handle::reset() {
-  if (id_ >= 0 && closer_) closer_(id_);
-  id_ = -1;
+  if (raw_ >= 0) H5Oclose(static_cast<hid_t>(raw_));
+  raw_ = -1;
 }
 
 File::File(const std::string& path, Mode mode) : path_(path) {
@@ -71,15 +182,42 @@ File::File(const std::string& path, Mode mode) : path_(path) {
     case Mode::ReadWrite: id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT); break;
     case Mode::ReadOnly: id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT); break;
   }
-  if (id < 0) throw IoError(path + ": cannot " + (mode == Mode::Truncate ? "create" : "open") + " HDF5 file");
-  handle_ = Handle(id, H5Fclose);
+  if (id < 0) {
+    throw IoError(path + ": cannot " + (mode == Mode::Truncate ? "create" : "open") + " HDF5 file" +
+                  (mode == Mode::Truncate ? "" : " (missing, unreadable or not HDF5)"));
+  }
+  raw_ = id;
+}
+
+File::~File() {
+  if (raw_ >= 0) H5Fclose(static_cast<hid_t>(raw_));
 }
 
 void File::flush() {
-  if (H5Fflush(id(), H5F_SCOPE_GLOBAL) < 0) throw IoError(path_ + ": flush failed");
+  if (H5Fflush(static_cast<hid_t>(raw_), H5F_SCOPE_GLOBAL) < 0) throw IoError(path_ + ": flush failed");
 }
 
-bool exists(hid_t loc, const std::string& path) {
+void File::close() {
+  if (raw_ < 0) return;
+  const hid_t id = static_cast<hid_t>(raw_);
+  raw_ = -1;
+  // Flush first: with objects still open, H5Fclose defers the real close, and
+  // a write error (a full disk) would otherwise surface nowhere.
+  const herr_t flushed = H5Fflush(id, H5F_SCOPE_GLOBAL);
+  const herr_t closed = H5Fclose(id);
+  if (flushed < 0 || closed < 0) throw IoError(path_ + ": could not be written completely (disk full?)");
+}
+
+std::string file_name(Location loc) {
+  const ssize_t n = H5Fget_name(raw(loc), nullptr, 0);
+  if (n <= 0) return "(HDF5 file)";
+  std::string s(static_cast<std::size_t>(n) + 1, '\0');
+  H5Fget_name(raw(loc), s.data(), s.size());
+  s.resize(static_cast<std::size_t>(n));
+  return s;
+}
+
+bool exists(Location loc, const std::string& path) {
   // Walk the path, since H5Lexists fails on a missing intermediate group.
   std::string partial;
   std::size_t start = (!path.empty() && path[0] == '/') ? 1 : 0;
@@ -89,7 +227,7 @@ bool exists(hid_t loc, const std::string& path) {
     const std::string part = path.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
     if (!part.empty()) {
       partial += (partial.empty() || partial == "/" ? "" : "/") + part;
-      if (H5Lexists(loc, partial.c_str(), H5P_DEFAULT) <= 0) return false;
+      if (H5Lexists(raw(loc), partial.c_str(), H5P_DEFAULT) <= 0) return false;
     }
     if (slash == std::string::npos) break;
     start = slash + 1;
@@ -97,7 +235,13 @@ bool exists(hid_t loc, const std::string& path) {
   return true;
 }
 
-Handle ensure_group(hid_t loc, const std::string& path) {
+bool has_attribute(Location obj, const std::string& name) {
+  const htri_t r = H5Aexists(raw(obj), name.c_str());
+  if (r < 0) fail(obj, "cannot query attribute " + name);
+  return r > 0;
+}
+
+Handle ensure_group(Location loc, const std::string& path) {
   std::string partial;
   std::size_t start = 0;
   while (true) {
@@ -105,240 +249,278 @@ Handle ensure_group(hid_t loc, const std::string& path) {
     const std::string part = path.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
     if (!part.empty()) {
       partial += (partial.empty() ? "" : "/") + part;
-      if (H5Lexists(loc, partial.c_str(), H5P_DEFAULT) <= 0) {
-        Handle g(check(H5Gcreate2(loc, partial.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                       "create group " + partial), H5Gclose);
+      if (H5Lexists(raw(loc), partial.c_str(), H5P_DEFAULT) <= 0) {
+        Temp g(check(H5Gcreate2(raw(loc), partial.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), loc,
+                     "create group " + partial),
+               H5Gclose);
       }
     }
     if (slash == std::string::npos) break;
     start = slash + 1;
   }
-  return Handle(check(H5Gopen2(loc, partial.empty() ? "/" : partial.c_str(), H5P_DEFAULT),
-                      "open group " + path), H5Gclose);
+  return Handle(check(H5Gopen2(raw(loc), partial.empty() ? "/" : partial.c_str(), H5P_DEFAULT), loc,
+                      "open group " + path));
 }
 
-Handle open_dataset(hid_t loc, const std::string& path) {
-  return Handle(check(H5Dopen2(loc, path.c_str(), H5P_DEFAULT), "open dataset " + path), H5Dclose);
+Handle open_group(Location loc, const std::string& path) {
+  if (!exists(loc, path)) fail(loc, "no group " + path);
+  return Handle(check(H5Gopen2(raw(loc), path.c_str(), H5P_DEFAULT), loc, path + " is not a group"));
 }
 
-void write_attribute(hid_t obj, const std::string& name, const std::string& value) {
-  delete_attribute_if_present(obj, name);
-  Handle type = string_type(value.size() + 1);
-  Handle space(check(H5Screate(H5S_SCALAR), "scalar space"), H5Sclose);
-  Handle a(check(H5Acreate2(obj, name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT),
-                 "create attribute " + name), H5Aclose);
-  check(H5Awrite(a.id(), type.id(), value.c_str()), "write attribute " + name);
+Handle open_dataset(Location loc, const std::string& path) {
+  if (!exists(loc, path)) fail(loc, "no dataset " + path);
+  return Handle(check(H5Dopen2(raw(loc), path.c_str(), H5P_DEFAULT), loc, path + " is not a dataset"));
 }
 
-void write_attribute(hid_t obj, const std::string& name, double value) {
+void remove(Location loc, const std::string& path) {
+  if (exists(loc, path)) check_status(H5Ldelete(raw(loc), path.c_str(), H5P_DEFAULT), loc, "delete " + path);
+}
+
+void write_attribute(Location obj, const std::string& name, const std::string& value) {
+  Temp type = utf8_type(obj);
+  Temp space = scalar_space(obj);
+  Temp a = create_attribute(obj, name, type.id(), space.id());
+  const char* p = value.c_str();
+  check_status(H5Awrite(a.id(), type.id(), &p), obj, "write attribute " + name);
+}
+
+void write_attribute(Location obj, const std::string& name, const char* value) {
+  write_attribute(obj, name, std::string(value));
+}
+
+void write_attribute(Location obj, const std::string& name, double value) {
   write_attribute(obj, name, std::vector<double>{value});
 }
 
-void write_attribute(hid_t obj, const std::string& name, long long value) {
-  delete_attribute_if_present(obj, name);
-  Handle space(check(H5Screate(H5S_SCALAR), "scalar space"), H5Sclose);
-  Handle a(check(H5Acreate2(obj, name.c_str(), H5T_NATIVE_INT64, space.id(), H5P_DEFAULT, H5P_DEFAULT),
-                 "create attribute " + name), H5Aclose);
+void write_attribute(Location obj, const std::string& name, int value) {
+  write_attribute(obj, name, static_cast<long long>(value));
+}
+
+void write_attribute(Location obj, const std::string& name, long long value) {
+  Temp space = scalar_space(obj);
+  Temp a = create_attribute(obj, name, H5T_NATIVE_INT64, space.id());
   const std::int64_t v = value;
-  check(H5Awrite(a.id(), H5T_NATIVE_INT64, &v), "write attribute " + name);
+  check_status(H5Awrite(a.id(), H5T_NATIVE_INT64, &v), obj, "write attribute " + name);
 }
 
-void write_attribute(hid_t obj, const std::string& name, const std::vector<double>& value) {
-  delete_attribute_if_present(obj, name);
-  Handle space;
-  if (value.size() == 1) {
-    space = Handle(check(H5Screate(H5S_SCALAR), "scalar space"), H5Sclose);
-  } else {
-    const hsize_t n = value.size();
-    space = Handle(check(H5Screate_simple(1, &n, nullptr), "simple space"), H5Sclose);
-  }
-  Handle a(check(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT, H5P_DEFAULT),
-                 "create attribute " + name), H5Aclose);
-  check(H5Awrite(a.id(), H5T_NATIVE_DOUBLE, value.data()), "write attribute " + name);
+void write_attribute(Location obj, const std::string& name, const std::vector<double>& value) {
+  Temp space = value.size() == 1 ? scalar_space(obj) : simple_space(obj, {value.size()});
+  Temp a = create_attribute(obj, name, H5T_NATIVE_DOUBLE, space.id());
+  check_status(H5Awrite(a.id(), H5T_NATIVE_DOUBLE, value.data()), obj, "write attribute " + name);
 }
 
-void write_attribute(hid_t obj, const std::string& name, const std::vector<std::string>& value) {
-  delete_attribute_if_present(obj, name);
-  std::size_t width = 1;
-  for (const auto& s : value) width = std::max(width, s.size() + 1);
-  std::vector<char> buf(width * value.size(), '\0');
-  for (std::size_t i = 0; i < value.size(); ++i) value[i].copy(&buf[i * width], value[i].size());
-  Handle type = string_type(width);
-  const hsize_t n = value.size();
-  Handle space(check(H5Screate_simple(1, &n, nullptr), "simple space"), H5Sclose);
-  Handle a(check(H5Acreate2(obj, name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT),
-                 "create attribute " + name), H5Aclose);
-  check(H5Awrite(a.id(), type.id(), buf.data()), "write attribute " + name);
+void write_attribute(Location obj, const std::string& name, const std::vector<std::int32_t>& value) {
+  Temp space = simple_space(obj, {value.size()});
+  Temp a = create_attribute(obj, name, H5T_NATIVE_INT32, space.id());
+  check_status(H5Awrite(a.id(), H5T_NATIVE_INT32, value.data()), obj, "write attribute " + name);
 }
 
-std::string read_string_attribute(hid_t obj, const std::string& name) {
-  Handle a(check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), "open attribute " + name), H5Aclose);
-  Handle type(check(H5Aget_type(a.id()), "attribute type"), H5Tclose);
-  if (H5Tis_variable_str(type.id()) > 0) throw IoError("HDF5: variable-length attribute " + name);
-  const std::size_t n = H5Tget_size(type.id());
-  std::string s(n, '\0');
-  Handle mem = string_type(n);
-  check(H5Aread(a.id(), mem.id(), s.data()), "read attribute " + name);
-  s.resize(s.find('\0') == std::string::npos ? n : s.find('\0'));
-  return s;
+void write_attribute(Location obj, const std::string& name, const std::vector<std::string>& value) {
+  Temp type = utf8_type(obj);
+  Temp space = simple_space(obj, {value.size()});
+  Temp a = create_attribute(obj, name, type.id(), space.id());
+  std::vector<const char*> ptrs;
+  for (const auto& s : value) ptrs.push_back(s.c_str());
+  check_status(H5Awrite(a.id(), type.id(), ptrs.data()), obj, "write attribute " + name);
 }
 
-double read_double_attribute(hid_t obj, const std::string& name) {
-  Handle a(check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), "open attribute " + name), H5Aclose);
+std::vector<std::string> read_string_list_attribute(Location obj, const std::string& name) {
+  Temp a = open_attribute(obj, name);
+  Temp type(check(H5Aget_type(a.id()), obj, "type of attribute " + name), H5Tclose);
+  Temp space(check(H5Aget_space(a.id()), obj, "space of attribute " + name), H5Sclose);
+  const hssize_t n = H5Sget_simple_extent_npoints(space.id());
+  if (n < 0) fail(obj, "size of attribute " + name);
+  return read_strings(type.id(), static_cast<std::size_t>(n), obj, "attribute " + name,
+                      [&](hid_t mem, void* buf) { return H5Aread(a.id(), mem, buf); });
+}
+
+std::string read_string_attribute(Location obj, const std::string& name) {
+  const auto v = read_string_list_attribute(obj, name);
+  if (v.size() != 1) fail(obj, "attribute " + name + " is not a single string");
+  return v[0];
+}
+
+double read_double_attribute(Location obj, const std::string& name) {
+  Temp a = open_attribute(obj, name);
+  const H5T_class_t c = attribute_class(a, obj, name);
+  if (c != H5T_FLOAT && c != H5T_INTEGER) fail(obj, "attribute " + name + " is not a number");
+  Temp space(check(H5Aget_space(a.id()), obj, "space of attribute " + name), H5Sclose);
+  if (H5Sget_simple_extent_npoints(space.id()) != 1) fail(obj, "attribute " + name + " is not a single number");
   double v = 0;
-  check(H5Aread(a.id(), H5T_NATIVE_DOUBLE, &v), "read attribute " + name);
+  check_status(H5Aread(a.id(), H5T_NATIVE_DOUBLE, &v), obj, "read attribute " + name);
   return v;
 }
 
-long long read_integer_attribute(hid_t obj, const std::string& name) {
-  Handle a(check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), "open attribute " + name), H5Aclose);
+long long read_integer_attribute(Location obj, const std::string& name) {
+  Temp a = open_attribute(obj, name);
+  if (attribute_class(a, obj, name) != H5T_INTEGER) fail(obj, "attribute " + name + " is not an integer");
+  Temp space(check(H5Aget_space(a.id()), obj, "space of attribute " + name), H5Sclose);
+  if (H5Sget_simple_extent_npoints(space.id()) != 1) fail(obj, "attribute " + name + " is not a single integer");
   std::int64_t v = 0;
-  check(H5Aread(a.id(), H5T_NATIVE_INT64, &v), "read attribute " + name);
+  check_status(H5Aread(a.id(), H5T_NATIVE_INT64, &v), obj, "read attribute " + name);
   return v;
 }
 
 template <class T>
-void write_array(hid_t loc, const std::string& path, const std::vector<T>& data,
-                 const std::vector<hsize_t>& dims) {
+void write_array(Location loc, const std::string& path, const std::vector<T>& data, const Dims& dims) {
+  Size n = 1;
+  for (auto x : dims) n *= x;
+  if (n != data.size()) fail(loc, "write " + path + ": " + std::to_string(data.size()) + " values for shape " +
+                                      shape_text(dims));
   const std::string parent = parent_of(path);
   if (!parent.empty()) ensure_group(loc, parent);
-  if (H5Lexists(loc, path.c_str(), H5P_DEFAULT) > 0) H5Ldelete(loc, path.c_str(), H5P_DEFAULT);
-  Handle space(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "space " + path),
-               H5Sclose);
-  Handle d(check(H5Dcreate2(loc, path.c_str(), native_type<T>(), space.id(), H5P_DEFAULT, H5P_DEFAULT,
-                            H5P_DEFAULT), "create dataset " + path), H5Dclose);
+  remove(loc, path);
+  Temp space = simple_space(loc, dims);
+  Temp d(check(H5Dcreate2(raw(loc), path.c_str(), native_type<T>(), space.id(), H5P_DEFAULT, H5P_DEFAULT,
+                          H5P_DEFAULT),
+               loc, "create dataset " + path),
+         H5Dclose);
   if (!data.empty())
-    check(H5Dwrite(d.id(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write " + path);
+    check_status(H5Dwrite(d.id(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), loc,
+                 "write " + path);
+}
+
+Dims shape(Location loc, const std::string& path) {
+  Handle d = open_dataset(loc, path);
+  Temp space(check(H5Dget_space(raw(d.id())), loc, "space of " + path), H5Sclose);
+  return extent(space.id(), loc, path);
 }
 
 template <class T>
-std::vector<T> read_array(hid_t loc, const std::string& path, std::vector<hsize_t>* dims_out) {
+std::vector<T> read_array(Location loc, const std::string& path, Dims* dims_out) {
   Handle d = open_dataset(loc, path);
-  Handle space(check(H5Dget_space(d.id()), "space " + path), H5Sclose);
-  const int rank = H5Sget_simple_extent_ndims(space.id());
-  std::vector<hsize_t> dims(rank > 0 ? rank : 0);
-  if (rank > 0) H5Sget_simple_extent_dims(space.id(), dims.data(), nullptr);
-  hsize_t n = 1;
+  Temp type(check(H5Dget_type(raw(d.id())), loc, "type of " + path), H5Tclose);
+  if (H5Tget_class(type.id()) != type_class<T>())
+    fail(loc, path + " holds " + (H5Tget_class(type.id()) == H5T_FLOAT ? "floating-point" : "non-numeric or integer") +
+                  " data, not the " + (type_class<T>() == H5T_FLOAT ? "floating-point" : "integer") + " data expected");
+  Temp space(check(H5Dget_space(raw(d.id())), loc, "space of " + path), H5Sclose);
+  const Dims dims = extent(space.id(), loc, path);
+  Size n = 1;
   for (auto x : dims) n *= x;
   std::vector<T> out(n);
-  if (n > 0) check(H5Dread(d.id(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read " + path);
+  if (n > 0)
+    check_status(H5Dread(raw(d.id()), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), loc,
+                 "read " + path);
   if (dims_out) *dims_out = dims;
   return out;
 }
 
 template <class T>
-void create_extendible(hid_t loc, const std::string& path, const std::vector<hsize_t>& row_dims,
-                       hsize_t chunk_rows) {
+std::vector<T> read_array_shaped(Location loc, const std::string& path, const Dims& expected) {
+  Dims dims;
+  std::vector<T> out = read_array<T>(loc, path, &dims);
+  if (dims != expected) fail(loc, path + " has shape " + shape_text(dims) + ", expected " + shape_text(expected));
+  return out;
+}
+
+template <class T>
+void create_extendible(Location loc, const std::string& path, const Dims& row_dims, Size chunk_rows) {
   const std::string parent = parent_of(path);
   if (!parent.empty()) ensure_group(loc, parent);
-  std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{chunk_rows ? chunk_rows : 1};
+  Dims dims{0}, maxdims{H5S_UNLIMITED}, chunk{chunk_rows ? chunk_rows : 1};
   for (auto r : row_dims) {
     dims.push_back(r);
     maxdims.push_back(r);
     chunk.push_back(r);
   }
-  Handle space(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data()),
-                     "space " + path), H5Sclose);
-  Handle plist(check(H5Pcreate(H5P_DATASET_CREATE), "plist"), H5Pclose);
-  check(H5Pset_chunk(plist.id(), static_cast<int>(chunk.size()), chunk.data()), "chunk " + path);
-  Handle d(check(H5Dcreate2(loc, path.c_str(), native_type<T>(), space.id(), H5P_DEFAULT, plist.id(),
-                            H5P_DEFAULT), "create dataset " + path), H5Dclose);
+  Temp space = simple_space(loc, dims, &maxdims);
+  Temp plist(check(H5Pcreate(H5P_DATASET_CREATE), loc, "property list"), H5Pclose);
+  check_status(H5Pset_chunk(plist.id(), static_cast<int>(chunk.size()), chunk.data()), loc, "chunk " + path);
+  Temp d(check(H5Dcreate2(raw(loc), path.c_str(), native_type<T>(), space.id(), H5P_DEFAULT, plist.id(),
+                          H5P_DEFAULT),
+               loc, "create dataset " + path),
+         H5Dclose);
 }
 
 template <class T>
-void append_rows(hid_t loc, const std::string& path, const std::vector<T>& data) {
+void append_rows(Location loc, const std::string& path, const std::vector<T>& data) {
   Handle d = open_dataset(loc, path);
-  Handle space(check(H5Dget_space(d.id()), "space " + path), H5Sclose);
-  const int rank = H5Sget_simple_extent_ndims(space.id());
-  std::vector<hsize_t> dims(rank);
-  H5Sget_simple_extent_dims(space.id(), dims.data(), nullptr);
-  hsize_t row = 1;
-  for (int i = 1; i < rank; ++i) row *= dims[i];
-  if (row == 0 || data.size() % row != 0) throw IoError("HDF5: row size mismatch appending to " + path);
-  const hsize_t add = data.size() / row;
-  std::vector<hsize_t> new_dims = dims;
+  const hid_t did = raw(d.id());
+  Temp space(check(H5Dget_space(did), loc, "space of " + path), H5Sclose);
+  const Dims dims = extent(space.id(), loc, path);
+  Size row = 1;
+  for (std::size_t i = 1; i < dims.size(); ++i) row *= dims[i];
+  if (dims.empty() || row == 0 || data.size() % row != 0) fail(loc, "row size mismatch appending to " + path);
+  const Size add = data.size() / row;
+  Dims new_dims = dims;
   new_dims[0] += add;
-  check(H5Dset_extent(d.id(), new_dims.data()), "extend " + path);
-  Handle fspace(check(H5Dget_space(d.id()), "space " + path), H5Sclose);
-  std::vector<hsize_t> start(rank, 0), count = dims;
+  check_status(H5Dset_extent(did, new_dims.data()), loc, "extend " + path);
+  Temp fspace(check(H5Dget_space(did), loc, "space of " + path), H5Sclose);
+  Dims start(dims.size(), 0), count = dims;
   start[0] = dims[0];
   count[0] = add;
-  check(H5Sselect_hyperslab(fspace.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
-        "select " + path);
-  Handle mspace(check(H5Screate_simple(rank, count.data(), nullptr), "mem space"), H5Sclose);
-  check(H5Dwrite(d.id(), native_type<T>(), mspace.id(), fspace.id(), H5P_DEFAULT, data.data()),
-        "append " + path);
+  check_status(H5Sselect_hyperslab(fspace.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), loc,
+               "select " + path);
+  Temp mspace = simple_space(loc, count);
+  check_status(H5Dwrite(did, native_type<T>(), mspace.id(), fspace.id(), H5P_DEFAULT, data.data()), loc,
+               "append " + path);
 }
 
 template <class T>
-std::vector<T> read_rows(hid_t loc, const std::string& path, hsize_t first, hsize_t count) {
+std::vector<T> read_rows(Location loc, const std::string& path, Size first, Size count) {
   Handle d = open_dataset(loc, path);
-  Handle fspace(check(H5Dget_space(d.id()), "space " + path), H5Sclose);
-  const int rank = H5Sget_simple_extent_ndims(fspace.id());
-  std::vector<hsize_t> dims(rank);
-  H5Sget_simple_extent_dims(fspace.id(), dims.data(), nullptr);
-  if (rank < 1 || first + count > dims[0]) throw IoError("HDF5: rows out of range in " + path);
-  std::vector<hsize_t> start(rank, 0), cnt = dims;
+  const hid_t did = raw(d.id());
+  Temp fspace(check(H5Dget_space(did), loc, "space of " + path), H5Sclose);
+  const Dims dims = extent(fspace.id(), loc, path);
+  if (dims.empty() || first + count > dims[0]) fail(loc, "rows out of range in " + path);
+  Dims start(dims.size(), 0), cnt = dims;
   start[0] = first;
   cnt[0] = count;
-  check(H5Sselect_hyperslab(fspace.id(), H5S_SELECT_SET, start.data(), nullptr, cnt.data(), nullptr), "select " + path);
-  hsize_t n = 1;
+  check_status(H5Sselect_hyperslab(fspace.id(), H5S_SELECT_SET, start.data(), nullptr, cnt.data(), nullptr), loc,
+               "select " + path);
+  Size n = 1;
   for (auto c : cnt) n *= c;
   std::vector<T> out(n);
-  Handle mspace(check(H5Screate_simple(rank, cnt.data(), nullptr), "mem space"), H5Sclose);
-  if (n > 0) check(H5Dread(d.id(), native_type<T>(), mspace.id(), fspace.id(), H5P_DEFAULT, out.data()), "read " + path);
+  Temp mspace = simple_space(loc, cnt);
+  if (n > 0)
+    check_status(H5Dread(did, native_type<T>(), mspace.id(), fspace.id(), H5P_DEFAULT, out.data()), loc,
+                 "read " + path);
   return out;
 }
 
-void set_rows(hid_t loc, const std::string& path, hsize_t n) {
+void set_rows(Location loc, const std::string& path, Size n) {
   Handle d = open_dataset(loc, path);
-  Handle space(check(H5Dget_space(d.id()), "space " + path), H5Sclose);
-  const int rank = H5Sget_simple_extent_ndims(space.id());
-  std::vector<hsize_t> dims(rank);
-  H5Sget_simple_extent_dims(space.id(), dims.data(), nullptr);
+  Temp space(check(H5Dget_space(raw(d.id())), loc, "space of " + path), H5Sclose);
+  Dims dims = extent(space.id(), loc, path);
+  if (dims.empty()) fail(loc, path + " is a scalar");
   dims[0] = n;
-  check(H5Dset_extent(d.id(), dims.data()), "resize " + path);
+  check_status(H5Dset_extent(raw(d.id()), dims.data()), loc, "resize " + path);
 }
 
-hsize_t rows(hid_t loc, const std::string& path) {
-  Handle d = open_dataset(loc, path);
-  Handle space(check(H5Dget_space(d.id()), "space " + path), H5Sclose);
-  const int rank = H5Sget_simple_extent_ndims(space.id());
-  std::vector<hsize_t> dims(rank > 0 ? rank : 1, 0);
-  H5Sget_simple_extent_dims(space.id(), dims.data(), nullptr);
-  return dims[0];
+Size rows(Location loc, const std::string& path) {
+  const Dims dims = shape(loc, path);
+  return dims.empty() ? 0 : dims[0];
 }
 
-void write_string(hid_t loc, const std::string& path, const std::string& value) {
+void write_string(Location loc, const std::string& path, const std::string& value) {
   const std::string parent = parent_of(path);
   if (!parent.empty()) ensure_group(loc, parent);
-  if (H5Lexists(loc, path.c_str(), H5P_DEFAULT) > 0) H5Ldelete(loc, path.c_str(), H5P_DEFAULT);
-  Handle type = string_type(value.size() + 1);
-  Handle space(check(H5Screate(H5S_SCALAR), "scalar space"), H5Sclose);
-  Handle d(check(H5Dcreate2(loc, path.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                 "create " + path), H5Dclose);
-  check(H5Dwrite(d.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, value.c_str()), "write " + path);
+  remove(loc, path);
+  Temp type = utf8_type(loc);
+  Temp space = scalar_space(loc);
+  Temp d(check(H5Dcreate2(raw(loc), path.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), loc,
+               "create " + path),
+         H5Dclose);
+  const char* p = value.c_str();
+  check_status(H5Dwrite(d.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &p), loc, "write " + path);
 }
 
-std::string read_string(hid_t loc, const std::string& path) {
+std::string read_string(Location loc, const std::string& path) {
   Handle d = open_dataset(loc, path);
-  Handle type(check(H5Dget_type(d.id()), "type " + path), H5Tclose);
-  const std::size_t n = H5Tget_size(type.id());
-  std::string s(n, '\0');
-  Handle mem = string_type(n);
-  check(H5Dread(d.id(), mem.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, s.data()), "read " + path);
-  const auto z = s.find('\0');
-  if (z != std::string::npos) s.resize(z);
-  return s;
+  Temp type(check(H5Dget_type(raw(d.id())), loc, "type of " + path), H5Tclose);
+  Temp space(check(H5Dget_space(raw(d.id())), loc, "space of " + path), H5Sclose);
+  if (H5Sget_simple_extent_npoints(space.id()) != 1) fail(loc, path + " is not a single string");
+  return read_strings(type.id(), 1, loc, path,
+                      [&](hid_t mem, void* buf) { return H5Dread(raw(d.id()), mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf); })[0];
 }
 
-#define GR_H5_INSTANTIATE(T)                                                                         \
-  template void write_array<T>(hid_t, const std::string&, const std::vector<T>&,                      \
-                               const std::vector<hsize_t>&);                                           \
-  template std::vector<T> read_array<T>(hid_t, const std::string&, std::vector<hsize_t>*);            \
-  template void create_extendible<T>(hid_t, const std::string&, const std::vector<hsize_t>&, hsize_t); \
-  template void append_rows<T>(hid_t, const std::string&, const std::vector<T>&);                     \
-  template std::vector<T> read_rows<T>(hid_t, const std::string&, hsize_t, hsize_t);
+#define GR_H5_INSTANTIATE(T)                                                                        \
+  template void write_array<T>(Location, const std::string&, const std::vector<T>&, const Dims&);   \
+  template std::vector<T> read_array<T>(Location, const std::string&, Dims*);                      \
+  template std::vector<T> read_array_shaped<T>(Location, const std::string&, const Dims&);         \
+  template void create_extendible<T>(Location, const std::string&, const Dims&, Size);             \
+  template void append_rows<T>(Location, const std::string&, const std::vector<T>&);               \
+  template std::vector<T> read_rows<T>(Location, const std::string&, Size, Size);
 GR_H5_INSTANTIATE(double)
 GR_H5_INSTANTIATE(float)
 GR_H5_INSTANTIATE(std::int32_t)

@@ -1,33 +1,52 @@
 #pragma once
-// A small RAII layer over the HDF5 C API: handles close themselves, status
-// codes become gr::IoError, and the few shapes the project writes (attributes,
-// whole arrays, extendible row-wise time series) are one call each.
-#include <hdf5.h>
-
+// The one HDF5 layer of the project: every file the programs read or write
+// goes through here (docs/file-formats.md). HDF5 itself stays behind this
+// header (linked PRIVATE to gr_common): callers see locations, owning handles
+// and typed calls, never an hid_t. Every status is checked; a failure becomes
+// gr::IoError naming the file and the object, including errors at flush and
+// close (a full disk shows up there).
+//
+// Strings are written as variable-length UTF-8 (h5py returns str, not bytes);
+// the readers accept fixed-length strings too, so older files still open.
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace gr::h5 {
 
-// Owns one hid_t and closes it with the matching H5*close.
+// Extents of a dataset (HDF5's hsize_t).
+using Size = unsigned long long;
+using Dims = std::vector<Size>;
+
+// A non-owning reference to an open file, group or dataset: the place that
+// paths are relative to and attributes are attached to. Valid while the File
+// or Handle it came from is open.
+class Location {
+ public:
+  Location() = default;
+  explicit Location(std::int64_t raw) : raw_(raw) {}
+  std::int64_t raw() const { return raw_; }
+
+ private:
+  std::int64_t raw_ = -1;
+};
+
+// Owns one open group or dataset and closes it.
 class Handle {
  public:
-  using Closer = herr_t (*)(hid_t);
   Handle() = default;
-  Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+  explicit Handle(std::int64_t raw) : raw_(raw) {}
   Handle(const Handle&) = delete;
   Handle& operator=(const Handle&) = delete;
-  Handle(Handle&& o) noexcept : id_(o.id_), closer_(o.closer_) { o.id_ = -1; }
+  Handle(Handle&& o) noexcept : raw_(o.raw_) { o.raw_ = -1; }
   Handle& operator=(Handle&& o) noexcept;
   ~Handle() { reset(); }
   void reset();
-  hid_t id() const { return id_; }
-  explicit operator bool() const { return id_ >= 0; }
+  Location id() const { return Location(raw_); }
+  explicit operator bool() const { return raw_ >= 0; }
 
  private:
-  hid_t id_ = -1;
-  Closer closer_ = nullptr;
+  std::int64_t raw_ = -1;
 };
 
 enum class Mode { Truncate, ReadWrite, ReadOnly };
@@ -35,55 +54,79 @@ enum class Mode { Truncate, ReadWrite, ReadOnly };
 class File {
  public:
   File(const std::string& path, Mode mode);
-  hid_t id() const { return handle_.id(); }
+  File(const File&) = delete;
+  File& operator=(const File&) = delete;
+  ~File();
+  // The root group, as a location for paths and attributes.
+  Location id() const { return Location(raw_); }
   const std::string& path() const { return path_; }
   void flush();
-  void close() { handle_.reset(); }
+  // Flushes and closes, and reports a failure of either (the destructor
+  // closes silently, so writers call close() before renaming into place).
+  void close();
 
  private:
   std::string path_;
-  Handle handle_;
+  std::int64_t raw_ = -1;
 };
 
-bool exists(hid_t loc, const std::string& path);
-// Creates every missing group along a '/'-separated path and opens the last.
-Handle ensure_group(hid_t loc, const std::string& path);
-Handle open_dataset(hid_t loc, const std::string& path);
+// The name of the file a location belongs to (for error messages).
+std::string file_name(Location loc);
 
-void write_attribute(hid_t obj, const std::string& name, const std::string& value);
-void write_attribute(hid_t obj, const std::string& name, double value);
-void write_attribute(hid_t obj, const std::string& name, long long value);
-void write_attribute(hid_t obj, const std::string& name, const std::vector<double>& value);
-void write_attribute(hid_t obj, const std::string& name, const std::vector<std::string>& value);
-std::string read_string_attribute(hid_t obj, const std::string& name);
-double read_double_attribute(hid_t obj, const std::string& name);
-long long read_integer_attribute(hid_t obj, const std::string& name);
+// True when every link along the '/'-separated path exists.
+bool exists(Location loc, const std::string& path);
+bool has_attribute(Location obj, const std::string& name);
+// Creates every missing group along a '/'-separated path and opens the last.
+Handle ensure_group(Location loc, const std::string& path);
+// Opens an existing group or dataset; IoError "FILE: no group PATH" if absent.
+Handle open_group(Location loc, const std::string& path);
+Handle open_dataset(Location loc, const std::string& path);
+// Removes a link (dataset or group) if present.
+void remove(Location loc, const std::string& path);
+
+void write_attribute(Location obj, const std::string& name, const std::string& value);
+void write_attribute(Location obj, const std::string& name, const char* value);
+void write_attribute(Location obj, const std::string& name, double value);
+void write_attribute(Location obj, const std::string& name, long long value);
+void write_attribute(Location obj, const std::string& name, int value);
+void write_attribute(Location obj, const std::string& name, const std::vector<double>& value);
+void write_attribute(Location obj, const std::string& name, const std::vector<std::int32_t>& value);
+void write_attribute(Location obj, const std::string& name, const std::vector<std::string>& value);
+// Typed reads: the attribute must exist and hold the asked-for class (string,
+// float or integer; an integer may be read as a double); otherwise IoError.
+std::string read_string_attribute(Location obj, const std::string& name);
+double read_double_attribute(Location obj, const std::string& name);
+long long read_integer_attribute(Location obj, const std::string& name);
+std::vector<std::string> read_string_list_attribute(Location obj, const std::string& name);
 
 // Whole arrays with the given shape (row-major); the path's groups are created.
 template <class T>
-void write_array(hid_t loc, const std::string& path, const std::vector<T>& data,
-                 const std::vector<hsize_t>& dims);
+void write_array(Location loc, const std::string& path, const std::vector<T>& data, const Dims& dims);
 template <class T>
-std::vector<T> read_array(hid_t loc, const std::string& path, std::vector<hsize_t>* dims = nullptr);
+std::vector<T> read_array(Location loc, const std::string& path, Dims* dims = nullptr);
+// The same, with the shape checked: IoError naming the file, the dataset, the
+// shape found and the shape expected.
+template <class T>
+std::vector<T> read_array_shaped(Location loc, const std::string& path, const Dims& expected);
+Dims shape(Location loc, const std::string& path);
 
 // Extendible datasets whose first dimension grows: shape (rows, row_dims...).
 template <class T>
-void create_extendible(hid_t loc, const std::string& path, const std::vector<hsize_t>& row_dims,
-                       hsize_t chunk_rows);
+void create_extendible(Location loc, const std::string& path, const Dims& row_dims, Size chunk_rows);
 template <class T>
-void append_rows(hid_t loc, const std::string& path, const std::vector<T>& data);
+void append_rows(Location loc, const std::string& path, const std::vector<T>& data);
 // Reads `count` rows starting at `first` of an array whose first dimension
 // indexes rows (for example one frame of a particle dump).
 template <class T>
-std::vector<T> read_rows(hid_t loc, const std::string& path, hsize_t first, hsize_t count);
+std::vector<T> read_rows(Location loc, const std::string& path, Size first, Size count);
 
 // Shrinks (or grows) the first dimension: used to drop rows written after the
 // checkpoint that a restart continues from.
-void set_rows(hid_t loc, const std::string& path, hsize_t rows);
-hsize_t rows(hid_t loc, const std::string& path);
+void set_rows(Location loc, const std::string& path, Size rows);
+Size rows(Location loc, const std::string& path);
 
 // A scalar string dataset (for long texts such as the case file).
-void write_string(hid_t loc, const std::string& path, const std::string& value);
-std::string read_string(hid_t loc, const std::string& path);
+void write_string(Location loc, const std::string& path, const std::string& value);
+std::string read_string(Location loc, const std::string& path);
 
 }  // namespace gr::h5

@@ -69,7 +69,7 @@ DemLineFields read_dem_line_fields(const std::string& path) {
   if (!(d.Ly > 0) || std::fabs(d.y[1] - d.y[0] - d.Ly / static_cast<double>(d.ny)) > 1e-9 * d.Ly)
     throw IoError(path + ": " + d.group + "/y is not the uniform line grid y_j = (j + 1/2) Ly / ny");
   {
-    h5::Handle group(H5Gopen2(file.id(), d.group.c_str(), H5P_DEFAULT), H5Gclose);
+    h5::Handle group = h5::open_group(file.id(), d.group);
     d.floor = h5::read_double_attribute(group.id(), "floor");
   }
   d.usable.resize(cut.size());

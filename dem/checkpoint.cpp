@@ -39,23 +39,23 @@ const NamedArray kParticleArrays[] = {
 
 void write_checkpoint(const std::string& path, const SimulationState& s, const RunSeries& series,
                       std::int64_t dump_frames, std::uint64_t seed, const std::string& case_effective,
-                      const std::function<void(hid_t root)>& extra) {
+                      const std::function<void(h5::Location root)>& extra) {
   {
     h5::File f(partial_name(path), h5::Mode::Truncate);
-    const hid_t root = f.id();
+    const h5::Location root = f.id();
     h5::write_attribute(root, "format", kFormat);
     h5::write_attribute(root, "version", std::string(kGitDescribe));
     h5::write_attribute(root, "seed", static_cast<long long>(seed));
     h5::write_string(root, "case_effective", case_effective);
 
     const ParticleState& p = s.particles;
-    const hsize_t n = p.size();
+    const h5::Size n = p.size();
     for (const auto& a : kParticleArrays) h5::write_array(root, std::string("particles/") + a.name, p.*(a.member), {n});
     h5::write_array(root, "particles/id", p.id, {n});
     h5::write_array(root, "particles/kind", p.kind, {n});
 
     const PairList& l = s.pairs;
-    const hsize_t m = l.size();
+    const h5::Size m = l.size();
     h5::write_array(root, "pairs/offset", l.offset, {l.offset.size()});
     h5::write_array(root, "pairs/i", l.i, {m});
     h5::write_array(root, "pairs/j", l.j, {m});
@@ -86,13 +86,14 @@ void write_checkpoint(const std::string& path, const SimulationState& s, const R
     for (const auto& r : series.rows) flat.insert(flat.end(), r.begin(), r.end());
     h5::write_array(root, "series", flat, {series.rows.size(), cols});
     if (extra) extra(root);
+    f.close();  // a write error (a full disk) surfaces here, before the rename
   }
   commit_partial(path);
 }
 
 CheckpointData read_checkpoint(const std::string& path) {
   h5::File f(path, h5::Mode::ReadOnly);
-  const hid_t root = f.id();
+  const h5::Location root = f.id();
   if (h5::read_integer_attribute(root, "format") != kFormat) throw IoError(path + ": unknown checkpoint format");
   CheckpointData out;
   out.seed = static_cast<std::uint64_t>(h5::read_integer_attribute(root, "seed"));
@@ -145,10 +146,10 @@ CheckpointData read_checkpoint(const std::string& path) {
   s.phase_step = ints[5];
   out.dump_frames = ints[6];
   s.compaction_steps = ints[7];
-  std::vector<hsize_t> dims;
+  std::vector<h5::Size> dims;
   const auto flat = h5::read_array<double>(root, "series", &dims);
   if (dims.size() == 2) {
-    for (hsize_t r = 0; r < dims[0]; ++r)
+    for (h5::Size r = 0; r < dims[0]; ++r)
       out.series.rows.emplace_back(flat.begin() + static_cast<long>(r * dims[1]),
                                    flat.begin() + static_cast<long>((r + 1) * dims[1]));
   }

@@ -24,7 +24,7 @@ struct CheckpointData {
 // until the new one is complete.
 void write_checkpoint(const std::string& path, const SimulationState& state, const RunSeries& series,
                       std::int64_t dump_frames, std::uint64_t seed, const std::string& case_effective,
-                      const std::function<void(hid_t root)>& extra = {});
+                      const std::function<void(h5::Location root)>& extra = {});
 CheckpointData read_checkpoint(const std::string& path);
 
 }  // namespace gr::dem

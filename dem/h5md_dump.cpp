@@ -28,23 +28,18 @@ H5mdDump::H5mdDump(const std::string& path, const SimulationState& s, bool resta
     h5::File f(part, h5::Mode::ReadWrite);
     for (const char* e : kElements) {
       const std::string g = std::string("particles/all/") + e;
-      for (const char* d : {"/step", "/time", "/value"}) h5::set_rows(f.id(), g + d, static_cast<hsize_t>(keep_frames));
+      for (const char* d : {"/step", "/time", "/value"}) h5::set_rows(f.id(), g + d, static_cast<h5::Size>(keep_frames));
     }
+    f.close();
     frames_ = keep_frames;
     return;
   }
   h5::File f(part, h5::Mode::Truncate);
-  const hid_t root = f.id();
+  const h5::Location root = f.id();
   {
     h5::Handle h = h5::ensure_group(root, "h5md");
-    h5::write_array<std::int32_t>(root, "h5md/version_tmp", {1, 1}, {2});
-    H5Ldelete(root, "h5md/version_tmp", H5P_DEFAULT);
     // H5MD keeps its version as an attribute of /h5md.
-    hsize_t two = 2;
-    h5::Handle space(H5Screate_simple(1, &two, nullptr), H5Sclose);
-    h5::Handle a(H5Acreate2(h.id(), "version", H5T_NATIVE_INT32, space.id(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-    const std::int32_t v[2] = {1, 1};
-    H5Awrite(a.id(), H5T_NATIVE_INT32, v);
+    h5::write_attribute(h.id(), "version", std::vector<std::int32_t>{1, 1});
     h5::Handle author = h5::ensure_group(root, "h5md/author");
     h5::write_attribute(author.id(), "name", std::string("granular-rheology dem-run"));
     h5::Handle creator = h5::ensure_group(root, "h5md/creator");
@@ -53,7 +48,7 @@ H5mdDump::H5mdDump(const std::string& path, const SimulationState& s, bool resta
   }
   const ParticleState& p = s.particles;
   const std::vector<std::uint32_t> at = p.index_of_id();
-  const hsize_t n = n_;
+  const h5::Size n = n_;
   {
     h5::Handle box = h5::ensure_group(root, "particles/all/box");
     h5::write_attribute(box.id(), "dimension", static_cast<long long>(3));
@@ -82,7 +77,7 @@ H5mdDump::H5mdDump(const std::string& path, const SimulationState& s, bool resta
   h5::write_array(root, "particles/all/id", ids, {n});
   for (const char* e : kElements) {
     const std::string g = std::string("particles/all/") + e;
-    const hsize_t width = std::string(e) == "contact_stress" ? 9 : 3;
+    const h5::Size width = std::string(e) == "contact_stress" ? 9 : 3;
     h5::create_extendible<std::int64_t>(root, g + "/step", {}, 64);
     h5::create_extendible<double>(root, g + "/time", {}, 64);
     h5::create_extendible<double>(root, g + "/value", {n, width}, 1);
@@ -115,6 +110,7 @@ void H5mdDump::append(const SimulationState& s, double time, const std::vector<d
     h5::append_rows<double>(f.id(), g + "/time", {time});
     h5::append_rows<double>(f.id(), g + "/value", *values[e]);
   }
+  f.close();
   ++frames_;
 }
 

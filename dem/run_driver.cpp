@@ -75,7 +75,7 @@ RunResult run_case(const RunRequest& r) {
   }
   auto run_file_extras = [&]() {
     std::vector<RunFileExtra> extras;
-    for (RunObserver* o : r.observers) extras.push_back([o](hid_t f) { o->write_results(f); });
+    for (RunObserver* o : r.observers) extras.push_back([o](h5::Location f) { o->write_results(f); });
     return extras;
   };
 
@@ -87,7 +87,7 @@ RunResult run_case(const RunRequest& r) {
   const std::int64_t first_step = sim->state().step;
   auto write_checkpoint_now = [&]() {
     write_checkpoint(r.paths.checkpoint_file, sim->state(), series, dump ? dump->frames() : 0, r.seed,
-                     r.dem_case.effective, [&](hid_t root) {
+                     r.dem_case.effective, [&](h5::Location root) {
                        for (std::size_t k = 0; k < r.observers.size(); ++k) {
                          h5::Handle g = h5::ensure_group(root, "observers/" + std::to_string(k));
                          r.observers[k]->save(g.id());

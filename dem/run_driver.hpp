@@ -28,9 +28,9 @@ class RunObserver {
  public:
   virtual ~RunObserver() = default;
   virtual void on_output(const OutputContext& ctx) = 0;
-  virtual void write_results(hid_t run_file) const = 0;
-  virtual void save(hid_t checkpoint_group) const = 0;
-  virtual void restore(hid_t checkpoint_group) = 0;
+  virtual void write_results(h5::Location run_file) const = 0;
+  virtual void save(h5::Location checkpoint_group) const = 0;
+  virtual void restore(h5::Location checkpoint_group) = 0;
 };
 
 struct RunPaths {

@@ -8,7 +8,7 @@
 
 namespace gr::dem {
 
-void write_provenance(hid_t file, const RunMetadata& meta, const std::string& program) {
+void write_provenance(h5::Location file, const RunMetadata& meta, const std::string& program) {
   h5::write_attribute(file, "program", program);
   h5::write_attribute(file, "version", std::string(kGitDescribe));
   h5::write_attribute(file, "seed", static_cast<long long>(meta.seed));
@@ -51,6 +51,7 @@ void write_run_file(const std::string& path, const RunMetadata& meta, const RunS
       h5::write_attribute(d.id(), "description", std::string(cols[c].doc));
     }
     for (const auto& extra : extras) extra(f.id());
+    f.close();  // a write error (a full disk) surfaces here, before the rename
   }
   commit_partial(path);
 }

@@ -30,11 +30,11 @@ struct RunSeries {
 
 // Writes attributes common to every output file: program, version, seed,
 // case text and units.
-void write_provenance(hid_t file, const RunMetadata& meta, const std::string& program);
+void write_provenance(h5::Location file, const RunMetadata& meta, const std::string& program);
 
 // Extra content for the run file: a hook for in-situ products (coarse-grained
 // fields, in a later module) written into the same file at the same moments.
-using RunFileExtra = std::function<void(hid_t file)>;
+using RunFileExtra = std::function<void(h5::Location file)>;
 
 void write_run_file(const std::string& path, const RunMetadata& meta, const RunSeries& series,
                     const std::string& fingerprint, bool finished, const std::vector<RunFileExtra>& extras);

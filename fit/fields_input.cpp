@@ -10,9 +10,9 @@
 namespace gr::fit {
 namespace {
 
-std::string string_attr(hid_t f, const std::vector<std::string>& names) {
+std::string string_attr(h5::Location f, const std::vector<std::string>& names) {
   for (const auto& n : names)
-    if (H5Aexists(f, n.c_str()) > 0) return h5::read_string_attribute(f, n);
+    if (h5::has_attribute(f, n)) return h5::read_string_attribute(f, n);
   return "";
 }
 
@@ -47,7 +47,7 @@ void parse_family(const std::string& family, int* dimension, double* mu_p) {
 
 void read_fields_file(const std::string& path, FieldsInput& into) {
   h5::File f(path, h5::Mode::ReadOnly);
-  const hid_t root = f.id();
+  const h5::Location root = f.id();
   RunInfo run;
   run.source = path;
   const std::string case_text = string_attr(root, {"case_text", "run_case_text"});
@@ -61,8 +61,8 @@ void read_fields_file(const std::string& path, FieldsInput& into) {
   // A dem-run run file is rewritten at every checkpoint: until the run has
   // finished its fields are partial averages, so they are left out.
   if (h5::exists(root, "run")) {
-    h5::Handle g(H5Gopen2(root, "run", H5P_DEFAULT), H5Gclose);
-    if (H5Aexists(g.id(), "finished") > 0 && h5::read_integer_attribute(g.id(), "finished") == 0) {
+    h5::Handle g = h5::open_group(root, "run");
+    if (h5::has_attribute(g.id(), "finished") && h5::read_integer_attribute(g.id(), "finished") == 0) {
       into.skipped.push_back(path + ": run not finished (partial fields of its last checkpoint)");
       return;
     }

@@ -29,15 +29,15 @@ std::string dump_path_for(const std::string& input) {
   return input;
 }
 
-void copy_provenance(const std::string& run_file, hid_t out) {
+void copy_provenance(const std::string& run_file, gr::h5::Location out) {
   if (!fs::exists(run_file)) return;
   gr::h5::File in(run_file, gr::h5::Mode::ReadOnly);
   for (const char* name : {"case_source", "case_text", "geometry", "units", "version"}) {
-    if (H5Aexists(in.id(), name) > 0)
+    if (gr::h5::has_attribute(in.id(), name))
       gr::h5::write_attribute(out, std::string("run_") + name, gr::h5::read_string_attribute(in.id(), name));
   }
   for (const char* name : {"seed", "dimension"}) {
-    if (H5Aexists(in.id(), name) > 0)
+    if (gr::h5::has_attribute(in.id(), name))
       gr::h5::write_attribute(out, std::string("run_") + name, gr::h5::read_integer_attribute(in.id(), name));
   }
 }
@@ -68,6 +68,7 @@ int run_lines(const std::string& input, const std::string& output, std::size_t n
     gr::h5::write_attribute(out.id(), "source", input);
     copy_provenance(input, out.id());
     gr::cg::write_line_group(out.id(), "lines", fields, series, with_series);
+    out.close();
   }
   gr::commit_partial(output);
   std::size_t kept = 0;
@@ -135,6 +136,7 @@ int run(int argc, char** argv) {
                             std::string("d = 1, rho_s = 1, P0 = 1; t0 = d sqrt(rho_s/P0); units per dataset"));
     copy_provenance(input, out.id());
     gr::cg::write_planar_group(out.id(), "planar", profiles, series, !no_series);
+    out.close();
   }
   gr::commit_partial(output);
   const std::string csv = fs::path(output).replace_extension(".csv").string();

@@ -87,7 +87,7 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
                   const std::vector<double>& theta_cells, const SectionComparison* cmp, double elapsed_s) {
   const ChuteGrid& g = a.problem.grid;
   gr::h5::File f(gr::partial_name(a.output), gr::h5::Mode::Truncate);
-  const hid_t root = f.id();
+  const gr::h5::Location root = f.id();
   gr::h5::write_attribute(root, "program", std::string("fv-chute"));
   gr::h5::write_attribute(root, "version", std::string(gr::kGitDescribe));
   gr::h5::write_attribute(root, "mu_model", a.model);
@@ -151,6 +151,7 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
     gr::h5::write_array(root, "compare/centre_v_dem_error", ve, {g.nz});
     gr::h5::write_attribute(grp.id(), "centre_y", g.y(jc));
   }
+  f.close();
 }
 
 int run(int argc, char** argv) {

@@ -26,15 +26,15 @@ namespace {
 
 namespace gc = gr::continuum;
 
-std::string string_attr(hid_t obj, std::initializer_list<const char*> names) {
+std::string string_attr(gr::h5::Location obj, std::initializer_list<const char*> names) {
   for (const char* n : names)
-    if (H5Aexists(obj, n) > 0) return gr::h5::read_string_attribute(obj, n);
+    if (gr::h5::has_attribute(obj, n)) return gr::h5::read_string_attribute(obj, n);
   return "";
 }
 
 // The run's dimension and mu_p: from the root attributes and the stored case
 // text of a run file ("dimension", "case_text") or of a cg output ("run_...").
-void run_family(const std::string& path, hid_t root, int* dimension, double* mu_p) {
+void run_family(const std::string& path, gr::h5::Location root, int* dimension, double* mu_p) {
   const std::string text = string_attr(root, {"case_text", "run_case_text"});
   if (text.empty()) throw gr::InputError(path, 0, "", "no stored case text: not a dem-run run file or a cg fields file");
   const gr::IniDocument doc = gr::parse_ini_text(text, path + " (stored case)");
@@ -55,7 +55,7 @@ void run_family(const std::string& path, hid_t root, int* dimension, double* mu_
   *mu_p = value("contact", "mu_p");
 }
 
-void put(hid_t root, const std::string& name, const std::vector<double>& data, const std::string& unit,
+void put(gr::h5::Location root, const std::string& name, const std::vector<double>& data, const std::string& unit,
          const std::string& description) {
   for (double x : data)
     if (!std::isfinite(x)) throw std::logic_error("fv-planar: non-finite value in " + name);  // never written
@@ -65,7 +65,7 @@ void put(hid_t root, const std::string& name, const std::vector<double>& data, c
   gr::h5::write_attribute(d.id(), "description", description);
 }
 
-void put_flags(hid_t root, const std::string& name, const std::vector<std::uint8_t>& data,
+void put_flags(gr::h5::Location root, const std::string& name, const std::vector<std::uint8_t>& data,
                const std::string& description) {
   gr::h5::write_array(root, name, data, {data.size()});
   const gr::h5::Handle d = gr::h5::open_dataset(root, name);
@@ -76,7 +76,7 @@ const char* kStatusDoc =
     "per plane: 0 flowing, 1 no stress (P <= 0 or Theta <= 0: gamma_dot = 0), 2 below the law's range (no flow: "
     "gamma_dot = 0), 3 above the law's range (no steady state at this stress: gamma_dot set to 0)";
 
-void write_law(hid_t root, const std::string& tag, const std::string& law, const gc::LawPrediction& p) {
+void write_law(gr::h5::Location root, const std::string& tag, const std::string& law, const gc::LawPrediction& p) {
   put(root, "v_" + tag, p.v, "sqrt(P0/rho_s)", "predicted <v_x> under " + law + ", v = v_dem at the anchor plane");
   put(root, "I_" + tag, p.I, "1", "inertial number from " + law + " (0 where the plane does not flow)");
   put(root, "gamma_dot_" + tag, p.gamma_dot, "1/t0", "predicted dv_x/dz, signed like sigma_xz");
@@ -131,7 +131,7 @@ int run(int argc, char** argv) {
   if (const auto code = gr::parse_command_line(app, "fv-planar", argc, argv)) return *code;
 
   gr::h5::File in(input, gr::h5::Mode::ReadOnly);  // IoError (exit 4) when missing or not HDF5
-  const hid_t root = in.id();
+  const gr::h5::Location root = in.id();
   int dimension = 0;
   double mu_p = 0;
   run_family(input, root, &dimension, &mu_p);
@@ -144,8 +144,8 @@ int run(int argc, char** argv) {
   if (group.empty())
     throw gr::InputError(input, 0, "", "no planar profiles (groups planar, fields/planar): fv-planar needs a planar flow");
   if (gr::h5::exists(root, "run")) {
-    const gr::h5::Handle g(H5Gopen2(root, "run", H5P_DEFAULT), H5Gclose);
-    if (H5Aexists(g.id(), "finished") > 0 && gr::h5::read_integer_attribute(g.id(), "finished") == 0)
+    const gr::h5::Handle g = gr::h5::open_group(root, "run");
+    if (gr::h5::has_attribute(g.id(), "finished") && gr::h5::read_integer_attribute(g.id(), "finished") == 0)
       fmt::print(stderr, "fv-planar: warning: {}: the run has not finished: its fields are partial averages\n", input);
   }
   const gr::cg::PlanarProfiles prof = gr::cg::read_planar_profiles(root, group);
@@ -191,7 +191,7 @@ int run(int argc, char** argv) {
 
   {
     gr::h5::File f(gr::partial_name(output), gr::h5::Mode::Truncate);
-    const hid_t out = f.id();
+    const gr::h5::Location out = f.id();
     gr::h5::write_attribute(out, "program", std::string("fv-planar"));
     gr::h5::write_attribute(out, "version", std::string(gr::kGitDescribe));
     gr::h5::write_attribute(out, "source", input);
@@ -223,6 +223,7 @@ int run(int argc, char** argv) {
     gr::h5::write_attribute(out, "local_law",
                             pr.local.available ? std::string("available") : "unavailable: " + pr.local.unavailable_reason);
     if (pr.local.available) write_law(out, "local", "mu = mu_loc(I)", pr.local);
+    f.close();
   }
   gr::commit_partial(output);
   if (!csv.empty()) write_csv(csv, pin.z, prof, pr);

@@ -39,18 +39,18 @@ void InSituPlanar::on_output(const OutputContext& ctx) {
   cg::add_planar_snapshot(series_, f);
 }
 
-void InSituPlanar::write_results(hid_t run_file) const {
+void InSituPlanar::write_results(h5::Location run_file) const {
   if (series_.snapshots() < 2) return;  // nothing to average yet
   const cg::PlanarProfiles profiles = cg::planar_profiles(series_);
   cg::write_planar_group(run_file, "fields/planar", profiles, series_, true);
 }
 
-void InSituPlanar::save(hid_t group) const {
+void InSituPlanar::save(h5::Location group) const {
   h5::write_attribute(group, "started", static_cast<long long>(started_ ? 1 : 0));
   if (started_) cg::write_planar_series(group, "planar", series_);
 }
 
-void InSituPlanar::restore(hid_t group) {
+void InSituPlanar::restore(h5::Location group) {
   started_ = h5::read_integer_attribute(group, "started") != 0;
   if (started_) series_ = cg::read_planar_series(group, "planar");
 }
@@ -64,17 +64,17 @@ void InSituLines::on_output(const OutputContext& ctx) {
   cg::add_line_snapshot(series_, f);
 }
 
-void InSituLines::write_results(hid_t run_file) const {
+void InSituLines::write_results(h5::Location run_file) const {
   if (series_.snapshots() < 2) return;
   cg::write_line_group(run_file, "fields/lines", cg::line_fields(series_), series_, true);
 }
 
-void InSituLines::save(hid_t group) const {
+void InSituLines::save(h5::Location group) const {
   h5::write_attribute(group, "started", static_cast<long long>(started_ ? 1 : 0));
   if (started_) cg::write_line_series(group, "lines", series_);
 }
 
-void InSituLines::restore(hid_t group) {
+void InSituLines::restore(h5::Location group) {
   started_ = h5::read_integer_attribute(group, "started") != 0;
   if (started_) series_ = cg::read_line_series(group, "lines");
 }

@@ -16,9 +16,9 @@ class InSituPlanar : public RunObserver {
  public:
   explicit InSituPlanar(double plane_spacing) : spacing_(plane_spacing) {}
   void on_output(const OutputContext& ctx) override;
-  void write_results(hid_t run_file) const override;
-  void save(hid_t group) const override;
-  void restore(hid_t group) override;
+  void write_results(h5::Location run_file) const override;
+  void save(h5::Location group) const override;
+  void restore(h5::Location group) override;
   const cg::PlanarSeries& series() const { return series_; }
 
  private:
@@ -32,9 +32,9 @@ class InSituLines : public RunObserver {
  public:
   InSituLines(std::size_t ny, std::size_t nz) : ny_(ny), nz_(nz) {}
   void on_output(const OutputContext& ctx) override;
-  void write_results(hid_t run_file) const override;
-  void save(hid_t group) const override;
-  void restore(hid_t group) override;
+  void write_results(h5::Location run_file) const override;
+  void save(h5::Location group) const override;
+  void restore(h5::Location group) override;
 
  private:
   std::size_t ny_, nz_;

@@ -49,7 +49,7 @@ struct PlanarGroup {
   std::map<std::string, std::vector<double>> profiles;  // z, phi, ..., *_error
   std::vector<std::uint8_t> cut;
   std::vector<double> series_time, series_values;
-  std::vector<hsize_t> series_dims;
+  std::vector<h5::Size> series_dims;
   long long start = -1, snapshots_used = -1;
   double averaging_time = 0, wall_bottom = 0, wall_top = 0;
 };
@@ -71,7 +71,7 @@ inline PlanarGroup read_planar_group(const std::string& file, const std::string&
   g.cut = h5::read_array<std::uint8_t>(f.id(), group + "/cut");
   g.series_time = h5::read_array<double>(f.id(), group + "/series/time");
   g.series_values = h5::read_array<double>(f.id(), group + "/series/values", &g.series_dims);
-  h5::Handle grp(H5Gopen2(f.id(), group.c_str(), H5P_DEFAULT), H5Gclose);
+  h5::Handle grp = h5::open_group(f.id(), group);
   g.start = h5::read_integer_attribute(grp.id(), "start_snapshot");
   g.snapshots_used = h5::read_integer_attribute(grp.id(), "snapshots_used");
   g.averaging_time = h5::read_double_attribute(grp.id(), "averaging_time");

@@ -19,9 +19,9 @@ TEST(FvChuteCli, ThetaModelSolvesAndWritesTheFields) {
   const auto r = run_process({GR_FV_CHUTE, "--mu-model", "theta", "--theta-constant", "1e-3", "-o", "c.h5"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   gr::h5::File f((dir / "c.h5").string(), gr::h5::Mode::ReadOnly);
-  std::vector<hsize_t> dims;
+  std::vector<gr::h5::Size> dims;
   const auto v = gr::h5::read_array<double>(f.id(), "velocity", &dims);
-  EXPECT_EQ(dims, (std::vector<hsize_t>{41, 50}));
+  EXPECT_EQ(dims, (std::vector<gr::h5::Size>{41, 50}));
   double vmax = 0;
   for (double x : v) vmax = std::max(vmax, x);
   EXPECT_GT(vmax, 0.0);
@@ -66,7 +66,7 @@ TEST(FvChuteCli, ThetaFromTheDemAndTheComparison) {
   ASSERT_EQ(theta.size(), 40u * 49u);
   for (double t : theta) ASSERT_TRUE(std::isfinite(t) && t > 0);
   {
-    gr::h5::Handle g(H5Gopen2(f.id(), "compare", H5P_DEFAULT), H5Gclose);
+    gr::h5::Handle g = gr::h5::open_group(f.id(), "compare");
     EXPECT_TRUE(std::isfinite(gr::h5::read_double_attribute(g.id(), "relative_l2")));
   }
   const auto centre = gr::h5::read_array<double>(f.id(), "compare/centre_v_model");
@@ -135,7 +135,7 @@ TEST(FvChuteCli, ThetaLawPredictsTheDemChuteAndTheLocalLawDoesNot) {
     const auto r = run_process(argv, dir.path());
     EXPECT_EQ(r.exit_code, 0) << r.err;
     gr::h5::File f((dir / (model + ".h5")).string(), gr::h5::Mode::ReadOnly);
-    gr::h5::Handle g(H5Gopen2(f.id(), "compare", H5P_DEFAULT), H5Gclose);
+    gr::h5::Handle g = gr::h5::open_group(f.id(), "compare");
     return gr::h5::read_double_attribute(g.id(), "relative_l2");
   };
   const double theta = error_of("theta"), local = error_of("local");

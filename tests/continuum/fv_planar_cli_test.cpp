@@ -19,7 +19,7 @@ using gr::testing::ScratchDir;
 
 const std::string kGolden = std::string(GR_SOURCE_DIR) + "/golden/fit/S3-16-2d-mup0.4-shear_gravity.seed1.fields.h5";
 
-void expect_finite(hid_t f, const std::string& name, std::size_t n) {
+void expect_finite(gr::h5::Location f, const std::string& name, std::size_t n) {
   const auto v = gr::h5::read_array<double>(f, name);
   ASSERT_EQ(v.size(), n) << name;
   for (double x : v) ASSERT_TRUE(std::isfinite(x)) << name;

@@ -129,7 +129,7 @@ TEST(DemRunDeterminism, SigkillThenRestartMatchesStraightRun) {
   // The dumps agree frame for frame, although one was cut by the kill.
   gr::h5::File ka((dir / "k.dump.h5").string(), gr::h5::Mode::ReadOnly);
   gr::h5::File sa((dir / "s.dump.h5").string(), gr::h5::Mode::ReadOnly);
-  std::vector<hsize_t> kd, sd;
+  std::vector<gr::h5::Size> kd, sd;
   const auto kp = gr::h5::read_array<double>(ka.id(), "particles/all/position/value", &kd);
   const auto sp = gr::h5::read_array<double>(sa.id(), "particles/all/position/value", &sd);
   EXPECT_EQ(kd, sd);

@@ -68,7 +68,7 @@ void write_fields_file(const std::string& path, const std::string* text, const s
   gr::h5::write_attribute(f.id(), "run_geometry", geometry);
   gr::h5::write_attribute(f.id(), "program", std::string("cg"));
   if (!p) return;
-  const hsize_t n = p->I.size();
+  const gr::h5::Size n = p->I.size();
   const auto put = [&](const std::string& name, const std::vector<double>& v) {
     gr::h5::write_array(f.id(), group + "/" + name, v, {n});
     gr::h5::write_array(f.id(), group + "/" + name + "_error", percent(v), {n});
