@@ -35,3 +35,5 @@ gr_test_binary(test_continuum continuum gr_continuum)
 # The case files must be exactly what the generator makes from the paper's table.
 add_test(NAME cases_match_generator
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/generate_cases.py --check)
+
+add_subdirectory(workflow)

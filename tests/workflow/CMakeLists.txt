@@ -1,0 +1,80 @@
+# Smoke tests of the figure scripts in workflow/ (label `workflow`): each runs one
+# script on committed inputs, or on fv-planar / fv-chute output that the fixture
+# workflow_fv_outputs makes from golden data, with /usr/bin/python3 and
+# MPLBACKEND=Agg, writing its PNG into a fresh folder under this build folder;
+# check_png.py fails the test when the script exits non-zero or the PNG is
+# missing, not a PNG, at most 200 px a side or blank. Seconds each.
+#   ctest --test-dir build -L workflow --output-on-failure
+set(py /usr/bin/python3)
+set(wf ${PROJECT_SOURCE_DIR}/workflow)
+set(src ${PROJECT_SOURCE_DIR})
+set(out ${CMAKE_CURRENT_BINARY_DIR})
+set(check ${CMAKE_CURRENT_SOURCE_DIR}/check_png.py)
+set(fv ${out}/fv_outputs)
+
+# gr_figure_test(NAME SCRIPT ARGS...): runs workflow/SCRIPT ARGS... -o DIR/NAME.png
+# in the fresh DIR = build/tests/workflow/NAME and checks the PNG.
+function(gr_figure_test name script)
+  add_test(NAME workflow_${name}
+           COMMAND ${py} ${check} --fresh ${out}/${name} --expect ${name}.png --
+                   ${py} ${wf}/${script} ${ARGN} -o ${out}/${name}/${name}.png)
+  set_tests_properties(workflow_${name} PROPERTIES LABELS workflow TIMEOUT 60 ENVIRONMENT MPLBACKEND=Agg)
+endfunction()
+
+# plot_fields.py: dem-run run files (walled 2D/3D, chute, periodic-z Lees-Edwards)
+# and cg fields files of each planar geometry.
+foreach(run shear2d shear3d chute2d lees-edwards3d)
+  gr_figure_test(plot_fields_${run} plot_fields.py ${src}/golden/dem/${run}.run.h5)
+endforeach()
+foreach(fields S3-04-2d-mup0.4-simple_shear S3-16-2d-mup0.4-shear_gravity S3-19-2d-mup0.4-chute-theta90)
+  string(REGEX REPLACE "^S3-[0-9]+-2d-mup0.4-" "" geometry ${fields})
+  gr_figure_test(plot_fields_fit_${geometry} plot_fields.py ${src}/golden/fit/${fields}.seed1.fields.h5)
+endforeach()
+
+gr_figure_test(plot_rheology plot_rheology.py ${src}/golden/fit/rheology.json)
+
+gr_figure_test(plot_planar_prediction_shear_gravity plot_planar_prediction.py
+               ${src}/golden/continuum/planar_shear_gravity.h5)
+gr_figure_test(plot_planar_prediction_chute plot_planar_prediction.py ${src}/golden/continuum/planar_chute.h5)
+
+foreach(slope tan0.5 tan0.6)
+  set(dir ${src}/results/inclined-chute/${slope})
+  gr_figure_test(plot_chute_comparison_${slope} plot_chute_comparison.py
+                 --theta ${dir}/chute_theta.h5 --local ${dir}/chute_local.h5)
+endforeach()
+
+gr_figure_test(plot_chute_collapse plot_chute_collapse.py
+               ${src}/results/inclined-chute/tan0.5/lines.fields.h5 ${src}/results/inclined-chute/tan0.6/lines.fields.h5)
+# A dem-run run file (/fields/lines); the golden run is too short to keep a point.
+gr_figure_test(plot_chute_collapse_run_file plot_chute_collapse.py ${src}/golden/dem/inclined3d.run.h5)
+
+gr_figure_test(plot_convergence plot_convergence.py ${src}/golden/continuum/chute_local.h5
+               ${src}/golden/continuum/chute_local_picard.h5 ${src}/golden/continuum/chute_theta.h5)
+
+gr_figure_test(plot_chute_solvers plot_chute_solvers.py ${src}/bench/chute_solvers.csv)
+
+# The same scripts on what today's fv-planar and fv-chute write.
+add_test(NAME workflow_fv_outputs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_fv_outputs.sh ${fv}
+                 $<TARGET_FILE:fv-planar> $<TARGET_FILE:fv-chute>)
+set_tests_properties(workflow_fv_outputs PROPERTIES LABELS workflow TIMEOUT 60 FIXTURES_SETUP workflow_fv)
+gr_figure_test(plot_planar_prediction_fresh plot_planar_prediction.py ${fv}/planar_chute.h5)
+gr_figure_test(plot_chute_comparison_fresh plot_chute_comparison.py
+               --theta ${fv}/chute_theta.h5 --local ${fv}/chute_local.h5)
+gr_figure_test(plot_convergence_fresh plot_convergence.py ${fv}/chute_theta.h5 ${fv}/chute_local.h5)
+set_tests_properties(workflow_plot_planar_prediction_fresh workflow_plot_chute_comparison_fresh
+                     workflow_plot_convergence_fresh PROPERTIES FIXTURES_REQUIRED workflow_fv)
+
+# compare_chute.sh end to end on the golden inclined-chute run: cg lines, fv-chute
+# under both laws, plot_chute_comparison.py. It finds the programs under the build
+# folder it is given.
+add_test(NAME workflow_compare_chute
+         COMMAND ${py} ${check} --fresh ${out}/compare_chute --expect chute_comparison.png --
+                 bash ${wf}/compare_chute.sh ${src}/golden/dem/inclined3d.run.h5 ${out}/compare_chute
+                 ${CMAKE_BINARY_DIR})
+set_tests_properties(workflow_compare_chute PROPERTIES LABELS workflow TIMEOUT 60 ENVIRONMENT MPLBACKEND=Agg)
+
+# run_cases.sh on one tiny case, then plot_fields.py on its run file.
+add_test(NAME workflow_run_cases
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_cases_smoke.sh ${out}/run_cases $<TARGET_FILE:dem-run>)
+set_tests_properties(workflow_run_cases PROPERTIES LABELS workflow TIMEOUT 60 ENVIRONMENT MPLBACKEND=Agg)
