@@ -35,3 +35,6 @@ gr_test_binary(test_continuum continuum gr_continuum)
 # The case files must be exactly what the generator makes from the paper's table.
 add_test(NAME cases_match_generator
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/generate_cases.py --check)
+
+# Client compatibility (MDAnalysis, ParaView) and HDF5 conventions: tests/clients/LAYOUT.md.
+add_subdirectory(clients)
