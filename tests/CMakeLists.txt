@@ -37,3 +37,5 @@ add_test(NAME cases_match_generator
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/generate_cases.py --check)
 
 add_subdirectory(workflow)
+# Client compatibility (MDAnalysis, ParaView) and HDF5 conventions: tests/clients/LAYOUT.md.
+add_subdirectory(clients)
