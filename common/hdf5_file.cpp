@@ -3,6 +3,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cmath>
 #include <type_traits>
 
 #include "common/errors.hpp"
@@ -159,6 +160,22 @@ std::vector<std::string> read_strings(hid_t file_type, std::size_t n, Location l
   return out;
 }
 
+// A copy with -0 turned into +0 (x + 0.0 does exactly that and leaves every
+// other value unchanged), made only when there is one.
+template <class T>
+const std::vector<T>& without_negative_zero(const std::vector<T>& data, std::vector<T>& scratch) {
+  if constexpr (std::is_floating_point_v<T>) {
+    const auto is_negative_zero = [](T x) { return x == T(0) && std::signbit(x); };
+    if (std::any_of(data.begin(), data.end(), is_negative_zero)) {
+      scratch = data;
+      for (T& x : scratch) x = x + T(0);
+      return scratch;
+    }
+  }
+  return data;
+}
+
+
 }  // namespace
 
 Handle& Handle::operator=(Handle&& o) noexcept {
@@ -303,7 +320,9 @@ void write_attribute(Location obj, const std::string& name, long long value) {
   check_status(H5Awrite(a.id(), H5T_NATIVE_INT64, &v), obj, "write attribute " + name);
 }
 
-void write_attribute(Location obj, const std::string& name, const std::vector<double>& value) {
+void write_attribute(Location obj, const std::string& name, const std::vector<double>& in) {
+  std::vector<double> scratch;
+  const std::vector<double>& value = without_negative_zero(in, scratch);
   Temp space = value.size() == 1 ? scalar_space(obj) : simple_space(obj, {value.size()});
   Temp a = create_attribute(obj, name, H5T_NATIVE_DOUBLE, space.id());
   check_status(H5Awrite(a.id(), H5T_NATIVE_DOUBLE, value.data()), obj, "write attribute " + name);
@@ -361,8 +380,15 @@ long long read_integer_attribute(Location obj, const std::string& name) {
   return v;
 }
 
+
 template <class T>
 void write_array(Location loc, const std::string& path, const std::vector<T>& data, const Dims& dims) {
+  std::vector<T> scratch;
+  write_array_bitwise(loc, path, without_negative_zero(data, scratch), dims);
+}
+
+template <class T>
+void write_array_bitwise(Location loc, const std::string& path, const std::vector<T>& data, const Dims& dims) {
   Size n = 1;
   for (auto x : dims) n *= x;
   if (n != data.size()) fail(loc, "write " + path + ": " + std::to_string(data.size()) + " values for shape " +
@@ -433,7 +459,9 @@ void create_extendible(Location loc, const std::string& path, const Dims& row_di
 }
 
 template <class T>
-void append_rows(Location loc, const std::string& path, const std::vector<T>& data) {
+void append_rows(Location loc, const std::string& path, const std::vector<T>& in) {
+  std::vector<T> scratch;
+  const std::vector<T>& data = without_negative_zero(in, scratch);
   Handle d = open_dataset(loc, path);
   const hid_t did = raw(d.id());
   Temp space(check(H5Dget_space(did), loc, "space of " + path), H5Sclose);
@@ -516,6 +544,7 @@ std::string read_string(Location loc, const std::string& path) {
 
 #define GR_H5_INSTANTIATE(T)                                                                        \
   template void write_array<T>(Location, const std::string&, const std::vector<T>&, const Dims&);   \
+  template void write_array_bitwise<T>(Location, const std::string&, const std::vector<T>&, const Dims&); \
   template std::vector<T> read_array<T>(Location, const std::string&, Dims*);                      \
   template std::vector<T> read_array_shaped<T>(Location, const std::string&, const Dims&);         \
   template void create_extendible<T>(Location, const std::string&, const Dims&, Size);             \

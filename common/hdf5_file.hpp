@@ -100,8 +100,14 @@ long long read_integer_attribute(Location obj, const std::string& name);
 std::vector<std::string> read_string_list_attribute(Location obj, const std::string& name);
 
 // Whole arrays with the given shape (row-major); the path's groups are created.
+// Output files never show a negative zero: floating-point -0 is written as 0
+// (here, in append_rows and in double attributes).
 template <class T>
 void write_array(Location loc, const std::string& path, const std::vector<T>& data, const Dims& dims);
+// The same, bit for bit (-0 kept): for checkpoints, whose restart must be the
+// same computation and whose state is fingerprinted byte by byte.
+template <class T>
+void write_array_bitwise(Location loc, const std::string& path, const std::vector<T>& data, const Dims& dims);
 template <class T>
 std::vector<T> read_array(Location loc, const std::string& path, Dims* dims = nullptr);
 // The same, with the shape checked: IoError naming the file, the dataset, the

@@ -50,41 +50,41 @@ void write_checkpoint(const std::string& path, const SimulationState& s, const R
 
     const ParticleState& p = s.particles;
     const h5::Size n = p.size();
-    for (const auto& a : kParticleArrays) h5::write_array(root, std::string("particles/") + a.name, p.*(a.member), {n});
-    h5::write_array(root, "particles/id", p.id, {n});
-    h5::write_array(root, "particles/kind", p.kind, {n});
+    for (const auto& a : kParticleArrays) h5::write_array_bitwise(root, std::string("particles/") + a.name, p.*(a.member), {n});
+    h5::write_array_bitwise(root, "particles/id", p.id, {n});
+    h5::write_array_bitwise(root, "particles/kind", p.kind, {n});
 
     const PairList& l = s.pairs;
     const h5::Size m = l.size();
-    h5::write_array(root, "pairs/offset", l.offset, {l.offset.size()});
-    h5::write_array(root, "pairs/i", l.i, {m});
-    h5::write_array(root, "pairs/j", l.j, {m});
-    h5::write_array(root, "pairs/img_x", widen<std::int32_t>(l.img_x), {m});
-    h5::write_array(root, "pairs/img_y", widen<std::int32_t>(l.img_y), {m});
-    h5::write_array(root, "pairs/img_z", widen<std::int32_t>(l.img_z), {m});
-    h5::write_array(root, "pairs/xi_x", l.xi_x, {m});
-    h5::write_array(root, "pairs/xi_y", l.xi_y, {m});
-    h5::write_array(root, "pairs/xi_z", l.xi_z, {m});
-    h5::write_array(root, "pairs/as_j_offset", l.as_j_offset, {l.as_j_offset.size()});
-    h5::write_array(root, "pairs/as_j_pair", l.as_j_pair, {m});
-    h5::write_array(root, "pairs/x0", l.x0, {l.x0.size()});
-    h5::write_array(root, "pairs/y0", l.y0, {l.y0.size()});
-    h5::write_array(root, "pairs/z0", l.z0, {l.z0.size()});
+    h5::write_array_bitwise(root, "pairs/offset", l.offset, {l.offset.size()});
+    h5::write_array_bitwise(root, "pairs/i", l.i, {m});
+    h5::write_array_bitwise(root, "pairs/j", l.j, {m});
+    h5::write_array_bitwise(root, "pairs/img_x", widen<std::int32_t>(l.img_x), {m});
+    h5::write_array_bitwise(root, "pairs/img_y", widen<std::int32_t>(l.img_y), {m});
+    h5::write_array_bitwise(root, "pairs/img_z", widen<std::int32_t>(l.img_z), {m});
+    h5::write_array_bitwise(root, "pairs/xi_x", l.xi_x, {m});
+    h5::write_array_bitwise(root, "pairs/xi_y", l.xi_y, {m});
+    h5::write_array_bitwise(root, "pairs/xi_z", l.xi_z, {m});
+    h5::write_array_bitwise(root, "pairs/as_j_offset", l.as_j_offset, {l.as_j_offset.size()});
+    h5::write_array_bitwise(root, "pairs/as_j_pair", l.as_j_pair, {m});
+    h5::write_array_bitwise(root, "pairs/x0", l.x0, {l.x0.size()});
+    h5::write_array_bitwise(root, "pairs/y0", l.y0, {l.y0.size()});
+    h5::write_array_bitwise(root, "pairs/z0", l.z0, {l.z0.size()});
 
     h5::Handle g = h5::ensure_group(root, "scalars");
     const std::vector<double> reals = {
         s.box.Lx, s.box.Ly, s.box.Lz, s.box.shear_rate, s.box.le_shift, l.le_shift0,
         s.top_wall.z, s.top_wall.vz, s.top_wall.vx, s.top_wall.force_x, s.top_wall.force_z, s.top_wall.mass,
         s.top_wall.surface_offset, s.bottom_surface, s.growth_start_scale, s.bottom_force_x, s.bottom_force_z};
-    h5::write_array(g.id(), "reals", reals, {reals.size()});
+    h5::write_array_bitwise(g.id(), "reals", reals, {reals.size()});
     const std::vector<std::int64_t> ints = {s.box.dimension, s.box.periodic_z ? 1 : 0, l.builds,
                                             static_cast<std::int64_t>(s.phase), s.step, s.phase_step, dump_frames, s.compaction_steps};
-    h5::write_array(g.id(), "integers", ints, {ints.size()});
+    h5::write_array_bitwise(g.id(), "integers", ints, {ints.size()});
 
     const std::size_t cols = series_columns().size();
     std::vector<double> flat;
     for (const auto& r : series.rows) flat.insert(flat.end(), r.begin(), r.end());
-    h5::write_array(root, "series", flat, {series.rows.size(), cols});
+    h5::write_array_bitwise(root, "series", flat, {series.rows.size(), cols});
     if (extra) extra(root);
     f.close();  // a write error (a full disk) surfaces here, before the rename
   }
