@@ -39,3 +39,4 @@ add_test(NAME cases_match_generator
 add_subdirectory(workflow)
 # Client compatibility (MDAnalysis, ParaView) and HDF5 conventions: tests/clients/LAYOUT.md.
 add_subdirectory(clients)
+add_subdirectory(standalone)
