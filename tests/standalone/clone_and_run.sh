@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Proves the repository is self-contained: clones the committed HEAD of SRC
 # into a fresh temporary folder that has no siblings, then, from the clone
-# alone, checks that no tracked file names a path outside the repository,
+# alone, checks that no tracked file names a sibling folder of the repository,
 # regenerates-and-compares the case files from the in-repository run table,
 # configures and builds the programs, and runs a small DEM case and a chute
-# solve on the committed DEM fields. Any read of ../shared (or of the source
+# solve. Any read of a sibling folder (or of the source
 # checkout) would fail here, because neither exists beside the clone.
 #   usage: clone_and_run.sh SRC [JOBS]
 set -euo pipefail
