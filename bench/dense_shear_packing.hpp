@@ -127,7 +127,7 @@ inline PreparedPacking& prepared_packing(const PackingKey& key) {
   PreparedPacking p;
   p.config = dem::load_case(parse_ini_text(case_text(key), "bench.ini"), {}).config;
   const dem::DemConfig& c = p.config;
-  p.law = dem::ContactParams{c.k_n, c.k_t, c.mu_p, c.gamma_n, c.damping == dem::DampingModel::PairMass, c.m_char};
+  p.law = dem::contact_params(c);
   p.neighbour = dem::NeighbourSettings{c.skin, 0.5 * (1.0 + c.polydispersity)};
   p.sim = std::make_unique<dem::Simulation>(c, kSeed);
   dem::Simulation& sim = *p.sim;

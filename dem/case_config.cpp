@@ -68,6 +68,26 @@ std::string to_string(Geometry g) {
   return "?";
 }
 
+std::string to_string(DampingModel m) {
+  switch (m) {
+    case DampingModel::Characteristic: return "characteristic";
+    case DampingModel::ConstantRestitution: return "constant_restitution";
+    case DampingModel::Lammps: return "lammps";
+  }
+  return "?";
+}
+
+ContactParams contact_params(const DemConfig& c) {
+  ContactParams p;
+  p.k_n = c.k_n;
+  p.k_t = c.k_t;
+  p.mu_p = c.mu_p;
+  p.gamma_n_char = c.gamma_n;
+  p.damping = c.damping;
+  p.m_char = c.m_char;
+  return p;
+}
+
 std::vector<ParamSpec> dem_param_specs() {
   return {
       // [system]
@@ -93,9 +113,11 @@ std::vector<ParamSpec> dem_param_specs() {
       real("contact", "mu_p", std::nullopt, "", 0, kInf, false, false, "particle surface (Coulomb) friction"),
       real("contact", "kt_over_kn", "0.2857142857142857", "", 0, kInf, true, false,
            "tangential over normal stiffness (paper: 2/7)"),
-      choice("contact", "damping", "characteristic", {"characteristic", "pair_mass"},
-             "gamma_n from the characteristic mass (paper) or from each pair's effective mass "
-             "(LAMMPS gran/hooke/history)"),
+      choice("contact", "damping", "characteristic", {"characteristic", "constant_restitution", "lammps"},
+             "normal dashpot of a pair: characteristic = one coefficient from the characteristic mass "
+             "(paper; e varies with the pair's sizes); constant_restitution = scaled by sqrt(2 m_eff/m) "
+             "so every pair has e; lammps = m_eff gamma_n with one rate gamma_n, as LAMMPS "
+             "gran/hooke/history (e varies). All give e to a pair of characteristic-mass particles"),
       real("contact", "dt_over_tc", "0.06", "", 0, 0.5, true, false,
            "time step as a fraction of the binary collision time tau_c (paper: 0.06)"),
       real("contact", "overlap_limit", "0.05", "d", 0, 1, true, false,
@@ -184,7 +206,10 @@ DemCase load_case(const IniDocument& doc, const std::vector<std::string>& overri
   c.restitution = p.real("contact.restitution");
   c.mu_p = p.real("contact.mu_p");
   c.kt_over_kn = p.real("contact.kt_over_kn");
-  c.damping = p.text("contact.damping") == "pair_mass" ? DampingModel::PairMass : DampingModel::Characteristic;
+  const std::string damping = p.text("contact.damping");
+  c.damping = damping == "constant_restitution" ? DampingModel::ConstantRestitution
+              : damping == "lammps"             ? DampingModel::Lammps
+                                                : DampingModel::Characteristic;
   c.dt_over_tc = p.real("contact.dt_over_tc");
   c.overlap_limit = p.real("contact.overlap_limit");
 

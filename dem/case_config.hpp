@@ -9,13 +9,14 @@
 
 #include "common/ini_file.hpp"
 #include "common/params.hpp"
+#include "dem/contact_law.hpp"
 
 namespace gr::dem {
 
 enum class Geometry { SimpleShear, ShearGravity, Chute, Concave, InclinedChute, LeesEdwards };
-enum class DampingModel { Characteristic, PairMass };
 
 std::string to_string(Geometry g);
+std::string to_string(DampingModel m);
 
 struct DemConfig {
   std::string source;               // case file name, for error messages
@@ -93,5 +94,8 @@ struct DemCase {
 // InputError with FILE:LINE: key: message on any problem.
 DemCase load_case(const IniDocument& doc, const std::vector<std::string>& overrides);
 DemCase load_case_file(const std::string& path, const std::vector<std::string>& overrides);
+
+// The contact law of a validated config (the one place it is assembled).
+ContactParams contact_params(const DemConfig& c);
 
 }  // namespace gr::dem

@@ -10,23 +10,43 @@
 
 namespace gr::dem {
 
+// How the normal dashpot coefficient of a pair is chosen (docs/dem-model.md).
+// All three agree for a pair of two particles of the characteristic mass
+// m_char, which has the restitution e of the case file; they differ for
+// unequal pairs:
+//   Characteristic        gamma = gamma_n_char for every pair (Kim & Kamrin
+//                         SM S1): e depends on the pair's effective mass.
+//   ConstantRestitution   gamma = gamma_n_char sqrt(2 m_eff / m_char): the
+//                         damping ratio, hence e, is the same for every pair.
+//   Lammps                gamma = m_eff gamma_n with one gamma_n (a rate,
+//                         1/t0) for all pairs, as LAMMPS's pair
+//                         gran/hooke/history: gamma_n = 2 gamma_n_char /
+//                         m_char, and e depends on the pair's sizes.
+enum class DampingModel { Characteristic, ConstantRestitution, Lammps };
+
 struct ContactParams {
   double k_n = 0;
   double k_t = 0;
   double mu_p = 0;
-  double gamma_n_char = 0;   // damping from the characteristic mass
-  bool pair_mass_damping = false;
-  double m_char = 0;         // characteristic mass, for the pair-mass scaling
+  double gamma_n_char = 0;   // dashpot coefficient of the characteristic pair
+  DampingModel damping = DampingModel::Characteristic;
+  double m_char = 0;         // characteristic mass
 };
 
-// Damping coefficient of a pair. With the characteristic-mass convention (the
-// paper) every pair uses gamma_n_char; with pair-mass scaling (LAMMPS
-// gran/hooke/history) gamma = gamma_n_char * sqrt(2 m_eff / m_char), which
-// gives every pair the same restitution e.
+// Damping coefficient of a pair (the force is gamma times the approach speed).
 inline double pair_damping(const ContactParams& p, double inv_mass_i, double inv_mass_j) {
-  if (!p.pair_mass_damping) return p.gamma_n_char;
-  const double m_eff = 1.0 / (inv_mass_i + inv_mass_j);
-  return p.gamma_n_char * std::sqrt(2.0 * m_eff / p.m_char);
+  switch (p.damping) {
+    case DampingModel::Characteristic: return p.gamma_n_char;
+    case DampingModel::ConstantRestitution: {
+      const double m_eff = 1.0 / (inv_mass_i + inv_mass_j);
+      return p.gamma_n_char * std::sqrt(2.0 * m_eff / p.m_char);
+    }
+    case DampingModel::Lammps: {
+      const double m_eff = 1.0 / (inv_mass_i + inv_mass_j);
+      return m_eff * (2.0 * p.gamma_n_char / p.m_char);
+    }
+  }
+  return p.gamma_n_char;
 }
 
 // Normal force magnitude on the pair (positive = repulsive).

@@ -47,7 +47,7 @@ std::vector<Placed> rough_wall_layer(const DemConfig& c, Rng& rng, double z_cent
 
 Simulation::Simulation(const DemConfig& config, std::uint64_t seed) : config_(config) {
   const DemConfig& c = config_;
-  law_ = ContactParams{c.k_n, c.k_t, c.mu_p, c.gamma_n, c.damping == DampingModel::PairMass, c.m_char};
+  law_ = contact_params(c);
   const double max_r = 0.5 * (1.0 + c.polydispersity);
   neighbour_ = NeighbourSettings{c.skin, max_r};
 
@@ -164,7 +164,7 @@ Simulation::Simulation(const DemConfig& config, std::uint64_t seed) : config_(co
 Simulation::Simulation(const DemConfig& config, SimulationState state)
     : config_(config), s_(std::move(state)) {
   const DemConfig& c = config_;
-  law_ = ContactParams{c.k_n, c.k_t, c.mu_p, c.gamma_n, c.damping == DampingModel::PairMass, c.m_char};
+  law_ = contact_params(c);
   neighbour_ = NeighbourSettings{c.skin, 0.5 * (1.0 + c.polydispersity)};
   // Forces and torques of the last step are part of the stored state, so the
   // next half kick is exactly the one the uninterrupted run would make. The

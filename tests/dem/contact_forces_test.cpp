@@ -221,38 +221,78 @@ TEST(HeadOnCollision, ErrorConvergesFirstOrderInTimeStep) {
   EXPECT_LT(std::fabs(scans.back().mean_t_err), 0.002);
 }
 
-TEST(HeadOnCollision, PairMassDampingGivesTheSameRestitutionForUnequalMasses) {
+TEST(HeadOnCollision, ConstantRestitutionDampingGivesTheSameRestitutionForUnequalMasses) {
   test::OmpThreads one(1);
   // Diameters 0.8 and 1.2 (the extremes of the size distribution): with the
-  // pair-mass convention gamma = gamma_n sqrt(2 m_eff / m_char), so that
+  // constant-restitution convention gamma = gamma_n sqrt(2 m_eff / m_char), so that
   // beta / w0 and hence e are those of the characteristic pair, while the
   // duration scales with sqrt(m_eff). The characteristic convention gives
   // this pair a different e (0.192 in theory), which the same code must also
   // reproduce. Tolerance 1% at dt/tau_c = 0.001875 as above (worst measured
   // 0.6% in e for this pair).
-  const DemConfig c = test::periodic_config(3, {"contact.damping=pair_mass"});
+  const DemConfig c = test::periodic_config(3, {"contact.damping=constant_restitution"});
   const double m_eff = effective_mass(3, 0.8, 1.2);
   const Theory pair_mass = spring_dashpot(m_eff, c.k_n, c.gamma_n * std::sqrt(2.0 * m_eff / c.m_char));
   ASSERT_NEAR(pair_mass.e, 0.24, 1e-12);  // the convention's promise, analytically
   const Theory characteristic = spring_dashpot(m_eff, c.k_n, c.gamma_n);
   ASSERT_LT(characteristic.e, 0.22);  // 20% below 0.24: far outside the 1% tolerance
 
-  const PhaseScan pm = scan_phases(3, 0.001875, 0.8, 1.2, "pair_mass", pair_mass, 8);
+  const PhaseScan pm = scan_phases(3, 0.001875, 0.8, 1.2, "constant_restitution", pair_mass, 8);
   EXPECT_LT(pm.worst_e_err, 0.01);
   EXPECT_LT(pm.worst_t_err, 0.01);
   const PhaseScan ch = scan_phases(3, 0.001875, 0.8, 1.2, "characteristic", characteristic, 8);
-  std::printf("[collision] d 0.8/1.2 at dt/tau_c 0.001875: pair_mass e worst %.3f%% duration worst %.3f%%; "
+  std::printf("[collision] d 0.8/1.2 at dt/tau_c 0.001875: constant_restitution e worst %.3f%% duration worst %.3f%%; "
               "characteristic (e_theory %.4f) e worst %.3f%% duration worst %.3f%%\n",
               100 * pm.worst_e_err, 100 * pm.worst_t_err, characteristic.e, 100 * ch.worst_e_err, 100 * ch.worst_t_err);
   EXPECT_LT(ch.worst_e_err, 0.01);
   EXPECT_LT(ch.worst_t_err, 0.01);
-  // And in 2D (disk masses): same restitution with pair-mass damping.
-  const DemConfig c2 = test::periodic_config(2, {"contact.damping=pair_mass"});
+  // And in 2D (disk masses): same restitution with constant-restitution damping.
+  const DemConfig c2 = test::periodic_config(2, {"contact.damping=constant_restitution"});
   const double m2 = effective_mass(2, 0.8, 1.2);
   const Theory pm2 = spring_dashpot(m2, c2.k_n, c2.gamma_n * std::sqrt(2.0 * m2 / c2.m_char));
-  const PhaseScan s2 = scan_phases(2, 0.001875, 0.8, 1.2, "pair_mass", pm2, 4);
+  const PhaseScan s2 = scan_phases(2, 0.001875, 0.8, 1.2, "constant_restitution", pm2, 4);
   EXPECT_LT(s2.worst_e_err, 0.01);
   EXPECT_LT(s2.worst_t_err, 0.01);
+}
+
+// LAMMPS's pair gran/hooke/history damps with m_eff gamma_n v_n, one rate
+// gamma_n (1/time) for every pair, so its restitution depends on the pair:
+// m_eff x'' + m_eff gamma_n x' + k_n x = 0 gives
+//   e(m_eff) = exp(-(gamma_n / 2) pi / sqrt(k_n / m_eff - gamma_n^2 / 4)),
+// written here in LAMMPS's own terms (gamma_n per unit mass), independently
+// of pair_damping(). Our `lammps` option sets gamma_n = 2 gamma_c / m_char
+// so that the characteristic pair keeps e = 0.24; the smallest pair of the
+// distribution then bounces more and the largest less, and a free particle
+// on a frozen wall particle (m_eff = m) differs again.
+double lammps_restitution(double gamma_n, double k_n, double m_eff) {
+  return std::exp(-0.5 * gamma_n * kPi / std::sqrt(k_n / m_eff - 0.25 * gamma_n * gamma_n));
+}
+
+TEST(HeadOnCollision, LammpsDampingMatchesLammpsRestitutionForUnequalPairs) {
+  test::OmpThreads one(1);
+  for (int dim : {3, 2}) {
+    const DemConfig c = test::periodic_config(dim, {"contact.damping=lammps"});
+    const double gamma_n = 2.0 * c.gamma_n / c.m_char;  // LAMMPS's per-mass rate
+    double e_small = 0, e_large = 0;
+    for (const auto& [d1, d2] : std::vector<std::pair<double, double>>{{0.8, 0.8}, {0.8, 1.2}, {1.2, 1.2}, {1.0, 1.0}}) {
+      const double m_eff = effective_mass(dim, d1, d2);
+      const double e = lammps_restitution(gamma_n, c.k_n, m_eff);
+      const double tau = kPi / std::sqrt(c.k_n / m_eff - 0.25 * gamma_n * gamma_n);
+      const PhaseScan s = scan_phases(dim, 0.001875, d1, d2, "lammps", Theory{e, tau}, 4);
+      std::printf("[collision] lammps damping, %dD, d %.1f/%.1f: e_theory %.4f, e worst %.3f%%, duration worst %.3f%%\n",
+                  dim, d1, d2, e, 100 * s.worst_e_err, 100 * s.worst_t_err);
+      EXPECT_LT(s.worst_e_err, 0.01) << dim << "D " << d1 << "/" << d2;
+      EXPECT_LT(s.worst_t_err, 0.01) << dim << "D " << d1 << "/" << d2;
+      if (d1 == 1.0) {
+        EXPECT_NEAR(e, 0.24, 1e-12);  // the characteristic pair keeps the case's e
+      }
+      if (d1 == 0.8 && d2 == 0.8) e_small = e;
+      if (d1 == 1.2) e_large = e;
+    }
+    // The point of the option: restitution varies across the size range.
+    EXPECT_GT(e_small, 0.24 + 0.05);
+    EXPECT_LT(e_large, 0.24 - 0.05);
+  }
 }
 
 // ---------------------------------------------------------------------------

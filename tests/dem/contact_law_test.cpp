@@ -14,14 +14,14 @@ double norm(const Vec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z)
 double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
 TEST(PairDamping, CharacteristicIgnoresMasses) {
-  const ContactParams p{1e4, 2e4 / 7, 0.4, 12.5, false, 0.5};
+  const ContactParams p{1e4, 2e4 / 7, 0.4, 12.5, DampingModel::Characteristic, 0.5};
   EXPECT_EQ(pair_damping(p, 1.0, 1.0), 12.5);
   EXPECT_EQ(pair_damping(p, 3.0, 0.0), 12.5);
 }
 
-TEST(PairDamping, PairMassScalesWithSqrtOfEffectiveMass) {
+TEST(PairDamping, ConstantRestitutionScalesWithSqrtOfEffectiveMass) {
   const double m_char = 0.5;
-  const ContactParams p{1e4, 2e4 / 7, 0.4, 12.5, true, m_char};
+  const ContactParams p{1e4, 2e4 / 7, 0.4, 12.5, DampingModel::ConstantRestitution, m_char};
   // Two characteristic masses: m_eff = m_char / 2, so gamma = gamma_char
   // (1e-15: one sqrt of a value that rounds to 1).
   EXPECT_NEAR(pair_damping(p, 1 / m_char, 1 / m_char), 12.5, 1e-13);
@@ -33,8 +33,18 @@ TEST(PairDamping, PairMassScalesWithSqrtOfEffectiveMass) {
   EXPECT_NEAR(pair_damping(p, 1 / m1, 1 / m2), 12.5 * std::sqrt(2 * me / m_char), 1e-13);
 }
 
+TEST(PairDamping, LammpsIsEffectiveMassTimesOneRate) {
+  const double m_char = 0.5;
+  const ContactParams p{1e4, 2e4 / 7, 0.4, 12.5, DampingModel::Lammps, m_char};
+  // One rate gamma_n = 2 * 12.5 / m_char = 50 for every pair, times m_eff.
+  EXPECT_NEAR(pair_damping(p, 1 / m_char, 1 / m_char), 12.5, 1e-13);  // m_eff = m_char / 2
+  const double m1 = 0.2, m2 = 0.9, me = m1 * m2 / (m1 + m2);
+  EXPECT_NEAR(pair_damping(p, 1 / m1, 1 / m2), 50.0 * me, 1e-13);
+  EXPECT_NEAR(pair_damping(p, 1 / m1, 0.0), 50.0 * m1, 1e-13);  // on a frozen (wall) particle
+}
+
 TEST(FloorPlate, PushesOnlyParticlesThatReachTheFloorLevel) {
-  const ContactParams p{1e4, 2e4 / 7, 0.4, 12.5, false, 0.5};
+  const ContactParams p{1e4, 2e4 / 7, 0.4, 12.5, DampingModel::Characteristic, 0.5};
   EXPECT_EQ(floor_plate_force(p, 0.5, 0.5, -3.0, 2.0), 0.0);   // touching: no overlap yet
   EXPECT_EQ(floor_plate_force(p, 0.5, 10.0, -3.0, 2.0), 0.0);  // far above
   // Overlap 0.01 falling at 1: spring 100 plus dashpot 12.5.

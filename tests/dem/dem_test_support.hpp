@@ -69,7 +69,7 @@ inline DemConfig periodic_config(int dimension, const std::vector<std::string>& 
 
 // The contact law the Simulation builds from a config (simulation.cpp).
 inline ContactParams law_of(const DemConfig& c) {
-  return ContactParams{c.k_n, c.k_t, c.mu_p, c.gamma_n, c.damping == DampingModel::PairMass, c.m_char};
+  return contact_params(c);
 }
 
 inline NeighbourSettings neighbour_of(const DemConfig& c) {
