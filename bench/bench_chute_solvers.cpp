@@ -130,6 +130,8 @@ int main(int argc, char** argv) {
   if (!csv.empty()) {
     std::ofstream o(csv);
     o << "law,ny,nz,method,seconds,iterations,factorizations,converged,final_change,error_vs_finest\n";
+    // Units (docs/file-formats.md): text columns have none; seconds are wall-clock seconds.
+    o << "# ,1,1,,s,1,1,1,1,1\n";
     for (const Row& r : rows)
       o << r.law << "," << r.grid.ny << "," << r.grid.nz << ",\"" << r.method << "\"," << r.seconds << "," << r.iterations
         << "," << r.factorizations << "," << (r.converged ? 1 : 0) << "," << r.change << "," << r.error << "\n";

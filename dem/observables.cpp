@@ -7,20 +7,31 @@ namespace gr::dem {
 
 const std::vector<SeriesColumn>& series_columns() {
   static const std::vector<SeriesColumn> columns = {
-      {"time", "t0", "production time since the end of compaction"},
-      {"step", "1", "time step index, all phases"},
-      {"top_wall_z", "d", "height of the top wall's rigid-body reference (walled geometries)"},
-      {"top_wall_vz", "sqrt(P0/rho_s)", "top wall feedback velocity"},
-      {"wall_normal_stress", "P0", "force of the particles on the top wall along z, per area (feedback holds it at P_wall)"},
-      {"wall_shear_stress", "P0", "force of the particles on the top wall along x, per area"},
-      {"bottom_normal_stress", "P0", "force of the particles on the bottom wall along -z, per area"},
-      {"bottom_shear_stress", "P0", "force of the particles on the bottom wall along -x, per area"},
-      {"kinetic_energy", "P0 d^3 (3D), P0 d^2 (2D)", "translational kinetic energy per free particle"},
-      {"rotational_energy", "P0 d^3 (3D), P0 d^2 (2D)", "rotational kinetic energy per free particle"},
-      {"mean_contact_number", "1", "touching contacts per free particle (wall contacts included)"},
-      {"top_layer_velocity", "sqrt(P0/rho_s)",
-       "mean v_x of free particles within 2d of the top wall surface (or of the highest free particle)"},
-      {"max_overlap", "d", "largest overlap of the last force evaluation"},
+      {"time", "t0", "production time since the end of compaction", nullptr},
+      {"step", "1", "time step index, counted over all phases (compaction included)", nullptr},
+      {"top_wall_z", "d", "height of the top wall's rigid-body reference (walled geometries; 0 without a top wall)",
+       nullptr},
+      {"top_wall_vz", "d t0-1", "top wall feedback velocity along z (0 without a top wall)", nullptr},
+      {"wall_normal_stress", "P0",
+       "force of the particles on the top wall along z, per area (per length Lx in 2D); the feedback holds its time "
+       "average at P_wall",
+       nullptr},
+      {"wall_shear_stress", "P0", "force of the particles on the top wall along x, per area (per length Lx in 2D)",
+       nullptr},
+      {"bottom_normal_stress", "P0", "force of the particles on the bottom wall along -z, per area (per length Lx in 2D)",
+       nullptr},
+      {"bottom_shear_stress", "P0", "force of the particles on the bottom wall along -x, per area (per length Lx in 2D)",
+       nullptr},
+      {"kinetic_energy", "P0 d+3", "translational kinetic energy per free particle (0 without free particles)",
+       "P0 d+2"},
+      {"rotational_energy", "P0 d+3", "rotational kinetic energy per free particle (0 without free particles)",
+       "P0 d+2"},
+      {"mean_contact_number", "1", "touching contacts per free particle (wall contacts included)", nullptr},
+      {"top_layer_velocity", "d t0-1",
+       "mean v_x of the free particles within 2 d of the top wall surface (or of the highest free particle); 0 when "
+       "there is none",
+       nullptr},
+      {"max_overlap", "d", "largest overlap of the last force evaluation", nullptr},
   };
   return columns;
 }
@@ -51,7 +62,7 @@ std::vector<double> measure(const Simulation& sim) {
       v_n += 1;
     }
   }
-  return {
+  std::vector<double> row = {
       sim.production_time(),
       static_cast<double>(s.step),
       c.has_top_wall() ? s.top_wall.z : 0.0,
@@ -66,6 +77,11 @@ std::vector<double> measure(const Simulation& sim) {
       v_n > 0 ? v_sum / v_n : 0.0,
       sim.last_max_overlap(),
   };
+  // x + 0 turns -0 (e.g. -bottom_force_z of a wall no particle touches) into 0
+  // and leaves every other value as it is: the series carries no -0, also in
+  // the checkpoint, which stores it bit for bit.
+  for (double& x : row) x += 0.0;
+  return row;
 }
 
 Fingerprint state_fingerprint(const SimulationState& s) {

@@ -13,8 +13,11 @@ namespace gr::dem {
 
 struct SeriesColumn {
   const char* name;
-  const char* unit;
+  const char* unit;     // unit string of docs/file-formats.md (3D)
   const char* doc;
+  const char* unit_2d;  // the unit in a 2D run where it differs (energies), else nullptr
+  // The unit string for a run of this dimension.
+  const char* unit_for(int dimension) const { return dimension == 2 && unit_2d ? unit_2d : unit; }
 };
 
 // The time-series columns, in the order measure() fills them.

@@ -8,6 +8,11 @@
 
 namespace gr::dem {
 
+const char* const kUnitsConvention =
+    "simulation units: d = 1 (mean diameter), rho_s = 1 (solid density), P0 = 1 (stress: force/area in 3D, "
+    "force/length in 2D); time t0 = d sqrt(rho_s/P0). Every dataset has a `unit` attribute over the symbols d, t0, "
+    "rho_s, P0 (e.g. velocity \"d t0-1\", shear rate \"t0-1\", \"1\" dimensionless; docs/file-formats.md)";
+
 void write_provenance(h5::Location file, const RunMetadata& meta, const std::string& program) {
   h5::write_attribute(file, "program", program);
   h5::write_attribute(file, "version", std::string(kGitDescribe));
@@ -16,9 +21,7 @@ void write_provenance(h5::Location file, const RunMetadata& meta, const std::str
   h5::write_attribute(file, "case_text", meta.case_text);
   h5::write_attribute(file, "dimension", static_cast<long long>(meta.dimension));
   h5::write_attribute(file, "geometry", meta.geometry);
-  h5::write_attribute(file, "units",
-                      std::string("d = 1 (mean diameter), rho_s = 1, P0 = 1; time t0 = d sqrt(rho_s/P0); "
-                                  "velocity sqrt(P0/rho_s); stress P0 (force/area in 3D, force/length in 2D)"));
+  h5::write_attribute(file, "units", std::string(kUnitsConvention));
 }
 
 void write_run_file(const std::string& path, const RunMetadata& meta, const RunSeries& series,
@@ -31,8 +34,16 @@ void write_run_file(const std::string& path, const RunMetadata& meta, const RunS
     h5::write_string(f.id(), "case/effective", meta.case_effective);
     {
       h5::Handle g = h5::ensure_group(f.id(), "run");
+      h5::write_attribute(g.id(), "description",
+                          std::string("run parameters and state, as attributes: dt (time step, unit dt_unit), tau_c "
+                                      "(binary collision time, unit tau_c_unit), compaction_steps (steps of the "
+                                      "compaction phase), delta_n (steps between outputs), outputs_written (rows of "
+                                      "/timeseries), finished (1 when the run completed, 0 while it runs or after a "
+                                      "stop), fingerprint (hash of the final state, empty until finished)"));
       h5::write_attribute(g.id(), "dt", meta.dt);
+      h5::write_attribute(g.id(), "dt_unit", std::string("t0"));
       h5::write_attribute(g.id(), "tau_c", meta.tau_c);
+      h5::write_attribute(g.id(), "tau_c_unit", std::string("t0"));
       h5::write_attribute(g.id(), "compaction_steps", static_cast<long long>(meta.compaction_steps));
       h5::write_attribute(g.id(), "delta_n", static_cast<long long>(meta.delta_n));
       h5::write_attribute(g.id(), "outputs_written", static_cast<long long>(series.rows.size()));
@@ -41,13 +52,16 @@ void write_run_file(const std::string& path, const RunMetadata& meta, const RunS
     }
     const auto& cols = series_columns();
     h5::Handle ts = h5::ensure_group(f.id(), "timeseries");
+    h5::write_attribute(ts.id(), "description",
+                        std::string("scalar observables, one row per output (every delta_n production steps), to "
+                                    "judge when the run reaches steady state; every dataset has the same length"));
     for (std::size_t c = 0; c < cols.size(); ++c) {
       std::vector<double> column(series.rows.size());
       for (std::size_t r = 0; r < series.rows.size(); ++r) column[r] = series.rows[r][c];
       h5::create_extendible<double>(ts.id(), cols[c].name, {}, 256);
       if (!column.empty()) h5::append_rows<double>(ts.id(), cols[c].name, column);
       h5::Handle d = h5::open_dataset(ts.id(), cols[c].name);
-      h5::write_attribute(d.id(), "unit", std::string(cols[c].unit));
+      h5::write_attribute(d.id(), "unit", std::string(cols[c].unit_for(meta.dimension)));
       h5::write_attribute(d.id(), "description", std::string(cols[c].doc));
     }
     for (const auto& extra : extras) extra(f.id());

@@ -28,6 +28,9 @@ struct RunSeries {
   std::vector<std::vector<double>> rows;  // one row per output, columns as series_columns()
 };
 
+// The root `units` attribute of the files dem-run writes: the convention.
+extern const char* const kUnitsConvention;
+
 // Writes attributes common to every output file: program, version, seed,
 // case text and units.
 void write_provenance(h5::Location file, const RunMetadata& meta, const std::string& program);

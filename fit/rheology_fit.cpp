@@ -123,19 +123,36 @@ std::string report_to_json(const RheologyFitReport& rep) {
   for (std::size_t r = 0; r < rep.data.runs.size(); ++r)
     runs.push_back({{"source", rep.data.runs[r].source}, {"geometry", rep.data.runs[r].geometry}, {"points", counts[r]}});
   j["data"] = {{"family", rep.family}, {"runs", runs}, {"points", rep.data.points.size()}, {"skipped", rep.data.skipped}};
+  // The unit of every quantity above (docs/file-formats.md): all dimensionless.
+  j["units"] = {
+      {"about", "unit strings of docs/file-formats.md; every number in this file is dimensionless (\"1\"): the "
+                "rheology relates the inertial number I, the friction mu, the temperature Theta = rho_s T / P and "
+                "the packing fraction phi"},
+      {"rheology", "1"},
+      {"collapse", "1"},
+      {"f", "1"},
+      {"mu_loc", "1"},
+      {"phi_of_mu", "1"},
+      {"regime_slopes", "1"},
+      {"data.points", "1"},
+  };
   return j.dump(2) + "\n";
 }
 
 std::string points_csv(const RheologyFitReport& rep) {
   std::ostringstream o;
   o << "run,source,geometry,I,I_err,mu,mu_err,Theta,Theta_err,phi,phi_err,mu_Theta_p,g_tilde\n";
+  // Units of the columns (docs/file-formats.md); the text columns have none.
+  o << "# 1,,,1,1,1,1,1,1,1,1,1,1\n";
   o.precision(9);
   const double p = rep.rheology.p;
+  auto num = [](double x) { return x == 0 ? 0.0 : x; };  // no -0 in the file
   for (const auto& q : rep.data.points) {
     const RunInfo& r = rep.data.runs[q.run];
-    o << q.run << "," << r.source << "," << r.geometry << "," << q.I << "," << q.I_err << "," << q.mu << ","
-      << q.mu_err << "," << q.theta << "," << q.theta_err << "," << q.phi << "," << q.phi_err << ","
-      << q.mu * std::pow(q.theta, p) << "," << q.I / (q.mu * std::sqrt(3.0 * q.theta)) << "\n";
+    o << q.run << "," << r.source << "," << r.geometry << "," << num(q.I) << "," << num(q.I_err) << "," << num(q.mu)
+      << "," << num(q.mu_err) << "," << num(q.theta) << "," << num(q.theta_err) << "," << num(q.phi) << ","
+      << num(q.phi_err) << "," << num(q.mu * std::pow(q.theta, p)) << ","
+      << num(q.I / (q.mu * std::sqrt(3.0 * q.theta))) << "\n";
   }
   return o.str();
 }

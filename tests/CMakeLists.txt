@@ -29,7 +29,7 @@ gr_test_binary(test_coarsegrain coarsegrain gr_coarsegrain)
 gr_test_binary(test_coarsegrain_cli coarsegrain_cli gr_coarsegrain)
 find_package(nlohmann_json REQUIRED)
 gr_test_binary(test_regression regression gr_dem nlohmann_json::nlohmann_json)
-gr_test_binary(test_fit fit gr_fit)
+gr_test_binary(test_fit fit gr_fit nlohmann_json::nlohmann_json)
 gr_test_binary(test_continuum continuum gr_continuum)
 
 # The case files must be exactly what the generator makes from the paper's table.

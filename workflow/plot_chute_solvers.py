@@ -20,7 +20,8 @@ def main():
     ap.add_argument("csv")
     ap.add_argument("-o", "--output", default="chute-speed-accuracy.png")
     a = ap.parse_args()
-    rows = list(csv.DictReader(open(a.csv)))
+    with open(a.csv) as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))  # skip the units line
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), sharey=False)
     styles = {"newton": ("tab:red", "o"), "picard": ("tab:blue", "s")}
     for ax, law in zip(axes, ("local", "theta")):

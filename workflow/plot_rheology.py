@@ -27,7 +27,7 @@ COLOURS = {"simple_shear": "tab:blue", "lees_edwards": "tab:cyan", "shear_gravit
 
 def read_points(path):
     with open(path) as f:
-        rows = list(csv.DictReader(f))
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))  # skip the units line
     cols = {k: np.array([float(r[k]) for r in rows]) for k in
             ("I", "I_err", "mu", "mu_err", "Theta", "Theta_err", "phi", "phi_err", "mu_Theta_p", "g_tilde")}
     cols["geometry"] = np.array([r["geometry"] for r in rows])

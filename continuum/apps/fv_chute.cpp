@@ -83,6 +83,29 @@ void print_history(const ChuteSolution& s, Method method) {
                  h.step, h.line_search_evaluations);
 }
 
+// A dataset with its unit and description (and, when it may hold NaN, what NaN means).
+void put(gr::h5::Location root, const std::string& path, const std::vector<double>& data, const gr::h5::Dims& dims,
+         const std::string& unit, const std::string& description, const std::string& nan_means = "") {
+  gr::h5::write_array(root, path, data, dims);
+  const gr::h5::Handle d = gr::h5::open_dataset(root, path);
+  gr::h5::write_attribute(d.id(), "unit", unit);
+  gr::h5::write_attribute(d.id(), "description", description);
+  if (!nan_means.empty()) gr::h5::write_attribute(d.id(), "nan_means", nan_means);
+}
+
+void describe_group(gr::h5::Location root, const std::string& path, const std::string& description) {
+  const gr::h5::Handle g = gr::h5::ensure_group(root, path);
+  gr::h5::write_attribute(g.id(), "description", description);
+}
+
+const char* kEnergyNanMeans =
+    "not evaluated at this iteration: the energy costs about 50 law evaluations per cell, several Picard steps, so "
+    "Picard evaluates it only at iteration 1, every 50th iteration and the last; Newton evaluates it at every "
+    "iteration (its line search needs it), so a Newton history holds no NaN";
+const char* kNoDemNanMeans =
+    "no DEM data at this node: it lies outside the DEM's z range, or none of its four mirror images in the DEM "
+    "section has a usable line (lines with phi < 0.4 or P <= 0 are not used)";
+
 void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const ChuteSolution& s,
                   const std::vector<double>& theta_cells, const SectionComparison* cmp, double elapsed_s) {
   const ChuteGrid& g = a.problem.grid;
@@ -90,33 +113,49 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
   const gr::h5::Location root = f.id();
   gr::h5::write_attribute(root, "program", std::string("fv-chute"));
   gr::h5::write_attribute(root, "version", std::string(gr::kGitDescribe));
+  gr::h5::write_attribute(root, "description",
+                          std::string("steady inclined-chute flow on the cross-section (docs/continuum.md): nodes "
+                                      "(y[j], z[k]), cells between them; root attributes: mu_model, method, rheology "
+                                      "(JSON), tan_theta, G (unit G_unit), phi, theta_file, solve_seconds "
+                                      "(the solve's wall-clock time)"));
   gr::h5::write_attribute(root, "mu_model", a.model);
   gr::h5::write_attribute(root, "method", a.method);
   gr::h5::write_attribute(root, "rheology", gr::fit::rheology_to_json(rheology));
   gr::h5::write_attribute(root, "tan_theta", a.problem.tan_theta);
   gr::h5::write_attribute(root, "G", a.problem.G);
+  gr::h5::write_attribute(root, "G_unit", std::string("d t0-2"));
   gr::h5::write_attribute(root, "phi", a.problem.phi);
   gr::h5::write_attribute(root, "theta_file", a.theta_file);
-  gr::h5::write_attribute(root, "units", std::string("d = rho_s = P0 = 1; velocity in sqrt(P0/rho_s)"));
+  gr::h5::write_attribute(root, "units",
+                          std::string("simulation units: d = 1 (mean diameter), rho_s = 1, P0 = 1, t0 = d "
+                                      "sqrt(rho_s/P0); every dataset has a `unit` attribute (docs/file-formats.md); a "
+                                      "dimensional numeric attribute NAME has its unit in NAME_unit"));
   gr::h5::write_attribute(root, "solve_seconds", elapsed_s);
+  gr::h5::write_attribute(root, "solve_seconds_unit", std::string("s (wall clock)"));
   std::vector<double> y(g.ny), z(g.nz);
   for (std::size_t j = 0; j < g.ny; ++j) y[j] = g.y(j);
   for (std::size_t k = 0; k < g.nz; ++k) z[k] = g.z(k);
-  gr::h5::write_array(root, "y", y, {g.ny});
-  gr::h5::write_array(root, "z", z, {g.nz});
-  gr::h5::write_array(root, "velocity", s.v, {g.ny, g.nz});
+  put(root, "y", y, {g.ny}, "d", "node positions across the chute, from the side wall y = 0 to y = W");
+  put(root, "z", z, {g.nz}, "d", "node heights above the floor, from z = 0 to the free surface z = H");
+  put(root, "velocity", s.v, {g.ny, g.nz}, "d t0-1",
+      "downslope velocity v_x at node (y[j], z[k]); 0 on the no-slip walls y = 0, y = W and the floor z = 0");
   const std::size_t cy = g.cells_y(), cz = g.cells_z();
   std::vector<double> I(s.gamma_dot.size()), mu(s.gamma_dot.size());
   for (std::size_t c = 0; c < I.size(); ++c) {
     I[c] = inertial_number(s.gamma_dot[c], s.pressure[c], rheology.dimension);
     mu[c] = s.eta[c] * s.gamma_dot[c] / s.pressure[c];
   }
-  gr::h5::write_array(root, "cells/gamma_dot", s.gamma_dot, {cy, cz});
-  gr::h5::write_array(root, "cells/eta", s.eta, {cy, cz});
-  gr::h5::write_array(root, "cells/P", s.pressure, {cy, cz});
-  gr::h5::write_array(root, "cells/I", I, {cy, cz});
-  gr::h5::write_array(root, "cells/mu", mu, {cy, cz});
-  if (!theta_cells.empty()) gr::h5::write_array(root, "cells/Theta", theta_cells, {cy, cz});
+  describe_group(root, "cells", "fields at the cell centres (y[j] + hy/2, z[k] + hz/2), [j][k]");
+  put(root, "cells/gamma_dot", s.gamma_dot, {cy, cz}, "t0-1", "shear rate |grad v_x|");
+  put(root, "cells/eta", s.eta, {cy, cz}, "P0 t0", "viscosity eta = mu P / gamma_dot of the law at the solution");
+  put(root, "cells/P", s.pressure, {cy, cz}, "P0", "lithostatic pressure rho_s phi G cos(theta) (H - z)");
+  put(root, "cells/I", I, {cy, cz}, "1", "inertial number of gamma_dot and P");
+  put(root, "cells/mu", mu, {cy, cz}, "1", "friction coefficient eta gamma_dot / P");
+  if (!theta_cells.empty())
+    put(root, "cells/Theta", theta_cells, {cy, cz}, "1",
+        a.theta_file.empty() ? "Theta of the theta law: the uniform --theta-constant"
+                             : "Theta of the theta law, from the DEM line fields of theta_file (cells without usable "
+                               "DEM data take the nearest usable value of their column)");
   std::vector<double> residual, change, energy, step, evaluations;
   for (const auto& h : s.history) {
     residual.push_back(h.residual);
@@ -125,15 +164,31 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
     step.push_back(h.step);
     evaluations.push_back(static_cast<double>(h.line_search_evaluations));
   }
-  gr::h5::write_array(root, "history/residual", residual, {residual.size()});
-  gr::h5::write_array(root, "history/change", change, {change.size()});
-  gr::h5::write_array(root, "history/energy", energy, {energy.size()});
-  gr::h5::write_array(root, "history/step", step, {step.size()});
-  gr::h5::write_array(root, "history/line_search_evaluations", evaluations, {evaluations.size()});
+  describe_group(root, "history",
+                 "one entry per iteration of the solve on this grid (grid sequencing's coarser solves not included)");
+  put(root, "history/residual", residual, {residual.size()}, "1",
+      "||grad E(v)|| / ||b||, the relative residual at the iterate the step starts from");
+  put(root, "history/change", change, {change.size()}, "1", "relative velocity change of the step ||v_new - v|| / ||v_new||");
+  put(root, "history/energy", energy, {energy.size()}, "P0 d+2 t0-1",
+      "discrete energy E(v) after the step (dissipation potential minus the work of gravity, per unit length "
+      "downslope); the solution minimises it",
+      kEnergyNanMeans);
+  put(root, "history/step", step, {step.size()}, "1",
+      "Newton: the line-search step length along the Newton direction; Picard: the relaxation");
+  put(root, "history/line_search_evaluations", evaluations, {evaluations.size()}, "1",
+      "energy evaluations of the line search (0 for Picard)");
   if (cmp) {
-    gr::h5::write_array(root, "compare/v_dem", cmp->v_dem, {g.ny, g.nz});
-    gr::h5::write_array(root, "compare/v_dem_error", cmp->v_dem_error, {g.ny, g.nz});
-    gr::h5::Handle grp = gr::h5::ensure_group(root, "compare");
+    describe_group(root, "compare",
+                   "the DEM velocity of compare_file on this grid; attributes: dem_file, relative_l2 (relative L2 "
+                   "error of velocity against v_dem over the nodes with DEM data; NaN when there are none), "
+                   "nodes_compared, centre_y (the y of the centre-plane profiles, unit centre_y_unit)");
+    put(root, "compare/v_dem", cmp->v_dem, {g.ny, g.nz}, "d t0-1",
+        "DEM <v_x> at node (y[j], z[k]): mean of the four mirror images of the section in the DEM's two halves",
+        kNoDemNanMeans);
+    put(root, "compare/v_dem_error", cmp->v_dem_error, {g.ny, g.nz}, "d t0-1",
+        "standard error of v_dem (the images' block-jackknife errors combined as if independent)",
+        std::string(kNoDemNanMeans) + "; or no DEM error there");
+    gr::h5::Handle grp = gr::h5::open_group(root, "compare");
     gr::h5::write_attribute(grp.id(), "relative_l2", cmp->relative_l2);
     gr::h5::write_attribute(grp.id(), "nodes_compared", static_cast<long long>(cmp->nodes_compared));
     gr::h5::write_attribute(grp.id(), "dem_file", a.compare_file);
@@ -145,11 +200,13 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
       vd[k] = cmp->v_dem[g.node(jc, k)];
       ve[k] = cmp->v_dem_error[g.node(jc, k)];
     }
-    gr::h5::write_array(root, "compare/centre_z", z, {g.nz});
-    gr::h5::write_array(root, "compare/centre_v_model", vm, {g.nz});
-    gr::h5::write_array(root, "compare/centre_v_dem", vd, {g.nz});
-    gr::h5::write_array(root, "compare/centre_v_dem_error", ve, {g.nz});
+    put(root, "compare/centre_z", z, {g.nz}, "d", "node heights of the centre-plane profiles (= z)");
+    put(root, "compare/centre_v_model", vm, {g.nz}, "d t0-1", "velocity on the centre plane y = centre_y");
+    put(root, "compare/centre_v_dem", vd, {g.nz}, "d t0-1", "v_dem on the centre plane y = centre_y", kNoDemNanMeans);
+    put(root, "compare/centre_v_dem_error", ve, {g.nz}, "d t0-1", "v_dem_error on the centre plane y = centre_y",
+        std::string(kNoDemNanMeans) + "; or no DEM error there");
     gr::h5::write_attribute(grp.id(), "centre_y", g.y(jc));
+    gr::h5::write_attribute(grp.id(), "centre_y_unit", std::string("d"));
   }
   f.close();
 }

@@ -55,31 +55,39 @@ void run_family(const std::string& path, gr::h5::Location root, int* dimension, 
   *mu_p = value("contact", "mu_p");
 }
 
+// A dataset with its unit and description. A NaN is written only where
+// nan_means says what it stands for; any other non-finite value is a bug.
 void put(gr::h5::Location root, const std::string& name, const std::vector<double>& data, const std::string& unit,
-         const std::string& description) {
+         const std::string& description, const std::string& nan_means = "") {
   for (double x : data)
-    if (!std::isfinite(x)) throw std::logic_error("fv-planar: non-finite value in " + name);  // never written
+    if (!std::isfinite(x) && (nan_means.empty() || !std::isnan(x)))
+      throw std::logic_error("fv-planar: non-finite value in " + name);  // never written
   gr::h5::write_array(root, name, data, {data.size()});
   const gr::h5::Handle d = gr::h5::open_dataset(root, name);
   gr::h5::write_attribute(d.id(), "unit", unit);
   gr::h5::write_attribute(d.id(), "description", description);
+  if (!nan_means.empty()) gr::h5::write_attribute(d.id(), "nan_means", nan_means);
 }
 
 void put_flags(gr::h5::Location root, const std::string& name, const std::vector<std::uint8_t>& data,
                const std::string& description) {
   gr::h5::write_array(root, name, data, {data.size()});
   const gr::h5::Handle d = gr::h5::open_dataset(root, name);
+  gr::h5::write_attribute(d.id(), "unit", std::string("1"));
   gr::h5::write_attribute(d.id(), "description", description);
 }
+
+// The DEM profiles are copied as read: NaN (if the fields file has any) stays NaN.
+const char* kDemNanMeans = "NaN in the source fields file (see that dataset's nan_means there): copied as read";
 
 const char* kStatusDoc =
     "per plane: 0 flowing, 1 no stress (P <= 0 or Theta <= 0: gamma_dot = 0), 2 below the law's range (no flow: "
     "gamma_dot = 0), 3 above the law's range (no steady state at this stress: gamma_dot set to 0)";
 
 void write_law(gr::h5::Location root, const std::string& tag, const std::string& law, const gc::LawPrediction& p) {
-  put(root, "v_" + tag, p.v, "sqrt(P0/rho_s)", "predicted <v_x> under " + law + ", v = v_dem at the anchor plane");
+  put(root, "v_" + tag, p.v, "d t0-1", "predicted <v_x> under " + law + ", v = v_dem at the anchor plane");
   put(root, "I_" + tag, p.I, "1", "inertial number from " + law + " (0 where the plane does not flow)");
-  put(root, "gamma_dot_" + tag, p.gamma_dot, "1/t0", "predicted dv_x/dz, signed like sigma_xz");
+  put(root, "gamma_dot_" + tag, p.gamma_dot, "t0-1", "predicted dv_x/dz under " + law + ", signed like sigma_xz");
   put_flags(root, "status_" + tag, p.status, kStatusDoc);
   gr::h5::write_attribute(root, tag + "_relative_l2_error", p.relative_l2_error);
   gr::h5::write_attribute(root, tag + "_planes_below_range", static_cast<long long>(p.below_range));
@@ -87,6 +95,7 @@ void write_law(gr::h5::Location root, const std::string& tag, const std::string&
   gr::h5::write_attribute(root, tag + "_planes_above_range_uncut", static_cast<long long>(p.above_range_uncut));
 }
 
+// One row per plane: a header of column names, then a `#` line of their units.
 void write_csv(const std::string& path, const std::vector<double>& z, const gr::cg::PlanarProfiles& prof,
                const gc::PlanarPrediction& pr) {
   {
@@ -96,14 +105,21 @@ void write_csv(const std::string& path, const std::vector<double>& z, const gr::
     o << "z,v_dem,v_dem_error,v_theta" << (loc ? ",v_local" : "") << ",I_theta" << (loc ? ",I_local" : "")
       << ",gamma_dot_theta" << (loc ? ",gamma_dot_local" : "") << ",status_theta" << (loc ? ",status_local" : "")
       << ",cut\n";
+    o << "# d,d t0-1,d t0-1,d t0-1" << (loc ? ",d t0-1" : "") << ",1" << (loc ? ",1" : "") << ",t0-1"
+      << (loc ? ",t0-1" : "") << ",1" << (loc ? ",1" : "") << ",1\n";
     const auto& v = prof.field("vx");
+    auto num = [](const char* format, double x) {  // no -0 in the file
+      const double y = x == 0 ? 0.0 : x;
+      return fmt::vformat(format, fmt::make_format_args(y));
+    };
     for (std::size_t k = 0; k < z.size(); ++k) {
-      o << fmt::format("{:.6g},{:.9g},{:.3g},{:.9g}", z[k], v.value[k], v.error[k], pr.theta.v[k]);
-      if (loc) o << fmt::format(",{:.9g}", pr.local.v[k]);
-      o << fmt::format(",{:.9g}", pr.theta.I[k]);
-      if (loc) o << fmt::format(",{:.9g}", pr.local.I[k]);
-      o << fmt::format(",{:.9g}", pr.theta.gamma_dot[k]);
-      if (loc) o << fmt::format(",{:.9g}", pr.local.gamma_dot[k]);
+      o << num("{:.6g}", z[k]) << num(",{:.9g}", v.value[k]) << num(",{:.3g}", v.error[k])
+        << num(",{:.9g}", pr.theta.v[k]);
+      if (loc) o << num(",{:.9g}", pr.local.v[k]);
+      o << num(",{:.9g}", pr.theta.I[k]);
+      if (loc) o << num(",{:.9g}", pr.local.I[k]);
+      o << num(",{:.9g}", pr.theta.gamma_dot[k]);
+      if (loc) o << num(",{:.9g}", pr.local.gamma_dot[k]);
       o << "," << static_cast<int>(pr.theta.status[k]);
       if (loc) o << "," << static_cast<int>(pr.local.status[k]);
       o << "," << static_cast<int>(prof.cut[k]) << "\n";
@@ -197,12 +213,20 @@ int run(int argc, char** argv) {
     gr::h5::write_attribute(out, "source", input);
     gr::h5::write_attribute(out, "source_group", group);
     gr::h5::write_attribute(out, "source_version", source_version);
-    gr::h5::write_attribute(out, "units", std::string("d = rho_s = P0 = 1"));
+    gr::h5::write_attribute(out, "units",
+                            std::string("simulation units: d = 1 (mean diameter), rho_s = 1, P0 = 1 (force/area in "
+                                        "3D, force/length in 2D), t0 = d sqrt(rho_s/P0); every dataset has a `unit` "
+                                        "attribute (docs/file-formats.md); a dimensional numeric attribute NAME has "
+                                        "its unit in NAME_unit"));
+    gr::h5::write_attribute(out, "description",
+                            std::string("fv-planar: the velocity profile of a planar DEM flow predicted from its "
+                                        "coarse-grained P, sigma_xz and Theta, one entry per plane z (docs/continuum.md)"));
     gr::h5::write_attribute(out, "dimension", static_cast<long long>(dimension));
     gr::h5::write_attribute(out, "rheology", rheology.name);
     gr::h5::write_attribute(out, "rheology_json", gr::fit::rheology_to_json(rheology));
     gr::h5::write_attribute(out, "anchor_index", static_cast<long long>(pr.anchor));
     gr::h5::write_attribute(out, "anchor_z", pin.z[pr.anchor]);
+    gr::h5::write_attribute(out, "anchor_z_unit", std::string("d"));
     gr::h5::write_attribute(out, "anchor_rule", std::string(opt.anchor ? "--anchor-z (nearest plane)"
                                                                         : "lowest uncut plane"));
     gr::h5::write_attribute(out, "uncut_planes", static_cast<long long>(pr.uncut));
@@ -210,13 +234,14 @@ int run(int argc, char** argv) {
                             std::string("relative L2 error sqrt(sum (v - v_dem)^2 / sum v_dem^2) over the uncut "
                                         "planes (cut == 0) only; every plane is predicted"));
     put(out, "z", pin.z, "d", "plane position");
-    put(out, "v_dem", pin.v_dem, "sqrt(P0/rho_s)", "DEM <v_x>");
-    put(out, "v_dem_error", prof.field("vx").error, "sqrt(P0/rho_s)", "standard error of <v_x> (block jackknife)");
-    put(out, "P", pin.P, "P0", "DEM pressure -sigma_zz");
-    put(out, "sigma_xz", pin.sigma_xz, "P0", "DEM signed shear stress (tension positive)");
-    put(out, "Theta", pin.theta, "1", "DEM rho_s T_xx / P");
-    put(out, "I_dem", prof.field("I").value, "1", "DEM inertial number");
-    put(out, "gamma_dot_dem", prof.field("gamma_dot").value, "1/t0", "DEM |d<v_x>/dz|");
+    put(out, "v_dem", pin.v_dem, "d t0-1", "DEM <v_x>", kDemNanMeans);
+    put(out, "v_dem_error", prof.field("vx").error, "d t0-1", "standard error of <v_x> (block jackknife)",
+        kDemNanMeans);
+    put(out, "P", pin.P, "P0", "DEM pressure -sigma_zz", kDemNanMeans);
+    put(out, "sigma_xz", pin.sigma_xz, "P0", "DEM signed shear stress (tension positive)", kDemNanMeans);
+    put(out, "Theta", pin.theta, "1", "DEM rho_s T_xx / P", kDemNanMeans);
+    put(out, "I_dem", prof.field("I").value, "1", "DEM inertial number", kDemNanMeans);
+    put(out, "gamma_dot_dem", prof.field("gamma_dot").value, "t0-1", "DEM |d<v_x>/dz|", kDemNanMeans);
     put_flags(out, "cut", pin.cut, "coarsegrain cut flags: 1 low total shear, 2 phi < 0.4, 4 within 3 d of a wall, "
                                    "8 P <= 0; 0 = trusted plane");
     write_law(out, "theta", "mu Theta^p = f(I)", pr.theta);

@@ -1,7 +1,10 @@
 #!/usr/bin/python3
 """Check the project's HDF5 conventions on output files (LAYOUT.md, "Conventions for every file").
 
-    /usr/bin/python3 check_h5_conventions.py FILE.h5 [FILE.h5 ...]
+    /usr/bin/python3 check_h5_conventions.py [--ignore PREFIX ...] FILE.h5 [FILE.h5 ...]
+
+--ignore PREFIX (repeatable) drops the problems of the object PREFIX and everything under it
+(e.g. --ignore /fields --ignore /case), for a test that owns only part of a file.
 
 Walks every dataset (and every attribute) of each file with h5py and reports:
   * a dataset without a `unit` attribute (string datasets are exempt), or whose unit is not
@@ -172,10 +175,13 @@ def text_attribute(obj, name):
     return v if isinstance(v, str) else None
 
 
-def check_file(path):
+def check_file(path, ignore=()):
     problems = []
 
     def report(name, message):
+        n = "/" + name
+        if any(n == p.rstrip("/") or n.startswith(p.rstrip("/") + "/") for p in ignore):
+            return
         problems.append("%s: /%s: %s" % (path, name, message))
 
     with h5py.File(path, "r") as f:
@@ -221,13 +227,17 @@ def check_file(path):
 
 
 def main(argv):
-    if len(argv) < 2:
+    args, ignore = list(argv[1:]), []
+    while len(args) >= 2 and args[0] == "--ignore":
+        ignore.append(args[1])
+        args = args[2:]
+    if not args or args[0].startswith("--"):
         print(__doc__, file=sys.stderr)
         return 2
     problems = []
-    for path in argv[1:]:
+    for path in args:
         try:
-            problems += check_file(path)
+            problems += check_file(path, ignore)
         except OSError as e:
             problems.append("%s: cannot open as HDF5: %s" % (path, e))
     if problems:
@@ -235,7 +245,8 @@ def main(argv):
         for p in problems:
             print("  " + p)
         return 1
-    print("check_h5_conventions: OK: " + " ".join(argv[1:]))
+    print("check_h5_conventions: OK: " + " ".join(args)
+          + "".join(" (ignoring %s)" % p for p in ignore))
     return 0
 
 
