@@ -101,7 +101,7 @@ void describe_group(gr::h5::Location root, const std::string& path, const std::s
 const char* kEnergyNanMeans =
     "not evaluated at this iteration: the energy costs about 50 law evaluations per cell, several Picard steps, so "
     "Picard evaluates it only at iteration 1, every 50th iteration and the last; Newton evaluates it at every "
-    "iteration (its line search needs it), so a Newton history holds no NaN";
+    "iteration, so a Newton history holds no NaN";
 const char* kNoDemNanMeans =
     "no DEM data at this node: it lies outside the DEM's z range, or none of its four mirror images in the DEM "
     "section has a usable line (lines with phi < 0.4 or P <= 0 are not used)";
