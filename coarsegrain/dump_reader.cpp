@@ -3,41 +3,82 @@
 #include "common/errors.hpp"
 
 namespace gr::cg {
+namespace {
+
+const std::string kAll = "particles/all/";
+
+}  // namespace
 
 DumpReader::DumpReader(const std::string& path) : file_(path, h5::Mode::ReadOnly) {
   const h5::Location f = file_.id();
-  if (!h5::exists(f, "h5md") || !h5::exists(f, "particles/all/position/value"))
-    throw InputError(path, 0, "", "not an H5MD particle dump");
-  frames_ = h5::rows(f, "particles/all/position/value");
-  radius_ = h5::read_array<double>(f, "particles/all/radius");
+  if (!h5::exists(f, "h5md") || !h5::exists(f, kAll + "position/value") || !h5::exists(f, kAll + "box/edges/value"))
+    throw InputError(path, 0, "", "not an H5MD particle dump (or one older than the layout of docs/file-formats.md)");
+  h5::Handle box = h5::open_group(f, kAll + "box");
+  dimension_ = static_cast<int>(h5::read_integer_attribute(box.id(), "dimension"));
+  if (dimension_ != 2 && dimension_ != 3)
+    throw InputError(path, 0, "", "box dimension " + std::to_string(dimension_) + " (2 or 3 expected)");
+  const std::vector<std::string> boundary = h5::read_string_list_attribute(box.id(), "boundary");
+  if (boundary.size() != static_cast<std::size_t>(dimension_))
+    throw InputError(path, 0, "", "box boundary has " + std::to_string(boundary.size()) + " entries");
+  const auto D = static_cast<h5::Size>(dimension_);
+
+  frames_ = h5::rows(f, kAll + "position/value");
+  radius_ = h5::read_array<double>(f, kAll + "radius");
   n_ = radius_.size();
-  const auto species = h5::read_array<std::int32_t>(f, "particles/all/species");
+  const auto species = h5::read_array_shaped<std::int32_t>(f, kAll + "species", {n_});
   kind_.assign(species.begin(), species.end());
-  time_ = h5::read_array<double>(f, "particles/all/position/time");
-  const auto edges = h5::read_array<double>(f, "particles/all/box/edges");
-  h5::Handle box = h5::open_group(f, "particles/all/box");
-  frame_.dimension = static_cast<int>(h5::read_integer_attribute(box.id(), "spatial_dimension"));
-  frame_.Lx = edges.at(0);
-  frame_.Ly = frame_.dimension == 3 ? edges.at(1) : 0.0;
-  frame_.le_velocity = h5::read_double_attribute(box.id(), "lees_edwards_velocity");
-  frame_.periodic_z = h5::read_integer_attribute(box.id(), "periodic_z") != 0;
-  frame_.Lz = frame_.periodic_z ? edges.at(2) : 0.0;
+  time_ = h5::read_array_shaped<double>(f, kAll + "position/time", {frames_});
+  const auto check = [&](const std::string& p, h5::Dims row) {
+    row.insert(row.begin(), frames_);
+    if (h5::shape(f, p) != row) throw InputError(path, 0, "", p + " does not match position/value's frames and particles");
+  };
+  check(kAll + "position/value", {n_, D});
+  check(kAll + "velocity/value", {n_, D});
+  check(kAll + "contact_stress/value", {n_, D * D});
+  check(kAll + "box/edges/value", {D, D});
+
+  frame_.dimension = dimension_;
+  frame_.periodic_z = boundary.back() == "periodic";
+  frame_.le_velocity = h5::read_array_shaped<double>(f, "parameters/lees_edwards_velocity", {}).at(0);
   frame_.n = n_;
-  for (auto* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_}) v->resize(n_);
+  for (auto* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_}) v->assign(n_, 0.0);
+  stress_.assign(9 * n_, 0.0);
 }
 
 const ParticleFrame& DumpReader::frame(std::size_t k) {
   const h5::Location f = file_.id();
-  pos_ = h5::read_rows<double>(f, "particles/all/position/value", k, 1);
-  vel_ = h5::read_rows<double>(f, "particles/all/velocity/value", k, 1);
-  stress_ = h5::read_rows<double>(f, "particles/all/contact_stress/value", k, 1);
-  for (std::size_t i = 0; i < n_; ++i) {
-    x_[i] = pos_[3 * i];
-    y_[i] = pos_[3 * i + 1];
-    z_[i] = pos_[3 * i + 2];
-    vx_[i] = vel_[3 * i];
-    vy_[i] = vel_[3 * i + 1];
-    vz_[i] = vel_[3 * i + 2];
+  pos_ = h5::read_rows<double>(f, kAll + "position/value", k, 1);
+  vel_ = h5::read_rows<double>(f, kAll + "velocity/value", k, 1);
+  sig_ = h5::read_rows<double>(f, kAll + "contact_stress/value", k, 1);
+  const std::vector<double> edges = h5::read_rows<double>(f, kAll + "box/edges/value", k, 1);
+  if (dimension_ == 3) {
+    for (std::size_t i = 0; i < n_; ++i) {
+      x_[i] = pos_[3 * i];
+      y_[i] = pos_[3 * i + 1];
+      z_[i] = pos_[3 * i + 2];
+      vx_[i] = vel_[3 * i];
+      vy_[i] = vel_[3 * i + 1];
+      vz_[i] = vel_[3 * i + 2];
+    }
+    stress_ = sig_;
+    frame_.Lx = edges[0];
+    frame_.Ly = edges[4];
+    frame_.Lz = frame_.periodic_z ? edges[8] : 0.0;
+  } else {
+    // (x, z) -> (x, y = 0, z); sigma's xx xz zx zz -> the 3x3 tensor's 0 2 6 8.
+    for (std::size_t i = 0; i < n_; ++i) {
+      x_[i] = pos_[2 * i];
+      z_[i] = pos_[2 * i + 1];
+      vx_[i] = vel_[2 * i];
+      vz_[i] = vel_[2 * i + 1];
+      stress_[9 * i + 0] = sig_[4 * i + 0];
+      stress_[9 * i + 2] = sig_[4 * i + 1];
+      stress_[9 * i + 6] = sig_[4 * i + 2];
+      stress_[9 * i + 8] = sig_[4 * i + 3];
+    }
+    frame_.Lx = edges[0];
+    frame_.Ly = 0.0;
+    frame_.Lz = frame_.periodic_z ? edges[3] : 0.0;
   }
   frame_.x = x_.data();
   frame_.y = y_.data();

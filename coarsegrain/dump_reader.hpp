@@ -1,6 +1,9 @@
 #pragma once
-// Reads particle frames back from an H5MD dump written by dem-run, one frame
-// at a time (dumps can be far larger than memory), as ParticleFrames.
+// Reads particle frames back from an H5MD dump written by dem-run (layout:
+// docs/file-formats.md), one frame at a time (dumps can be far larger than
+// memory), as ParticleFrames. 2D dumps store (x, z); they come back in the
+// frame's 3D form (x, y = 0, z), with the 3x3 contact stress rebuilt from its
+// xx xz zx zz components (the y row and column are zero in 2D runs).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -21,8 +24,9 @@ class DumpReader {
  private:
   h5::File file_;
   std::size_t frames_ = 0, n_ = 0;
+  int dimension_ = 3;
   ParticleFrame frame_;
-  std::vector<double> pos_, vel_, stress_, radius_, time_;
+  std::vector<double> pos_, vel_, sig_, stress_, radius_, time_;
   std::vector<double> x_, y_, z_, vx_, vy_, vz_;
   std::vector<std::uint8_t> kind_;
 };

@@ -343,6 +343,43 @@ void write_attribute(Location obj, const std::string& name, const std::vector<st
   check_status(H5Awrite(a.id(), type.id(), ptrs.data()), obj, "write attribute " + name);
 }
 
+void write_int32_attribute(Location obj, const std::string& name, std::int32_t value) {
+  Temp space = scalar_space(obj);
+  Temp a = create_attribute(obj, name, H5T_STD_I32LE, space.id());
+  check_status(H5Awrite(a.id(), H5T_NATIVE_INT32, &value), obj, "write attribute " + name);
+}
+
+namespace {
+
+// Fixed-length ASCII strings, all as wide as the longest plus its NUL.
+void write_fixed_ascii(Location obj, const std::string& name, const std::vector<std::string>& value, bool scalar) {
+  std::size_t width = 1;
+  for (const auto& v : value) {
+    for (unsigned char c : v)
+      if (c == 0 || c > 0x7f) fail(obj, "attribute " + name + ": fixed-length text must be ASCII: " + v);
+    width = std::max(width, v.size() + 1);
+  }
+  Temp type(check(H5Tcopy(H5T_C_S1), obj, "copy string type"), H5Tclose);
+  check_status(H5Tset_size(type.id(), width), obj, "string type size");
+  check_status(H5Tset_strpad(type.id(), H5T_STR_NULLTERM), obj, "string type padding");
+  check_status(H5Tset_cset(type.id(), H5T_CSET_ASCII), obj, "string type charset");
+  Temp space = scalar ? scalar_space(obj) : simple_space(obj, {value.size()});
+  Temp a = create_attribute(obj, name, type.id(), space.id());
+  std::vector<char> buf(width * std::max<std::size_t>(value.size(), 1), '\0');
+  for (std::size_t i = 0; i < value.size(); ++i) std::copy(value[i].begin(), value[i].end(), buf.begin() + i * width);
+  check_status(H5Awrite(a.id(), type.id(), buf.data()), obj, "write attribute " + name);
+}
+
+}  // namespace
+
+void write_fixed_ascii_attribute(Location obj, const std::string& name, const std::string& value) {
+  write_fixed_ascii(obj, name, {value}, true);
+}
+
+void write_fixed_ascii_attribute(Location obj, const std::string& name, const std::vector<std::string>& value) {
+  write_fixed_ascii(obj, name, value, false);
+}
+
 std::vector<std::string> read_string_list_attribute(Location obj, const std::string& name) {
   Temp a = open_attribute(obj, name);
   Temp type(check(H5Aget_type(a.id()), obj, "type of attribute " + name), H5Tclose);
@@ -518,6 +555,54 @@ void set_rows(Location loc, const std::string& path, Size n) {
 Size rows(Location loc, const std::string& path) {
   const Dims dims = shape(loc, path);
   return dims.empty() ? 0 : dims[0];
+}
+
+void hard_link(Location loc, const std::string& target_path, const std::string& link_path) {
+  if (!exists(loc, target_path)) fail(loc, "hard link " + link_path + ": no object " + target_path);
+  const std::string parent = parent_of(link_path);
+  if (!parent.empty()) ensure_group(loc, parent);
+  remove(loc, link_path);
+  check_status(H5Lcreate_hard(raw(loc), target_path.c_str(), raw(loc), link_path.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+               loc, "hard link " + link_path + " -> " + target_path);
+}
+
+void create_row_view(Location loc, const std::string& view_path, const std::string& source_path, Size row) {
+  const std::string what = "virtual dataset " + view_path + " (row " + std::to_string(row) + " of " + source_path + ")";
+  Handle src = open_dataset(loc, source_path);
+  const hid_t sid = raw(src.id());
+  Temp type(check(H5Dget_type(sid), loc, "type of " + source_path), H5Tclose);
+  if (H5Tget_class(type.id()) != H5T_FLOAT || H5Tget_size(type.id()) != 8)
+    fail(loc, what + ": the source is not float64");
+  Temp sspace(check(H5Dget_space(sid), loc, "space of " + source_path), H5Sclose);
+  const Dims dims = extent(sspace.id(), loc, source_path);
+  if (dims.empty() || row >= dims[0])
+    fail(loc, what + ": the source has shape " + shape_text(dims));
+  // The source as the virtual dataset records it: its absolute name in this file.
+  const ssize_t len = H5Iget_name(sid, nullptr, 0);
+  if (len <= 0) fail(loc, what + ": name of the source");
+  std::string absolute(static_cast<std::size_t>(len) + 1, '\0');
+  if (H5Iget_name(sid, absolute.data(), absolute.size()) != len) fail(loc, what + ": name of the source");
+  absolute.resize(static_cast<std::size_t>(len));
+
+  Dims start(dims.size(), 0), count = dims;
+  start[0] = row;
+  count[0] = 1;
+  // A simple space of the source's current extent, selecting the row.
+  Temp select = simple_space(loc, dims);
+  check_status(H5Sselect_hyperslab(select.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), loc,
+               what + ": select the row");
+  const Dims view_dims(dims.begin() + 1, dims.end());
+  Temp vspace = view_dims.empty() ? scalar_space(loc) : simple_space(loc, view_dims);
+  Temp dcpl(check(H5Pcreate(H5P_DATASET_CREATE), loc, "property list"), H5Pclose);
+  check_status(H5Pset_virtual(dcpl.id(), vspace.id(), ".", absolute.c_str(), select.id()), loc, what + ": mapping");
+
+  const std::string parent = parent_of(view_path);
+  if (!parent.empty()) ensure_group(loc, parent);
+  remove(loc, view_path);
+  Temp d(check(H5Dcreate2(raw(loc), view_path.c_str(), H5T_IEEE_F64LE, vspace.id(), H5P_DEFAULT, dcpl.id(),
+                          H5P_DEFAULT),
+               loc, "create " + what),
+         H5Dclose);
 }
 
 void write_string(Location loc, const std::string& path, const std::string& value) {

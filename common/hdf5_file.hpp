@@ -92,6 +92,15 @@ void write_attribute(Location obj, const std::string& name, int value);
 void write_attribute(Location obj, const std::string& name, const std::vector<double>& value);
 void write_attribute(Location obj, const std::string& name, const std::vector<std::int32_t>& value);
 void write_attribute(Location obj, const std::string& name, const std::vector<std::string>& value);
+// A scalar 32-bit integer attribute (formats that fix the width, e.g. H5MD's
+// box@dimension; the int/long long overloads above write 64-bit integers).
+void write_int32_attribute(Location obj, const std::string& name, std::int32_t value);
+// Fixed-length, NUL-terminated ASCII strings (scalar, or a 1-D array padded to
+// the longest): only for the few attributes a standard declares fixed-length
+// (H5MD 1.1: h5md/author@name, h5md/creator@name and @version, box@boundary).
+// Every other string is variable-length UTF-8. Non-ASCII text is an IoError.
+void write_fixed_ascii_attribute(Location obj, const std::string& name, const std::string& value);
+void write_fixed_ascii_attribute(Location obj, const std::string& name, const std::vector<std::string>& value);
 // Typed reads: the attribute must exist and hold the asked-for class (string,
 // float or integer; an integer may be read as a double); otherwise IoError.
 std::string read_string_attribute(Location obj, const std::string& name);
@@ -130,6 +139,19 @@ std::vector<T> read_rows(Location loc, const std::string& path, Size first, Size
 // checkpoint that a restart continues from.
 void set_rows(Location loc, const std::string& path, Size rows);
 Size rows(Location loc, const std::string& path);
+
+// A second name (HDF5 hard link) at link_path for the existing object at
+// target_path; the link's groups are created. Replaces an existing link_path.
+void hard_link(Location loc, const std::string& target_path, const std::string& link_path);
+
+// An HDF5 virtual dataset at view_path showing row `row` of the float64
+// dataset at source_path of the same file (its shape without the first
+// dimension), without copying the data: a plain dataset for readers that
+// cannot select rows (the XDMF sidecar of a dump). The source is named as
+// file "." (this file), so the view survives renaming the file. The source
+// must exist with more than `row` rows; the view's groups are created and an
+// existing view_path is replaced. Needs HDF5 >= 1.10 to write and to read.
+void create_row_view(Location loc, const std::string& view_path, const std::string& source_path, Size row);
 
 // A scalar string dataset (for long texts such as the case file).
 void write_string(Location loc, const std::string& path, const std::string& value);

@@ -3,31 +3,23 @@
 
     /usr/bin/python3 check_mdanalysis.py DUMP.h5
 
-3D dump (box/dimension = 3): loads it the way LAYOUT.md tells users to,
-
-    import MDAnalysis as mda
-    from MDAnalysis.coordinates.H5MD import H5MDReader
-
-    class GranularH5MDReader(H5MDReader):          # knows our reduced unit strings
-        format = "GRANULAR_H5MD"
-        _unit_translation = {k: dict(v) for k, v in H5MDReader._unit_translation.items()}
-        _unit_translation["time"]["t0"] = "t0"
-        _unit_translation["length"]["d"] = "d"
-        _unit_translation["velocity"]["d t0-1"] = "d t0-1"
+It exercises what users run: workflow/granular_h5md.py's `load_dump(path)` (LAYOUT.md,
+"Units, and how MDAnalysis users load a dump"; docs/file-formats.md), i.e. for a 3D dump
 
     u = mda.Universe.empty(n_particles, trajectory=True)
     u.load_new("run.dump.h5", format=GranularH5MDReader, convert_units=False)
 
-and checks: n_frames equals the h5py frame count; every frame's positions and velocities
-equal h5py's (MDAnalysis stores float32: rtol 1e-6); ts.dimensions equals the box
-(edge lengths from box/edges/value, angles 90); ts.time equals position/time (float32 too);
-reader.units are the file's unit strings.  It also checks that stock MDAnalysis refuses our
-unit strings with the RuntimeError LAYOUT.md documents (so we notice if that changes).
+with GranularH5MDReader the stock H5MDReader told our unit strings, and for a 2D dump the
+h5py arrays padded (x, z) -> (x, 0, z) into a MemoryReader that carries the stored times.
 
-2D dump (box/dimension = 2): MDAnalysis 2.4 refuses any box dimension but 3; the check
-asserts exactly that ValueError (LAYOUT.md, "2D runs"), then checks the documented 2D
-recipe (h5py arrays padded with y = 0 into a MemoryReader) gives the same positions,
-velocities and box (a MemoryReader has no per-frame time; users read position/time).
+Checks: n_frames equals the h5py frame count; every frame's positions and velocities
+equal h5py's (MDAnalysis stores float32: rtol 1e-6); ts.dimensions equals the box
+(edge lengths from box/edges/value, angles 90; 2D: [Lx, 0, Lz]); ts.time equals
+position/time (float32 too); reader.units are the file's unit strings; the atoms' types
+and radii are the species meanings and radii.  It also checks that stock MDAnalysis refuses
+our unit strings with the RuntimeError LAYOUT.md documents, and (2D) that MDAnalysis' H5MD
+reader refuses a 2D box with the documented ValueError (so we notice if either changes and
+the workarounds become unnecessary).
 
 Exit code 0 when all hold, 1 with a message per failure.
 """
@@ -36,22 +28,16 @@ import warnings
 
 warnings.filterwarnings("ignore")  # MDAnalysis' DeprecationWarnings (xdrlib, ...) on import
 
+import os  # noqa: E402
+
 import h5py  # noqa: E402
 import numpy as np  # noqa: E402
 
+# The reader users load dumps with (workflow/granular_h5md.py), from this source tree.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "workflow"))
+from granular_h5md import GranularH5MDReader, load_dump  # noqa: E402
+
 import MDAnalysis as mda  # noqa: E402
-from MDAnalysis.coordinates.H5MD import H5MDReader  # noqa: E402
-from MDAnalysis.coordinates.memory import MemoryReader  # noqa: E402
-
-
-class GranularH5MDReader(H5MDReader):
-    """MDAnalysis' H5MD reader, told the granular-rheology unit strings (LAYOUT.md, Units)."""
-
-    format = "GRANULAR_H5MD"  # a new name, so the stock 'H5MD' registration is untouched
-    _unit_translation = {k: dict(v) for k, v in H5MDReader._unit_translation.items()}
-    _unit_translation["time"]["t0"] = "t0"
-    _unit_translation["length"]["d"] = "d"
-    _unit_translation["velocity"]["d t0-1"] = "d t0-1"
 
 
 RTOL = 1e-6  # MDAnalysis keeps positions, velocities, time and box as float32
@@ -84,6 +70,10 @@ def read_h5(path):
             pos=g["position/value"][()],
             vel=g["velocity/value"][()],
             time=g["position/time"][()],
+            species=g["species"][()],
+            meanings=dict(zip([int(v) for v in g["species"].attrs["values"]],
+                              [str(m) for m in g["species"].attrs["meanings"]])),
+            radius=g["radius"][()],
             edges=g["box/edges/value"][()],
             units={"length": g["position/value"].attrs.get("unit"),
                    "velocity": g["velocity/value"].attrs.get("unit"),
@@ -140,17 +130,23 @@ def check_3d(path, h, fail):
     except RuntimeError as e:
         fail("not recognized by H5MDReader" in str(e),
              "stock H5MDReader failed otherwise than documented: %s" % e)
-    # 2. the documented recipe.
+    # 2. what users run.
+    check_load_dump(path, h, fail)
+
+
+def check_load_dump(path, h, fail):
     try:
-        u = mda.Universe.empty(n, trajectory=True)
-        u.load_new(path, format=GranularH5MDReader, convert_units=False)
+        u = load_dump(path)
     except Exception as e:  # noqa: BLE001 - report whatever MDAnalysis raised
-        fail(False, "MDAnalysis could not load %s: %s: %s" % (path, type(e).__name__, e))
+        fail(False, "load_dump could not load %s: %s: %s" % (path, type(e).__name__, e))
         return
     want = {k: v for k, v in h["units"].items()}
     got = {k: u.trajectory.units.get(k) for k in want}
     fail(got == want, "reader units %s, file units %s" % (got, want))
-    check_frames(u, h, fail, "MDAnalysis")
+    types = np.array([h["meanings"][int(s)] for s in h["species"]])
+    fail(np.array_equal(np.asarray(u.atoms.types, dtype=str), types), "atom types differ from the species")
+    fail(close(u.atoms.radii, h["radius"]), "atom radii differ from the radii")
+    check_frames(u, h, fail, "load_dump")
 
 
 def check_2d(path, h, fail):
@@ -162,23 +158,8 @@ def check_2d(path, h, fail):
     except ValueError as e:
         fail("only supports 3-dimensional" in str(e),
              "2D load failed otherwise than documented: %s" % e)
-    # the documented 2D recipe: pad (x, z) to (x, 0, z) and use a MemoryReader
-    T = h["pos"].shape[0]
-    pad = lambda a: np.stack([a[..., 0], np.zeros(a.shape[:-1]), a[..., 1]], axis=-1)  # noqa: E731
-    box = np.diagonal(h["edges"], axis1=1, axis2=2)
-    dims = np.zeros((T, 6))
-    dims[:, 0], dims[:, 2], dims[:, 3:] = box[:, 0], box[:, 1], 90.0
-    dims[:, 1] = 0.0
-    u = mda.Universe.empty(n, trajectory=True)
-    u.load_new(pad(h["pos"]), format=MemoryReader, velocities=pad(h["vel"]), dimensions=dims,
-               order="fac")
-    # (a MemoryReader has no per-frame time: users take it from position/time with h5py)
-    fail(u.trajectory.n_frames == T, "2D recipe: n_frames %d, expected %d" % (u.trajectory.n_frames, T))
-    for ts in u.trajectory:
-        k = ts.frame
-        fail(close(ts.positions, pad(h["pos"][k])), "2D recipe frame %d: positions differ" % k)
-        fail(close(ts.velocities, pad(h["vel"][k])), "2D recipe frame %d: velocities differ" % k)
-        fail(close(ts.dimensions[[0, 2]], box[k]), "2D recipe frame %d: dimensions differ" % k)
+    # the documented 2D route: (x, z) padded to (x, 0, z) in a MemoryReader with the times
+    check_load_dump(path, h, fail)
 
 
 def main(argv):

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <thread>
 
 #include "common/hdf5_file.hpp"
@@ -126,14 +129,46 @@ TEST(DemRunDeterminism, SigkillThenRestartMatchesStraightRun) {
   EXPECT_FALSE(field(restarted.out, "resumed").empty());
   EXPECT_EQ(field(restarted.out, "fingerprint"), field(straight.out, "fingerprint"));
   EXPECT_EQ(series(dir / "k.run.h5", "kinetic_energy"), series(dir / "s.run.h5", "kinetic_energy"));
-  // The dumps agree frame for frame, although one was cut by the kill.
+  // The dumps agree frame for frame, although one was cut by the kill: every
+  // element, the box, the frame times and steps, and the per-frame /xdmf views
+  // (the views of the frames dropped at the restart were made again, none is left over).
   gr::h5::File ka((dir / "k.dump.h5").string(), gr::h5::Mode::ReadOnly);
   gr::h5::File sa((dir / "s.dump.h5").string(), gr::h5::Mode::ReadOnly);
-  std::vector<gr::h5::Size> kd, sd;
-  const auto kp = gr::h5::read_array<double>(ka.id(), "particles/all/position/value", &kd);
-  const auto sp = gr::h5::read_array<double>(sa.id(), "particles/all/position/value", &sd);
-  EXPECT_EQ(kd, sd);
-  EXPECT_EQ(kp, sp);
+  for (const std::string path :
+       {"position/value", "velocity/value", "angular_velocity/value", "contact_stress/value", "box/edges/value",
+        "position/time", "radius"}) {
+    std::vector<gr::h5::Size> kd, sd;
+    const auto kv = gr::h5::read_array<double>(ka.id(), "particles/all/" + path, &kd);
+    const auto sv = gr::h5::read_array<double>(sa.id(), "particles/all/" + path, &sd);
+    EXPECT_EQ(kd, sd) << path;
+    EXPECT_EQ(kv, sv) << path;
+  }
+  EXPECT_EQ(gr::h5::read_array<std::int64_t>(ka.id(), "particles/all/position/step"),
+            gr::h5::read_array<std::int64_t>(sa.id(), "particles/all/position/step"));
+  const gr::h5::Size frames = gr::h5::rows(sa.id(), "particles/all/position/value");
+  ASSERT_EQ(frames, 5u);
+  for (const std::string e : {"position", "velocity", "angular_velocity", "contact_stress"}) {
+    for (gr::h5::Size k = 0; k <= frames; ++k) {
+      char name[16];
+      std::snprintf(name, sizeof name, "%06llu", k);
+      const std::string view = "xdmf/" + e + "/" + name;
+      if (k == frames) {
+        EXPECT_FALSE(gr::h5::exists(ka.id(), view)) << view;
+        continue;
+      }
+      ASSERT_TRUE(gr::h5::exists(ka.id(), view)) << view;
+      EXPECT_EQ(gr::h5::read_array<double>(ka.id(), view),
+                gr::h5::read_rows<double>(sa.id(), "particles/all/" + e + "/value", k, 1))
+          << view;
+    }
+  }
+  auto text = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  std::string kx = text(dir / "k.dump.h5.xdmf");
+  for (std::size_t at; (at = kx.find("k.dump.h5:")) != std::string::npos;) kx.replace(at, 1, "s");
+  EXPECT_EQ(kx, text(dir / "s.dump.h5.xdmf"));
 }
 
 }  // namespace
