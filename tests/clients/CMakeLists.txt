@@ -60,9 +60,13 @@ foreach(dim 3 2)
   add_test(NAME clients_dem_run_conventions_${dim}d
            COMMAND ${GR_PYTHON} ${clients_src}/check_h5_conventions.py
                    ${prefix}.run.h5 ${prefix}.dump.h5)
+  # The dump alone (the run file's conventions belong to its writer; the test above checks both).
+  add_test(NAME clients_dem_run_dump_conventions_${dim}d
+           COMMAND ${GR_PYTHON} ${clients_src}/check_h5_conventions.py ${prefix}.dump.h5)
   set_tests_properties(clients_dem_run_mdanalysis_${dim}d
                        clients_dem_run_paraview_${dim}d
                        clients_dem_run_conventions_${dim}d
+                       clients_dem_run_dump_conventions_${dim}d
                        PROPERTIES FIXTURES_REQUIRED clients_dem_run_${dim}d LABELS clients
                                   TIMEOUT 120)
   set_tests_properties(clients_dem_run_paraview_${dim}d PROPERTIES SKIP_RETURN_CODE 77)

@@ -39,6 +39,50 @@ std::vector<double> series(const std::filesystem::path& run_file, const std::str
   return gr::h5::read_array<double>(f.id(), "timeseries/" + name);
 }
 
+// Two finished dumps are the same, bit for bit: every element, the box, the
+// frame times and steps, the per-frame /xdmf views (exactly `frames` of each,
+// none beyond) and the XDMF sidecar up to the file name.
+void expect_same_dumps(const std::filesystem::path& dir, const std::string& a, const std::string& b,
+                       gr::h5::Size frames) {
+  gr::h5::File ka((dir / (a + ".dump.h5")).string(), gr::h5::Mode::ReadOnly);
+  gr::h5::File sa((dir / (b + ".dump.h5")).string(), gr::h5::Mode::ReadOnly);
+  for (const std::string path :
+       {"position/value", "velocity/value", "angular_velocity/value", "contact_stress/value", "box/edges/value",
+        "position/time", "radius"}) {
+    std::vector<gr::h5::Size> kd, sd;
+    const auto kv = gr::h5::read_array<double>(ka.id(), "particles/all/" + path, &kd);
+    const auto sv = gr::h5::read_array<double>(sa.id(), "particles/all/" + path, &sd);
+    EXPECT_EQ(kd, sd) << path;
+    EXPECT_EQ(kv, sv) << path;
+  }
+  EXPECT_EQ(gr::h5::read_array<std::int64_t>(ka.id(), "particles/all/position/step"),
+            gr::h5::read_array<std::int64_t>(sa.id(), "particles/all/position/step"));
+  ASSERT_EQ(gr::h5::rows(sa.id(), "particles/all/position/value"), frames);
+  for (const std::string e : {"position", "velocity", "angular_velocity", "contact_stress"}) {
+    for (gr::h5::Size k = 0; k <= frames; ++k) {
+      char name[16];
+      std::snprintf(name, sizeof name, "%06llu", k);
+      const std::string view = "xdmf/" + e + "/" + name;
+      if (k == frames) {
+        EXPECT_FALSE(gr::h5::exists(ka.id(), view)) << view;
+        continue;
+      }
+      ASSERT_TRUE(gr::h5::exists(ka.id(), view)) << view;
+      EXPECT_EQ(gr::h5::read_array<double>(ka.id(), view),
+                gr::h5::read_rows<double>(sa.id(), "particles/all/" + e + "/value", k, 1))
+          << view;
+    }
+  }
+  auto text = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  std::string kx = text(dir / (a + ".dump.h5.xdmf"));
+  const std::string from = a + ".dump.h5:", to = b + ".dump.h5:";
+  for (std::size_t at; (at = kx.find(from)) != std::string::npos;) kx.replace(at, from.size(), to);
+  EXPECT_EQ(kx, text(dir / (b + ".dump.h5.xdmf")));
+}
+
 TEST(DemRunDeterminism, SameFingerprintAndSeriesWithOneAndTwoThreads2D) {
   ScratchDir dir("det2d");
   const auto a = run_process(short_2d("a", "1", "1"), dir.path());
@@ -129,46 +173,64 @@ TEST(DemRunDeterminism, SigkillThenRestartMatchesStraightRun) {
   EXPECT_FALSE(field(restarted.out, "resumed").empty());
   EXPECT_EQ(field(restarted.out, "fingerprint"), field(straight.out, "fingerprint"));
   EXPECT_EQ(series(dir / "k.run.h5", "kinetic_energy"), series(dir / "s.run.h5", "kinetic_energy"));
-  // The dumps agree frame for frame, although one was cut by the kill: every
-  // element, the box, the frame times and steps, and the per-frame /xdmf views
-  // (the views of the frames dropped at the restart were made again, none is left over).
-  gr::h5::File ka((dir / "k.dump.h5").string(), gr::h5::Mode::ReadOnly);
-  gr::h5::File sa((dir / "s.dump.h5").string(), gr::h5::Mode::ReadOnly);
-  for (const std::string path :
-       {"position/value", "velocity/value", "angular_velocity/value", "contact_stress/value", "box/edges/value",
-        "position/time", "radius"}) {
-    std::vector<gr::h5::Size> kd, sd;
-    const auto kv = gr::h5::read_array<double>(ka.id(), "particles/all/" + path, &kd);
-    const auto sv = gr::h5::read_array<double>(sa.id(), "particles/all/" + path, &sd);
-    EXPECT_EQ(kd, sd) << path;
-    EXPECT_EQ(kv, sv) << path;
+  // The dumps agree frame for frame, although one was cut by the kill.
+  expect_same_dumps(dir.path(), "k", "s", 5);
+}
+
+// A restart from a checkpoint older than the dump's last frames: those frames
+// and their /xdmf views are dropped (none is left in the file), and appending
+// continues so that the finished dump equals a straight run's.
+TEST(DemRunDeterminism, RestartFromOlderCheckpointDropsLaterFramesAndViews) {
+  ScratchDir dir("dropframes");
+  auto args = [&](const std::string& prefix) {
+    auto a = short_2d(prefix, "1", "1");
+    a.insert(a.end(), {"--set", "output.dump_every=2"});
+    return a;
+  };
+  const auto straight = run_process(args("s"), dir.path());
+  ASSERT_EQ(straight.exit_code, 0) << straight.err;
+  std::vector<std::int64_t> steps;
+  {
+    gr::h5::File f((dir / "s.dump.h5").string(), gr::h5::Mode::ReadOnly);
+    steps = gr::h5::read_array<std::int64_t>(f.id(), "particles/all/position/step");
   }
-  EXPECT_EQ(gr::h5::read_array<std::int64_t>(ka.id(), "particles/all/position/step"),
-            gr::h5::read_array<std::int64_t>(sa.id(), "particles/all/position/step"));
-  const gr::h5::Size frames = gr::h5::rows(sa.id(), "particles/all/position/value");
-  ASSERT_EQ(frames, 5u);
-  for (const std::string e : {"position", "velocity", "angular_velocity", "contact_stress"}) {
-    for (gr::h5::Size k = 0; k <= frames; ++k) {
-      char name[16];
-      std::snprintf(name, sizeof name, "%06llu", k);
-      const std::string view = "xdmf/" + e + "/" + name;
-      if (k == frames) {
-        EXPECT_FALSE(gr::h5::exists(ka.id(), view)) << view;
-        continue;
-      }
-      ASSERT_TRUE(gr::h5::exists(ka.id(), view)) << view;
-      EXPECT_EQ(gr::h5::read_array<double>(ka.id(), view),
-                gr::h5::read_rows<double>(sa.id(), "particles/all/" + e + "/value", k, 1))
-          << view;
+  ASSERT_EQ(steps.size(), 5u);
+  auto chunk = [&](std::int64_t max_steps, bool restart) {
+    auto a = args("k");
+    a.insert(a.end(), {"--max-steps", std::to_string(max_steps)});
+    if (restart) a.push_back("--restart");
+    const auto r = run_process(a, dir.path());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  };
+  const std::int64_t first = steps[1] + 1;  // frames 0 and 1 written
+  chunk(first, false);
+  std::filesystem::copy_file(dir / "k.ckpt.h5", dir / "early.ckpt.h5");
+  chunk(steps[3] + 1 - first, true);  // frames 2 and 3 written too
+  const auto part = (dir / "k.dump.h5.part").string();
+  {
+    gr::h5::File f(part, gr::h5::Mode::ReadOnly);
+    ASSERT_EQ(gr::h5::rows(f.id(), "particles/all/position/value"), 4u);
+    ASSERT_TRUE(gr::h5::exists(f.id(), "xdmf/contact_stress/000003"));
+  }
+  std::filesystem::copy_file(dir / "early.ckpt.h5", dir / "k.ckpt.h5", std::filesystem::copy_options::overwrite_existing);
+  chunk(1, true);  // reopens the dump with 2 frames kept, and appends none
+  {
+    gr::h5::File f(part, gr::h5::Mode::ReadOnly);
+    for (const std::string d : {"position/value", "position/step", "position/time", "velocity/time",
+                                "angular_velocity/value", "contact_stress/value", "box/edges/value"})
+      EXPECT_EQ(gr::h5::rows(f.id(), "particles/all/" + d), 2u) << d;
+    for (const std::string e : {"position", "velocity", "angular_velocity", "contact_stress"}) {
+      EXPECT_TRUE(gr::h5::exists(f.id(), "xdmf/" + e + "/000001")) << e;
+      EXPECT_FALSE(gr::h5::exists(f.id(), "xdmf/" + e + "/000002")) << e;
+      EXPECT_FALSE(gr::h5::exists(f.id(), "xdmf/" + e + "/000003")) << e;
     }
   }
-  auto text = [](const std::filesystem::path& p) {
-    std::ifstream in(p);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  std::string kx = text(dir / "k.dump.h5.xdmf");
-  for (std::size_t at; (at = kx.find("k.dump.h5:")) != std::string::npos;) kx.replace(at, 1, "s");
-  EXPECT_EQ(kx, text(dir / "s.dump.h5.xdmf"));
+  auto rest = args("k");
+  rest.push_back("--restart");
+  const auto last = run_process(rest, dir.path());
+  ASSERT_EQ(last.exit_code, 0) << last.err;
+  EXPECT_EQ(field(last.out, "fingerprint"), field(straight.out, "fingerprint"));
+  expect_same_dumps(dir.path(), "k", "s", 5);
 }
 
 }  // namespace
