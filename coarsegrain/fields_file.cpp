@@ -1,6 +1,8 @@
 #include "coarsegrain/fields_file.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <functional>
 #include <fstream>
 #include <sstream>
 
@@ -9,35 +11,185 @@
 #include "common/hdf5_file.hpp"
 
 namespace gr::cg {
+namespace {
+
+void describe(h5::Location loc, const std::string& path, const std::string& unit, const std::string& description) {
+  const h5::Handle d = h5::open_dataset(loc, path);
+  h5::write_attribute(d.id(), "unit", unit);
+  h5::write_attribute(d.id(), "description", description);
+}
+
+const char* error_description() {
+  return "standard error (block jackknife over the steady snapshots, correlation-aware) of ";
+}
+
+// The cut flags: unit "1", the bits as CF-style flag_masks / flag_meanings.
+void write_cut(h5::Location g, const std::vector<std::uint8_t>& cut, const h5::Dims& dims, bool lines) {
+  h5::write_array(g, "cut", cut, dims);
+  describe(g, "cut", "1",
+           "bit flags (CutFlag of coarsegrain/planar_profiles.hpp); a point is kept only where cut == 0: 1 total "
+           "local shear gamma_dot x averaging time < 1, 2 phi < 0.4, 4 closer than 3 d to a wall surface" +
+               std::string(lines ? " (the floor)" : "") + ", 8 P <= 0 (mu, I, Theta reported as 0)");
+  const h5::Handle d = h5::open_dataset(g, "cut");
+  h5::write_attribute(d.id(), "flag_masks", std::vector<std::int32_t>{kCutLowShear, kCutDilute, kCutNearWall,
+                                                                      kCutNoPressure});
+  h5::write_attribute(d.id(), "flag_meanings",
+                      std::vector<std::string>{"low_shear: total local shear gamma_dot x averaging_time < 1",
+                                               "dilute: phi < 0.4",
+                                               lines ? "near_wall: closer than 3 d to the floor surface"
+                                                     : "near_wall: closer than 3 d to a wall surface",
+                                               "no_pressure: P <= 0"});
+}
+
+void write_profiles(h5::Location g, const std::vector<Profile>& fields, const h5::Dims& dims) {
+  for (const auto& f : fields) {
+    h5::write_array(g, f.name, f.value, dims);
+    h5::write_array(g, f.name + "_error", f.error, dims);
+    describe(g, f.name, f.unit, f.description);
+    describe(g, f.name + "_error", f.unit, error_description() + f.name);
+  }
+}
+
+// Unit and meaning of a series component (per snapshot and plane or line).
+struct ComponentDoc {
+  std::string unit, description;
+};
+
+ComponentDoc planar_component_doc(std::size_t c, int dimension) {
+  if (c == kWeight)
+    return {dimension == 3 ? "d+2" : "d",
+            "sum of the free particles' cross-sections with the plane (area in 3D, chord length in 2D)"};
+  if (c == kPhi) return {"1", "packing fraction of the plane"};
+  if (c >= kVx && c <= kVz) return {"d t0-1", std::string("instantaneous velocity ") + planar_component_name(c)};
+  if (c >= kTxx && c <= kTyz)
+    return {"d+2 t0-2", std::string("instantaneous temperature ") + planar_component_name(c) +
+                            " about the plane's velocity"};
+  if (c >= kSxx && c <= kSyz)
+    return {"P0", std::string("instantaneous total stress ") + planar_component_name(c) +
+                      " (tension positive, kinetic + contact; Sxz and Szx kept apart)"};
+  if (c == kWallBottom) return {"d", "bottom wall surface (highest bottom-wall particle top), the same on every plane"};
+  return {"d", "top wall surface (lowest top-wall particle bottom), the same on every plane"};
+}
+
+ComponentDoc line_component_doc(std::size_t c) {
+  if (c == kLWeight) return {"d", "sum of the free particles' overlap lengths with the line"};
+  if (c == kLPhi) return {"1", "packing fraction of the line"};
+  if (c >= kLVx && c <= kLVz) return {"d t0-1", std::string("instantaneous velocity ") + line_component_name(c)};
+  if (c >= kLTxx && c <= kLTyz)
+    return {"d+2 t0-2", std::string("instantaneous temperature ") + line_component_name(c) +
+                            " about the line's velocity"};
+  return {"P0", std::string("instantaneous total stress ") + line_component_name(c) +
+                    " (tension positive, kinetic + symmetrised contact)"};
+}
+
+// One dataset per component, [snapshot][points...], from [snapshot][point][component].
+void write_components(h5::Location sg, const std::vector<double>& values, std::size_t ncomp, const h5::Dims& dims,
+                      const std::function<const char*(std::size_t)>& name,
+                      const std::function<ComponentDoc(std::size_t)>& doc) {
+  std::size_t rows = 1;
+  for (auto n : dims) rows *= static_cast<std::size_t>(n);
+  std::vector<double> column(rows);
+  for (std::size_t c = 0; c < ncomp; ++c) {
+    for (std::size_t r = 0; r < rows; ++r) column[r] = values[r * ncomp + c];
+    h5::write_array(sg, name(c), column, dims);
+    const ComponentDoc d = doc(c);
+    describe(sg, name(c), d.unit, d.description);
+  }
+}
+
+std::vector<double> read_components(h5::Location sg, std::size_t ncomp, const h5::Dims& dims, const std::function<const char*(std::size_t)>& name) {
+  std::size_t rows = 1;
+  for (auto n : dims) rows *= static_cast<std::size_t>(n);
+  std::vector<double> values(rows * ncomp);
+  for (std::size_t c = 0; c < ncomp; ++c) {
+    const std::vector<double> column = h5::read_array_shaped<double>(sg, name(c), dims);
+    for (std::size_t r = 0; r < rows; ++r) values[r * ncomp + c] = column[r];
+  }
+  return values;
+}
+
+void write_time(h5::Location sg, const std::vector<double>& time) {
+  h5::write_array(sg, "time", time, {time.size()});
+  describe(sg, "time", "t0", "production time of each snapshot (since the end of compaction)");
+}
+
+// A required /case attribute; absent or of the wrong type: InputError naming the file.
+template <class Read>
+auto required(h5::Location g, const std::string& file, const std::string& name, Read read) {
+  if (!h5::has_attribute(g, name)) throw InputError(file, 0, "/case", "attribute " + name + " is missing");
+  try {
+    return read(g, name);
+  } catch (const IoError& e) {
+    throw InputError(file, 0, "/case", "attribute " + name + ": " + e.what());
+  }
+}
+
+std::string required_string(h5::Location g, const std::string& file, const std::string& name) {
+  return required(g, file, name, h5::read_string_attribute);
+}
+
+double required_double(h5::Location g, const std::string& file, const std::string& name) {
+  const double v = required(g, file, name, h5::read_double_attribute);
+  if (!std::isfinite(v)) throw InputError(file, 0, "/case", "attribute " + name + " is not finite");
+  return v;
+}
+
+long long required_integer(h5::Location g, const std::string& file, const std::string& name) {
+  return required(g, file, name, h5::read_integer_attribute);
+}
+
+}  // namespace
+
+bool has_planar_fields(h5::Location file) { return h5::exists(file, std::string(kPlanarGroup) + "/z"); }
+bool has_line_fields(h5::Location file) { return h5::exists(file, std::string(kLinesGroup) + "/Theta"); }
+
+CaseInfo read_case_info(h5::Location file) {
+  const std::string path = h5::file_name(file);
+  if (!h5::exists(file, kCaseGroup))
+    throw InputError(path, 0, "/case",
+                     "no case group: not a dem-run run file or a cg output of one (files of the older layout, "
+                     "/planar or /lines with run_case_text, are rewritten by tools/migrate_fields_layout.py)");
+  const h5::Handle g = h5::open_group(file, kCaseGroup);
+  CaseInfo c;
+  for (const char* name : {"text", "effective"})
+    if (!h5::exists(g.id(), name)) throw InputError(path, 0, "/case", std::string("dataset ") + name + " is missing");
+  c.text = h5::read_string(g.id(), "text");
+  c.effective = h5::read_string(g.id(), "effective");
+  c.source = required_string(g.id(), path, "source");
+  c.dem_version = required_string(g.id(), path, "dem_version");
+  const long long seed = required_integer(g.id(), path, "seed");
+  if (seed < 0) throw InputError(path, 0, "/case", "seed is negative");
+  c.seed = static_cast<std::uint64_t>(seed);
+  const long long dimension = required_integer(g.id(), path, "dimension");
+  if (dimension != 2 && dimension != 3)
+    throw InputError(path, 0, "/case", "dimension is " + std::to_string(dimension) + ", not 2 or 3");
+  c.dimension = static_cast<int>(dimension);
+  c.geometry = required_string(g.id(), path, "geometry");
+  if (c.geometry.empty()) throw InputError(path, 0, "/case", "geometry is empty");
+  c.mu_p = required_double(g.id(), path, "mu_p");
+  if (c.mu_p < 0) throw InputError(path, 0, "/case", "mu_p is negative");
+  c.Lx = required_double(g.id(), path, "Lx");
+  const std::pair<const char*, std::optional<double>*> optional[] = {
+      {"Ly", &c.Ly},       {"P_wall", &c.P_wall},       {"V_wall", &c.V_wall},         {"G", &c.G},
+      {"theta_deg", &c.theta_deg}, {"tan_theta", &c.tan_theta}, {"shear_rate", &c.shear_rate}};
+  for (const auto& [name, value] : optional)
+    if (h5::has_attribute(g.id(), name)) *value = required_double(g.id(), path, name);
+  return c;
+}
+
+void copy_case_group(h5::Location from, h5::Location to) { write_case_group(to, read_case_info(from)); }
 
 void write_planar_group(h5::Location loc, const std::string& group, const PlanarProfiles& p, const PlanarSeries& s,
                         bool with_series) {
   h5::Handle g = h5::ensure_group(loc, group);
   const h5::Size nk = p.z.size();
   h5::write_array(g.id(), "z", p.z, {nk});
-  {
-    h5::Handle d = h5::open_dataset(g.id(), "z");
-    h5::write_attribute(d.id(), "unit", std::string("d"));
-    h5::write_attribute(d.id(), "description", std::string("plane heights z_k"));
-  }
-  for (const auto& f : p.fields) {
-    h5::write_array(g.id(), f.name, f.value, {nk});
-    h5::write_array(g.id(), f.name + "_error", f.error, {nk});
-    for (const std::string& name : {f.name, f.name + "_error"}) {
-      h5::Handle d = h5::open_dataset(g.id(), name);
-      h5::write_attribute(d.id(), "unit", f.unit);
-      h5::write_attribute(d.id(), "description",
-                          name == f.name ? f.description
-                                         : "standard error (block jackknife over the steady snapshots) of " + f.name);
-    }
-  }
-  h5::write_array(g.id(), "cut", p.cut, {nk});
-  {
-    h5::Handle d = h5::open_dataset(g.id(), "cut");
-    h5::write_attribute(d.id(), "description",
-                        std::string("bit flags; a point is kept where cut == 0: 1 total local shear < 1, "
-                                    "2 phi < 0.4, 4 closer than 3 d to a wall, 8 P <= 0"));
-  }
+  describe(g.id(), "z", "d", "plane heights z_k = z0 + k h");
+  write_profiles(g.id(), p.fields, {nk});
+  write_cut(g.id(), p.cut, {nk}, false);
+  h5::write_attribute(g.id(), "units",
+                      std::string("start_time, averaging_time: t0; wall_bottom, wall_top, plane_spacing: d; "
+                                  "the other attributes: 1"));
   h5::write_attribute(g.id(), "start_snapshot", static_cast<long long>(p.start));
   h5::write_attribute(g.id(), "start_time", s.time.empty() ? 0.0 : s.time[p.start]);
   h5::write_attribute(g.id(), "start_method",
@@ -57,13 +209,15 @@ void write_planar_group(h5::Location loc, const std::string& group, const Planar
 }
 
 void write_planar_series(h5::Location loc, const std::string& group, const PlanarSeries& s) {
-  h5::Handle g = h5::ensure_group(loc, group);
-  h5::write_array(g.id(), "series/time", s.time, {s.time.size()});
-  h5::write_array(g.id(), "series/values", s.values, {s.snapshots(), s.grid.count, kPlanarComponents});
-  h5::Handle sg = h5::ensure_group(g.id(), "series");
+  h5::Handle sg = h5::ensure_group(loc, group + "/series");
+  write_time(sg.id(), s.time);
+  write_components(sg.id(), s.values, kPlanarComponents, {s.snapshots(), s.grid.count}, planar_component_name,
+                   [&](std::size_t c) { return planar_component_doc(c, s.dimension); });
   std::vector<std::string> names;
   for (std::size_t c = 0; c < kPlanarComponents; ++c) names.push_back(planar_component_name(c));
   h5::write_attribute(sg.id(), "components", names);
+  h5::write_attribute(sg.id(), "units",
+                      std::string(s.dimension == 3 ? "z0, spacing: d; area: d+2" : "z0, spacing: d; area: d"));
   h5::write_attribute(sg.id(), "z0", s.grid.z0);
   h5::write_attribute(sg.id(), "spacing", s.grid.spacing);
   h5::write_attribute(sg.id(), "dimension", static_cast<long long>(s.dimension));
@@ -73,22 +227,21 @@ void write_planar_series(h5::Location loc, const std::string& group, const Plana
 
 PlanarProfiles read_planar_profiles(h5::Location loc, const std::string& group) {
   PlanarProfiles p;
-  if (!h5::exists(loc, group + "/z")) throw IoError("no planar profiles at " + group);
+  if (!h5::exists(loc, group + "/z")) throw IoError(h5::file_name(loc) + ": no planar profiles at " + group);
   h5::Handle g = h5::open_group(loc, group);
   p.z = h5::read_array<double>(g.id(), "z");
   for (const char* name : {"phi", "vx", "Txx", "Tyy", "Tzz", "sigma_xz", "sigma_zz", "sigma_xx", "P", "tau",
                            "gamma_dot", "mu", "I", "Theta"}) {
     Profile f;
     f.name = name;
-    f.value = h5::read_array<double>(g.id(), name);
-    f.error = h5::read_array<double>(g.id(), std::string(name) + "_error");
+    f.value = h5::read_array_shaped<double>(g.id(), name, {p.z.size()});
+    f.error = h5::read_array_shaped<double>(g.id(), std::string(name) + "_error", {p.z.size()});
     p.fields.push_back(std::move(f));
   }
-  p.cut = h5::read_array<std::uint8_t>(g.id(), "cut");
+  p.cut = h5::read_array_shaped<std::uint8_t>(g.id(), "cut", {p.z.size()});
   p.start = static_cast<std::size_t>(h5::read_integer_attribute(g.id(), "start_snapshot"));
   p.start_indicator = h5::read_string_attribute(g.id(), "start_indicator");
-  p.steady_state_doubtful = h5::has_attribute(g.id(), "steady_state_doubtful") &&
-                            h5::read_integer_attribute(g.id(), "steady_state_doubtful") != 0;
+  p.steady_state_doubtful = h5::read_integer_attribute(g.id(), "steady_state_doubtful") != 0;
   p.snapshots_used = static_cast<std::size_t>(h5::read_integer_attribute(g.id(), "snapshots_used"));
   p.blocks = static_cast<std::size_t>(h5::read_integer_attribute(g.id(), "jackknife_blocks"));
   p.inefficiency = h5::read_double_attribute(g.id(), "statistical_inefficiency");
@@ -101,19 +254,20 @@ PlanarProfiles read_planar_profiles(h5::Location loc, const std::string& group) 
 PlanarSeries read_planar_series(h5::Location loc, const std::string& group) {
   PlanarSeries s;
   const std::string sg_path = group + "/series";
+  if (!h5::exists(loc, sg_path))
+    throw IoError(h5::file_name(loc) + ": no coarse-graining series at " + sg_path);
   h5::Handle sg = h5::open_group(loc, sg_path);
-  if (!sg) throw IoError("no coarse-graining series at " + sg_path);
   s.grid.z0 = h5::read_double_attribute(sg.id(), "z0");
   s.grid.spacing = h5::read_double_attribute(sg.id(), "spacing");
   s.dimension = static_cast<int>(h5::read_integer_attribute(sg.id(), "dimension"));
   s.area = h5::read_double_attribute(sg.id(), "area");
   s.periodic_z = h5::read_integer_attribute(sg.id(), "periodic_z") != 0;
   s.time = h5::read_array<double>(sg.id(), "time");
-  std::vector<h5::Size> dims;
-  s.values = h5::read_array<double>(sg.id(), "values", &dims);
-  if (dims.size() != 3 || dims[2] != kPlanarComponents || dims[0] != s.time.size())
-    throw IoError("coarse-graining series at " + sg_path + " has an unexpected shape");
+  const h5::Dims dims = h5::shape(sg.id(), planar_component_name(kPhi));
+  if (dims.size() != 2 || dims[0] != s.time.size())
+    throw IoError(h5::file_name(loc) + ": coarse-graining series at " + sg_path + " has an unexpected shape");
   s.grid.count = dims[1];
+  s.values = read_components(sg.id(), kPlanarComponents, dims, planar_component_name);
   return s;
 }
 
@@ -125,17 +279,12 @@ void write_line_group(h5::Location loc, const std::string& group, const LineFiel
   for (std::size_t j = 0; j < grid.ny; ++j) y[j] = grid.y(j);
   for (std::size_t k = 0; k < grid.nz; ++k) z[k] = grid.z(k);
   h5::write_array(g.id(), "y", y, {grid.ny});
+  describe(g.id(), "y", "d", "line positions y_j = (j + 1/2) Ly / ny (y periodic); first index of the fields");
   h5::write_array(g.id(), "z", z, {grid.nz});
-  for (const auto& f : p.fields) {
-    h5::write_array(g.id(), f.name, f.value, {grid.ny, grid.nz});
-    h5::write_array(g.id(), f.name + "_error", f.error, {grid.ny, grid.nz});
-    for (const std::string& name : {f.name, f.name + "_error"}) {
-      h5::Handle d = h5::open_dataset(g.id(), name);
-      h5::write_attribute(d.id(), "unit", f.unit);
-      h5::write_attribute(d.id(), "description", name == f.name ? f.description : "block-jackknife standard error of " + f.name);
-    }
-  }
-  h5::write_array(g.id(), "cut", p.cut, {grid.ny, grid.nz});
+  describe(g.id(), "z", "d", "line heights z_k = z0 + (k + 1/2) dz, z0 the floor surface; second index of the fields");
+  write_profiles(g.id(), p.fields, {grid.ny, grid.nz});
+  write_cut(g.id(), p.cut, {grid.ny, grid.nz}, true);
+  h5::write_attribute(g.id(), "units", std::string("averaging_time: t0; floor: d; the other attributes: 1"));
   h5::write_attribute(g.id(), "start_snapshot", static_cast<long long>(p.start));
   h5::write_attribute(g.id(), "start_indicator", p.start_indicator);
   h5::write_attribute(g.id(), "snapshots_used", static_cast<long long>(p.snapshots_used));
@@ -148,13 +297,14 @@ void write_line_group(h5::Location loc, const std::string& group, const LineFiel
 }
 
 void write_line_series(h5::Location loc, const std::string& group, const LineSeries& s) {
-  h5::Handle g = h5::ensure_group(loc, group);
-  h5::write_array(g.id(), "series/time", s.time, {s.time.size()});
-  h5::write_array(g.id(), "series/values", s.values, {s.snapshots(), s.grid.lines(), kLineComponents});
-  h5::Handle sg = h5::ensure_group(g.id(), "series");
+  h5::Handle sg = h5::ensure_group(loc, group + "/series");
+  write_time(sg.id(), s.time);
+  write_components(sg.id(), s.values, kLineComponents, {s.snapshots(), s.grid.ny, s.grid.nz}, line_component_name,
+                   line_component_doc);
   std::vector<std::string> names;
   for (std::size_t c = 0; c < kLineComponents; ++c) names.push_back(line_component_name(c));
   h5::write_attribute(sg.id(), "components", names);
+  h5::write_attribute(sg.id(), "units", std::string("Ly, z0, dz, Lx, floor: d; ny, nz: 1"));
   h5::write_attribute(sg.id(), "ny", static_cast<long long>(s.grid.ny));
   h5::write_attribute(sg.id(), "nz", static_cast<long long>(s.grid.nz));
   h5::write_attribute(sg.id(), "Ly", s.grid.Ly);
@@ -167,8 +317,8 @@ void write_line_series(h5::Location loc, const std::string& group, const LineSer
 LineSeries read_line_series(h5::Location loc, const std::string& group) {
   LineSeries s;
   const std::string sg_path = group + "/series";
+  if (!h5::exists(loc, sg_path)) throw IoError(h5::file_name(loc) + ": no line series at " + sg_path);
   h5::Handle sg = h5::open_group(loc, sg_path);
-  if (!sg) throw IoError("no line series at " + sg_path);
   s.grid.ny = static_cast<std::size_t>(h5::read_integer_attribute(sg.id(), "ny"));
   s.grid.nz = static_cast<std::size_t>(h5::read_integer_attribute(sg.id(), "nz"));
   s.grid.Ly = h5::read_double_attribute(sg.id(), "Ly");
@@ -177,26 +327,28 @@ LineSeries read_line_series(h5::Location loc, const std::string& group) {
   s.Lx = h5::read_double_attribute(sg.id(), "Lx");
   s.floor = h5::read_double_attribute(sg.id(), "floor");
   s.time = h5::read_array<double>(sg.id(), "time");
-  s.values = h5::read_array<double>(sg.id(), "values");
-  if (s.values.size() != s.time.size() * s.grid.lines() * kLineComponents)
-    throw IoError("line series at " + sg_path + " has an unexpected size");
+  s.values = read_components(sg.id(), kLineComponents, {s.time.size(), s.grid.ny, s.grid.nz},
+                             line_component_name);
   return s;
 }
 
 void write_planar_csv(const std::string& path, const PlanarProfiles& p) {
+  const auto plain = [](double x) { return x == 0 ? 0.0 : x; };  // no "-0" in the file
   {
     std::ofstream o(partial_name(path));
     o << "z";
     for (const auto& f : p.fields) o << "," << f.name << "," << f.name << "_error";
-    o << ",cut\n";
+    o << ",cut\n# d";
+    for (const auto& f : p.fields) o << "," << f.unit << "," << f.unit;
+    o << ",1\n";
     char buf[32];
     for (std::size_t k = 0; k < p.z.size(); ++k) {
-      std::snprintf(buf, sizeof buf, "%.6g", p.z[k]);
+      std::snprintf(buf, sizeof buf, "%.6g", plain(p.z[k]));
       o << buf;
       for (const auto& f : p.fields) {
-        std::snprintf(buf, sizeof buf, ",%.9g", f.value[k]);
+        std::snprintf(buf, sizeof buf, ",%.9g", plain(f.value[k]));
         o << buf;
-        std::snprintf(buf, sizeof buf, ",%.3g", f.error[k]);
+        std::snprintf(buf, sizeof buf, ",%.3g", plain(f.error[k]));
         o << buf;
       }
       o << "," << static_cast<int>(p.cut[k]) << "\n";

@@ -13,17 +13,17 @@ namespace {
 
 const std::vector<std::array<const char*, 3>>& line_field_table() {
   static const std::vector<std::array<const char*, 3>> t = {
-      {"phi", "1", "packing fraction"},
-      {"vx", "sqrt(P0/rho_s)", "mean flow velocity <v_x>"},
-      {"Txx", "P0/rho_s", "granular temperature T_xx"},
+      {"phi", "1", "packing fraction <phi> (plain time mean)"},
+      {"vx", "d t0-1", "mean flow velocity <v_x> = <phi v_x>/<phi>"},
+      {"Txx", "d+2 t0-2", "granular temperature <T_xx> = <phi T_xx>/<phi>, T about the line's instantaneous velocity"},
       {"P", "P0", "pressure -n.sigma.n in the shearing-plane basis"},
       {"tau", "P0", "shear stress |x.sigma.n|"},
-      {"gamma_dot", "1/t0", "shear rate |grad <v_x>|"},
-      {"mu", "1", "stress ratio tau/P"},
-      {"I", "1", "inertial number gamma_dot d / sqrt(P/rho_s)"},
-      {"Theta", "1", "dimensionless temperature rho_s T_xx / P"},
-      {"n_y", "1", "gradient direction, y component"},
-      {"n_z", "1", "gradient direction, z component"},
+      {"gamma_dot", "t0-1", "shear rate |grad <v_x>|"},
+      {"mu", "1", "stress ratio mu = tau/P (0 where P <= 0)"},
+      {"I", "1", "inertial number gamma_dot d / sqrt(P/rho_s) (0 where P <= 0)"},
+      {"Theta", "1", "dimensionless temperature Theta = rho_s T_xx / P (0 where P <= 0)"},
+      {"n_y", "1", "y component of the gradient direction n = grad<v_x>/|grad<v_x>| (n = z where the gradient vanishes)"},
+      {"n_z", "1", "z component of the gradient direction n = grad<v_x>/|grad<v_x>| (n = z where the gradient vanishes)"},
   };
   return t;
 }

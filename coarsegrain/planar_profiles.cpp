@@ -19,20 +19,20 @@ struct Derived {
 
 const std::vector<std::array<const char*, 3>>& field_table() {
   static const std::vector<std::array<const char*, 3>> t = {
-      {"phi", "1", "packing fraction"},
-      {"vx", "sqrt(P0/rho_s)", "mean flow velocity <v_x>"},
-      {"Txx", "P0/rho_s", "granular temperature T_xx about the instantaneous velocity field"},
-      {"Tyy", "P0/rho_s", "T_yy"},
-      {"Tzz", "P0/rho_s", "T_zz"},
+      {"phi", "1", "packing fraction <phi> (plain time mean)"},
+      {"vx", "d t0-1", "mean flow velocity <v_x> = <phi v_x>/<phi>"},
+      {"Txx", "d+2 t0-2", "granular temperature <T_xx> = <phi T_xx>/<phi>, T about the plane's instantaneous velocity"},
+      {"Tyy", "d+2 t0-2", "granular temperature <T_yy>, as T_xx"},
+      {"Tzz", "d+2 t0-2", "granular temperature <T_zz>, as T_xx"},
       {"sigma_xz", "P0", "symmetrised shear stress (tension positive), kinetic + contact"},
-      {"sigma_zz", "P0", "normal stress (tension positive), kinetic + contact"},
-      {"sigma_xx", "P0", "normal stress (tension positive), kinetic + contact"},
+      {"sigma_zz", "P0", "normal stress sigma_zz (tension positive), kinetic + contact"},
+      {"sigma_xx", "P0", "normal stress sigma_xx (tension positive), kinetic + contact"},
       {"P", "P0", "pressure -sigma_zz"},
-      {"tau", "P0", "shear stress |sigma_xz|"},
-      {"gamma_dot", "1/t0", "shear rate |d<v_x>/dz| (central differences)"},
-      {"mu", "1", "stress ratio tau/P"},
-      {"I", "1", "inertial number (3D: gamma_dot d/sqrt(P/rho_s); 2D: gamma_dot/sqrt(P/m))"},
-      {"Theta", "1", "dimensionless temperature rho_s T_xx / P"},
+      {"tau", "P0", "shear stress tau = |sigma_xz|"},
+      {"gamma_dot", "t0-1", "shear rate |d<v_x>/dz| (central differences)"},
+      {"mu", "1", "stress ratio mu = tau/P (0 where P <= 0)"},
+      {"I", "1", "inertial number (3D: gamma_dot d/sqrt(P/rho_s); 2D: gamma_dot/sqrt(P/m), m = rho_s pi d^2/4; 0 where P <= 0)"},
+      {"Theta", "1", "dimensionless temperature Theta = rho_s T_xx / P (0 where P <= 0)"},
   };
   return t;
 }

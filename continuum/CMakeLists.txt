@@ -12,7 +12,7 @@ add_library(gr_continuum
   planar_predictor.cpp
 )
 target_include_directories(gr_continuum SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(gr_continuum PUBLIC gr_fit gr_common PRIVATE ${CHOLMOD_LIBRARY})
+target_link_libraries(gr_continuum PUBLIC gr_fit gr_coarsegrain gr_common PRIVATE ${CHOLMOD_LIBRARY})
 
 add_executable(fv-chute apps/fv_chute.cpp)
 target_link_libraries(fv-chute PRIVATE gr_continuum gr_fit fmt::fmt)

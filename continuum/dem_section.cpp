@@ -4,13 +4,14 @@
 #include <limits>
 #include <stdexcept>
 
+#include "coarsegrain/fields_file.hpp"
 #include "common/errors.hpp"
 #include "common/hdf5_file.hpp"
 
 namespace gr::continuum {
 namespace {
 
-constexpr std::uint8_t kDilute = 2, kNoPressure = 8;  // CutFlag bits of coarsegrain/planar_profiles.hpp
+constexpr std::uint8_t kDilute = cg::kCutDilute, kNoPressure = cg::kCutNoPressure;
 
 // Bilinear interpolation on the line grid, periodic in y, over usable lines
 // only (weights renormalised); nullopt outside the z range or without usable
@@ -46,11 +47,11 @@ DemLineFields read_dem_line_fields(const std::string& path) {
   DemLineFields d;
   d.path = path;
   h5::File file(path, h5::Mode::ReadOnly);
-  for (const char* g : {"fields/lines", "lines"})
-    if (h5::exists(file.id(), std::string(g) + "/Theta")) d.group = g;
-  if (d.group.empty())
-    throw IoError(path + ": no inclined-chute line fields (fields/lines or lines with Theta); run dem-run on an "
-                         "inclined_chute case, or cg --lines");
+  if (!cg::has_line_fields(file.id()))
+    throw IoError(path + ": no inclined-chute line fields (/" + std::string(cg::kLinesGroup) +
+                  " with Theta); run dem-run on an inclined_chute case, or cg --lines");
+  d.group = cg::kLinesGroup;
+  d.run_case = cg::read_case_info(file.id());
   const std::string g = d.group + "/";
   d.y = h5::read_array<double>(file.id(), g + "y");
   d.z = h5::read_array<double>(file.id(), g + "z");

@@ -1,7 +1,7 @@
 #pragma once
-// The DEM's coarse-grained inclined-chute fields (the /fields/lines group of a
-// dem-run run file, or /lines of a cg output) brought onto the continuum
-// cross-section.
+// The DEM's coarse-grained inclined-chute fields (/fields/lines of a dem-run
+// run file or of a cg output, with the run's /case) brought onto the
+// continuum cross-section.
 //
 // Geometry of the DEM cell (dem/simulation.cpp): y is periodic over Ly, the
 // middle half y in [Ly/4, 3Ly/4) is driven +x and the outer quarters -x, so
@@ -16,12 +16,14 @@
 #include <string>
 #include <vector>
 
+#include "common/case_info.hpp"
 #include "continuum/chute_grid.hpp"
 
 namespace gr::continuum {
 
 struct DemLineFields {
   std::string path, group;
+  CaseInfo run_case;                          // the DEM run's /case (tan_theta, Ly, ...)
   std::size_t ny = 0, nz = 0;
   double Ly = 0, floor = 0;
   std::vector<double> y, z;                   // line positions (DEM frame)
@@ -29,7 +31,8 @@ struct DemLineFields {
   std::vector<std::uint8_t> usable;           // not dilute, P > 0
 };
 
-// Reads a run file or cg output; IoError when the file or group is missing.
+// Reads a run file or cg output; IoError when the file or the line fields are
+// missing, InputError when /case is.
 DemLineFields read_dem_line_fields(const std::string& path);
 
 // A field at the continuum point (y_c, z_c): the mean over the images that

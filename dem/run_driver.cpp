@@ -17,12 +17,7 @@ constexpr std::int64_t kProgressEvery = 200;
 RunMetadata metadata(const RunRequest& r, const Simulation& sim) {
   const DemConfig& c = r.dem_case.config;
   RunMetadata m;
-  m.case_source = r.dem_case.source;
-  m.case_text = r.dem_case.text;
-  m.case_effective = r.dem_case.effective;
-  m.seed = r.seed;
-  m.dimension = c.dimension;
-  m.geometry = to_string(c.geometry);
+  m.case_info = case_info(r.dem_case, r.seed);
   m.dt = c.dt;
   m.tau_c = c.tau_c;
   m.compaction_steps = sim.compaction_steps();

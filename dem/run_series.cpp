@@ -8,14 +8,36 @@
 
 namespace gr::dem {
 
+CaseInfo case_info(const DemCase& dem_case, std::uint64_t seed) {
+  const DemConfig& c = dem_case.config;
+  CaseInfo info;
+  info.source = dem_case.source;
+  info.text = dem_case.text;
+  info.effective = dem_case.effective;
+  info.dem_version = kGitDescribe;
+  info.seed = seed;
+  info.dimension = c.dimension;
+  info.geometry = to_string(c.geometry);
+  info.mu_p = c.mu_p;
+  info.Lx = c.Lx;
+  if (c.dimension == 3) info.Ly = c.Ly;
+  if (c.has_top_wall()) {
+    info.P_wall = c.P_wall;
+    info.V_wall = c.V_wall;
+  }
+  const Geometry g = c.geometry;
+  if (g == Geometry::ShearGravity || g == Geometry::Chute || g == Geometry::Concave || g == Geometry::InclinedChute)
+    info.G = c.G;
+  if (g == Geometry::Chute) info.theta_deg = c.theta_deg;
+  if (g == Geometry::InclinedChute) info.tan_theta = c.tan_theta;
+  if (g == Geometry::LeesEdwards) info.shear_rate = c.shear_rate;
+  return info;
+}
+
 void write_provenance(h5::Location file, const RunMetadata& meta, const std::string& program) {
   h5::write_attribute(file, "program", program);
   h5::write_attribute(file, "version", std::string(kGitDescribe));
-  h5::write_attribute(file, "seed", static_cast<long long>(meta.seed));
-  h5::write_attribute(file, "case_source", meta.case_source);
-  h5::write_attribute(file, "case_text", meta.case_text);
-  h5::write_attribute(file, "dimension", static_cast<long long>(meta.dimension));
-  h5::write_attribute(file, "geometry", meta.geometry);
+  write_case_group(file, meta.case_info);
   h5::write_attribute(file, "units",
                       std::string("d = 1 (mean diameter), rho_s = 1, P0 = 1; time t0 = d sqrt(rho_s/P0); "
                                   "velocity sqrt(P0/rho_s); stress P0 (force/area in 3D, force/length in 2D)"));
@@ -27,8 +49,6 @@ void write_run_file(const std::string& path, const RunMetadata& meta, const RunS
   {
     h5::File f(tmp, h5::Mode::Truncate);
     write_provenance(f.id(), meta, "dem-run");
-    h5::write_string(f.id(), "case/text", meta.case_text);
-    h5::write_string(f.id(), "case/effective", meta.case_effective);
     {
       h5::Handle g = h5::ensure_group(f.id(), "run");
       h5::write_attribute(g.id(), "dt", meta.dt);

@@ -8,17 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "common/case_info.hpp"
 #include "common/hdf5_file.hpp"
+#include "dem/case_config.hpp"
 
 namespace gr::dem {
 
 struct RunMetadata {
-  std::string case_source;
-  std::string case_text;
-  std::string case_effective;
-  std::uint64_t seed = 0;
-  int dimension = 3;
-  std::string geometry;
+  CaseInfo case_info;  // written as /case
   double dt = 0, tau_c = 0;
   std::int64_t compaction_steps = 0;
   std::int64_t delta_n = 0;
@@ -28,8 +25,12 @@ struct RunSeries {
   std::vector<std::vector<double>> rows;  // one row per output, columns as series_columns()
 };
 
-// Writes attributes common to every output file: program, version, seed,
-// case text and units.
+// What /case says about a parsed case run with `seed` (values in simulation
+// units, from the DemConfig; the optional ones only where the geometry has them).
+CaseInfo case_info(const DemCase& dem_case, std::uint64_t seed);
+
+// Writes the run file's provenance: root attributes program, version and
+// units, and the group /case (common/case_info.hpp).
 void write_provenance(h5::Location file, const RunMetadata& meta, const std::string& program);
 
 // Extra content for the run file: a hook for in-situ products (coarse-grained

@@ -9,7 +9,7 @@ add_library(gr_fit
   fields_input.cpp
   rheology_fit.cpp
 )
-target_link_libraries(gr_fit PUBLIC gr_common PRIVATE GSL::gsl nlohmann_json::nlohmann_json)
+target_link_libraries(gr_fit PUBLIC gr_common PRIVATE gr_coarsegrain GSL::gsl nlohmann_json::nlohmann_json)
 
 add_executable(fit apps/fit.cpp)
 target_link_libraries(fit PRIVATE gr_fit fmt::fmt)

@@ -3,36 +3,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "coarsegrain/fields_file.hpp"
 #include "common/errors.hpp"
 #include "common/hdf5_file.hpp"
-#include "common/ini_file.hpp"
 
 namespace gr::fit {
-namespace {
-
-std::string string_attr(h5::Location f, const std::vector<std::string>& names) {
-  for (const auto& n : names)
-    if (h5::has_attribute(f, n)) return h5::read_string_attribute(f, n);
-  return "";
-}
-
-// A number from the case text stored in a fields file; InputError naming the
-// file when it is absent or not a number.
-double case_value(const std::string& path, const std::string& case_text, const std::string& section,
-                  const std::string& key) {
-  const IniDocument doc = parse_ini_text(case_text, path + " (stored case)");
-  for (const auto& e : doc.entries) {
-    if (e.section != section || e.key != key) continue;
-    char* end = nullptr;
-    const double v = std::strtod(e.value.c_str(), &end);
-    if (end == e.value.c_str() || *end != '\0' || !std::isfinite(v))
-      throw InputError(path, 0, section + "." + key, "'" + e.value + "' in the stored case is not a number");
-    return v;
-  }
-  throw InputError(path, 0, section + "." + key, "missing from the stored case text");
-}
-
-}  // namespace
 
 void parse_family(const std::string& family, int* dimension, double* mu_p) {
   int d = 0;
@@ -50,13 +25,10 @@ void read_fields_file(const std::string& path, FieldsInput& into) {
   const h5::Location root = f.id();
   RunInfo run;
   run.source = path;
-  const std::string case_text = string_attr(root, {"case_text", "run_case_text"});
-  if (case_text.empty()) throw InputError(path, 0, "", "no case text: not a dem-run run file or a cg fields file");
-  run.geometry = string_attr(root, {"geometry", "run_geometry"});
-  const double dim = case_value(path, case_text, "system", "dimension");
-  if (dim != 2 && dim != 3) throw InputError(path, 0, "system.dimension", "must be 2 or 3");
-  run.dimension = static_cast<int>(dim);
-  run.mu_p = case_value(path, case_text, "contact", "mu_p");
+  const CaseInfo info = cg::read_case_info(root);
+  run.geometry = info.geometry;
+  run.dimension = info.dimension;
+  run.mu_p = info.mu_p;
 
   // A dem-run run file is rewritten at every checkpoint: until the run has
   // finished its fields are partial averages, so they are left out.
@@ -69,7 +41,7 @@ void read_fields_file(const std::string& path, FieldsInput& into) {
   }
   int groups = 0;
   const std::size_t id = into.runs.size();
-  for (const std::string g : {"fields/planar", "planar", "fields/lines", "lines"}) {
+  for (const std::string g : {cg::kPlanarGroup, cg::kLinesGroup}) {
     if (!h5::exists(root, g + "/I")) continue;
     ++groups;
     const auto I = h5::read_array<double>(root, g + "/I"), mu = h5::read_array<double>(root, g + "/mu");
@@ -89,7 +61,7 @@ void read_fields_file(const std::string& path, FieldsInput& into) {
     }
     if (kept == 0) into.skipped.push_back(path + ":" + g + ": every point is cut");
   }
-  if (groups == 0) throw InputError(path, 0, "", "no coarse-grained fields (fields/planar, planar, lines)");
+  if (groups == 0) throw InputError(path, 0, "", std::string("no coarse-grained fields (") + cg::kPlanarGroup + " or " + cg::kLinesGroup + ")");
   into.runs.push_back(run);
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // Reads the kept points (cut == 0) of coarse-grained fields files for the
-// fits: dem-run run files (/fields/planar, /fields/lines) and cg fields files
-// (/planar, /lines), with the run's dimension, geometry and mu_p taken from
-// the case text stored in the file.
+// fits: dem-run run files and cg fields files (one layout: /fields/planar,
+// /fields/lines), with the run's dimension, geometry and mu_p from /case
+// (gr::cg::read_case_info).
 #include <string>
 #include <vector>
 

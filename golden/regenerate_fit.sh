@@ -10,8 +10,7 @@ build=${2:-$root/build}
 out=$root/golden/fit
 rm -f "$out"/*.fields.h5 "$out"/*.fields.csv
 for run in "$runs"/*.run.h5; do
-  finished=$(/usr/bin/python3 -c "import h5py; print(int(h5py.File('$run')['run'].attrs['finished']))")
-  [ "$finished" = 1 ] || { echo "skip unfinished $run"; continue; }
+  /usr/bin/python3 "$root/workflow/fields_file.py" finished "$run" || { echo "skip unfinished $run"; continue; }
   name=$(basename "$run" .run.h5)
   "$build/coarsegrain/cg" "$run" --in-situ --no-series -o "$out/$name.fields.h5" >/dev/null
   rm -f "$out/$name.fields.csv"

@@ -28,7 +28,7 @@ gr_test_binary(test_dem_cli dem_cli gr_dem)
 gr_test_binary(test_coarsegrain coarsegrain gr_coarsegrain)
 gr_test_binary(test_coarsegrain_cli coarsegrain_cli gr_coarsegrain)
 find_package(nlohmann_json REQUIRED)
-gr_test_binary(test_regression regression gr_dem nlohmann_json::nlohmann_json)
+gr_test_binary(test_regression regression gr_dem gr_coarsegrain nlohmann_json::nlohmann_json)
 gr_test_binary(test_fit fit gr_fit)
 gr_test_binary(test_continuum continuum gr_continuum)
 

@@ -13,14 +13,9 @@ out=$2
 build=${3:-$root/build}
 shift $(( $# >= 3 ? 3 : $# ))
 mkdir -p "$out"
-read -r tan W < <(/usr/bin/python3 - "$run" <<'PY'
-import sys, h5py
-t = h5py.File(sys.argv[1], "r")["case/effective"][()]
-t = t.decode() if isinstance(t, bytes) else str(t)
-kv = dict(l.split(" = ", 1) for l in t.splitlines() if " = " in l)
-print(kv["load.tan_theta"], float(kv["system.Ly"]) / 2)
-PY
-)
+# The DEM run's slope and width, from its /case (workflow/fields_file.py); the section is half the width.
+read -r tan Ly < <(/usr/bin/python3 "$root/workflow/fields_file.py" case "$run" tan_theta Ly)
+W=$(awk -v Ly="$Ly" 'BEGIN { printf "%.17g\n", Ly / 2 }')
 # --in-situ: the line grid is the run's (coarsegrain.lines_y x lines_z), whatever --lines says.
 "$build/coarsegrain/cg" "$run" --lines 50 60 --in-situ --no-series -o "$out/lines.fields.h5"
 for model in theta local; do

@@ -3,7 +3,8 @@
 
 usage: workflow/plot_chute_collapse.py LINES.h5 [LINES2.h5 ...] [-o collapse.png] [--p 1/6]
 
-Reads inclined-chute line fields (cg --lines or a dem-run run file), keeps the
+Reads inclined-chute line fields (/fields/lines of cg --lines or of a dem-run
+run file, through workflow/fields_file.py), keeps the
 points the paper's cut-offs keep (cut == 0), and draws mu Theta^p against I
 with the paper's 3D mu_p = 0.4 master curve f(I) = 0.20 I^0.24 + 0.32 I^0.72
 (docs/rheology.md), no refitting; also mu against I with mu_loc(I), to show the
@@ -20,6 +21,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from figure_output import save_png  # noqa: E402
+import fields_file  # noqa: E402
 
 
 def f_master(I):
@@ -32,7 +34,10 @@ def mu_loc(I):
 
 def read(path):
     with h5py.File(path, "r") as f:
-        g = f["lines"] if "lines" in f else f["fields/lines"]
+        try:
+            g = fields_file.lines_group(f)
+        except fields_file.FieldsFileError as e:
+            raise SystemExit("plot_chute_collapse: %s" % e)
         mu, I, th, cut = (g[k][()].ravel() for k in ("mu", "I", "Theta", "cut"))
     keep = (cut == 0) & (I > 0) & (th > 0)
     return mu[keep], I[keep], th[keep]

@@ -3,9 +3,9 @@
 
 Usage: workflow/plot_fields.py FILE.h5 [-o out.png] [--title T]
 
-FILE is either a dem-run run file (profiles in the group /fields/planar) or a cg
-fields file (group /planar). The figure is one row of five panels sharing the
-vertical axis z/d: v_x, phi, mu, I (log) and Theta (log), each with horizontal
+FILE is a dem-run run file or a cg fields file (profiles in the group
+/fields/planar of either, read through workflow/fields_file.py). The figure is
+one row of five panels sharing the vertical axis z/d: v_x, phi, mu, I (log) and Theta (log), each with horizontal
 error bars (the NAME_error datasets). Points with cut == 0 are drawn filled;
 points that are cut are drawn hollow and grey, and the z-ranges cut for each
 reason (near a wall, low total shear, dilute, no pressure) are shaded with a
@@ -34,9 +34,8 @@ from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter  # noqa: E402
 from figure_output import save_png  # noqa: E402
-
-# Cut bits, as written by coarsegrain/planar_profiles.cpp.
-CUT_LOW_SHEAR, CUT_DILUTE, CUT_NEAR_WALL, CUT_NO_PRESSURE = 1, 2, 4, 8
+import fields_file  # noqa: E402
+from fields_file import CUT_DILUTE, CUT_LOW_SHEAR, CUT_NEAR_WALL, CUT_NO_PRESSURE  # noqa: E402
 
 # (bit, legend text, face colour, hatch); drawn in this order.
 REASONS = [
@@ -59,36 +58,20 @@ KEPT_COLOUR = "C0"
 CUT_COLOUR = "0.55"
 
 
-def text_attr(attrs, *names, default=None):
-    """The first of the attributes `names` present, decoded to str or a Python scalar."""
-    for n in names:
-        if n in attrs:
-            v = attrs[n]
-            if isinstance(v, bytes):
-                return v.decode("utf-8", "replace")
-            if isinstance(v, np.ndarray) and v.shape == ():
-                v = v[()]
-            if isinstance(v, np.generic):
-                return v.item()
-            return v
-    return default
-
-
-def find_group(f):
-    for name in ("fields/planar", "planar"):
-        if name in f and isinstance(f[name], h5py.Group):
-            return name
-    raise SystemExit(
-        "plot_fields: %s has neither /fields/planar (dem-run run file) nor /planar (cg fields file)"
-        % f.filename
-    )
+def text_attr(attrs, name, default=None):
+    """An attribute decoded to str or a Python scalar, or default when absent."""
+    return fields_file.attrs_value(attrs, name, default)
 
 
 def load(path):
     """Everything the figure needs, read from the file into plain arrays and dicts."""
     with h5py.File(path, "r") as f:
-        gname = find_group(f)
-        g = f[gname]
+        try:
+            g = fields_file.planar_group(f)
+            case = fields_file.read_case(f)
+        except fields_file.FieldsFileError as e:
+            raise SystemExit("plot_fields: %s" % e)
+        gname = fields_file.PLANAR
         if "z" not in g:
             raise SystemExit("plot_fields: %s/%s has no dataset z" % (path, gname))
         z = np.asarray(g["z"][()], dtype=float)
@@ -112,10 +95,10 @@ def load(path):
         meta = {
             "group": gname,
             "program": text_attr(f.attrs, "program", default="?"),
-            "case_source": text_attr(f.attrs, "case_source", "run_case_source", default="?"),
-            "geometry": text_attr(f.attrs, "geometry", "run_geometry", default="?"),
-            "dimension": text_attr(f.attrs, "dimension", "run_dimension", default="?"),
-            "seed": text_attr(f.attrs, "seed", "run_seed", default="?"),
+            "case_source": case["source"],
+            "geometry": case["geometry"],
+            "dimension": case["dimension"],
+            "seed": case["seed"],
             "source": text_attr(f.attrs, "source"),
             "start_snapshot": text_attr(ga, "start_snapshot"),
             "snapshots_used": text_attr(ga, "snapshots_used"),
@@ -396,7 +379,7 @@ def plot(path, out, title):
 def main(argv=None):
     ap = argparse.ArgumentParser(
         description="Plot the planar profiles (v_x, phi, mu, I, Theta versus z/d) of a dem-run run file "
-                    "(/fields/planar) or a cg fields file (/planar).")
+                    "or a cg fields file (/fields/planar of either).")
     ap.add_argument("file", help="FILE.h5: a dem-run run file or a cg fields file")
     ap.add_argument("-o", "--output", help="PNG to write (default: FILE with .png in place of .h5)")
     ap.add_argument("--title", help="first title line (default: case source, geometry, dimension, seed); "

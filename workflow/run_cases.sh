@@ -13,7 +13,7 @@ mkdir -p "$out"
 for case in "$@"; do
   name=$(basename "$case" .ini)
   prefix="$out/$name.seed$seed"
-  if [ -f "$prefix.run.h5" ] && /usr/bin/python3 -c "import h5py,sys; sys.exit(0 if h5py.File('$prefix.run.h5')['run'].attrs['finished'] else 1)" 2>/dev/null; then
+  if [ -f "$prefix.run.h5" ] && /usr/bin/python3 "$root/workflow/fields_file.py" finished "$prefix.run.h5"; then
     echo "run_cases: $name done"
     continue
   fi

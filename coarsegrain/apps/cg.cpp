@@ -29,26 +29,43 @@ std::string dump_path_for(const std::string& input) {
   return input;
 }
 
-void copy_provenance(const std::string& run_file, gr::h5::Location out) {
-  if (!fs::exists(run_file)) return;
-  gr::h5::File in(run_file, gr::h5::Mode::ReadOnly);
-  for (const char* name : {"case_source", "case_text", "geometry", "units", "version"}) {
-    if (gr::h5::has_attribute(in.id(), name))
-      gr::h5::write_attribute(out, std::string("run_") + name, gr::h5::read_string_attribute(in.id(), name));
-  }
-  for (const char* name : {"seed", "dimension"}) {
-    if (gr::h5::has_attribute(in.id(), name))
-      gr::h5::write_attribute(out, std::string("run_") + name, gr::h5::read_integer_attribute(in.id(), name));
-  }
+// The run file that belongs to a dump (PREFIX.dump.h5 -> PREFIX.run.h5), or
+// the input itself when it is not a dump.
+std::string run_path_for(const std::string& input) {
+  const std::string suffix = ".dump.h5";
+  if (input.size() > suffix.size() && input.compare(input.size() - suffix.size(), suffix.size(), suffix) == 0)
+    return input.substr(0, input.size() - suffix.size()) + ".run.h5";
+  return input;
 }
 
-// The inclined chute's (y, z) fields: written to group /lines of the output.
+// The output's provenance: program, version, source, units at the root, and
+// the run's /case copied verbatim from the run file (of a dump: its
+// PREFIX.run.h5). Without a run file the output has no /case, and says so.
+void write_provenance(const std::string& input, gr::h5::Location out) {
+  gr::h5::write_attribute(out, "program", std::string("cg"));
+  gr::h5::write_attribute(out, "version", std::string(gr::kGitDescribe));
+  gr::h5::write_attribute(out, "source", input);
+  gr::h5::write_attribute(out, "units",
+                          std::string("d = 1, rho_s = 1, P0 = 1; t0 = d sqrt(rho_s/P0); units per dataset"));
+  const std::string run_file = run_path_for(input);
+  if (fs::exists(run_file)) {
+    gr::h5::File in(run_file, gr::h5::Mode::ReadOnly);
+    if (gr::h5::exists(in.id(), gr::kCaseGroup)) {
+      gr::cg::copy_case_group(in.id(), out);
+      return;
+    }
+  }
+  fmt::print(stderr, "cg: warning: no run file with /case beside {}: the output has no /case (fit, fv-planar and "
+                     "fv-chute need it)\n", input);
+}
+
+// The inclined chute's (y, z) fields: written to group /fields/lines of the output.
 int run_lines(const std::string& input, const std::string& output, std::size_t ny, std::size_t nz, bool in_situ,
               const gr::cg::ProfileOptions& options, bool with_series) {
   gr::cg::LineSeries series;
   if (in_situ) {
     gr::h5::File f(input, gr::h5::Mode::ReadOnly);
-    series = gr::cg::read_line_series(f.id(), "fields/lines");
+    series = gr::cg::read_line_series(f.id(), gr::cg::kLinesGroup);
   } else {
     const std::string dump = dump_path_for(input);
     if (!fs::exists(dump)) throw gr::InputError(dump, 0, "input", "no particle dump (output.dump_every > 0), or use --in-situ");
@@ -63,11 +80,8 @@ int run_lines(const std::string& input, const std::string& output, std::size_t n
   const gr::cg::LineFields fields = gr::cg::line_fields(series, options);
   {
     gr::h5::File out(gr::partial_name(output), gr::h5::Mode::Truncate);
-    gr::h5::write_attribute(out.id(), "program", std::string("cg"));
-    gr::h5::write_attribute(out.id(), "version", std::string(gr::kGitDescribe));
-    gr::h5::write_attribute(out.id(), "source", input);
-    copy_provenance(input, out.id());
-    gr::cg::write_line_group(out.id(), "lines", fields, series, with_series);
+    write_provenance(input, out.id());
+    gr::cg::write_line_group(out.id(), gr::cg::kLinesGroup, fields, series, with_series);
     out.close();
   }
   gr::commit_partial(output);
@@ -101,9 +115,9 @@ int run(int argc, char** argv) {
   if (!summary.empty()) {
     if (!fs::exists(summary)) throw gr::InputError(summary, 0, "--summary", "no such file");
     gr::h5::File f(summary, gr::h5::Mode::ReadOnly);
-    const std::string group = gr::h5::exists(f.id(), "planar/z") ? "planar" : "fields/planar";
-    if (!gr::h5::exists(f.id(), group + "/z")) throw gr::InputError(summary, 0, "--summary", "no planar profiles in this file");
-    fmt::print("{}", gr::cg::planar_summary(gr::cg::read_planar_profiles(f.id(), group)));
+    if (!gr::cg::has_planar_fields(f.id()))
+      throw gr::InputError(summary, 0, "--summary", std::string("no planar profiles (") + gr::cg::kPlanarGroup + ") in this file");
+    fmt::print("{}", gr::cg::planar_summary(gr::cg::read_planar_profiles(f.id(), gr::cg::kPlanarGroup)));
     return 0;
   }
   if (input.empty() || output.empty()) throw gr::InputError("cg", 0, "", "needs an input and -o fields.h5 (see --help)");
@@ -113,7 +127,7 @@ int run(int argc, char** argv) {
   gr::cg::PlanarSeries series;
   if (in_situ) {
     gr::h5::File f(input, gr::h5::Mode::ReadOnly);
-    series = gr::cg::read_planar_series(f.id(), "fields/planar");
+    series = gr::cg::read_planar_series(f.id(), gr::cg::kPlanarGroup);
   } else {
     const std::string dump = dump_path_for(input);
     if (!fs::exists(dump))
@@ -129,13 +143,8 @@ int run(int argc, char** argv) {
   const gr::cg::PlanarProfiles profiles = gr::cg::planar_profiles(series, options);
   {
     gr::h5::File out(gr::partial_name(output), gr::h5::Mode::Truncate);
-    gr::h5::write_attribute(out.id(), "program", std::string("cg"));
-    gr::h5::write_attribute(out.id(), "version", std::string(gr::kGitDescribe));
-    gr::h5::write_attribute(out.id(), "source", input);
-    gr::h5::write_attribute(out.id(), "units",
-                            std::string("d = 1, rho_s = 1, P0 = 1; t0 = d sqrt(rho_s/P0); units per dataset"));
-    copy_provenance(input, out.id());
-    gr::cg::write_planar_group(out.id(), "planar", profiles, series, !no_series);
+    write_provenance(input, out.id());
+    gr::cg::write_planar_group(out.id(), gr::cg::kPlanarGroup, profiles, series, !no_series);
     out.close();
   }
   gr::commit_partial(output);

@@ -34,6 +34,7 @@ struct Arguments {
   double W = 20, H = 20, theta_constant = 0, eta = 1, K = 1, n = 0.5;
   SolverOptions solver;
   bool no_sequencing = false;
+  bool tan_theta_given = false, allow_slope_mismatch = false;
 };
 
 // The section spans one DEM half, between two planes of zero mean velocity.
@@ -42,6 +43,25 @@ void check_width(const Arguments& a, const DemLineFields& dem) {
     throw gr::InputError(dem.path, 0, "--W",
                          fmt::format("is {}, but the DEM halves are Ly/2 = {} wide; pass --W {}", a.problem.grid.W,
                                      dem.Ly / 2, dem.Ly / 2));
+}
+
+// The slope must be the DEM run's (from its /case), unless overridden.
+void check_slope(const Arguments& a, const DemLineFields& dem, const std::string& flag) {
+  if (a.allow_slope_mismatch) return;
+  const double t = a.problem.tan_theta;
+  const std::string given = a.tan_theta_given ? "" : " (the default; --tan-theta not given)";
+  if (!dem.run_case.tan_theta)
+    throw gr::InputError(dem.path, 0, flag,
+                         fmt::format("the DEM run ({} geometry) has no tan_theta in /case to check --tan-theta {}{} "
+                                     "against; pass --allow-slope-mismatch to use it anyway",
+                                     dem.run_case.geometry, t, given));
+  const double d = *dem.run_case.tan_theta;
+  if (std::fabs(t - d) > 1e-12 * std::max(1.0, std::fabs(d)))
+    throw gr::InputError(dem.path, 0, flag,
+                         fmt::format("the DEM run's slope is tan_theta = {}, but --tan-theta is {}{}; pass "
+                                     "--tan-theta {}, or --allow-slope-mismatch to use the DEM fields at another "
+                                     "slope",
+                                     d, t, given, d));
 }
 
 // The law on a given grid (grid sequencing solves on coarser ones too); the
@@ -63,6 +83,7 @@ LawFactory make_law(const Arguments& a, const gr::fit::Rheology& rheology, std::
   if (!a.theta_file.empty()) {
     auto dem = std::make_shared<const DemLineFields>(read_dem_line_fields(a.theta_file));
     check_width(a, *dem);
+    check_slope(a, *dem, "--theta-file");
     *theta_cells = theta_at_cells(*dem, a.problem.grid);
     return [rheology, dem](const ChuteGrid& g) { return theta_law(rheology, theta_at_cells(*dem, g)); };
   }
@@ -163,7 +184,11 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"newton", "picard"}));
   app.add_option("--rheology", a.rheology_file, "rheology.json from `fit` (default: --builtin)");
   app.add_option("--builtin", a.builtin, "the paper's published fit: 3d-mup0.4, 3d-mup0.1, 2d-mup0.4, 2d-mup0.1");
-  app.add_option("--tan-theta", a.problem.tan_theta, "slope tan(theta)")->check(CLI::PositiveNumber);
+  auto* tan_opt = app.add_option("--tan-theta", a.problem.tan_theta, "slope tan(theta) (default 0.5); with --theta-file "
+                                 "or --compare it must be the DEM run's")
+                      ->check(CLI::PositiveNumber);
+  app.add_flag("--allow-slope-mismatch", a.allow_slope_mismatch,
+               "accept a --tan-theta that differs from the slope of the DEM run given to --theta-file / --compare");
   app.add_option("--G", a.problem.G, "gravity in P0/(rho_s d) (paper S5: 64/50)")->check(CLI::PositiveNumber);
   app.add_option("--phi", a.problem.phi, "packing fraction of the weight term (paper: 0.60)")->check(CLI::Range(0.01, 1.0));
   app.add_option("--ny", a.ny, "velocity nodes across y (paper: 41)")->check(CLI::Range(3, 100000));
@@ -188,6 +213,7 @@ int run(int argc, char** argv) {
                "has at least 80 cells a side)");
   app.add_option("-o,--output", a.output, "output HDF5 file");
   if (const auto code = gr::parse_command_line(app, "fv-chute", argc, argv)) return *code;
+  a.tan_theta_given = tan_opt->count() > 0;
   a.problem.grid = ChuteGrid(a.ny, a.nz, a.W, a.H);
   a.solver.method = parse_method(a.method);
   const gr::fit::Rheology rheology =
@@ -199,6 +225,7 @@ int run(int argc, char** argv) {
   if (!a.compare_file.empty()) {
     dem = read_dem_line_fields(a.compare_file);
     check_width(a, *dem);
+    check_slope(a, *dem, "--compare");
   }
 
   const auto t0 = std::chrono::steady_clock::now();

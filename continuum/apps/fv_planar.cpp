@@ -1,6 +1,6 @@
 // fv-planar: the algebraic prediction of a planar DEM flow (docs/continuum.md,
 // last paragraph). Reads the coarse-grained planar profiles of a dem-run run
-// file (/fields/planar) or a cg fields file (/planar), turns P, sigma_xz and
+// file or a cg fields file (/fields/planar in both), turns P, sigma_xz and
 // Theta into I(z) under mu Theta^p = f(I) and under mu_loc(I), integrates the
 // shear rate into v(z) and compares with the DEM's <v_x>(z) over the uncut
 // planes. A thin shell over continuum/planar_predictor.
@@ -17,7 +17,6 @@
 #include "common/command_line.hpp"
 #include "common/errors.hpp"
 #include "common/hdf5_file.hpp"
-#include "common/ini_file.hpp"
 #include "common/program_main.hpp"
 #include "common/version.hpp"
 #include "continuum/planar_predictor.hpp"
@@ -30,29 +29,6 @@ std::string string_attr(gr::h5::Location obj, std::initializer_list<const char*>
   for (const char* n : names)
     if (gr::h5::has_attribute(obj, n)) return gr::h5::read_string_attribute(obj, n);
   return "";
-}
-
-// The run's dimension and mu_p: from the root attributes and the stored case
-// text of a run file ("dimension", "case_text") or of a cg output ("run_...").
-void run_family(const std::string& path, gr::h5::Location root, int* dimension, double* mu_p) {
-  const std::string text = string_attr(root, {"case_text", "run_case_text"});
-  if (text.empty()) throw gr::InputError(path, 0, "", "no stored case text: not a dem-run run file or a cg fields file");
-  const gr::IniDocument doc = gr::parse_ini_text(text, path + " (stored case)");
-  auto value = [&](const std::string& section, const std::string& key) {
-    for (const auto& e : doc.entries)
-      if (e.section == section && e.key == key) {
-        char* end = nullptr;
-        const double v = std::strtod(e.value.c_str(), &end);
-        if (end == e.value.c_str() || *end != '\0' || !std::isfinite(v))
-          throw gr::InputError(path, 0, section + "." + key, "'" + e.value + "' in the stored case is not a number");
-        return v;
-      }
-    throw gr::InputError(path, 0, section + "." + key, "missing from the stored case text");
-  };
-  const double d = value("system", "dimension");
-  if (d != 2 && d != 3) throw gr::InputError(path, 0, "system.dimension", "must be 2 or 3");
-  *dimension = static_cast<int>(d);
-  *mu_p = value("contact", "mu_p");
 }
 
 void put(gr::h5::Location root, const std::string& name, const std::vector<double>& data, const std::string& unit,
@@ -118,7 +94,7 @@ int run(int argc, char** argv) {
                "under mu Theta^p = f(I) and mu_loc(I)"};
   std::string input, rheology_file, builtin, output = "planar.h5", csv;
   double anchor_z = std::nan("");
-  app.add_option("FIELDS", input, "dem-run run file (/fields/planar) or cg fields file (/planar)")->required();
+  app.add_option("FIELDS", input, "dem-run run file or cg fields file (/fields/planar)")->required();
   auto* rh = app.add_option("--rheology", rheology_file, "rheology.json from `fit`");
   app.add_option("--builtin", builtin,
                  "the paper's published fit: 3d-mup0.4, 3d-mup0.1, 2d-mup0.4, 2d-mup0.1 (default: the run's dimension "
@@ -132,17 +108,12 @@ int run(int argc, char** argv) {
 
   gr::h5::File in(input, gr::h5::Mode::ReadOnly);  // IoError (exit 4) when missing or not HDF5
   const gr::h5::Location root = in.id();
-  int dimension = 0;
-  double mu_p = 0;
-  run_family(input, root, &dimension, &mu_p);
-  std::string group;
-  for (const char* g : {"planar", "fields/planar"})
-    if (gr::h5::exists(root, std::string(g) + "/z")) {
-      group = g;
-      break;
-    }
-  if (group.empty())
-    throw gr::InputError(input, 0, "", "no planar profiles (groups planar, fields/planar): fv-planar needs a planar flow");
+  const gr::CaseInfo run_case = gr::cg::read_case_info(root);  // the run's dimension and mu_p
+  const int dimension = run_case.dimension;
+  const double mu_p = run_case.mu_p;
+  const std::string group = gr::cg::kPlanarGroup;
+  if (!gr::cg::has_planar_fields(root))
+    throw gr::InputError(input, 0, "", "no planar profiles (/" + group + "): fv-planar needs a planar flow");
   if (gr::h5::exists(root, "run")) {
     const gr::h5::Handle g = gr::h5::open_group(root, "run");
     if (gr::h5::has_attribute(g.id(), "finished") && gr::h5::read_integer_attribute(g.id(), "finished") == 0)

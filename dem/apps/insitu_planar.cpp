@@ -42,7 +42,7 @@ void InSituPlanar::on_output(const OutputContext& ctx) {
 void InSituPlanar::write_results(h5::Location run_file) const {
   if (series_.snapshots() < 2) return;  // nothing to average yet
   const cg::PlanarProfiles profiles = cg::planar_profiles(series_);
-  cg::write_planar_group(run_file, "fields/planar", profiles, series_, true);
+  cg::write_planar_group(run_file, cg::kPlanarGroup, profiles, series_, true);
 }
 
 void InSituPlanar::save(h5::Location group) const {
@@ -66,7 +66,7 @@ void InSituLines::on_output(const OutputContext& ctx) {
 
 void InSituLines::write_results(h5::Location run_file) const {
   if (series_.snapshots() < 2) return;
-  cg::write_line_group(run_file, "fields/lines", cg::line_fields(series_), series_, true);
+  cg::write_line_group(run_file, cg::kLinesGroup, cg::line_fields(series_), series_, true);
 }
 
 void InSituLines::save(h5::Location group) const {

@@ -67,3 +67,23 @@ foreach(dim 3 2)
                                   TIMEOUT 120)
   set_tests_properties(clients_dem_run_paraview_${dim}d PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+
+# --- cg output: the fields layout (/case, /fields/planar, /fields/lines) ----------------------
+# A fresh cg fields file of each kind must pass the conventions checker: planar fields from the
+# tiny 2D run's dumps (the fixture above), line fields re-derived from the golden inclined-chute
+# run's in-situ series.
+file(MAKE_DIRECTORY ${clients_out}/cg)
+add_test(NAME clients_cg_planar
+         COMMAND $<TARGET_FILE:cg> ${clients_out}/dem-run/shear2d.run.h5 -o ${clients_out}/cg/planar.fields.h5)
+set_tests_properties(clients_cg_planar PROPERTIES
+  FIXTURES_REQUIRED clients_dem_run_2d FIXTURES_SETUP clients_cg_planar LABELS clients TIMEOUT 120)
+add_test(NAME clients_cg_lines
+         COMMAND $<TARGET_FILE:cg> ${PROJECT_SOURCE_DIR}/golden/dem/inclined3d.run.h5 --lines 20 20 --in-situ
+                 -o ${clients_out}/cg/lines.fields.h5)
+set_tests_properties(clients_cg_lines PROPERTIES FIXTURES_SETUP clients_cg_lines LABELS clients TIMEOUT 120)
+foreach(kind planar lines)
+  add_test(NAME clients_cg_conventions_${kind}
+           COMMAND ${GR_PYTHON} ${clients_src}/check_h5_conventions.py ${clients_out}/cg/${kind}.fields.h5)
+  set_tests_properties(clients_cg_conventions_${kind} PROPERTIES
+    FIXTURES_REQUIRED clients_cg_${kind} LABELS clients TIMEOUT 120)
+endforeach()

@@ -78,9 +78,35 @@ TEST(CgCli, OfflineFieldsFromDumpsEqualTheInSituFieldsAndSummarise) {
   ASSERT_EQ(cg.exit_code, 0) << cg.err;
   EXPECT_EQ(field(cg.out, "fields"), "fields.h5");
   EXPECT_TRUE(fs::exists(dir / "fields.csv"));
+  {
+    // The CSV: a header of names, then "# " and each column's unit.
+    std::ifstream csv(dir / "fields.csv");
+    std::string names, units;
+    std::getline(csv, names);
+    std::getline(csv, units);
+    EXPECT_EQ(names.rfind("z,phi,phi_error,vx,vx_error,", 0), 0u) << names;
+    EXPECT_EQ(units.rfind("# d,1,1,d t0-1,d t0-1,", 0), 0u) << units;
+    EXPECT_EQ(std::count(names.begin(), names.end(), ','), std::count(units.begin(), units.end(), ','));
+  }
+  {
+    // /case is the run file's, copied verbatim.
+    gr::h5::File run_file((dir / "r.run.h5").string(), gr::h5::Mode::ReadOnly);
+    gr::h5::File fields_file((dir / "fields.h5").string(), gr::h5::Mode::ReadOnly);
+    const gr::CaseInfo a = gr::cg::read_case_info(run_file.id()), b = gr::cg::read_case_info(fields_file.id());
+    EXPECT_EQ(a.text, b.text);
+    EXPECT_EQ(a.effective, b.effective);
+    EXPECT_EQ(a.seed, b.seed);
+    EXPECT_EQ(a.geometry, b.geometry);
+    EXPECT_EQ(a.mu_p, b.mu_p);
+    EXPECT_EQ(a.P_wall, b.P_wall);
+    EXPECT_EQ(a.V_wall, b.V_wall);
+    EXPECT_EQ(b.dimension, 2);
+    EXPECT_EQ(b.mu_p, 0.4);
+    EXPECT_FALSE(b.tan_theta.has_value());
+  }
 
   const PlanarGroup in_situ = read_planar_group((dir / "r.run.h5").string(), "fields/planar");
-  const PlanarGroup offline = read_planar_group((dir / "fields.h5").string(), "planar");
+  const PlanarGroup offline = read_planar_group((dir / "fields.h5").string(), "fields/planar");
   expect_same_fields(in_situ, offline, 30);
   // Not vacuous: the run sheared, and the fields have material in them.
   EXPECT_GT(max_abs(in_situ.profiles.at("vx")), 0.1);
@@ -89,7 +115,7 @@ TEST(CgCli, OfflineFieldsFromDumpsEqualTheInSituFieldsAndSummarise) {
   // --in-situ re-derives the run file's own fields from its series: bitwise.
   const auto again = run_process({kCg, "--in-situ", "r.run.h5", "-o", "insitu.h5"}, dir.path());
   ASSERT_EQ(again.exit_code, 0) << again.err;
-  const PlanarGroup rederived = read_planar_group((dir / "insitu.h5").string(), "planar");
+  const PlanarGroup rederived = read_planar_group((dir / "insitu.h5").string(), "fields/planar");
   EXPECT_EQ(rederived.series_values, in_situ.series_values);
   EXPECT_EQ(rederived.cut, in_situ.cut);
   EXPECT_EQ(rederived.start, in_situ.start);
@@ -133,7 +159,7 @@ TEST(CgCli, OfflineFieldsEqualInSituInALeesEdwardsBox) {
   const auto cg = run_process({kCg, "le.run.h5", "-o", "le.h5"}, dir.path());
   ASSERT_EQ(cg.exit_code, 0) << cg.err;
   const PlanarGroup in_situ = read_planar_group((dir / "le.run.h5").string(), "fields/planar");
-  const PlanarGroup offline = read_planar_group((dir / "le.h5").string(), "planar");
+  const PlanarGroup offline = read_planar_group((dir / "le.h5").string(), "fields/planar");
   expect_same_fields(in_situ, offline, 10);
   // Not vacuous: the images move, so v_x spans about shear_rate * Lz.
   const auto& vx = in_situ.profiles.at("vx");

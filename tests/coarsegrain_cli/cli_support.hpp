@@ -1,13 +1,14 @@
 #pragma once
 // Shared by the coarsegrain command-line tests: small 2D case files written
 // into a scratch directory, the two programs, and readers for the planar
-// fields groups (in a run file: /fields/planar; in a cg fields file: /planar).
+// fields groups (/fields/planar, in a run file and in a cg fields file alike).
 #include <cstdint>
 #include <fstream>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "coarsegrain/fields_file.hpp"
 #include "coarsegrain/planar_series.hpp"
 #include "common/hdf5_file.hpp"
 #include "support/subprocess.hpp"
@@ -49,7 +50,7 @@ struct PlanarGroup {
   std::map<std::string, std::vector<double>> profiles;  // z, phi, ..., *_error
   std::vector<std::uint8_t> cut;
   std::vector<double> series_time, series_values;
-  std::vector<h5::Size> series_dims;
+  std::vector<h5::Size> series_dims;  // [snapshot][plane][component], as gr::cg::PlanarSeries holds them
   long long start = -1, snapshots_used = -1;
   double averaging_time = 0, wall_bottom = 0, wall_top = 0;
 };
@@ -69,8 +70,10 @@ inline PlanarGroup read_planar_group(const std::string& file, const std::string&
     g.profiles[name + "_error"] = h5::read_array<double>(f.id(), group + "/" + name + "_error");
   }
   g.cut = h5::read_array<std::uint8_t>(f.id(), group + "/cut");
-  g.series_time = h5::read_array<double>(f.id(), group + "/series/time");
-  g.series_values = h5::read_array<double>(f.id(), group + "/series/values", &g.series_dims);
+  const gr::cg::PlanarSeries series = gr::cg::read_planar_series(f.id(), group);
+  g.series_time = series.time;
+  g.series_values = series.values;
+  g.series_dims = {series.snapshots(), series.grid.count, gr::cg::kPlanarComponents};
   h5::Handle grp = h5::open_group(f.id(), group);
   g.start = h5::read_integer_attribute(grp.id(), "start_snapshot");
   g.snapshots_used = h5::read_integer_attribute(grp.id(), "snapshots_used");

@@ -2,7 +2,7 @@
 // snapshot series in every checkpoint, so a run stopped by --max-steps and
 // continued with --restart (here in four pieces, two of them ending inside
 // the production phase, and on two threads) writes exactly the fields of a
-// straight run: /fields/planar/series/values and every profile bitwise equal
+// straight run: the /fields/planar series and every profile bitwise equal
 // (docs/dem-model.md, determinism contract: "coarse-grained fields" included).
 #include <gtest/gtest.h>
 

@@ -97,6 +97,36 @@ TEST(FvChuteCli, SectionWiderThanTheDemHalfIsBadInput) {
   EXPECT_FALSE(std::filesystem::exists(dir / "c.h5"));
 }
 
+// The DEM run's slope (tan_theta = 0.5, from /case) must be the solve's: a
+// different --tan-theta is refused, naming the file, both slopes and the
+// override, for --theta-file and for --compare; --allow-slope-mismatch lets it through.
+TEST(FvChuteCli, SlopeThatDiffersFromTheDemRunIsRefusedUnlessOverridden) {
+  ScratchDir dir("fv");
+  for (const std::vector<std::string>& dem : {std::vector<std::string>{"--mu-model", "theta", "--theta-file", kGoldenChute},
+                                              std::vector<std::string>{"--mu-model", "local", "--compare", kGoldenChute}}) {
+    std::vector<std::string> argv = {GR_FV_CHUTE, "--W", "10", "--tan-theta", "0.45", "-o", "c.h5"};
+    argv.insert(argv.end(), dem.begin(), dem.end());
+    const auto r = run_process(argv, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    for (const std::string& part : {kGoldenChute, std::string("tan_theta = 0.5"), std::string("--tan-theta is 0.45"),
+                                    std::string("--allow-slope-mismatch"), dem[2]})
+      EXPECT_NE(r.err.find(part), std::string::npos) << part << " not in: " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "c.h5"));
+  }
+  // The same slope as the DEM's, given or by default, passes.
+  EXPECT_EQ(run_process({GR_FV_CHUTE, "--mu-model", "theta", "--theta-file", kGoldenChute, "--W", "10", "--tan-theta",
+                         "0.5", "--ny", "11", "--nz", "11", "-o", "same.h5"},
+                        dir.path())
+                .exit_code,
+            0);
+  const auto r = run_process({GR_FV_CHUTE, "--mu-model", "theta", "--theta-file", kGoldenChute, "--W", "10",
+                              "--tan-theta", "0.45", "--allow-slope-mismatch", "--ny", "11", "--nz", "11", "-o",
+                              "override.h5"},
+                             dir.path());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "override.h5"));
+}
+
 TEST(FvChuteCli, FieldsFileWithoutLinesIsAnIoError) {
   ScratchDir dir("fv");
   const std::string planar = std::string(GR_SOURCE_DIR) + "/golden/dem/shear2d.run.h5";

@@ -1,7 +1,7 @@
 // fit/fields_input.hpp: family names, reading the kept points of a cg fields
-// file (written here with gr::h5 in cg's layout: root attributes run_case_text
-// and run_geometry copied from the run file, group /planar with the fields,
-// their *_error and the uint8 cut flags), and selecting one family.
+// file (written here with gr::h5 in the fields layout: the group /case with
+// its typed attributes, /fields/planar with the fields, their *_error and the
+// uint8 cut flags), and selecting one family.
 #include "fit/fields_input.hpp"
 
 #include <gtest/gtest.h>
@@ -9,10 +9,12 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "common/case_info.hpp"
 #include "common/hdf5_file.hpp"
 #include "fit/gaussian.hpp"
 
@@ -30,9 +32,18 @@ std::string temp_path(const std::string& name) {
       .string();
 }
 
-std::string case_text(int dimension, double mu_p) {
-  return "# tiny case\n[system]\ndimension = " + std::to_string(dimension) +
-         "\ngeometry = simple_shear\n\n[contact]\nmu_p = " + std::to_string(mu_p) + "\nkappa = 1e4\n";
+gr::CaseInfo run_case(int dimension, double mu_p, const std::string& geometry = "simple_shear") {
+  gr::CaseInfo c;
+  c.source = "tiny.ini";
+  c.text = "# tiny case\n[system]\ndimension = " + std::to_string(dimension) + "\n";
+  c.effective = "system.dimension = " + std::to_string(dimension) + "\n";
+  c.dem_version = "test";
+  c.seed = 1;
+  c.dimension = dimension;
+  c.geometry = geometry;
+  c.mu_p = mu_p;
+  c.Lx = 40;
+  return c;
 }
 
 // The planar group of a cg fields file: point k has I = 0.01 (k + 1),
@@ -61,11 +72,14 @@ std::vector<double> percent(const std::vector<double>& v) {
   return e;
 }
 
-void write_fields_file(const std::string& path, const std::string* text, const std::string& geometry,
-                       const Planar* p, const std::string& group = "planar") {
+// A fields file with /case from `info` (none if null; then `raw_case`, if
+// given, writes a hand-made /case instead) and the planar group.
+void write_fields_file(const std::string& path, const gr::CaseInfo* info, const Planar* p,
+                       const std::function<void(gr::h5::Location)>& raw_case = {},
+                       const std::string& group = "fields/planar") {
   gr::h5::File f(path, gr::h5::Mode::Truncate);
-  if (text) gr::h5::write_attribute(f.id(), "run_case_text", *text);
-  gr::h5::write_attribute(f.id(), "run_geometry", geometry);
+  if (info) gr::write_case_group(f.id(), *info);
+  if (raw_case) raw_case(f.id());
   gr::h5::write_attribute(f.id(), "program", std::string("cg"));
   if (!p) return;
   const gr::h5::Size n = p->I.size();
@@ -108,9 +122,9 @@ TEST(FieldsInput, KeepsExactlyTheUncutPointsWithPositiveIMuTheta) {
   p.I[6] = kNaN;
   p.cut[9] = 8;        // P <= 0
   const std::vector<std::size_t> kept = {0, 7, 8};
-  const std::string text = case_text(2, 0.4);
+  const gr::CaseInfo info = run_case(2, 0.4);
   const std::string path = temp_path("a");
-  write_fields_file(path, &text, "simple_shear", &p);
+  write_fields_file(path, &info, &p);
 
   FieldsInput in;
   gr::fit::read_fields_file(path, in);
@@ -137,10 +151,10 @@ TEST(FieldsInput, KeepsExactlyTheUncutPointsWithPositiveIMuTheta) {
   EXPECT_TRUE(in.skipped.empty());
 
   // A second file is a second run, appended.
-  const std::string text3 = case_text(3, 0.1);
+  const gr::CaseInfo info3 = run_case(3, 0.1, "inclined_plane");
   const std::string path2 = temp_path("b");
   Planar p2 = planar(4);
-  write_fields_file(path2, &text3, "inclined_plane", &p2);
+  write_fields_file(path2, &info3, &p2);
   gr::fit::read_fields_file(path2, in);
   ASSERT_EQ(in.runs.size(), 2u);
   EXPECT_EQ(in.runs[1].dimension, 3);
@@ -155,9 +169,9 @@ TEST(FieldsInput, KeepsExactlyTheUncutPointsWithPositiveIMuTheta) {
 TEST(FieldsInput, AllCutGroupIsListedAsSkipped) {
   Planar p = planar(3);
   for (auto& c : p.cut) c = 1;
-  const std::string text = case_text(3, 0.4);
+  const gr::CaseInfo info = run_case(3, 0.4);
   const std::string path = temp_path("a");
-  write_fields_file(path, &text, "simple_shear", &p);
+  write_fields_file(path, &info, &p);
   FieldsInput in;
   gr::fit::read_fields_file(path, in);
   EXPECT_TRUE(in.points.empty());
@@ -167,34 +181,66 @@ TEST(FieldsInput, AllCutGroupIsListedAsSkipped) {
   std::filesystem::remove(path);
 }
 
-TEST(FieldsInput, FileWithoutCaseTextOrFieldsIsAnInputErrorNamingIt) {
+// A hand-made /case with every attribute read_case_info needs, except
+// `omit`, and with `dimension` and a string mu_p when asked.
+std::function<void(gr::h5::Location)> hand_made_case(const std::string& omit, long long dimension = 3,
+                                                     bool mu_p_as_text = false) {
+  return [=](gr::h5::Location f) {
+    gr::h5::write_string(f, "case/text", "[system]\ndimension = 3\n");
+    gr::h5::write_string(f, "case/effective", "system.dimension = 3\n");
+    gr::h5::Handle g = gr::h5::open_group(f, "case");
+    const auto put = [&](const std::string& name, auto value) {
+      if (name != omit) gr::h5::write_attribute(g.id(), name, value);
+    };
+    put("source", std::string("tiny.ini"));
+    put("dem_version", std::string("test"));
+    put("seed", 1LL);
+    put("dimension", dimension);
+    put("geometry", std::string("simple_shear"));
+    if (mu_p_as_text)
+      put("mu_p", std::string("abc"));
+    else
+      put("mu_p", 0.4);
+    put("Lx", 40.0);
+  };
+}
+
+TEST(FieldsInput, FileWithoutCaseOrFieldsIsAnInputErrorNamingIt) {
   const Planar p = planar(3);
   {
     const std::string path = temp_path("nocase");
-    write_fields_file(path, nullptr, "simple_shear", &p);
+    write_fields_file(path, nullptr, &p);
     FieldsInput in;
-    expect_input_error([&] { gr::fit::read_fields_file(path, in); }, path + ": no case text");
+    expect_input_error([&] { gr::fit::read_fields_file(path, in); }, path + ": /case: no case group");
     EXPECT_TRUE(in.runs.empty());
     EXPECT_TRUE(in.points.empty());
     std::filesystem::remove(path);
   }
   {
-    // Case text without [contact] mu_p.
-    const std::string text = "[system]\ndimension = 3\n";
+    // /case without mu_p.
     const std::string path = temp_path("nomup");
-    write_fields_file(path, &text, "simple_shear", &p);
+    write_fields_file(path, nullptr, &p, hand_made_case("mu_p"));
     FieldsInput in;
-    expect_input_error([&] { gr::fit::read_fields_file(path, in); }, path + ": contact.mu_p");
+    expect_input_error([&] { gr::fit::read_fields_file(path, in); }, path + ": /case: attribute mu_p is missing");
     std::filesystem::remove(path);
   }
   {
-    // Case text but no fields group.
-    const std::string text = case_text(3, 0.4);
+    // /case but no fields group.
+    const gr::CaseInfo info = run_case(3, 0.4);
     const std::string path = temp_path("nofields");
-    write_fields_file(path, &text, "simple_shear", nullptr);
+    write_fields_file(path, &info, nullptr);
     FieldsInput in;
     expect_input_error([&] { gr::fit::read_fields_file(path, in); }, path + ": no coarse-grained fields");
     EXPECT_TRUE(in.runs.empty());
+    std::filesystem::remove(path);
+  }
+  {
+    // The old layout (/planar): not read, and no probing for it.
+    const gr::CaseInfo info = run_case(3, 0.4);
+    const std::string path = temp_path("oldlayout");
+    write_fields_file(path, &info, &p, {}, "planar");
+    FieldsInput in;
+    expect_input_error([&] { gr::fit::read_fields_file(path, in); }, path + ": no coarse-grained fields");
     std::filesystem::remove(path);
   }
 }
@@ -205,10 +251,10 @@ TEST(FieldsInput, SelectFamilyFiltersAndRenumbersRuns) {
   FieldsInput all;
   std::vector<std::string> paths;
   for (std::size_t r = 0; r < families.size(); ++r) {
-    const std::string text = case_text(families[r].first, families[r].second);
+    const gr::CaseInfo info = run_case(families[r].first, families[r].second, r == 3 ? "inclined_plane" : "simple_shear");
     paths.push_back(temp_path(std::to_string(r)));
     const Planar p = planar(r + 2);
-    write_fields_file(paths.back(), &text, r == 3 ? "inclined_plane" : "simple_shear", &p);
+    write_fields_file(paths.back(), &info, &p);
     gr::fit::read_fields_file(paths.back(), all);
   }
   ASSERT_EQ(all.points.size(), 2u + 3 + 4 + 5);
@@ -239,15 +285,9 @@ TEST(FieldsInput, SelectFamilyFiltersAndRenumbersRuns) {
   for (const auto& path : paths) std::filesystem::remove(path);
 }
 
-// Known gaps, disabled until fields_input.cpp is fixed (run them with
-// --gtest_also_run_disabled_tests):
-//  - parse_family accepts "3d-mupnan" and "3d-mupinf" (sscanf's %lf reads
-//    them; only m < 0 is rejected);
-//  - a non-numeric case value escapes as std::invalid_argument from std::stod
-//    (fit then exits 1, "internal", instead of 2, "bad input");
-//  - a case text without [system] dimension gives static_cast<int>(NaN)
-//    (undefined; INT_MIN on x86) instead of an error;
-//  - datasets of different lengths are indexed by I's length (out of bounds).
+// Formerly known gaps, now covered: parse_family rejects "nan" and "inf";
+// bad values of /case (a text mu_p, no dimension, dimension 4) and datasets of
+// different lengths are input errors naming the file.
 TEST(FieldsInput, ParseFamilyRejectsNonFiniteMuP) {
   int d = 0;
   double mu_p = 0;
@@ -257,14 +297,14 @@ TEST(FieldsInput, ParseFamilyRejectsNonFiniteMuP) {
 
 TEST(FieldsInput, BadCaseValuesAreInputErrorsNamingTheFile) {
   const Planar p = planar(3);
-  const std::vector<std::pair<std::string, std::string>> cases = {
-      {"[system]\ndimension = 3\n[contact]\nmu_p = abc\n", "mu_p"},
-      {"[contact]\nmu_p = 0.4\n", "dimension"},
-      {"[system]\ndimension = 4\n[contact]\nmu_p = 0.4\n", "dimension"},
+  const std::vector<std::pair<std::function<void(gr::h5::Location)>, std::string>> cases = {
+      {hand_made_case("", 3, true), "mu_p"},
+      {hand_made_case("dimension"), "dimension"},
+      {hand_made_case("", 4), "dimension"},
   };
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const std::string path = temp_path(std::to_string(k));
-    write_fields_file(path, &cases[k].first, "simple_shear", &p);
+    write_fields_file(path, nullptr, &p, cases[k].first);
     FieldsInput in;
     expect_input_error([&] { gr::fit::read_fields_file(path, in); }, path);
     expect_input_error([&] { gr::fit::read_fields_file(path, in); }, cases[k].second);
@@ -275,9 +315,9 @@ TEST(FieldsInput, BadCaseValuesAreInputErrorsNamingTheFile) {
 TEST(FieldsInput, DatasetsOfDifferentLengthsAreAnInputError) {
   Planar p = planar(6);
   p.cut.resize(2);  // 6 values of I, mu, ... but 2 cut flags
-  const std::string text = case_text(3, 0.4);
+  const gr::CaseInfo info = run_case(3, 0.4);
   const std::string path = temp_path("a");
-  write_fields_file(path, &text, "simple_shear", &p);
+  write_fields_file(path, &info, &p);
   FieldsInput in;
   expect_input_error([&] { gr::fit::read_fields_file(path, in); }, path);
   std::filesystem::remove(path);

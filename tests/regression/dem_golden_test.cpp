@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "coarsegrain/fields_file.hpp"
 #include "common/hdf5_file.hpp"
 #include "dem/observables.hpp"
 #include "support/subprocess.hpp"
@@ -65,11 +66,20 @@ TEST_P(DemGoldenRun, RerunMatchesBitForBit) {
   }
   // The in-situ coarse-grained fields (issue 3): bitwise too, every dataset.
   int compared = 0;
-  for (const char* group : {"fields/planar", "fields/lines"}) {
+  for (const char* group : {gr::cg::kPlanarGroup, gr::cg::kLinesGroup}) {
     if (!gr::h5::exists(golden.id(), group)) continue;
     ASSERT_TRUE(gr::h5::exists(fresh.id(), group)) << group;
+    if (std::string(group) == gr::cg::kPlanarGroup) {
+      const auto a = gr::cg::read_planar_series(fresh.id(), group), b = gr::cg::read_planar_series(golden.id(), group);
+      EXPECT_EQ(a.values, b.values) << group << "/series";
+      EXPECT_EQ(a.time, b.time) << group << "/series/time";
+    } else {
+      const auto a = gr::cg::read_line_series(fresh.id(), group), b = gr::cg::read_line_series(golden.id(), group);
+      EXPECT_EQ(a.values, b.values) << group << "/series";
+      EXPECT_EQ(a.time, b.time) << group << "/series/time";
+    }
     for (const char* name : {"z", "phi", "vx", "Txx", "P", "tau", "gamma_dot", "mu", "I", "Theta", "mu_error",
-                             "P_error", "Theta_error", "series/values", "series/time"}) {
+                             "P_error", "Theta_error"}) {
       const std::string path = std::string(group) + "/" + name;
       if (!gr::h5::exists(golden.id(), path)) continue;
       EXPECT_EQ(gr::h5::read_array<double>(fresh.id(), path), gr::h5::read_array<double>(golden.id(), path)) << path;
@@ -79,6 +89,13 @@ TEST_P(DemGoldenRun, RerunMatchesBitForBit) {
               gr::h5::read_array<std::uint8_t>(golden.id(), std::string(group) + "/cut"));
   }
   EXPECT_GT(compared, 0) << "golden run without in-situ fields";
+  // The case (/case): the same typed values as the golden run's.
+  const gr::CaseInfo a = gr::cg::read_case_info(fresh.id()), b = gr::cg::read_case_info(golden.id());
+  EXPECT_EQ(a.effective, b.effective);
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.mu_p, b.mu_p);
+  EXPECT_EQ(a.tan_theta, b.tan_theta);
+  EXPECT_EQ(a.P_wall, b.P_wall);
 }
 
 INSTANTIATE_TEST_SUITE_P(Golden, DemGoldenRun, ::testing::ValuesIn(manifests()),
