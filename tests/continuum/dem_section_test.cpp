@@ -58,8 +58,12 @@ TEST(DemSection, ThetaAboveTheSurfaceTakesTheNearestUsableValue) {
   for (std::size_t k = 0; k < g.cells_z(); ++k) {
     const double zc = g.z(k) + 0.5 * g.hz();
     const double t = theta[g.cell(3, k)];
-    if (zc < 14.0) EXPECT_NEAR(t, 0.01 * (1 + zc + d.floor), 1e-12) << zc;  // linear in z: exact
-    if (zc > 15.5) EXPECT_NEAR(t, top_usable, 0.03 * top_usable) << zc;
+    if (zc < 14.0) {
+      EXPECT_NEAR(t, 0.01 * (1 + zc + d.floor), 1e-12) << zc;  // linear in z: exact
+    }
+    if (zc > 15.5) {
+      EXPECT_NEAR(t, top_usable, 0.03 * top_usable) << zc;
+    }
   }
 }
 
