@@ -21,9 +21,11 @@ golden_runs=(
 
 for entry in "${golden_runs[@]}"; do
   IFS='|' read -r name case seed overrides <<<"$entry"
-  args=(--seed "$seed" "$root/$case" -q --threads 2 -o "$tmp/$name")
+  # Run from the repository root with the case's relative path, so the file
+  # records `cases/...` and no path of this machine.
+  args=(--seed "$seed" "$case" -q --threads 2 -o "$tmp/$name")
   for o in $overrides; do args+=(--set "$o"); done
-  "$dem_run" "${args[@]}" >"$tmp/$name.out"
+  (cd "$root" && "$dem_run" "${args[@]}") >"$tmp/$name.out"
   fingerprint=$(sed -n 's/^fingerprint: //p' "$tmp/$name.out")
   cp "$tmp/$name.run.h5" "$out/$name.run.h5"
   /usr/bin/python3 - "$out/$name.json" "$name" "$case" "$seed" "$fingerprint" $overrides <<'PY'
