@@ -5,7 +5,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
-dem_run=$build/dem/dem-run
+dem_run=$(cd "$build" && pwd)/dem/dem-run
 out=$root/golden/dem
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
