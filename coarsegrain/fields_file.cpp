@@ -334,8 +334,10 @@ LineSeries read_line_series(h5::Location loc, const std::string& group) {
 
 void write_planar_csv(const std::string& path, const PlanarProfiles& p) {
   const auto plain = [](double x) { return x == 0 ? 0.0 : x; };  // no "-0" in the file
+  PartialFile partial(path);  // removes the .part unless committed
   {
-    std::ofstream o(partial_name(path));
+    std::ofstream o(partial.part());
+    if (!o) throw IoError(path + ": cannot create " + partial.part() + ": " + errno_text(errno));
     o << "z";
     for (const auto& f : p.fields) o << "," << f.name << "," << f.name << "_error";
     o << ",cut\n# d";
@@ -353,9 +355,9 @@ void write_planar_csv(const std::string& path, const PlanarProfiles& p) {
       }
       o << "," << static_cast<int>(p.cut[k]) << "\n";
     }
-    if (!o) throw IoError(path + ": write failed");
+    close_checked(o, path);
   }
-  commit_partial(path);
+  partial.commit();
 }
 
 std::string planar_summary(const PlanarProfiles& p) {

@@ -3,7 +3,10 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <type_traits>
 
 #include "common/errors.hpp"
@@ -16,8 +19,17 @@ static_assert(std::is_same_v<hsize_t, Size>, "Size is HDF5's hsize_t");
 namespace {
 
 // HDF5 prints its own error stack by default; we report through exceptions.
+// No HDF5 clean-up at exit: after a failed close (a full disk) HDF5 1.10
+// keeps a half-destroyed file in its id table, and its atexit handler
+// (H5_term_library) then crashes on it, turning exit code 4 into SIGSEGV.
+// Every file is closed by its File before exit (RAII, on error paths too),
+// so the handler has nothing to flush. H5dont_atexit must precede every other
+// HDF5 call, hence here, in the static initialiser of the one HDF5 layer.
 struct SilenceHdf5 {
-  SilenceHdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  SilenceHdf5() {
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
 };
 const SilenceHdf5 silence_hdf5;
 
@@ -42,8 +54,43 @@ class Temp {
 
 hid_t raw(Location loc) { return static_cast<hid_t>(loc.raw()); }
 
+// The system's reason behind the HDF5 error now on the default error stack:
+// the file drivers record the failed call's errno in their message ("...,
+// errno = 28, error message = 'No space left on device'"). Falls back to
+// errno as left by the failed call (saved by the caller), else empty.
+std::string system_reason(int saved_errno) {
+  std::string reason;
+  const auto visit = [](unsigned, const H5E_error2_t* e, void* data) -> herr_t {
+    auto* out = static_cast<std::string*>(data);
+    if (!out->empty() || !e->desc) return 0;
+    const std::string desc = e->desc;
+    const std::string key = "error message = '";
+    const auto at = desc.find(key);
+    if (at != std::string::npos) {
+      const auto end = desc.find('\'', at + key.size());
+      *out = desc.substr(at + key.size(), end == std::string::npos ? std::string::npos : end - at - key.size());
+      return 0;
+    }
+    const auto en = desc.find("errno = ");
+    if (en != std::string::npos) {
+      const int n = std::atoi(desc.c_str() + en + 8);
+      if (n > 0) *out = std::strerror(n);
+    }
+    return 0;
+  };
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, visit, &reason);
+  if (reason.empty() && saved_errno != 0) reason = std::strerror(saved_errno);
+  return reason;
+}
+
+std::string with_reason(const std::string& message, int saved_errno) {
+  const std::string reason = system_reason(saved_errno);
+  return reason.empty() ? message : message + ": " + reason;
+}
+
 [[noreturn]] void fail(Location loc, const std::string& what) {
-  throw IoError(file_name(loc) + ": HDF5: " + what);
+  // Only the error stack: errno may be stale when no system call failed.
+  throw IoError(with_reason(file_name(loc) + ": HDF5: " + what, 0));
 }
 
 hid_t check(hid_t id, Location loc, const std::string& what) {
@@ -194,14 +241,18 @@ void Handle::reset() {
 
 File::File(const std::string& path, Mode mode) : path_(path) {
   hid_t id = -1;
+  errno = 0;
   switch (mode) {
     case Mode::Truncate: id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT); break;
     case Mode::ReadWrite: id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT); break;
     case Mode::ReadOnly: id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT); break;
   }
   if (id < 0) {
+    const int saved = errno;
+    const std::string reason = system_reason(saved);
     throw IoError(path + ": cannot " + (mode == Mode::Truncate ? "create" : "open") + " HDF5 file" +
-                  (mode == Mode::Truncate ? "" : " (missing, unreadable or not HDF5)"));
+                  (reason.empty() ? (mode == Mode::Truncate ? "" : " (missing, unreadable or not HDF5)")
+                                  : ": " + reason));
   }
   raw_ = id;
 }
@@ -211,7 +262,11 @@ File::~File() {
 }
 
 void File::flush() {
-  if (H5Fflush(static_cast<hid_t>(raw_), H5F_SCOPE_GLOBAL) < 0) throw IoError(path_ + ": flush failed");
+  errno = 0;
+  if (H5Fflush(static_cast<hid_t>(raw_), H5F_SCOPE_GLOBAL) < 0) {
+    const int saved = errno;
+    throw IoError(with_reason(path_ + ": flush failed", saved));
+  }
 }
 
 void File::close() {
@@ -220,9 +275,18 @@ void File::close() {
   raw_ = -1;
   // Flush first: with objects still open, H5Fclose defers the real close, and
   // a write error (a full disk) would otherwise surface nowhere.
+  errno = 0;
   const herr_t flushed = H5Fflush(id, H5F_SCOPE_GLOBAL);
+  int saved = errno;
+  std::string reason = flushed < 0 ? system_reason(saved) : std::string();
+  errno = 0;
   const herr_t closed = H5Fclose(id);
-  if (flushed < 0 || closed < 0) throw IoError(path_ + ": could not be written completely (disk full?)");
+  if (closed < 0 && reason.empty()) {
+    saved = errno;
+    reason = system_reason(saved);
+  }
+  if (flushed < 0 || closed < 0)
+    throw IoError(path_ + ": could not be written completely" + (reason.empty() ? " (disk full?)" : ": " + reason));
 }
 
 std::string file_name(Location loc) {

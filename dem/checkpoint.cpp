@@ -1,5 +1,6 @@
 #include "dem/checkpoint.hpp"
 
+#include <filesystem>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -141,8 +142,9 @@ void put(h5::Location loc, const std::string& path, const std::vector<T>& data, 
 void write_checkpoint(const std::string& path, const SimulationState& s, const RunSeries& series,
                       std::int64_t dump_frames, std::uint64_t seed, const std::string& case_effective,
                       const std::function<void(h5::Location root)>& extra) {
+  PartialFile out(path);  // removes the .part unless committed below
   {
-    h5::File f(partial_name(path), h5::Mode::Truncate);
+    h5::File f(out.part(), h5::Mode::Truncate);
     const h5::Location root = f.id();
     const int dim = s.box.dimension;
     h5::write_attribute(root, "format", kFormat);
@@ -202,7 +204,24 @@ void write_checkpoint(const std::string& path, const SimulationState& s, const R
     if (extra) extra(root);
     f.close();  // a write error (a full disk) surfaces here, before the rename
   }
-  commit_partial(path);
+  // The new checkpoint is complete: the current one becomes the previous one
+  // (kept until the next checkpoint succeeds), then the new one takes its name.
+  // A crash in between leaves only the previous one, which --restart falls
+  // back to.
+  const std::string prev = previous_checkpoint_name(path);
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec)) {
+    std::filesystem::rename(path, prev, ec);
+    if (ec) throw IoError(path + ": cannot keep it as " + prev + ": " + ec.message());
+  }
+  out.commit();
+}
+
+std::string previous_checkpoint_name(const std::string& path) {
+  const std::string ext = ".h5";
+  if (path.size() > ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0)
+    return path.substr(0, path.size() - ext.size()) + ".prev" + ext;
+  return path + ".prev";
 }
 
 CheckpointData read_checkpoint(const std::string& path) {

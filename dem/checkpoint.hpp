@@ -20,11 +20,15 @@ struct CheckpointData {
   std::string case_effective;
 };
 
-// Written as <path>.part, then renamed: the previous checkpoint stays valid
-// until the new one is complete.
+// Written as <path>.part; once it is closed without error and synced, the
+// existing <path> is renamed to previous_checkpoint_name(path) and the .part
+// renamed to <path>. On any failure the .part is removed and the existing
+// checkpoints are untouched.
 void write_checkpoint(const std::string& path, const SimulationState& state, const RunSeries& series,
                       std::int64_t dump_frames, std::uint64_t seed, const std::string& case_effective,
                       const std::function<void(h5::Location root)>& extra = {});
 CheckpointData read_checkpoint(const std::string& path);
+// The checkpoint before the newest: PREFIX.ckpt.h5 -> PREFIX.ckpt.prev.h5.
+std::string previous_checkpoint_name(const std::string& path);
 
 }  // namespace gr::dem

@@ -272,8 +272,10 @@ void H5mdDump::write_xdmf() const {
            "    </Attribute>\n";
   };
   const std::string vec = N + (three ? " 3" : " 2");
+  PartialFile partial(xdmf);  // removes the .part unless committed
   {
-    std::ofstream o(partial_name(xdmf));
+    std::ofstream o(partial.part());
+    if (!o) throw IoError(xdmf + ": cannot create " + partial.part() + ": " + errno_text(errno));
     o << "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
       << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (std::int64_t k = 0; k < frames_; ++k) {
@@ -294,10 +296,9 @@ void H5mdDump::write_xdmf() const {
         << attribute("id", "Scalar", item(kAll + "id", N, "Int", 8)) << "   </Grid>\n";
     }
     o << "  </Grid>\n </Domain>\n</Xdmf>\n";
-    o.close();
-    if (!o) throw IoError(xdmf + ": write failed");
+    close_checked(o, xdmf);
   }
-  commit_partial(xdmf);
+  partial.commit();
 }
 
 }  // namespace gr::dem

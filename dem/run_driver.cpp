@@ -1,5 +1,6 @@
 #include "dem/run_driver.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 
@@ -35,19 +36,45 @@ RunResult run_case(const RunRequest& r) {
   std::int64_t dump_frames = 0;
 
   if (r.restart) {
-    if (!std::filesystem::exists(r.paths.checkpoint_file)) {
-      throw InputError(r.paths.checkpoint_file, 0, "--restart", "no checkpoint to restart from");
+    // The newest checkpoint, or the one before it when the newest is missing
+    // or unreadable (a crash between the two renames of write_checkpoint, a
+    // damaged file): docs/file-formats.md, "Failures and recovery".
+    std::string checkpoint_file = r.paths.checkpoint_file;
+    const std::string previous = previous_checkpoint_name(checkpoint_file);
+    CheckpointData cp;
+    if (!std::filesystem::exists(checkpoint_file)) {
+      if (!std::filesystem::exists(previous))
+        throw InputError(r.paths.checkpoint_file, 0, "--restart", "no checkpoint to restart from");
+      std::fprintf(stderr, "dem-run: %s is missing; restarting from the previous checkpoint %s\n",
+                   checkpoint_file.c_str(), previous.c_str());
+      checkpoint_file = previous;
+      cp = read_checkpoint(checkpoint_file);
+    } else {
+      try {
+        cp = read_checkpoint(checkpoint_file);
+      } catch (const IoError& e) {
+        if (!std::filesystem::exists(previous)) throw;
+        std::fprintf(stderr,
+                     "dem-run: %s\ndem-run: restarting from the previous checkpoint %s (it replaces the "
+                     "unreadable one)\n",
+                     e.what(), previous.c_str());
+        cp = read_checkpoint(previous);
+        // The readable one takes the newest's name, so the next checkpoint
+        // keeps it as the previous one (not the unreadable file).
+        std::error_code ec;
+        std::filesystem::rename(previous, checkpoint_file, ec);
+        if (ec) checkpoint_file = previous;
+      }
     }
-    CheckpointData cp = read_checkpoint(r.paths.checkpoint_file);
     if (cp.seed != r.seed) {
-      throw InputError(r.paths.checkpoint_file, 0, "--seed",
+      throw InputError(checkpoint_file, 0, "--seed",
                        "checkpoint was made with seed " + std::to_string(cp.seed));
     }
     if (cp.case_effective != r.dem_case.effective) {
-      throw InputError(r.paths.checkpoint_file, 0, "case", "checkpoint was made from a different case");
+      throw InputError(checkpoint_file, 0, "case", "checkpoint was made from a different case");
     }
     {
-      h5::File f(r.paths.checkpoint_file, h5::Mode::ReadOnly);
+      h5::File f(checkpoint_file, h5::Mode::ReadOnly);
       for (std::size_t k = 0; k < r.observers.size(); ++k) {
         h5::Handle g = h5::ensure_group(f.id(), "observers/" + std::to_string(k));
         r.observers[k]->restore(g.id());

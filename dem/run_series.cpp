@@ -48,9 +48,9 @@ void write_provenance(h5::Location file, const RunMetadata& meta, const std::str
 
 void write_run_file(const std::string& path, const RunMetadata& meta, const RunSeries& series,
                     const std::string& fingerprint, bool finished, const std::vector<RunFileExtra>& extras) {
-  const std::string tmp = partial_name(path);
+  PartialFile out(path);  // removes the .part unless committed below
   {
-    h5::File f(tmp, h5::Mode::Truncate);
+    h5::File f(out.part(), h5::Mode::Truncate);
     write_provenance(f.id(), meta, "dem-run");
     {
       h5::Handle g = h5::ensure_group(f.id(), "run");
@@ -87,7 +87,7 @@ void write_run_file(const std::string& path, const RunMetadata& meta, const RunS
     for (const auto& extra : extras) extra(f.id());
     f.close();  // a write error (a full disk) surfaces here, before the rename
   }
-  commit_partial(path);
+  out.commit();
 }
 
 }  // namespace gr::dem

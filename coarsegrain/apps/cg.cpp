@@ -78,13 +78,14 @@ int run_lines(const std::string& input, const std::string& output, std::size_t n
     }
   }
   const gr::cg::LineFields fields = gr::cg::line_fields(series, options);
+  gr::PartialFile partial(output);  // removes the .part unless committed
   {
-    gr::h5::File out(gr::partial_name(output), gr::h5::Mode::Truncate);
+    gr::h5::File out(partial.part(), gr::h5::Mode::Truncate);
     write_provenance(input, out.id());
     gr::cg::write_line_group(out.id(), gr::cg::kLinesGroup, fields, series, with_series);
     out.close();
   }
-  gr::commit_partial(output);
+  partial.commit();
   std::size_t kept = 0;
   for (auto c : fields.cut) kept += c == 0;
   // The grid used: with --in-situ it is the run's, whatever --lines asked.
@@ -141,13 +142,14 @@ int run(int argc, char** argv) {
     }
   }
   const gr::cg::PlanarProfiles profiles = gr::cg::planar_profiles(series, options);
+  gr::PartialFile partial(output);  // removes the .part unless committed
   {
-    gr::h5::File out(gr::partial_name(output), gr::h5::Mode::Truncate);
+    gr::h5::File out(partial.part(), gr::h5::Mode::Truncate);
     write_provenance(input, out.id());
     gr::cg::write_planar_group(out.id(), gr::cg::kPlanarGroup, profiles, series, !no_series);
     out.close();
   }
-  gr::commit_partial(output);
+  partial.commit();
   const std::string csv = fs::path(output).replace_extension(".csv").string();
   gr::cg::write_planar_csv(csv, profiles);
   fmt::print("{}fields: {}\ncsv: {}\n", gr::cg::planar_summary(profiles), output, csv);

@@ -304,8 +304,9 @@ int run(int argc, char** argv) {
                                        a.method, s.history.size(), s.history.back().change, a.solver.tolerance));
   std::optional<SectionComparison> cmp;
   if (dem) cmp = compare_with_dem(*dem, a.problem.grid, s.v);
+  gr::PartialFile partial(a.output);  // removes the .part unless committed
   write_output(a, rheology, s, theta_cells, cmp ? &*cmp : nullptr, elapsed);
-  gr::commit_partial(a.output);
+  partial.commit();
   double vmax = 0;
   for (double v : s.v) vmax = std::max(vmax, v);
   fmt::print("{} converged in {} iterations ({} factorisations, {:.3f} s); max velocity {:.6g}\n", a.method,

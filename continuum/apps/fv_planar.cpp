@@ -74,9 +74,10 @@ void write_law(gr::h5::Location root, const std::string& tag, const std::string&
 // One row per plane: a header of column names, then a `#` line of their units.
 void write_csv(const std::string& path, const std::vector<double>& z, const gr::cg::PlanarProfiles& prof,
                const gc::PlanarPrediction& pr) {
+  gr::PartialFile partial(path);  // removes the .part unless committed
   {
-    std::ofstream o(gr::partial_name(path));
-    if (!o) throw gr::IoError(path + ": cannot create " + gr::partial_name(path));
+    std::ofstream o(partial.part());
+    if (!o) throw gr::IoError(path + ": cannot create " + partial.part() + ": " + gr::errno_text(errno));
     const bool loc = pr.local.available;
     o << "z,v_dem,v_dem_error,v_theta" << (loc ? ",v_local" : "") << ",I_theta" << (loc ? ",I_local" : "")
       << ",gamma_dot_theta" << (loc ? ",gamma_dot_local" : "") << ",status_theta" << (loc ? ",status_local" : "")
@@ -100,9 +101,9 @@ void write_csv(const std::string& path, const std::vector<double>& z, const gr::
       if (loc) o << "," << static_cast<int>(pr.local.status[k]);
       o << "," << static_cast<int>(prof.cut[k]) << "\n";
     }
-    if (!o) throw gr::IoError(path + ": write failed");
+    gr::close_checked(o, path);
   }
-  gr::commit_partial(path);
+  partial.commit();
 }
 
 int run(int argc, char** argv) {
@@ -176,8 +177,9 @@ int run(int argc, char** argv) {
   }
   const gc::PlanarPrediction pr = gc::predict_planar(pin, rheology, opt);
 
+  gr::PartialFile partial(output);  // removes the .part unless committed
   {
-    gr::h5::File f(gr::partial_name(output), gr::h5::Mode::Truncate);
+    gr::h5::File f(partial.part(), gr::h5::Mode::Truncate);
     const gr::h5::Location out = f.id();
     gr::h5::write_attribute(out, "program", std::string("fv-planar"));
     gr::h5::write_attribute(out, "version", std::string(gr::kGitDescribe));
@@ -221,7 +223,7 @@ int run(int argc, char** argv) {
     if (pr.local.available) write_law(out, "local", "mu = mu_loc(I)", pr.local);
     f.close();
   }
-  gr::commit_partial(output);
+  partial.commit();
   if (!csv.empty()) write_csv(csv, pin.z, prof, pr);
 
   fmt::print("fv-planar: {} ({}), {}D, rheology {}\n", input, group, dimension, rheology.name);

@@ -8,10 +8,13 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "common/atomic_file.hpp"
 #include "common/command_line.hpp"
 #include "common/errors.hpp"
 #include "common/program_main.hpp"
 #include "common/params.hpp"
+#include "common/prefix_lock.hpp"
+#include "dem/checkpoint.hpp"
 #include "dem/case_config.hpp"
 #include "dem/run_driver.hpp"
 #include "insitu_planar.hpp"
@@ -19,13 +22,42 @@
 
 namespace {
 
+// Every file a run of this prefix writes (or a restart needs).
+std::vector<std::string> prefix_files(const gr::dem::RunPaths& p) {
+  return {p.run_file,
+          p.checkpoint_file,
+          gr::dem::previous_checkpoint_name(p.checkpoint_file),
+          p.dump_file,
+          gr::partial_name(p.dump_file),
+          p.dump_file + ".xdmf"};
+}
+
+// A new run (no --restart) must not destroy an earlier run of the same
+// prefix: refuse unless --overwrite, which removes the old files first (so
+// no old checkpoint or dump is mixed with the new run's).
+void protect_prefix(const gr::dem::RunPaths& p, const std::string& prefix, bool overwrite) {
+  namespace fs = std::filesystem;
+  for (const std::string& f : prefix_files(p)) {
+    std::error_code ec;
+    if (!fs::exists(f, ec)) continue;
+    if (!overwrite) {
+      throw gr::InputError(f, 0, "-o",
+                           "an earlier run of prefix '" + prefix +
+                               "' exists; continue it with --restart, replace it with --overwrite, or choose "
+                               "another -o");
+    }
+    fs::remove(f, ec);
+    if (ec) throw gr::IoError(f + ": cannot remove it for --overwrite: " + ec.message());
+  }
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"dem-run: deterministic spring-dashpot DEM for disks and spheres (granular-rheology)"};
   std::string case_path;
   std::uint64_t seed = 1;
   std::vector<std::string> overrides;
   int threads = 0;
-  bool restart = false, quiet = false, print_params = false;
+  bool restart = false, overwrite = false, quiet = false, print_params = false;
   std::string output;
   double log_interval = 10;
   app.add_option("case", case_path, "case file (INI); every key is listed by --print-params");
@@ -38,6 +70,9 @@ int run(int argc, char** argv) {
                  "stop after this many steps, leaving a checkpoint that --restart continues (0: run to the end)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--restart", restart, "continue from the run's last checkpoint (same case, seed and --set)");
+  app.add_flag("--overwrite", overwrite,
+               "start a new run even if files of this output prefix exist (they are removed first); without it "
+               "a new run refuses to replace them");
   app.add_option("-o,--output", output,
                  "output prefix; writes PREFIX.run.h5, PREFIX.dump.h5 (+.xdmf) and PREFIX.ckpt.h5 "
                  "(default: the case file's stem followed by .seedN, in the current directory)");
@@ -63,6 +98,11 @@ int run(int argc, char** argv) {
   req.max_steps = max_steps;
   if (output.empty()) output = std::filesystem::path(case_path).stem().string() + ".seed" + std::to_string(seed);
   req.paths = {output + ".run.h5", output + ".dump.h5", output + ".ckpt.h5"};
+  if (restart && overwrite) throw gr::InputError("--overwrite", 0, "", "cannot be combined with --restart");
+  // One run per prefix at a time; held until this function returns or the
+  // process ends.
+  const gr::PrefixLock lock(output + ".lock");
+  if (!restart) protect_prefix(req.paths, output, overwrite);
   if (threads > 0) omp_set_num_threads(threads);
 
   gr::dem::ProgressLine line(isatty(STDERR_FILENO) != 0, log_interval);

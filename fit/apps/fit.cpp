@@ -16,12 +16,14 @@
 namespace {
 
 void write_text(const std::string& path, const std::string& text) {
+  gr::PartialFile partial(path);  // removes the .part unless committed
   {
-    std::ofstream o(gr::partial_name(path));
+    std::ofstream o(partial.part());
+    if (!o) throw gr::IoError(path + ": cannot create " + partial.part() + ": " + gr::errno_text(errno));
     o << text;
-    if (!o) throw gr::IoError(path + ": write failed");
+    gr::close_checked(o, path);
   }
-  gr::commit_partial(path);
+  partial.commit();
 }
 
 int run(int argc, char** argv) {
