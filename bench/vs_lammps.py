@@ -129,7 +129,7 @@ def prepare(a, dim, n, work):
     t0 = time.perf_counter()
     # One step first: its (empty) dump is the dump every timed run restarts
     # from, and the checkpoint tells the compaction length.
-    run(dem + ["--max-steps", "1"], prep + ".log")
+    run(dem + ["--overwrite", "--max-steps", "1"], prep + ".log")
     shutil.copyfile(prep + ".dump.h5.part", start + ".dump.h5.part")
     with h5py.File(prep + ".ckpt.h5", "r") as f:
         compaction = int(f["scalars/integers"][7])
@@ -314,6 +314,8 @@ def main(argv=None):
                                 with h5py.File(pre + ".ckpt.h5", "r") as f:
                                     b = int(f["scalars/integers"][2]) - info["start_builds"]
                                 os.remove(pre + ".ckpt.h5")
+                                if os.path.exists(pre + ".ckpt.prev.h5"):
+                                    os.remove(pre + ".ckpt.prev.h5")
                                 if steps == 2 * S:
                                     builds.setdefault("dem", []).append(b)
                                     if rep == 0 and nt == threads[0]:

@@ -35,6 +35,9 @@ class H5mdDump {
   std::int64_t frames() const { return frames_; }
   void flush();
   // Renames <path>.part to <path> and writes the XDMF sidecar <path>.xdmf.
+  // The .part is a live file for the whole run and is never removed on an
+  // error (a crash, a full disk): --restart reopens it and drops the frames
+  // after its checkpoint (docs/file-formats.md, "Failures and recovery").
   void finish();
   const std::string& path() const { return path_; }
 

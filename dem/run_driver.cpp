@@ -155,6 +155,9 @@ RunResult run_case(const RunRequest& r) {
   result.finished = true;
   write_run_file(r.paths.run_file, meta, series, result.fingerprint, true, run_file_extras());
   if (dump) dump->finish();
+  // Finished: the previous checkpoint only served recovery of an unfinished run.
+  std::error_code ec;
+  std::filesystem::remove(previous_checkpoint_name(r.paths.checkpoint_file), ec);
   return result;
 }
 

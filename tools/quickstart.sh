@@ -9,7 +9,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/build.sh"
 mkdir -p "$root/runs"
 cd "$root/runs"
-"$root/build/dem/dem-run" --seed 1 "$root/cases/small/shear2d-small.ini"
+"$root/build/dem/dem-run" --seed 1 "$root/cases/small/shear2d-small.ini" --overwrite  # rerunnable
 # The end of the pipeline, in a second: the continuum chute under mu(I, Theta)
 # with Theta from the committed DEM line fields, compared with the DEM.
 lines="$root/results/inclined-chute/tan0.5/lines.fields.h5"

@@ -17,9 +17,12 @@ for case in "$@"; do
     echo "run_cases: $name done"
     continue
   fi
+  # Continue from a checkpoint (the newest, or dem-run falls back to the
+  # previous one); else start again, replacing what an earlier attempt left.
   restart=()
-  [ -f "$prefix.ckpt.h5" ] && restart=(--restart)
+  if [ -f "$prefix.ckpt.h5" ] || [ -f "$prefix.ckpt.prev.h5" ]; then restart=(--restart); fi
   echo "run_cases: $name ${restart[*]}"
+  [ ${#restart[@]} -eq 0 ] && restart=(--overwrite)
   "$dem_run" --seed "$seed" "$case" -o "$prefix" --threads "${THREADS:-1}" --log-interval 60 "${restart[@]}" \
     > "$prefix.log" 2>&1 || echo "run_cases: $name failed (exit $?), see $prefix.log"
 done

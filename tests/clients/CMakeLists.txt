@@ -48,7 +48,7 @@ foreach(dim 3 2)
            COMMAND $<TARGET_FILE:dem-run> --seed 1 ${clients_case_${dim}d}
                    --set system.n_particles=100 --set prepare.compaction_time=1
                    --set run.n_out=4 --set run.delta_n=20 --set output.dump_every=1
-                   --threads 1 -q -o ${prefix})
+                   --threads 1 -q --overwrite -o ${prefix})
   set_tests_properties(clients_dem_run_${dim}d PROPERTIES
     FIXTURES_SETUP clients_dem_run_${dim}d LABELS clients TIMEOUT 120)
 
