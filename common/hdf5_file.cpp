@@ -192,10 +192,22 @@ void Handle::reset() {
   raw_ = -1;
 }
 
-File::File(const std::string& path, Mode mode) : path_(path) {
+File::File(const std::string& path, Mode mode, Size userblock) : path_(path) {
   hid_t id = -1;
   switch (mode) {
-    case Mode::Truncate: id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT); break;
+    case Mode::Truncate: {
+      hid_t fcpl = H5P_DEFAULT;
+      if (userblock > 0) {
+        fcpl = H5Pcreate(H5P_FILE_CREATE);
+        if (fcpl < 0 || H5Pset_userblock(fcpl, userblock) < 0) {
+          if (fcpl >= 0) H5Pclose(fcpl);
+          throw IoError(path + ": cannot reserve a " + std::to_string(userblock) + "-byte user block");
+        }
+      }
+      id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+      if (fcpl != H5P_DEFAULT) H5Pclose(fcpl);
+      break;
+    }
     case Mode::ReadWrite: id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT); break;
     case Mode::ReadOnly: id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT); break;
   }
@@ -459,7 +471,11 @@ std::vector<T> read_array(Location loc, const std::string& path, Dims* dims_out)
   Temp space(check(H5Dget_space(raw(d.id())), loc, "space of " + path), H5Sclose);
   const Dims dims = extent(space.id(), loc, path);
   Size n = 1;
-  for (auto x : dims) n *= x;
+  for (auto x : dims) {
+    // A damaged extent must be an IoError, not a failed allocation.
+    if (x != 0 && n > (Size{1} << 40) / sizeof(T) / x) fail(loc, path + ": implausible extent " + shape_text(dims));
+    n *= x;
+  }
   std::vector<T> out(n);
   if (n > 0)
     check_status(H5Dread(raw(d.id()), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), loc,

@@ -53,7 +53,10 @@ enum class Mode { Truncate, ReadWrite, ReadOnly };
 
 class File {
  public:
-  File(const std::string& path, Mode mode);
+  // userblock (Truncate only; 0 or a power of two >= 512): bytes reserved at
+  // the start of the file that HDF5 leaves alone (checkpoints keep a
+  // whole-file checksum there).
+  File(const std::string& path, Mode mode, Size userblock = 0);
   File(const File&) = delete;
   File& operator=(const File&) = delete;
   ~File();

@@ -1,10 +1,16 @@
 #include "dem/checkpoint.hpp"
 
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <iterator>
 #include <string>
 #include <vector>
 
 #include "common/atomic_file.hpp"
+#include "common/errors.hpp"
+#include "common/fingerprint.hpp"
 #include "common/hdf5_file.hpp"
 #include "common/version.hpp"
 #include "dem/observables.hpp"
@@ -129,20 +135,268 @@ void describe(h5::Location loc, const std::string& path, const std::string& unit
 }
 
 // The arrays are written bit for bit (-0 kept): the restart must be the same computation.
+// Every dataset carries the FNV-1a hash of its values (native byte order, as
+// written) in the attribute `checksum_fnv1a` (16 hex digits); the reader
+// verifies it, so a damaged byte in the data is reported, not restarted from.
+constexpr const char* kChecksumAttribute = "checksum_fnv1a";
+
+template <class T>
+std::string checksum(const std::vector<T>& data) {
+  Fingerprint h;
+  h.add(data);
+  return h.hex();
+}
+
 template <class T>
 void put(h5::Location loc, const std::string& path, const std::vector<T>& data, const std::string& unit,
          const std::string& description) {
   h5::write_array_bitwise(loc, path, data, {data.size()});
   describe(loc, path, unit, description);
+  const h5::Handle d = h5::open_dataset(loc, path);
+  h5::write_attribute(d.id(), kChecksumAttribute, checksum(data));
+}
+
+[[noreturn]] void damaged(const std::string& file, const std::string& dataset, const std::string& what) {
+  throw IoError(file + ": damaged checkpoint: " + dataset + ": " + what);
+}
+
+// Reads a dataset and verifies its checksum (when the writer stored one:
+// checkpoints of older versions have none).
+template <class T>
+std::vector<T> get(h5::Location root, const std::string& file, const std::string& path) {
+  std::vector<T> v = h5::read_array<T>(root, path);
+  const h5::Handle d = h5::open_dataset(root, path);
+  if (h5::has_attribute(d.id(), kChecksumAttribute)) {
+    const std::string stored = h5::read_string_attribute(d.id(), kChecksumAttribute);
+    const std::string found = checksum(v);
+    if (stored != found) damaged(file, path, "checksum mismatch (stored " + stored + ", data " + found + ")");
+  }
+  return v;
+}
+
+// A periodic image per pair, each in {-1, 0, 1} (checked before narrowing).
+std::vector<std::int8_t> image(h5::Location root, const std::string& file, const std::string& path) {
+  const auto v = get<std::int32_t>(root, file, path);
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (v[k] < -1 || v[k] > 1)
+      damaged(file, path, "pair " + std::to_string(k) + " has image " + std::to_string(v[k]) + " (not -1, 0 or 1)");
+  return narrow(v);
+}
+
+std::string show(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// Every invariant the simulation relies on, checked before the state is used:
+// a damaged file must be an IoError naming the file and the dataset, never an
+// out-of-range index later on.
+void validate(const CheckpointData& cp, const std::string& file) {
+  const SimulationState& s = cp.state;
+  const ParticleState& p = s.particles;
+  const PairList& l = s.pairs;
+  constexpr std::int64_t kMaxCount = std::int64_t{1} << 53;
+  const std::size_t n = p.x.size();
+  if (n == 0) damaged(file, "particles/x", "no particles");
+  if (n >= (std::size_t{1} << 31)) damaged(file, "particles/x", std::to_string(n) + " particles");
+  auto length = [&](std::size_t got, std::size_t want, const std::string& name, const char* of) {
+    if (got != want)
+      damaged(file, name, std::to_string(got) + " values, expected " + std::to_string(want) + " (" + of + ")");
+  };
+  for (const auto& a : kParticleArrays) {
+    const std::string name = std::string("particles/") + a.name;
+    const auto& v = p.*(a.member);
+    length(v.size(), n, name, "the particle count");
+    for (std::size_t k = 0; k < n; ++k)
+      if (!std::isfinite(v[k])) damaged(file, name, "non-finite value " + show(v[k]) + " at index " + std::to_string(k));
+  }
+  length(p.id.size(), n, "particles/id", "the particle count");
+  length(p.kind.size(), n, "particles/kind", "the particle count");
+  {
+    std::vector<char> seen(n, 0);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::int64_t id = p.id[k];
+      if (id < 0 || static_cast<std::uint64_t>(id) >= n || seen[static_cast<std::size_t>(id)])
+        damaged(file, "particles/id", "id " + std::to_string(id) + " at index " + std::to_string(k) +
+                                          " is not a permutation of 0.." + std::to_string(n - 1));
+      seen[static_cast<std::size_t>(id)] = 1;
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (p.kind[k] > ParticleKind::TopWall)
+      damaged(file, "particles/kind", "kind " + std::to_string(p.kind[k]) + " at index " + std::to_string(k) +
+                                          " (0 free, 1 bottom wall, 2 top wall)");
+    if (!(p.radius[k] > 0) || !(p.final_radius[k] > 0) || p.radius[k] > 1e3 || p.final_radius[k] > 1e3)
+      damaged(file, "particles/radius", "radius " + show(p.radius[k]) + " / final radius " +
+                                            show(p.final_radius[k]) + " at index " + std::to_string(k));
+    if (!(p.mass[k] > 0)) damaged(file, "particles/mass", "mass " + show(p.mass[k]) + " at index " + std::to_string(k));
+    if (p.inv_mass[k] < 0 || p.inv_inertia[k] < 0)
+      damaged(file, "particles/inv_mass", "negative inverse mass or inertia at index " + std::to_string(k));
+  }
+  // Box and integers.
+  const int dim = s.box.dimension;
+  if (dim != 2 && dim != 3) damaged(file, "scalars/integers", "dimension " + std::to_string(dim));
+  for (const auto& sc : kScalars)
+    if (!std::isfinite(scalar(s, sc))) damaged(file, std::string("scalars/") + sc.name, "non-finite value " + show(scalar(s, sc)));
+  auto positive = [&](double v, const char* name) {
+    if (!(v > 0) || v > 1e12) damaged(file, std::string("scalars/") + name, "box length " + show(v));
+  };
+  positive(s.box.Lx, "Lx");
+  if (dim == 3) positive(s.box.Ly, "Ly");
+  if (s.box.periodic_z) positive(s.box.Lz, "Lz");
+  // Positions within a few box lengths: the wrapping loops and the cell grid
+  // assume particles at most a skin outside the box.
+  auto within = [&](const std::vector<double>& v, double L, const char* name) {
+    for (std::size_t k = 0; k < n; ++k)
+      if (v[k] < -L || v[k] > 2 * L)
+        damaged(file, name, "position " + show(v[k]) + " at index " + std::to_string(k) + " far outside the box");
+  };
+  within(p.x, s.box.Lx, "particles/x");
+  if (dim == 3) within(p.y, s.box.Ly, "particles/y");
+  if (s.box.periodic_z) within(p.z, s.box.Lz, "particles/z");
+  {
+    double lo = p.z[0], hi = p.z[0];
+    for (double z : p.z) lo = std::min(lo, z), hi = std::max(hi, z);
+    if (hi - lo > 1e9) damaged(file, "particles/z", "height range " + show(hi - lo) + " far beyond a case's");
+  }
+  if (s.top_wall.mass < 0) damaged(file, "scalars/top_wall_mass", "negative mass " + show(s.top_wall.mass));
+  auto count = [&](std::int64_t v, const char* what) {
+    if (v < 0 || v >= kMaxCount)
+      damaged(file, "scalars/integers", std::string(what) + " = " + std::to_string(v) + " outside [0, 2^53)");
+  };
+  count(l.builds, "pair_list_builds");
+  count(s.step, "step");
+  count(s.phase_step, "phase_step");
+  count(cp.dump_frames, "dump_frames");
+  count(s.compaction_steps, "compaction_steps");
+  const auto phase = static_cast<std::int64_t>(s.phase);
+  if (phase < 0 || phase > 2) damaged(file, "scalars/integers", "phase " + std::to_string(phase) + " (0, 1 or 2)");
+  if (s.phase_step > s.step) damaged(file, "scalars/integers", "phase_step above step");
+  // The pair list (CSR by i, and its transpose by j).
+  const std::size_t m = l.j.size();
+  if (m >= (std::size_t{1} << 32)) damaged(file, "pairs/j", std::to_string(m) + " pairs");
+  length(l.i.size(), m, "pairs/i", "the pair count");
+  for (const char* name : {"pairs/img_x", "pairs/img_y", "pairs/img_z"}) {
+    const auto& v = name[10] == 'x' ? l.img_x : name[10] == 'y' ? l.img_y : l.img_z;
+    length(v.size(), m, name, "the pair count");
+  }
+  length(l.xi_x.size(), m, "pairs/xi_x", "the pair count");
+  length(l.xi_y.size(), m, "pairs/xi_y", "the pair count");
+  length(l.xi_z.size(), m, "pairs/xi_z", "the pair count");
+  length(l.as_j_pair.size(), m, "pairs/as_j_pair", "the pair count");
+  length(l.offset.size(), n + 1, "pairs/offset", "the particle count + 1");
+  length(l.as_j_offset.size(), n + 1, "pairs/as_j_offset", "the particle count + 1");
+  length(l.x0.size(), n, "pairs/x0", "the particle count");
+  length(l.y0.size(), n, "pairs/y0", "the particle count");
+  length(l.z0.size(), n, "pairs/z0", "the particle count");
+  auto csr = [&](const std::vector<std::uint32_t>& off, const char* name) {
+    if (off[0] != 0) damaged(file, name, "first offset " + std::to_string(off[0]) + ", expected 0");
+    for (std::size_t k = 0; k < n; ++k)
+      if (off[k + 1] < off[k]) damaged(file, name, "offsets decrease at index " + std::to_string(k + 1));
+    if (off[n] != m)
+      damaged(file, name, "last offset " + std::to_string(off[n]) + ", expected the pair count " + std::to_string(m));
+  };
+  csr(l.offset, "pairs/offset");
+  csr(l.as_j_offset, "pairs/as_j_offset");
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::uint32_t k = l.offset[a]; k < l.offset[a + 1]; ++k) {
+      if (l.i[k] != a) damaged(file, "pairs/i", "pair " + std::to_string(k) + " has i = " + std::to_string(l.i[k]) +
+                                                    ", its offset says " + std::to_string(a));
+      if (l.j[k] >= n || l.j[k] <= l.i[k])
+        damaged(file, "pairs/j", "pair " + std::to_string(k) + " has j = " + std::to_string(l.j[k]) +
+                                     " (needs i < j < " + std::to_string(n) + ")");
+    }
+  for (std::size_t b = 0; b < n; ++b)
+    for (std::uint32_t k = l.as_j_offset[b]; k < l.as_j_offset[b + 1]; ++k) {
+      const std::uint32_t pair = l.as_j_pair[k];
+      if (pair >= m || l.j[pair] != b)
+        damaged(file, "pairs/as_j_pair", "entry " + std::to_string(k) + " = " + std::to_string(pair) +
+                                             " is not a pair whose j is " + std::to_string(b));
+    }
+  for (std::size_t k = 0; k < m; ++k) {
+    if (l.img_x[k] < -1 || l.img_x[k] > 1 || l.img_y[k] < -1 || l.img_y[k] > 1 || l.img_z[k] < -1 || l.img_z[k] > 1)
+      damaged(file, "pairs/img_x", "pair " + std::to_string(k) + " has an image outside {-1, 0, 1}");
+    if (!std::isfinite(l.xi_x[k]) || !std::isfinite(l.xi_y[k]) || !std::isfinite(l.xi_z[k]))
+      damaged(file, "pairs/xi_x", "non-finite history at pair " + std::to_string(k));
+  }
+  for (std::size_t k = 0; k < n; ++k)
+    if (!std::isfinite(l.x0[k]) || !std::isfinite(l.y0[k]) || !std::isfinite(l.z0[k]))
+      damaged(file, "pairs/x0", "non-finite reference position at index " + std::to_string(k));
+}
+
+// The whole file is sealed: its first kSealBytes (an HDF5 user block, which
+// HDF5 never touches) hold the FNV-1a hash and length of everything after
+// them. The reader checks the seal before HDF5 parses a single byte, so a
+// flipped bit or a truncation is reported rather than handed to the library
+// (which may crash on damaged metadata).
+constexpr h5::Size kSealBytes = 512;
+constexpr char kSealMagic[] = "granular-rheology checkpoint seal 1\n";
+constexpr unsigned char kHdf5Signature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+
+struct FileDigest {
+  std::uint64_t bytes = 0;
+  std::string hash;
+};
+
+FileDigest digest_after_seal(std::istream& in) {
+  in.clear();
+  in.seekg(static_cast<std::streamoff>(kSealBytes));
+  Fingerprint h;
+  FileDigest d;
+  std::vector<char> buf(1 << 16);
+  while (in) {
+    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    h.add_bytes(buf.data(), got);
+    d.bytes += got;
+  }
+  d.hash = h.hex();
+  return d;
+}
+
+std::string seal_text(const FileDigest& d) {
+  return std::string(kSealMagic) + "fnv1a " + d.hash + "\nbytes " + std::to_string(d.bytes) + "\n";
 }
 
 }  // namespace
+
+void seal_checkpoint(const std::string& path) {
+  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+  if (!f) throw IoError(path + ": cannot open to seal");
+  const FileDigest d = digest_after_seal(f);
+  std::string block = seal_text(d);
+  block.resize(kSealBytes, '\0');
+  f.clear();
+  f.seekp(0);
+  f.write(block.data(), static_cast<std::streamsize>(block.size()));
+  f.flush();
+  if (!f) throw IoError(path + ": could not write the checkpoint's seal (disk full?)");
+}
+
+void verify_checkpoint_seal(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw IoError(path + ": cannot open checkpoint");
+  std::string head(kSealBytes, '\0');
+  f.read(head.data(), static_cast<std::streamsize>(head.size()));
+  const auto got = static_cast<std::size_t>(f.gcount());
+  if (got >= sizeof kHdf5Signature && std::memcmp(head.data(), kHdf5Signature, sizeof kHdf5Signature) == 0)
+    return;  // a checkpoint of an older version, without a seal
+  if (got < kSealBytes || head.compare(0, std::strlen(kSealMagic), kSealMagic) != 0)
+    throw IoError(path + ": damaged checkpoint: neither sealed nor an HDF5 file (overwritten or truncated)");
+  const FileDigest d = digest_after_seal(f);
+  const std::string want = seal_text(d);
+  if (head.compare(0, want.size(), want) != 0 || head.find_first_not_of('\0', want.size()) != std::string::npos)
+    throw IoError(path + ": damaged checkpoint: the file's checksum or length does not match its seal (" +
+                  std::to_string(d.bytes + kSealBytes) + " bytes, fnv1a " + d.hash +
+                  "): altered or truncated since it was written");
+}
 
 void write_checkpoint(const std::string& path, const SimulationState& s, const RunSeries& series,
                       std::int64_t dump_frames, std::uint64_t seed, const std::string& case_effective,
                       const std::function<void(h5::Location root)>& extra) {
   {
-    h5::File f(partial_name(path), h5::Mode::Truncate);
+    h5::File f(partial_name(path), h5::Mode::Truncate, kSealBytes);
     const h5::Location root = f.id();
     const int dim = s.box.dimension;
     h5::write_attribute(root, "format", kFormat);
@@ -154,6 +408,11 @@ void write_checkpoint(const std::string& path, const SimulationState& s, const R
                                     "far, bit for bit (negative zeros kept); `dem-run --restart` continues it"));
     h5::write_string(root, "case_effective", case_effective);
     describe(root, "case_effective", "", "the effective case (every key, defaults included) the run was started with");
+    {
+      const h5::Handle d = h5::open_dataset(root, "case_effective");
+      h5::write_attribute(d.id(), kChecksumAttribute,
+                          checksum(std::vector<char>(case_effective.begin(), case_effective.end())));
+    }
 
     const ParticleState& p = s.particles;
     for (const auto& a : kParticleArrays)
@@ -202,10 +461,12 @@ void write_checkpoint(const std::string& path, const SimulationState& s, const R
     if (extra) extra(root);
     f.close();  // a write error (a full disk) surfaces here, before the rename
   }
+  seal_checkpoint(partial_name(path));
   commit_partial(path);
 }
 
 CheckpointData read_checkpoint(const std::string& path) {
+  verify_checkpoint_seal(path);
   h5::File f(path, h5::Mode::ReadOnly);
   const h5::Location root = f.id();
   const long long format = h5::read_integer_attribute(root, "format");
@@ -213,34 +474,47 @@ CheckpointData read_checkpoint(const std::string& path) {
   CheckpointData out;
   out.seed = static_cast<std::uint64_t>(h5::read_integer_attribute(root, "seed"));
   out.case_effective = h5::read_string(root, "case_effective");
+  {
+    const h5::Handle d = h5::open_dataset(root, "case_effective");
+    if (h5::has_attribute(d.id(), kChecksumAttribute) &&
+        h5::read_string_attribute(d.id(), kChecksumAttribute) !=
+            checksum(std::vector<char>(out.case_effective.begin(), out.case_effective.end())))
+      damaged(path, "case_effective", "checksum mismatch");
+  }
   SimulationState& s = out.state;
   ParticleState& p = s.particles;
-  for (const auto& a : kParticleArrays) p.*(a.member) = h5::read_array<double>(root, std::string("particles/") + a.name);
-  p.id = h5::read_array<std::int64_t>(root, "particles/id");
-  p.kind = h5::read_array<std::uint8_t>(root, "particles/kind");
+  for (const auto& a : kParticleArrays) p.*(a.member) = get<double>(root, path, std::string("particles/") + a.name);
+  p.id = get<std::int64_t>(root, path, "particles/id");
+  p.kind = get<std::uint8_t>(root, path, "particles/kind");
   PairList& l = s.pairs;
-  l.offset = h5::read_array<std::uint32_t>(root, "pairs/offset");
-  l.i = h5::read_array<std::uint32_t>(root, "pairs/i");
-  l.j = h5::read_array<std::uint32_t>(root, "pairs/j");
-  l.img_x = narrow(h5::read_array<std::int32_t>(root, "pairs/img_x"));
-  l.img_y = narrow(h5::read_array<std::int32_t>(root, "pairs/img_y"));
-  l.img_z = narrow(h5::read_array<std::int32_t>(root, "pairs/img_z"));
-  l.xi_x = h5::read_array<double>(root, "pairs/xi_x");
-  l.xi_y = h5::read_array<double>(root, "pairs/xi_y");
-  l.xi_z = h5::read_array<double>(root, "pairs/xi_z");
-  l.as_j_offset = h5::read_array<std::uint32_t>(root, "pairs/as_j_offset");
-  l.as_j_pair = h5::read_array<std::uint32_t>(root, "pairs/as_j_pair");
-  l.x0 = h5::read_array<double>(root, "pairs/x0");
-  l.y0 = h5::read_array<double>(root, "pairs/y0");
-  l.z0 = h5::read_array<double>(root, "pairs/z0");
-  const auto ints = h5::read_array<std::int64_t>(root, "scalars/integers");
-  if (ints.size() != kIntegerNames.size()) throw IoError(path + ": corrupt checkpoint scalars");
+  l.offset = get<std::uint32_t>(root, path, "pairs/offset");
+  l.i = get<std::uint32_t>(root, path, "pairs/i");
+  l.j = get<std::uint32_t>(root, path, "pairs/j");
+  l.img_x = image(root, path, "pairs/img_x");
+  l.img_y = image(root, path, "pairs/img_y");
+  l.img_z = image(root, path, "pairs/img_z");
+  l.xi_x = get<double>(root, path, "pairs/xi_x");
+  l.xi_y = get<double>(root, path, "pairs/xi_y");
+  l.xi_z = get<double>(root, path, "pairs/xi_z");
+  l.as_j_offset = get<std::uint32_t>(root, path, "pairs/as_j_offset");
+  l.as_j_pair = get<std::uint32_t>(root, path, "pairs/as_j_pair");
+  l.x0 = get<double>(root, path, "pairs/x0");
+  l.y0 = get<double>(root, path, "pairs/y0");
+  l.z0 = get<double>(root, path, "pairs/z0");
+  const auto ints = get<std::int64_t>(root, path, "scalars/integers");
+  if (ints.size() != kIntegerNames.size())
+    damaged(path, "scalars/integers", std::to_string(ints.size()) + " values, expected " + std::to_string(kIntegerNames.size()));
   if (format == 1) {
-    const auto reals = h5::read_array<double>(root, "scalars/reals");
+    const auto reals = get<double>(root, path, "scalars/reals");
     if (reals.size() != std::size(kScalars)) throw IoError(path + ": corrupt checkpoint scalars");
     for (std::size_t k = 0; k < reals.size(); ++k) scalar(s, kScalars[k]) = reals[k];
   } else {
-    for (const auto& n : kScalars) scalar(s, n) = h5::read_array_shaped<double>(root, std::string("scalars/") + n.name, {1})[0];
+    for (const auto& n : kScalars) {
+      const std::string name = std::string("scalars/") + n.name;
+      const auto v = get<double>(root, path, name);
+      if (v.size() != 1) damaged(path, name, std::to_string(v.size()) + " values, expected 1");
+      scalar(s, n) = v[0];
+    }
   }
   s.box.dimension = static_cast<int>(ints[0]);
   s.box.periodic_z = ints[1] != 0;
@@ -262,7 +536,7 @@ CheckpointData read_checkpoint(const std::string& path) {
     const auto& cols = series_columns();
     std::vector<std::vector<double>> columns;
     for (const auto& c : cols) {
-      columns.push_back(h5::read_array<double>(root, std::string("series/") + c.name));
+      columns.push_back(get<double>(root, path, std::string("series/") + c.name));
       if (columns.back().size() != columns.front().size()) throw IoError(path + ": series columns of different lengths");
     }
     for (std::size_t r = 0; r < columns.front().size(); ++r) {
@@ -271,7 +545,26 @@ CheckpointData read_checkpoint(const std::string& path) {
       out.series.rows.push_back(std::move(row));
     }
   }
+  validate(out, path);
   return out;
+}
+
+void check_matches_case(const CheckpointData& cp, const DemConfig& c, const std::string& path) {
+  const SimulationState& s = cp.state;
+  if (s.box.dimension != c.dimension)
+    damaged(path, "scalars/integers", "dimension " + std::to_string(s.box.dimension) + ", the case has " +
+                                          std::to_string(c.dimension));
+  if (s.box.periodic_z != (c.geometry == Geometry::LeesEdwards))
+    damaged(path, "scalars/integers", "periodic_z does not match the case's geometry");
+  if (s.box.Lx != c.Lx) damaged(path, "scalars/Lx", show(s.box.Lx) + ", the case has " + show(c.Lx));
+  if (c.dimension == 3 && s.box.Ly != c.Ly) damaged(path, "scalars/Ly", show(s.box.Ly) + ", the case has " + show(c.Ly));
+  std::int64_t free = 0;
+  for (auto k : s.particles.kind) free += k == ParticleKind::Free ? 1 : 0;
+  if (free != c.n_particles)
+    damaged(path, "particles/kind", std::to_string(free) + " free particles, the case has " +
+                                        std::to_string(c.n_particles));
+  if (s.phase == Phase::Production && s.phase_step > c.delta_n * c.n_out)
+    damaged(path, "scalars/integers", "phase_step beyond the production steps");
 }
 
 }  // namespace gr::dem

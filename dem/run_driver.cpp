@@ -46,6 +46,7 @@ RunResult run_case(const RunRequest& r) {
     if (cp.case_effective != r.dem_case.effective) {
       throw InputError(r.paths.checkpoint_file, 0, "case", "checkpoint was made from a different case");
     }
+    check_matches_case(cp, c, r.paths.checkpoint_file);
     {
       h5::File f(r.paths.checkpoint_file, h5::Mode::ReadOnly);
       for (std::size_t k = 0; k < r.observers.size(); ++k) {
