@@ -17,7 +17,8 @@ int program_main(const char* program, Run&& run, int argc, char** argv) {
     std::fprintf(stderr, "%s: error: %s\n", program, e.what());
     return kExitBadInput;
   } catch (const InstabilityError& e) {
-    std::fprintf(stderr, "\n%s: UNSTABLE: %s\n  (the last good checkpoint and run file are kept)\n", program, e.what());
+    // The message says what was kept (dem-run's driver knows whether a checkpoint exists).
+    std::fprintf(stderr, "\n%s: UNSTABLE: %s\n", program, e.what());
     return kExitUnstable;
   } catch (const NoSteadyState& e) {
     std::fprintf(stderr, "%s: no steady state: %s\n", program, e.what());

@@ -1,12 +1,30 @@
 #include "dem/case_config.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "common/errors.hpp"
 
 namespace gr::dem {
 namespace {
+
+// Step counts stay below 2^53 so that step * dt and every counter are exact.
+constexpr std::int64_t kMaxSteps = std::int64_t{1} << 53;
+
+std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// Bytes of memory this machine has (0 if unknown).
+double physical_memory() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+}
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -52,6 +70,83 @@ Geometry parse_geometry(const std::string& g) {
   if (g == "concave") return Geometry::Concave;
   if (g == "inclined_chute") return Geometry::InclinedChute;
   return Geometry::LeesEdwards;
+}
+
+// Quantities derived from several keys, checked before anything is allocated
+// or stepped (issue 13 B): in floating point, so that nothing overflows.
+void check_derived(const ParamSet& p, const DemConfig& c, std::int64_t production_steps) {
+  const bool three_d = c.dimension == 3;
+  if (!(c.tau_c > 0) || !std::isfinite(c.tau_c) || !(c.dt > 0) || !std::isfinite(c.dt))
+    p.fail("contact.kappa", "the time step dt = " + num(c.dt) + " (tau_c = " + num(c.tau_c) +
+                                ") is not a positive finite number");
+  const double w = c.polydispersity;
+  const double max_r = 0.5 * (1 + w);
+  // Mean particle volume (area in 2D) for diameters uniform in [1-w, 1+w].
+  const double pi = std::numbers::pi;
+  const double mean_volume = three_d ? pi / 6.0 * (1 + w * w) : pi / 4.0 * (1 + w * w / 3.0);
+  const double n = static_cast<double>(c.n_particles);
+  const double volume = n * mean_volume;
+  const double area = three_d ? c.Lx * c.Ly : c.Lx;
+  const bool walls = c.has_walls();
+  const bool le = c.geometry == Geometry::LeesEdwards;
+  // Height of the particle region: the insertion layer (walls) or the periodic box.
+  const double height = volume / (area * (le ? c.packing_fraction : c.insertion_packing));
+
+  // Steps: compaction (given, or the automatic estimate of Simulation) + production.
+  double compaction_time = c.compaction_time;
+  const char* compaction_key = "prepare.compaction_time";
+  if (compaction_time == 0) {
+    if (le) {
+      compaction_time = 40.0;
+    } else {
+      const double dense = three_d ? 0.6 : 0.8;
+      compaction_time = height * (1.0 - c.insertion_packing / dense) / c.compaction_speed + c.compaction_settle_time;
+      compaction_key = "prepare.insertion_packing";
+    }
+  }
+  const double compaction_steps = std::round(compaction_time / c.dt);
+  const double total = compaction_steps + static_cast<double>(production_steps);
+  if (!(total < static_cast<double>(kMaxSteps))) {
+    // Name the key that makes the count absurd: the time step when it is tiny.
+    const bool tiny_dt = c.dt < 1e-9;
+    const std::string key = tiny_dt ? (c.dt_over_tc < 1e-6 ? "contact.dt_over_tc" : "contact.kappa") : compaction_key;
+    p.fail(key, "the run would take " + num(total) + " steps (compaction " + num(compaction_time) + " t0 / dt " +
+                    num(c.dt) + " t0 = " + num(compaction_steps) + ", production " + std::to_string(production_steps) +
+                    "), above the limit 2^53 = " + std::to_string(kMaxSteps));
+  }
+
+  // Memory: particles (walls included) with their pair lists, and the cell
+  // grids of the insertion and of the pair list over the particle region.
+  const double rc = 2 * max_r + c.skin;
+  const double wall_particles = walls ? 2 * std::ceil(3.0 * area) : 0.0;
+  const double cells = (c.Lx / rc + 1) * (three_d ? c.Ly / rc + 1 : 1.0) * (height / rc + 2);
+  const double particle_bytes = (n + wall_particles) * 1024.0;  // ~25 arrays + ~7 pairs of ~60 bytes + dump/cg scratch
+  const double cell_bytes = cells * 32.0;
+  const double bytes = particle_bytes + cell_bytes;
+  const double memory = physical_memory();
+  const double limit = memory > 0 ? 0.8 * memory : 64e9;
+  if (!(bytes <= limit)) {
+    std::string key = "system.n_particles";
+    if (wall_particles > n || cell_bytes > particle_bytes) {
+      const bool tall = height > c.Lx && height > (three_d ? c.Ly : 0.0);
+      key = tall ? (le ? "system.packing_fraction" : "prepare.insertion_packing")
+                 : (three_d && c.Ly > c.Lx ? "system.Ly" : "system.Lx");
+    }
+    p.fail(key, "the run needs about " + num(bytes / 1e9) + " GB of memory (" + num(n + wall_particles) +
+                    " particles, " + num(cells) + " neighbour cells), above the limit " + num(limit / 1e9) +
+                    " GB (80% of this machine's memory)");
+  }
+
+  // A walled box needs a layer at least one particle thick at insertion:
+  // otherwise the top wall is placed onto the particles and the first step
+  // explodes, which is not a time-step problem.
+  if (walls && height < 2 * max_r)
+    p.fail("system.n_particles",
+           std::to_string(c.n_particles) + " particles make an insertion layer only " + num(height) +
+               " d thick (prepare.insertion_packing = " + num(c.insertion_packing) + " over a " +
+               (three_d ? num(c.Lx) + " x " + num(c.Ly) + " d^2" : num(c.Lx) + " d") +
+               " wall); at least one particle diameter (" + num(2 * max_r) + " d) is needed: use at least " +
+               num(std::ceil(2 * max_r * area * c.insertion_packing / mean_volume)) + " particles or a smaller box");
 }
 
 }  // namespace
@@ -234,7 +329,11 @@ DemCase load_case(const IniDocument& doc, const std::vector<std::string>& overri
   c.delta_n = p.integer("run.delta_n");
   c.n_out = p.integer("run.n_out");
   c.checkpoint_every = p.integer("run.checkpoint_every");
-  if (c.checkpoint_every == 0) c.checkpoint_every = std::max<std::int64_t>(c.delta_n, c.delta_n * c.n_out / 20);
+  std::int64_t production_steps = 0;
+  if (__builtin_mul_overflow(c.delta_n, c.n_out, &production_steps) || production_steps >= kMaxSteps)
+    p.fail("run.n_out", "run.n_out x run.delta_n = " + num(static_cast<double>(c.n_out) * static_cast<double>(c.delta_n)) +
+                            " production steps, above the limit 2^53 = " + std::to_string(kMaxSteps));
+  if (c.checkpoint_every == 0) c.checkpoint_every = std::max<std::int64_t>(c.delta_n, production_steps / 20);
   c.skin = p.real("run.skin");
   c.sort_every = p.integer("run.sort_every");
   c.dump_every = p.integer("output.dump_every");
@@ -304,6 +403,8 @@ DemCase load_case(const IniDocument& doc, const std::vector<std::string>& overri
     p.fail("system.Ly", "box too small: needs at least three neighbour cells");
   if (c.dump_every > 0 && c.dump_every > c.n_out)
     p.fail("output.dump_every", "larger than run.n_out: no dump would be written");
+
+  check_derived(p, c, production_steps);
 
   DemCase out;
   out.source = doc.source;

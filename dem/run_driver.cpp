@@ -1,7 +1,9 @@
 #include "dem/run_driver.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 
 #include "common/errors.hpp"
 #include "dem/checkpoint.hpp"
@@ -23,6 +25,50 @@ RunMetadata metadata(const RunRequest& r, const Simulation& sim) {
   m.compaction_steps = sim.compaction_steps();
   m.delta_n = c.delta_n;
   return m;
+}
+
+std::string where(const SimulationState& s) {
+  std::ostringstream m;
+  m << "unstable at step " << s.step << " (" << (s.phase == Phase::Compaction ? "compaction" : "production")
+    << " step " << s.phase_step << ")";
+  return m.str();
+}
+
+// The integrated quantities no force check sees: the top wall's rigid body and
+// the Lees-Edwards shift. Cheap (a few scalars), so checked after every step.
+void check_integrated_finite(const Simulation& sim) {
+  const SimulationState& s = sim.state();
+  const TopWallBody& w = s.top_wall;
+  const struct {
+    const char* name;
+    double value;
+  } values[] = {{"top-wall height", w.z},          {"top-wall velocity z", w.vz},
+                {"top-wall velocity x", w.vx},      {"top-wall force z", w.force_z},
+                {"top-wall force x", w.force_x},    {"bottom-wall force z", s.bottom_force_z},
+                {"Lees-Edwards shift", s.box.le_shift}};
+  for (const auto& v : values) {
+    if (std::isfinite(v.value)) continue;
+    const DemConfig& c = sim.config();
+    std::ostringstream m;
+    m << where(s) << ": the " << v.name << " is " << v.value << " (dt/tau_c = " << c.dt_over_tc
+      << ", load.top_wall_damping = " << c.top_wall_damping << " t0-1, load.V_wall_over_V0 = " << c.V_wall / c.V0
+      << ", load.top_wall_mass_factor = " << c.top_wall_mass_factor
+      << "); the wall feedback is unstable: lower load.top_wall_damping (damping x dt must stay well below 1) or the "
+         "wall speed";
+    throw InstabilityError(m.str());
+  }
+}
+
+// An output row is never stored with a non-finite value.
+void check_row_finite(const Simulation& sim, const std::vector<double>& row) {
+  const auto& cols = series_columns();
+  for (std::size_t k = 0; k < row.size(); ++k) {
+    if (std::isfinite(row[k])) continue;
+    std::ostringstream m;
+    m << where(sim.state()) << ": the output " << (k < cols.size() ? cols[k].name : "?") << " is " << row[k]
+      << " (dt/tau_c = " << sim.config().dt_over_tc << ")";
+    throw InstabilityError(m.str());
+  }
 }
 
 }  // namespace
@@ -91,6 +137,10 @@ RunResult run_case(const RunRequest& r) {
                      });
     write_run_file(r.paths.run_file, meta, series, "", false, run_file_extras());
   };
+  // What an instability leaves behind: the checkpoint this run wrote or
+  // restarted from, or nothing yet.
+  std::int64_t checkpoint_step = r.restart ? first_step : -1;
+  try {
   while (!sim->done()) {
     if (r.max_steps > 0 && sim->state().step - first_step >= r.max_steps) {
       write_checkpoint_now();
@@ -101,11 +151,13 @@ RunResult run_case(const RunRequest& r) {
       return result;
     }
     sim->step();
+    check_integrated_finite(*sim);
     const SimulationState& s = sim->state();
     const bool producing = s.phase != Phase::Compaction;
     if (producing && s.phase_step > 0 && s.phase_step % c.delta_n == 0) {
       const std::int64_t index = s.phase_step / c.delta_n;
       series.rows.push_back(measure(*sim));
+      check_row_finite(*sim, series.rows.back());
       const bool dump_due = dump && index % c.dump_every == 0;
       if (dump_due || !r.observers.empty()) {
         const std::vector<double> stress = particle_contact_stress(s.particles, s.box, s.pairs, sim->pair_forces());
@@ -114,13 +166,27 @@ RunResult run_case(const RunRequest& r) {
         for (RunObserver* o : r.observers) o->on_output(ctx);
       }
     }
-    if (!sim->done() && s.step % c.checkpoint_every == 0) write_checkpoint_now();
+    if (!sim->done() && s.step % c.checkpoint_every == 0) {
+      write_checkpoint_now();
+      checkpoint_step = s.step;
+    }
     if (r.progress && (s.step % kProgressEvery == 0 || sim->done())) {
       progress.step = s.step;
       progress.phase = s.phase;
       progress.production_time = sim->production_time();
       r.progress(progress);
     }
+  }
+  } catch (const InstabilityError& e) {
+    std::string note;
+    if (checkpoint_step >= 0) {
+      note = "; the last good checkpoint (step " + std::to_string(checkpoint_step) + ", " +
+             r.paths.checkpoint_file + ") and the run file are kept";
+    } else {
+      note = "; nothing was kept: the run stopped before its first checkpoint (due at step " +
+             std::to_string((first_step / c.checkpoint_every + 1) * c.checkpoint_every) + ")";
+    }
+    throw InstabilityError(e.what() + note);
   }
 
   result.fingerprint = state_fingerprint(sim->state()).hex();

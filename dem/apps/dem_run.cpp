@@ -5,8 +5,12 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
+#include <thread>
 
 #include "common/command_line.hpp"
 #include "common/errors.hpp"
@@ -19,20 +23,43 @@
 
 namespace {
 
+// --seed: a decimal integer in [0, 2^63 - 1] (the files store it as a signed
+// 64-bit integer, README "Running a case").
+std::uint64_t parse_seed(const std::string& text) {
+  constexpr std::uint64_t kMax = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
+  std::uint64_t v = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || ec != std::errc() || ptr != end ||
+      v > kMax)
+    throw gr::InputError("--seed", 0, "", "'" + text + "' is not an integer in [0, 2^63 - 1 = " + std::to_string(kMax) + "]");
+  return v;
+}
+
+// --threads: at most 4 x the hardware threads (and at most 1024).
+int thread_limit() {
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  return static_cast<int>(std::min<unsigned>(1024u, 4u * hw));
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"dem-run: deterministic spring-dashpot DEM for disks and spheres (granular-rheology)"};
   std::string case_path;
-  std::uint64_t seed = 1;
+  std::string seed_text = "1";
   std::vector<std::string> overrides;
   int threads = 0;
   bool restart = false, quiet = false, print_params = false;
   std::string output;
   double log_interval = 10;
   app.add_option("case", case_path, "case file (INI); every key is listed by --print-params");
-  app.add_option("--seed", seed, "random seed: particle sizes, walls and insertion (default 1)");
-  app.add_option("--set", overrides, "override a case key: --set section.key=value (repeatable)");
-  app.add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores); results do not depend on it")
-      ->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", seed_text,
+                 "random seed in [0, 2^63 - 1]: particle sizes, walls and insertion (default 1)");
+  app.add_option("--set", overrides,
+                 "override a case key: --set section.key=value (repeatable; before or after the case file)")
+      ->allow_extra_args(false);
+  app.add_option("--threads", threads,
+                 "OpenMP threads, at most 4 x the hardware threads and 1024 (default: OMP_NUM_THREADS or all "
+                 "cores); results do not depend on it");
   std::int64_t max_steps = 0;
   app.add_option("--max-steps", max_steps,
                  "stop after this many steps, leaving a checkpoint that --restart continues (0: run to the end)")
@@ -45,6 +72,11 @@ int run(int argc, char** argv) {
   app.add_option("--log-interval", log_interval, "seconds between progress lines when stderr is not a terminal");
   app.add_flag("--print-params", print_params, "print a case file documenting every key, then exit");
   if (const auto code = gr::parse_command_line(app, "dem-run", argc, argv)) return *code;
+  const std::uint64_t seed = parse_seed(seed_text);
+  if (threads < 0 || threads > thread_limit())
+    throw gr::InputError("--threads", 0, "",
+                         std::to_string(threads) + " is out of range [0, " + std::to_string(thread_limit()) +
+                             "] (4 x the hardware threads, at most 1024; 0: the default)");
   if (print_params) {
     gr::ParamSet p(gr::dem::dem_param_specs());
     fmt::print("# dem-run case file: every key, with its default, range, unit and meaning.\n{}",
