@@ -6,6 +6,24 @@
 
 namespace gr {
 
+// Text from an input shown in a message: control characters (and DEL) are
+// written as \xNN, so a stray byte can neither hide nor garble the message.
+inline std::string printable(const std::string& s) {
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  out.reserve(s.size());
+  for (unsigned char c : s) {
+    if (c < 0x20 || c == 0x7f) {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
 // Distinct process exit codes, documented in README.md.
 enum ExitCode : int {
   kExitOk = 0,

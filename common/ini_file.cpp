@@ -1,5 +1,9 @@
 #include "common/ini_file.hpp"
 
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -32,7 +36,9 @@ IniDocument parse_ini_text(const std::string& text, const std::string& source) {
   IniDocument doc;
   doc.source = source;
   doc.text = text;
-  std::istringstream in(text);
+  // A UTF-8 byte order mark (some Windows editors write one) is not part of the first line.
+  const bool bom = text.compare(0, 3, "\xEF\xBB\xBF") == 0;
+  std::istringstream in(bom ? text.substr(3) : text);
   std::string raw;
   std::string section;
   std::set<std::string> seen;
@@ -44,7 +50,7 @@ IniDocument parse_ini_text(const std::string& text, const std::string& source) {
     if (s[0] == '[') {
       const auto close = s.find(']');
       if (close == std::string::npos || trim(strip_inline_comment(s.substr(close + 1))) != "") {
-        throw InputError(source, line, "", "malformed section header '" + s + "'");
+        throw InputError(source, line, "", "malformed section header '" + printable(s) + "'");
       }
       section = trim(s.substr(1, close - 1));
       for (auto& c : section) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -53,7 +59,7 @@ IniDocument parse_ini_text(const std::string& text, const std::string& source) {
     }
     const auto eq = s.find('=');
     if (eq == std::string::npos) {
-      throw InputError(source, line, "", "expected 'key = value', got '" + s + "'");
+      throw InputError(source, line, "", "expected 'key = value', got '" + printable(s) + "'");
     }
     IniEntry e;
     e.section = section;
@@ -63,7 +69,7 @@ IniDocument parse_ini_text(const std::string& text, const std::string& source) {
     if (e.key.empty()) throw InputError(source, line, "", "missing key before '='");
     const std::string full = section + "." + e.key;
     if (!seen.insert(full).second) {
-      throw InputError(source, line, full, "key given twice");
+      throw InputError(source, line, printable(full), "key given twice");
     }
     doc.entries.push_back(std::move(e));
   }
@@ -71,6 +77,17 @@ IniDocument parse_ini_text(const std::string& text, const std::string& source) {
 }
 
 IniDocument read_ini_file(const std::string& path) {
+  // Checked before opening: opening a FIFO would block, and a device such as
+  // /dev/zero never ends.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    throw InputError(path, 0, "", std::string("cannot open case file (") + std::strerror(errno) + ")");
+  if (S_ISDIR(st.st_mode)) throw InputError(path, 0, "", "cannot open case file: is a directory");
+  if (!S_ISREG(st.st_mode))
+    throw InputError(path, 0, "", "cannot open case file: not a regular file (a FIFO, device or socket)");
+  if (st.st_size > kMaxIniBytes)
+    throw InputError(path, 0, "", "case file of " + std::to_string(st.st_size) + " bytes is above the limit of " +
+                                      std::to_string(kMaxIniBytes) + " bytes: not a case file");
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError(path, 0, "", "cannot open case file");
   std::ostringstream ss;

@@ -22,7 +22,11 @@ struct IniDocument {
 
 // Syntax: "[section]" headers, "key = value" lines, '#' or ';' comments (whole
 // line, or after whitespace). A key repeated in one section is an error.
+// A UTF-8 byte order mark is skipped and CRLF line ends are accepted.
 IniDocument parse_ini_text(const std::string& text, const std::string& source);
+// Only regular files up to kMaxIniBytes (a directory, FIFO or device is an
+// InputError before anything is opened).
+constexpr long long kMaxIniBytes = 1 << 20;
 IniDocument read_ini_file(const std::string& path);
 
 }  // namespace gr

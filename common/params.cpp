@@ -103,7 +103,7 @@ void ParamSet::set(const ParamSpec& s, const std::string& value, const ParamOrig
   switch (s.type) {
     case ParamType::Real: {
       double v = 0;
-      if (!parse_real(value, v)) bad("'" + value + "' is not a number");
+      if (!parse_real(value, v)) bad("'" + printable(value) + "' is not a number");
       const bool lo_bad = s.min_exclusive ? !(v > s.min) : !(v >= s.min);
       const bool hi_bad = s.max_exclusive ? !(v < s.max) : !(v <= s.max);
       if (lo_bad || hi_bad) bad(value + " is out of range: expected " + range_text(s));
@@ -111,7 +111,7 @@ void ParamSet::set(const ParamSpec& s, const std::string& value, const ParamOrig
     }
     case ParamType::Integer: {
       long long v = 0;
-      if (!parse_integer(value, v)) bad("'" + value + "' is not an integer");
+      if (!parse_integer(value, v)) bad("'" + printable(value) + "' is not an integer");
       const double d = static_cast<double>(v);
       const bool lo_bad = s.min_exclusive ? !(d > s.min) : !(d >= s.min);
       const bool hi_bad = s.max_exclusive ? !(d < s.max) : !(d <= s.max);
@@ -120,12 +120,12 @@ void ParamSet::set(const ParamSpec& s, const std::string& value, const ParamOrig
     }
     case ParamType::Boolean: {
       bool b = false;
-      if (!parse_bool(value, b)) bad("'" + value + "' is not true/false");
+      if (!parse_bool(value, b)) bad("'" + printable(value) + "' is not true/false");
       break;
     }
     case ParamType::Choice:
       if (std::find(s.choices.begin(), s.choices.end(), value) == s.choices.end())
-        bad("'" + value + "' is not " + range_text(s));
+        bad("'" + printable(value) + "' is not " + range_text(s));
       break;
     case ParamType::Text:
       break;
@@ -154,7 +154,7 @@ void ParamSet::load(const IniDocument& doc) {
   for (const auto& e : doc.entries) {
     const std::string name = e.section + "." + e.key;
     const auto it = index_.find(name);
-    if (it == index_.end()) throw InputError(doc.source, e.line, name, unknown_key_message(name));
+    if (it == index_.end()) throw InputError(doc.source, e.line, printable(name), unknown_key_message(name));
     set(specs_[it->second], e.value, ParamOrigin{doc.source, e.line});
   }
 }
@@ -162,7 +162,7 @@ void ParamSet::load(const IniDocument& doc) {
 void ParamSet::apply_override(const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos) {
-    throw InputError("--set", 0, assignment, "expected section.key=value");
+    throw InputError("--set", 0, printable(assignment), "expected section.key=value");
   }
   auto trim = [](std::string s) {
     const auto b = s.find_first_not_of(" \t");
@@ -171,7 +171,7 @@ void ParamSet::apply_override(const std::string& assignment) {
   };
   const std::string name = trim(assignment.substr(0, eq));
   const auto it = index_.find(name);
-  if (it == index_.end()) throw InputError("--set", 0, name, unknown_key_message(name));
+  if (it == index_.end()) throw InputError("--set", 0, printable(name), unknown_key_message(name));
   set(specs_[it->second], trim(assignment.substr(eq + 1)), ParamOrigin{"--set", 0});
 }
 
