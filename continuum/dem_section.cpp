@@ -118,8 +118,9 @@ std::vector<double> theta_at_cells(const DemLineFields& d, const ChuteGrid& g) {
         }
       }
       if (!std::isfinite(theta[g.cell(j, k)]))
-        throw std::invalid_argument(d.path + ": no usable Theta in the DEM column at y = " +
-                                    std::to_string(g.y(j) + 0.5 * g.hy()));
+        throw InputError(d.path, 0, "--theta-file",
+                         "no usable Theta (> 0, from lines with phi >= 0.4 and P > 0) in the DEM column at y = " +
+                             std::to_string(g.y(j) + 0.5 * g.hy()) + " d: the file cannot drive the theta model");
     }
   }
   return theta;

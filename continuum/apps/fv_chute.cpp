@@ -4,6 +4,7 @@
 // compare with the DEM, write chute.h5 (written under a temporary name,
 // renamed when complete).
 #include <fmt/core.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <memory>
@@ -243,34 +244,49 @@ int run(int argc, char** argv) {
   app.add_option("--builtin", a.builtin, "the paper's published fit: 3d-mup0.4, 3d-mup0.1, 2d-mup0.4, 2d-mup0.1");
   auto* tan_opt = app.add_option("--tan-theta", a.problem.tan_theta, "slope tan(theta) (default 0.5); with --theta-file "
                                  "or --compare it must be the DEM run's")
-                      ->check(CLI::PositiveNumber);
+                      ->check(gr::kFinite)->check(CLI::PositiveNumber);
   app.add_flag("--allow-slope-mismatch", a.allow_slope_mismatch,
                "accept a --tan-theta that differs from the slope of the DEM run given to --theta-file / --compare");
-  app.add_option("--G", a.problem.G, "gravity in P0/(rho_s d) (paper S5: 64/50)")->check(CLI::PositiveNumber);
-  app.add_option("--phi", a.problem.phi, "packing fraction of the weight term (paper: 0.60)")->check(CLI::Range(0.01, 1.0));
+  app.add_option("--G", a.problem.G, "gravity in P0/(rho_s d) (paper S5: 64/50)")->check(gr::kFinite)->check(CLI::PositiveNumber);
+  app.add_option("--phi", a.problem.phi, "packing fraction of the weight term (paper: 0.60)")->check(gr::kFinite)->check(CLI::Range(0.01, 1.0));
   app.add_option("--ny", a.ny, "velocity nodes across y (paper: 41)")->check(CLI::Range(3, 100000));
   app.add_option("--nz", a.nz, "velocity nodes across z (paper: 50)")->check(CLI::Range(2, 100000));
-  app.add_option("--W", a.W, "width between the no-slip planes, d (paper: 20)")->check(CLI::PositiveNumber);
-  app.add_option("--H", a.H, "depth, d (paper: 20)")->check(CLI::PositiveNumber);
+  app.add_option("--W", a.W, "width between the no-slip planes, d (paper: 20)")->check(gr::kFinite)->check(CLI::PositiveNumber);
+  app.add_option("--H", a.H, "depth, d (paper: 20)")->check(gr::kFinite)->check(CLI::PositiveNumber);
   app.add_option("--theta-file", a.theta_file, "theta model: DEM fields file (dem-run run file or cg output) with line fields");
-  app.add_option("--theta-constant", a.theta_constant, "theta model: a uniform Theta instead of the DEM field");
+  app.add_option("--theta-constant", a.theta_constant, "theta model: a uniform Theta instead of the DEM field")
+      ->check(gr::kFinite)->check(CLI::NonNegativeNumber);
   app.add_option("--compare", a.compare_file, "DEM fields file: store its velocity on the grid, the relative L2 error and "
                                               "the centre-plane profiles");
-  app.add_option("--eta", a.eta, "newtonian: viscosity")->check(CLI::PositiveNumber);
-  app.add_option("--K", a.K, "power-law: consistency")->check(CLI::PositiveNumber);
-  app.add_option("--n", a.n, "power-law: exponent")->check(CLI::PositiveNumber);
-  app.add_option("--relaxation", a.solver.relaxation, "Picard relaxation")->check(CLI::Range(0.01, 1.0));
+  app.add_option("--eta", a.eta, "newtonian: viscosity")->check(gr::kFinite)->check(CLI::PositiveNumber);
+  app.add_option("--K", a.K, "power-law: consistency")->check(gr::kFinite)->check(CLI::PositiveNumber);
+  app.add_option("--n", a.n, "power-law: exponent")->check(gr::kFinite)->check(CLI::PositiveNumber);
+  app.add_option("--relaxation", a.solver.relaxation, "Picard relaxation")->check(gr::kFinite)->check(CLI::Range(0.01, 1.0));
   app.add_option("--tolerance", a.solver.tolerance, "relative velocity change that ends the iteration")
-      ->check(CLI::PositiveNumber);
+      ->check(gr::kFinite)->check(CLI::PositiveNumber);
   app.add_option("--max-iterations", a.solver.max_iterations, "iterations at most (0: 200 Newton, 5000 Picard)");
   app.add_option("--time-limit", a.solver.time_limit_seconds, "seconds of iteration at most on each grid, then not converged (0: none)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(gr::kFinite)->check(CLI::NonNegativeNumber);
   app.add_flag("--no-sequencing", a.no_sequencing,
                "start from the scaled Newtonian flow, not from the solution on a grid half as fine (used when the grid "
                "has at least 80 cells a side)");
   app.add_option("-o,--output", a.output, "output HDF5 file");
   if (const auto code = gr::parse_command_line(app, "fv-chute", argc, argv)) return *code;
   a.tan_theta_given = tan_opt->count() > 0;
+  {
+    // The grid must fit in memory: nodes, cells, the sparse matrix and its
+    // Cholesky factor (fill-in ~ 60 entries per node at these sizes, and
+    // grid sequencing's coarser copies) - refused before anything is allocated.
+    const double nodes = static_cast<double>(a.ny) * static_cast<double>(a.nz);
+    const double bytes = nodes * 2000.0;
+    const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+    const double limit = pages > 0 && page > 0 ? 0.8 * static_cast<double>(pages) * static_cast<double>(page) : 64e9;
+    if (bytes > limit)
+      throw gr::InputError("--ny", 0, "",
+                           fmt::format("a {} x {} grid needs about {:.3g} GB of memory, above the limit {:.3g} GB (80% "
+                                       "of this machine's memory); use fewer nodes (--ny, --nz)",
+                                       a.ny, a.nz, bytes / 1e9, limit / 1e9));
+  }
   a.problem.grid = ChuteGrid(a.ny, a.nz, a.W, a.H);
   a.solver.method = parse_method(a.method);
   const gr::fit::Rheology rheology =
@@ -283,6 +299,13 @@ int run(int argc, char** argv) {
     dem = read_dem_line_fields(a.compare_file);
     check_width(a, *dem);
     check_slope(a, *dem, "--compare");
+    // A comparison needs DEM velocities at some node and a nonzero DEM flow to measure against.
+    const SectionComparison probe = compare_with_dem(*dem, a.problem.grid, std::vector<double>(a.problem.grid.nodes(), 0.0));
+    if (probe.nodes_compared == 0 || !std::isfinite(probe.relative_l2))
+      throw gr::InputError(a.compare_file, 0, "--compare",
+                           fmt::format("no usable DEM velocity at any of the {} x {} grid nodes ({} nodes with data, "
+                                       "all of them zero or none): nothing to compare against",
+                                       a.ny, a.nz, probe.nodes_compared));
   }
 
   const auto t0 = std::chrono::steady_clock::now();

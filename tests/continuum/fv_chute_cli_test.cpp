@@ -175,3 +175,59 @@ TEST(FvChuteCli, ThetaLawPredictsTheDemChuteAndTheLocalLawDoesNot) {
 }
 
 }  // namespace
+
+// Issue 13 D: no input ends in exit 1. Non-finite numbers, a grid too large
+// for memory, a fields file without usable Theta and a comparison without
+// usable DEM nodes are bad input (exit 2), naming the option or the file.
+TEST(FvChuteCli, NonFiniteNumbersAreBadInput) {
+  ScratchDir dir("fv");
+  for (const char* opt : {"--H", "--W", "--tan-theta", "--G", "--phi", "--tolerance", "--relaxation", "--eta", "--K",
+                          "--n", "--theta-constant", "--time-limit"}) {
+    for (const char* value : {"nan", "inf", "-inf"}) {
+      const auto r = run_process({GR_FV_CHUTE, opt, value, "-o", "c.h5"}, dir.path());
+      EXPECT_EQ(r.exit_code, 2) << opt << " " << value << ": " << r.err;
+      EXPECT_NE(r.err.find(opt), std::string::npos) << r.err;
+    }
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "c.h5"));
+}
+
+TEST(FvChuteCli, GridTooLargeForMemoryIsRefusedUpFront) {
+  ScratchDir dir("fv");
+  const auto r = run_process({GR_FV_CHUTE, "--ny", "100000", "--nz", "100000", "-o", "c.h5"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--ny: a 100000 x 100000 grid needs about"), std::string::npos) << r.err;
+}
+
+// A copy of the golden chute run with one line-field dataset set to `value`.
+std::string damaged_lines(const ScratchDir& dir, const std::string& dataset, double value) {
+  const auto path = dir / "lines.run.h5";
+  std::filesystem::copy_file(kGoldenChute, path, std::filesystem::copy_options::overwrite_existing);
+  gr::h5::File f(path.string(), gr::h5::Mode::ReadWrite);
+  std::vector<gr::h5::Size> dims;
+  auto v = gr::h5::read_array<double>(f.id(), "fields/lines/" + dataset, &dims);
+  for (double& x : v) x = value;
+  gr::h5::write_array(f.id(), "fields/lines/" + dataset, v, dims);
+  f.close();
+  return path.string();
+}
+
+TEST(FvChuteCli, FieldsWithoutUsableThetaAreBadInputNamingTheFile) {
+  ScratchDir dir("fv");
+  const std::string file = damaged_lines(dir, "Theta", 0.0);
+  const auto r = run_process({GR_FV_CHUTE, "--mu-model", "theta", "--theta-file", file, "--W", "10", "-o", "c.h5"},
+                             dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(file + ": --theta-file: no usable Theta"), std::string::npos) << r.err;
+}
+
+TEST(FvChuteCli, ComparisonWithoutUsableDemNodesIsBadInput) {
+  ScratchDir dir("fv");
+  const std::string file = damaged_lines(dir, "vx", 0.0);
+  const auto r = run_process({GR_FV_CHUTE, "--mu-model", "theta", "--theta-constant", "1e-3", "--compare", file, "--W",
+                              "10", "-o", "c.h5"},
+                             dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(file + ": --compare: no usable DEM velocity"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "c.h5"));
+}
