@@ -166,8 +166,12 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
     s.factorizations = picard_solver.numeric_factorizations();
   } else {
     SpdSolver newton_solver(energy.hessian_pattern());
+    // The stop needs both a small step and a small residual at the new
+    // iterate: a short line-search step makes a small change far from the
+    // solution (--tolerance 3e-3 once stopped 54% off that way).
+    const double residual_tolerance = std::max(o.tolerance, o.residual_tolerance);
+    std::vector<double> grad = energy.gradient(u);
     for (std::size_t it = 1; it <= max_iterations; ++it) {
-      const std::vector<double> grad = energy.gradient(u);
       newton_solver.factorize(energy.hessian(u));
       std::vector<double> d = newton_solver.solve(grad);
       for (double& x : d) x = -x;
@@ -182,7 +186,8 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
       const double change = std::abs(ls.alpha) * norm(d) / std::max(norm(u), 1e-300);
       s.history.push_back({it, norm(grad) / b_norm, change, o.record_energy ? energy.energy(u) : nan, ls.alpha,
                            ls.evaluations});
-      if (change < o.tolerance) {
+      grad = energy.gradient(u);
+      if (change < o.tolerance && norm(grad) / b_norm < residual_tolerance) {
         s.converged = true;
         break;
       }

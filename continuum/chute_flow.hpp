@@ -37,6 +37,9 @@ const char* method_name(Method method);
 struct SolverOptions {
   Method method = Method::Newton;
   double tolerance = 1e-8;          // relative Frobenius norm of the velocity change
+  // Newton also needs the relative residual ||grad E|| / ||b|| at the new
+  // iterate below max(tolerance, residual_tolerance).
+  double residual_tolerance = 1e-6;
   std::size_t max_iterations = 0;   // 0: 200 for Newton, 5000 for Picard
   double relaxation = 0.5;          // Picard only
   double gamma_dot_floor = 1e-10;   // below it the law continues as Newtonian (eta finite at rest)

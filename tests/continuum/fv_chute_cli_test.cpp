@@ -231,3 +231,23 @@ TEST(FvChuteCli, ComparisonWithoutUsableDemNodesIsBadInput) {
   EXPECT_NE(r.err.find(file + ": --compare: no usable DEM velocity"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "c.h5"));
 }
+
+// Newton's stop includes a residual test: a loose --tolerance cannot report
+// convergence at a short line-search step far from the solution (it once
+// stopped 54% below the converged maximum velocity).
+TEST(FvChuteCli, LooseToleranceStillStopsNearTheSolution) {
+  ScratchDir dir("fv");
+  auto vmax = [&](const std::vector<std::string>& extra, const std::string& out) {
+    std::vector<std::string> argv = {GR_FV_CHUTE, "--mu-model", "local", "-o", out};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    const auto r = run_process(argv, dir.path());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    gr::h5::File f((dir / out).string(), gr::h5::Mode::ReadOnly);
+    double m = 0;
+    for (double v : gr::h5::read_array<double>(f.id(), "velocity")) m = std::max(m, v);
+    return m;
+  };
+  const double tight = vmax({}, "tight.h5");
+  const double loose = vmax({"--tolerance", "3e-3"}, "loose.h5");
+  EXPECT_NEAR(loose, tight, 3e-3 * tight);
+}
