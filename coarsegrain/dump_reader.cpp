@@ -1,11 +1,23 @@
 #include "coarsegrain/dump_reader.hpp"
 
+#include <cmath>
+
 #include "common/errors.hpp"
 
 namespace gr::cg {
 namespace {
 
 const std::string kAll = "particles/all/";
+
+// A frame's numbers must be finite: a NaN position would index outside every
+// bin. Damaged data is an I/O error (exit 4) naming the file, dataset and frame.
+void require_finite(const std::vector<double>& v, const std::string& file, const std::string& dataset,
+                    std::size_t frame, std::size_t per_particle) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw IoError(file + ": damaged dump: " + dataset + " frame " + std::to_string(frame) + " holds " +
+                    std::to_string(v[i]) + (per_particle ? " for particle " + std::to_string(i / per_particle) : ""));
+}
 
 }  // namespace
 
@@ -27,7 +39,14 @@ DumpReader::DumpReader(const std::string& path) : file_(path, h5::Mode::ReadOnly
   n_ = radius_.size();
   const auto species = h5::read_array_shaped<std::int32_t>(f, kAll + "species", {n_});
   kind_.assign(species.begin(), species.end());
-  time_ = h5::read_array_shaped<double>(f, kAll + "position/time", {frames_});
+  {
+    time_ = h5::read_array<double>(f, kAll + "position/time");
+    if (time_.size() != frames_)
+      throw IoError(path + ": damaged dump: " + kAll + "position/time has " + std::to_string(time_.size()) +
+                    " entries for " + std::to_string(frames_) + " frames of position/value");
+    require_finite(time_, path, kAll + "position/time", 0, 0);
+    require_finite(radius_, path, kAll + "radius", 0, 1);
+  }
   const auto check = [&](const std::string& p, h5::Dims row) {
     row.insert(row.begin(), frames_);
     if (h5::shape(f, p) != row) throw InputError(path, 0, "", p + " does not match position/value's frames and particles");
@@ -51,6 +70,12 @@ const ParticleFrame& DumpReader::frame(std::size_t k) {
   vel_ = h5::read_rows<double>(f, kAll + "velocity/value", k, 1);
   sig_ = h5::read_rows<double>(f, kAll + "contact_stress/value", k, 1);
   const std::vector<double> edges = h5::read_rows<double>(f, kAll + "box/edges/value", k, 1);
+  const std::string& path = file_.path();
+  const std::size_t D = static_cast<std::size_t>(dimension_);
+  require_finite(pos_, path, kAll + "position/value", k, D);
+  require_finite(vel_, path, kAll + "velocity/value", k, D);
+  require_finite(sig_, path, kAll + "contact_stress/value", k, D * D);
+  require_finite(edges, path, kAll + "box/edges/value", k, 0);
   if (dimension_ == 3) {
     for (std::size_t i = 0; i < n_; ++i) {
       x_[i] = pos_[3 * i];

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <regex>
 #include <sstream>
 
@@ -202,6 +203,47 @@ TEST(CgCli, BadInputExitsWithCodeTwo) {
     EXPECT_FALSE(fs::exists(dir / "out.h5")) << shown;
     EXPECT_FALSE(fs::exists(dir / "out.h5.part")) << shown;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// Issue 13 D: a damaged dump (a NaN position in a frame, a time column
+// shorter than the frames) is an I/O error (exit 4) naming the file and the
+// dataset, never an internal error.
+TEST(CgCli, DamagedDumpIsExit4NamingTheDataset) {
+  ScratchDir dir("cg-damaged");
+  const std::string c = write_case(dir, "d.ini",
+                                   case_2d("simple_shear", "P_wall_over_P0 = 1\nV_wall_over_V0 = 0.2\n", 50, 4,
+                                           "[prepare]\ncompaction_time = 2\n[output]\ndump_every = 1\n"));
+  const auto run = dem_run(dir, c, "d");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto damage = [&](const std::string& name, const std::function<void(gr::h5::File&)>& edit) {
+    fs::copy_file(dir / "d.run.h5", dir / (name + ".run.h5"), fs::copy_options::overwrite_existing);
+    fs::copy_file(dir / "d.dump.h5", dir / (name + ".dump.h5"), fs::copy_options::overwrite_existing);
+    gr::h5::File f((dir / (name + ".dump.h5")).string(), gr::h5::Mode::ReadWrite);
+    edit(f);
+    f.close();
+    return run_process({kCg, name + ".run.h5", "-o", name + ".out.h5"}, dir.path());
+  };
+  const std::string pos = "particles/all/position/value", time = "particles/all/position/time";
+  const auto nan_position = damage("nanpos", [&](gr::h5::File& f) {
+    std::vector<gr::h5::Size> dims;
+    auto v = gr::h5::read_array<double>(f.id(), pos, &dims);
+    v[v.size() / 2] = std::nan("");
+    gr::h5::write_array(f.id(), pos, v, dims);
+  });
+  EXPECT_EQ(nan_position.exit_code, 4) << nan_position.err;
+  EXPECT_NE(nan_position.err.find("nanpos.dump.h5: damaged dump: " + pos + " frame"), std::string::npos)
+      << nan_position.err;
+  const auto short_time = damage("shorttime", [&](gr::h5::File& f) {
+    auto t = gr::h5::read_array<double>(f.id(), time);
+    t.pop_back();
+    gr::h5::write_array(f.id(), time, t, {t.size()});
+  });
+  EXPECT_EQ(short_time.exit_code, 4) << short_time.err;
+  EXPECT_NE(short_time.err.find("damaged dump: " + time), std::string::npos) << short_time.err;
 }
 
 }  // namespace
