@@ -102,7 +102,7 @@ int run(int argc, char** argv) {
   std::vector<std::size_t> lines;
   app.add_option("input", input, "PREFIX.run.h5 (its PREFIX.dump.h5 is read) or a dump file");
   app.add_option("-o,--output", output, "fields file to write (a CSV is written beside it)");
-  app.add_option("--spacing", spacing, "plane spacing in d (at most 0.5)")->check(CLI::Range(1e-6, 0.5));
+  app.add_option("--spacing", spacing, "plane spacing in d (at most 0.5)")->check(gr::kFinite)->check(CLI::Range(1e-6, 0.5));
   app.add_option("--start", start, "first snapshot to average (default: detected, Chodera 2016)");
   app.add_option("--lines", lines, "two-dimensional fields on NY x NZ lines along x (inclined chute; paper: 50 60)")
       ->expected(2);

@@ -117,7 +117,8 @@ int run(int argc, char** argv) {
                  "and mu_p)")
       ->excludes(rh);
   app.add_option("--anchor-z", anchor_z,
-                 "z of the plane where v_pred = v_dem (nearest plane; default: the lowest uncut plane)");
+                 "z of the plane where v_pred = v_dem (nearest plane; default: the lowest uncut plane)")
+      ->check(gr::kFinite);
   app.add_option("-o,--output", output, "output HDF5 file");
   app.add_option("--csv", csv, "also write a CSV, one row per plane");
   if (const auto code = gr::parse_command_line(app, "fv-planar", argc, argv)) return *code;

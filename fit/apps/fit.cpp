@@ -32,8 +32,8 @@ int run(int argc, char** argv) {
   app.add_option("fields", inputs, "run files of dem-run or fields files of cg");
   app.add_option("--family", family, "which runs: DIMd-mupMU, e.g. 3d-mup0.4");
   app.add_option("-o,--output", output, "rheology JSON (a .points.csv is written beside it)");
-  app.add_option("--p-max", o.p_max, "largest exponent scanned");
-  app.add_option("--p-step", o.p_step, "exponent grid step")->check(CLI::PositiveNumber);
+  app.add_option("--p-max", o.p_max, "largest exponent scanned")->check(gr::kFinite);
+  app.add_option("--p-step", o.p_step, "exponent grid step")->check(gr::kFinite)->check(CLI::PositiveNumber);
   app.add_option("--bootstrap", o.bootstrap, "bootstrap resamples of whole runs (fit-free minimum)");
   app.add_option("--bootstrap-fits", o.bootstrap_fits, "of those, how many also refit f(I) at every p");
   app.add_option("--seed", o.seed, "seed of the bootstrap resampling");

@@ -97,3 +97,20 @@ TEST(FvPlanarCli, BadRheologyOrInputIsBadInput) {
 }
 
 }  // namespace
+
+// Issue 13 D: non-finite numbers on the command lines of fv-planar, fit and cg
+// are bad input (exit 2), not an internal error.
+TEST(ContinuumCli, NonFiniteOptionsOfFvPlanarFitAndCgAreBadInput) {
+  gr::testing::ScratchDir dir("nonfinite");
+  const std::vector<std::vector<std::string>> calls = {
+      {GR_FV_PLANAR, "x.run.h5", "--anchor-z", "inf"},
+      {GR_FIT, "x.run.h5", "--p-max", "nan"},
+      {GR_FIT, "x.run.h5", "--p-step", "inf"},
+      {GR_CG, "x.run.h5", "--spacing", "nan"},
+  };
+  for (const auto& argv : calls) {
+    const auto r = gr::testing::run_process(argv, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << argv[2] << " " << argv[3] << ": " << r.err;
+    EXPECT_NE(r.err.find(argv[2]), std::string::npos) << r.err;
+  }
+}
