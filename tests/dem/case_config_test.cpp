@@ -16,11 +16,13 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// 1000 spheres: enough for one layer between the walls of the default 20 x 16
+// box (load_case refuses a thinner insertion layer).
 const char* kShear3D =
     "[system]\n"
     "dimension = 3\n"
     "geometry = simple_shear\n"
-    "n_particles = 100\n"
+    "n_particles = 1000\n"
     "[contact]\n"
     "mu_p = 0.4\n"
     "[load]\n"
@@ -102,6 +104,20 @@ TEST(CaseConfig, EverySmallCaseFileLoads) {
     const std::string path = std::string(GR_SOURCE_DIR) + "/cases/small/" + name;
     EXPECT_NO_THROW(load_case_file(path, {})) << path;
   }
+}
+
+TEST(CaseConfig, DerivedQuantitiesAreCheckedNamingTheKey) {
+  EXPECT_NE(error_of(kShear3D, {"contact.dt_over_tc=1e-300"}).find("--set: contact.dt_over_tc: the run would take"),
+            std::string::npos);
+  EXPECT_NE(error_of(kShear3D, {"prepare.compaction_time=1e308"}).find("--set: prepare.compaction_time:"),
+            std::string::npos);
+  EXPECT_NE(error_of(kShear3D, {"run.n_out=9000000000000000", "run.delta_n=9000000000000000"})
+                .find("--set: run.n_out: run.n_out x run.delta_n"),
+            std::string::npos);
+  EXPECT_NE(error_of(kShear3D, {"system.Lx=1e15"}).find("--set: system.Lx: the run needs about"), std::string::npos);
+  EXPECT_NE(error_of(kShear3D, {"system.n_particles=100"}).find("system.n_particles: 100 particles make an insertion"),
+            std::string::npos);
+  EXPECT_EQ(error_of(kShear3D), "");
 }
 
 }  // namespace
