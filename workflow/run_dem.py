@@ -49,8 +49,17 @@ MIN_CHUNK_SECONDS = 20          # a chunk shorter than this is not started
 SAFETY = 0.85                   # fraction of the time left that chunks may use
 
 
+LOG_FILE = None  # PREFIX.log once known: dem-run's output and these messages, appended over every job
+
+
 def log(msg):
     print("run_dem: " + msg, file=sys.stderr, flush=True)
+    if LOG_FILE is not None:
+        try:
+            with open(LOG_FILE, "a") as fh:
+                fh.write("run_dem: %s\n" % msg)
+        except OSError:
+            pass
 
 
 def run_finished(path):
@@ -180,6 +189,8 @@ def main(argv=None):
     run_file = Path(str(prefix) + ".run.h5")
     ckpt = Path(str(prefix) + ".ckpt.h5")
     keep = Path(a.keep_checkpoint) if a.keep_checkpoint else None
+    global LOG_FILE
+    LOG_FILE = str(prefix) + ".log"
 
     lock_fh = open(str(prefix) + ".lock", "a+")
     try:
