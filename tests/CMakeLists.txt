@@ -37,6 +37,8 @@ add_test(NAME cases_match_generator
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/generate_cases.py --check)
 
 add_subdirectory(workflow)
+# The campaign on Snakemake, locally, resumed after SIGKILL, and on a real SLURM cluster (docs/campaign.md).
+add_subdirectory(campaign)
 # Client compatibility (MDAnalysis, ParaView) and HDF5 conventions: tests/clients/LAYOUT.md.
 add_subdirectory(clients)
 add_subdirectory(standalone)

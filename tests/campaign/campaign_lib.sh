@@ -8,8 +8,9 @@ export MPLBACKEND=Agg OMP_WAIT_POLICY=passive
 campaign() {
   local dir=$1; shift
   mkdir -p "$dir"
-  snakemake -s "$ROOT/workflow/Snakefile" -d "$dir" --profile "$ROOT/workflow/profiles/local" \
-    --cores 2 --config preset=quick build="$BUILD" "$@"
+  # targets and options first: --config takes every word after it
+  snakemake "$@" -s "$ROOT/workflow/Snakefile" -d "$dir" --profile "$ROOT/workflow/profiles/local" \
+    --cores 2 --config preset=quick build="$BUILD"
 }
 
 # same_fingerprints A B: the two campaign folders' results/quick/fingerprints.tsv agree.

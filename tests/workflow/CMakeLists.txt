@@ -74,7 +74,7 @@ add_test(NAME workflow_compare_chute
                  ${CMAKE_BINARY_DIR})
 set_tests_properties(workflow_compare_chute PROPERTIES LABELS workflow TIMEOUT 60 ENVIRONMENT MPLBACKEND=Agg)
 
-# run_cases.sh on one tiny case, then plot_fields.py on its run file.
-add_test(NAME workflow_run_cases
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_cases_smoke.sh ${out}/run_cases $<TARGET_FILE:dem-run>)
-set_tests_properties(workflow_run_cases PROPERTIES LABELS workflow TIMEOUT 60 ENVIRONMENT MPLBACKEND=Agg)
+# workflow/Snakefile on one tiny run, then plot_fields.py on its kept fields file.
+add_test(NAME workflow_snakefile
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/snakefile_smoke.sh ${out}/snakefile ${CMAKE_BINARY_DIR})
+set_tests_properties(workflow_snakefile PROPERTIES LABELS workflow TIMEOUT 120 ENVIRONMENT MPLBACKEND=Agg)

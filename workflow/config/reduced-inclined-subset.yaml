@@ -1,0 +1,10 @@
+description: >
+  Table S5 (3D inclined chute, mu_p = 0.4), a subset that spans every geometry of the table:
+  tan theta = 0.5 (row 1), the paper's Fig. 3 slope; reduced: cases/reduced/ (kappa 1e4 or stiffer, a smaller periodic box, delta_n scaled by
+  sqrt(kappa/3.2e6) so that each output is the paper's time apart) with the
+  paper's N_out restored (dem-run --set run.n_out=N_out; the case files cap it
+  at 200): the paper's simulated time, at reduced kappa and box.
+case_set: reduced
+families: [inclined]
+rows: {S5: [1]}
+paper_time: true
