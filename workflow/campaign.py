@@ -56,6 +56,7 @@ DEFAULTS = {
     "prepare.insertion_packing": "0.25", "prepare.compaction_time": "0",
     "prepare.compaction_settle_time": "20", "prepare.compaction_speed": "1",
     "run.checkpoint_every": "0",
+    "coarsegrain.plane_spacing": "0.25", "coarsegrain.lines_y": "50", "coarsegrain.lines_z": "60",
 }
 
 
@@ -166,8 +167,16 @@ class Run:
         eff = preset.thread_efficiency.get(self.threads, preset.thread_efficiency.get(str(self.threads), 1.0)) \
             if self.threads > 1 else 1.0
         self.wall_hours = self.core_hours / (self.threads * eff)
-        # Memory: a fixed base plus bytes per particle (measured, common.yaml).
-        self.mem_mb = int(math.ceil(preset.mem_base_mb + self.n_total * preset.mem_kb_per_particle / 1024))
+        # Memory: a fixed base, bytes per particle, and the in-situ snapshot series that dem-run keeps
+        # (one record per output per plane or line; measured on run files, common.yaml).
+        if g == "inclined_chute":
+            self.n_bins = int(v["coarsegrain.lines_y"]) * int(v["coarsegrain.lines_z"])
+        else:
+            dense_height = self.n_free * mean_mass / (area * (0.6 if d == 3 else 0.8))
+            self.n_bins = int(dense_height / number(v["coarsegrain.plane_spacing"])) + 16
+        series_mb = self.n_out * self.n_bins * preset.series_bytes_per_bin_output / 2 ** 20
+        self.mem_mb = int(math.ceil(preset.mem_base_mb + self.n_total * preset.mem_kb_per_particle / 1024
+                                    + 2 * series_mb))
 
     def dem_args(self, relative_to=None):
         """dem-run arguments (without -o, --threads, --restart, --max-steps)."""
@@ -196,6 +205,7 @@ class Preset:
         self.wall_density = {int(k): float(v) for k, v in cfg["wall_particles_per_area"].items()}
         self.mem_base_mb = float(cfg.get("mem_base_mb", 200))
         self.mem_kb_per_particle = float(cfg.get("mem_kb_per_particle", 4))
+        self.series_bytes_per_bin_output = float(cfg.get("series_bytes_per_bin_output", 200))
         self.fit_options = [str(x) for x in cfg.get("fit_options", [])]
         self.predictions = cfg.get("predictions_rheology", "fitted")
         if self.predictions not in ("fitted", "builtin"):

@@ -5,15 +5,21 @@ seed: 1
 # OpenMP threads per dem-run; the Snakefile passes them as the rule's threads.
 threads: 1
 
-# Measured dem-run cost on this machine (2-core shared workstation, Release
-# build, 1 thread), production phase, N_total = free + wall particles:
+# Measured dem-run cost on this machine (2-core shared VM, Release build,
+# OMP_WAIT_POLICY=passive), production phase, N_total = free + wall particles,
+# commit 16b4c41 of dem-run:
 #   /usr/bin/python3 workflow/measure_speed.py cases/reduced/S3-04-2d-mup0.4-simple_shear.ini
-#   /usr/bin/python3 workflow/measure_speed.py cases/reduced/S1-04-3d-mup0.4-simple_shear.ini
-# Re-measure on another machine and put its figures here (or in a preset).
+#     1 thread: 79 ns (load ~1.5); 100 ns with the machine loaded (load ~4)
+#   /usr/bin/python3 workflow/measure_speed.py cases/reduced/S1-04-3d-mup0.4-simple_shear.ini --production-steps 15000
+#     1 thread: 135 ns (load ~2); 169 ns loaded; 2 threads: 79 ns (0.85 of 2x)
+# (The compaction phase, dilute at first, costs less per particle-step: 65 and
+# 101 ns over the whole of those runs; the production figure is the one long
+# runs pay.) Re-measure on another machine and put its figures here, or in a preset.
 ns_per_particle_step:
-  2: 60
-  3: 75
-# Speed-up of 2 threads over 1, as a fraction of 2 (measured the same way, --threads 2).
+  2: 80
+  3: 135
+# Speed-up of N threads over 1, as a fraction of N (3D, measured as above with
+# --threads 2; the small 2D reduced boxes scale worse, 0.55: run them on 1 thread).
 thread_efficiency:
   2: 0.85
 
@@ -24,9 +30,12 @@ wall_particles_per_area:
   2: 1.01
   3: 1.00
 
-# Memory request of one run (SLURM --mem): base + per particle (measured peak RSS).
+# Memory request of one run (SLURM --mem): base + per particle + twice the
+# in-situ snapshot series dem-run keeps (bytes per plane, or line, per output;
+# run files hold ~170). Measured: peak RSS 18 MB (881 particles), 25 MB (20058).
 mem_base_mb: 200
-mem_kb_per_particle: 4
+mem_kb_per_particle: 1
+series_bytes_per_bin_output: 200
 
 # fit options (fit --help); the defaults are the paper's analysis.
 fit_options: []
