@@ -236,7 +236,8 @@ def main(argv=None):
     signal.signal(signal.SIGINT, on_term)
 
     deadline, cap = deadline_from_environment()
-    seconds_per_step = a.seconds_per_step if a.seconds_per_step > 0 else None
+    estimate_sps = a.seconds_per_step if a.seconds_per_step > 0 else None
+    measured_sps = None
     steps_this_job = 0
     rc = 0
     finished = False
@@ -254,10 +255,17 @@ def main(argv=None):
                 chunk = min(chunk, cap - steps_this_job)
             if deadline is not None:
                 left = deadline - time.monotonic()
+                # The slower of the measured speed (the last chunk's) and the cost model's
+                # (production) estimate: a chunk measured in the dilute start of the compaction
+                # runs faster than production will.
+                sps = max(x for x in (measured_sps, estimate_sps, 0.0) if x is not None)
                 if left < MIN_CHUNK_SECONDS:
                     chunk = 0
-                elif seconds_per_step:
-                    chunk = min(chunk, int(SAFETY * left / seconds_per_step))
+                elif sps > 0:
+                    # A quarter of the time left at a time, so the speed is measured again
+                    # before the last chunk; the whole of it only when little is left.
+                    budget = SAFETY * left if left < 4 * MIN_CHUNK_SECONDS else 0.25 * left
+                    chunk = min(chunk, max(1, int(budget / sps)))
                 else:
                     chunk = min(chunk, 2000)  # unknown speed: a short first chunk measures it
             chunk = int(chunk)
@@ -284,7 +292,7 @@ def main(argv=None):
             finished = True
             break
         if chunk is not None and chunk > 0 and elapsed > 0:
-            seconds_per_step = elapsed / chunk
+            measured_sps = elapsed / chunk
         steps_this_job += chunk or 0
 
     if keeper is not None:

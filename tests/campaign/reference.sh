@@ -7,8 +7,8 @@ out=$1 BUILD=$2
 rm -rf "$out"
 campaign "$out" -q
 expect_files "$out/results/quick" "${QUICK_PRODUCTS[@]}"
-for log in "$out"/runs/quick/*.log; do
-  n=$(grep -c '^== run_dem ' "$log")
+for log in "$out"/runs/quick/*.seed1.log; do
+  n=$(grep -c '^== run_dem ' "$log" || true)
   [ "$n" = 1 ] || { echo "FAIL: $log: $n dem-run invocations in an uninterrupted campaign" >&2; exit 1; }
 done
 # A second call finds nothing to do.

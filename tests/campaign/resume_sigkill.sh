@@ -46,7 +46,7 @@ same_fingerprints "$ref" "$out"
 grep -q 'restart from step' "$vprefix.log" || { echo "FAIL: $vprefix.log: the killed run did not restart from its checkpoint" >&2; exit 1; }
 echo "the killed run resumed: $(grep '^== run_dem .*restart' "$vprefix.log" | head -1)"
 for run in $done_before; do
-  n=$(grep -c '^== run_dem ' "$out/runs/quick/$run.log")
+  n=$(grep -c '^== run_dem ' "$out/runs/quick/$run.log" || true)
   [ "$n" = 1 ] || { echo "FAIL: $run had finished before the kill but ran $n times" >&2; exit 1; }
 done
 echo "runs finished before the kill were not run again"
