@@ -20,11 +20,11 @@ runs:
     family: 2d-mup0.4
     set: [run.n_out=10, prepare.compaction_time=8]
 YAML
-smk=(snakemake -s "$root/workflow/Snakefile" -d "$out/work" --profile "$root/workflow/profiles/local" --cores 2)
+smk=(snakemake -s "$root/workflow/Snakefile" -d "$out/wd" --profile "$root/workflow/profiles/local" --cores 2)
 "${smk[@]}" runs -q --config preset="$out/tiny.yaml" build="$build"
-/usr/bin/python3 "$root/workflow/fields_file.py" finished "$out/work/runs/tiny/tiny.seed1.run.h5"
-grep -q '"fingerprint": "[0-9a-f]\{16\}"' "$out/work/results/tiny/runs/tiny.seed1.json"
+/usr/bin/python3 "$root/workflow/fields_file.py" finished "$out/wd/runs/tiny/tiny.seed1.run.h5"
+grep -q '"fingerprint": "[0-9a-f]\{16\}"' "$out/wd/results/tiny/runs/tiny.seed1.json"
 "${smk[@]}" runs -n --config preset="$out/tiny.yaml" build="$build" | tee "$out/second.txt"
 grep -q 'Nothing to be done' "$out/second.txt"
 /usr/bin/python3 "$root/tests/workflow/check_png.py" --fresh "$out/figure" --expect tiny.png -- \
-  /usr/bin/python3 "$root/workflow/plot_fields.py" "$out/work/results/tiny/fields/tiny.seed1.fields.h5" -o "$out/figure/tiny.png"
+  /usr/bin/python3 "$root/workflow/plot_fields.py" "$out/wd/results/tiny/fields/tiny.seed1.fields.h5" -o "$out/figure/tiny.png"
