@@ -11,7 +11,7 @@
 - While it runs, every new checkpoint is copied (hard link when it can) to
   --keep-checkpoint, so whatever stops the run, its latest checkpoint is in
   results/; the copy is removed when the run finishes.
-- One process per run: an flock on PREFIX.lock. A second job of the same run
+- One process per run: an flock on PREFIX.job.lock (dem-run holds its own PREFIX.lock). A second job of the same run
   (a campaign restarted while an orphaned job of the killed one still runs)
   waits for the first, then finds the run finished or continues its checkpoint.
 - Time limits: under SLURM (SLURM_JOB_ID) the job's time left (squeue %L),
@@ -188,11 +188,12 @@ def main(argv=None):
     prefix.parent.mkdir(parents=True, exist_ok=True)
     run_file = Path(str(prefix) + ".run.h5")
     ckpt = Path(str(prefix) + ".ckpt.h5")
+    ckpt_prev = Path(str(prefix) + ".ckpt.prev.h5")  # dem-run keeps the previous one and falls back to it
     keep = Path(a.keep_checkpoint) if a.keep_checkpoint else None
     global LOG_FILE
     LOG_FILE = str(prefix) + ".log"
 
-    lock_fh = open(str(prefix) + ".lock", "a+")
+    lock_fh = open(str(prefix) + ".job.lock", "a+")
     try:
         fcntl.flock(lock_fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except OSError as e:
@@ -245,9 +246,13 @@ def main(argv=None):
                                      "--log-interval", str(a.log_interval)]
     while True:
         args = list(base)
-        restart = ckpt.exists()
+        restart = ckpt.exists() or ckpt_prev.exists()
         if restart:
             args.append("--restart")
+        else:
+            # Nothing to continue: files of an attempt that died before its
+            # first checkpoint are replaced (dem-run refuses them otherwise).
+            args.append("--overwrite")
         chunk = None
         if deadline is not None or cap is not None:
             chunk = float("inf")
