@@ -18,6 +18,7 @@
 #include "common/hdf5_file.hpp"
 #include "dem/checkpoint.hpp"
 #include "support/subprocess.hpp"
+#include "tiny_case.hpp"
 
 namespace {
 
@@ -28,27 +29,7 @@ namespace h5 = gr::h5;
 
 const std::string kDemRun = GR_DEM_RUN;
 
-const char* const kCase = R"([system]
-dimension = 2
-geometry = simple_shear
-n_particles = 60
-Lx = 12
-
-[contact]
-kappa = 1e4
-mu_p = 0.4
-
-[load]
-P_wall_over_P0 = 1
-V_wall_over_V0 = 0.1
-
-[prepare]
-compaction_time = 1
-
-[run]
-delta_n = 20
-n_out = 3
-)";
+const char* const kCase = gr::testing::kTinyShear2dCase;
 
 // A pristine checkpoint a few steps before the end of the run, so a restart
 // from it is quick.

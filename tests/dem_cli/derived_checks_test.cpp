@@ -10,6 +10,7 @@
 
 #include "common/hdf5_file.hpp"
 #include "support/subprocess.hpp"
+#include "tiny_case.hpp"
 
 namespace {
 
@@ -18,27 +19,7 @@ using gr::testing::ScratchDir;
 
 const std::string kDemRun = GR_DEM_RUN;
 
-const char* const kCase = R"([system]
-dimension = 2
-geometry = simple_shear
-n_particles = 60
-Lx = 12
-
-[contact]
-kappa = 1e4
-mu_p = 0.4
-
-[load]
-P_wall_over_P0 = 1
-V_wall_over_V0 = 0.1
-
-[prepare]
-compaction_time = 1
-
-[run]
-delta_n = 20
-n_out = 3
-)";
+const char* const kCase = gr::testing::kTinyShear2dCase;
 
 gr::testing::ProcessResult dem_run(const ScratchDir& dir, std::vector<std::string> args,
                                    const std::string& text = kCase) {
