@@ -15,7 +15,18 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Determinism contract (docs/dem-model.md): no fused multiply-add contraction and
 # never -ffast-math, so the same binary gives the same bytes for any threads.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math)
+# sqrt without errno: the same correctly rounded values, but no library call
+# on the error path, so that loops with a square root can be vectorised.
+add_compile_options(-fno-math-errno)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# The DEM's contact loops are written for the vectoriser (dem/contact_forces.cpp):
+# compiled for the build machine's vector width they run several contacts per
+# instruction. The values do not depend on the width (no contraction, no
+# reassociation, IEEE sqrt and division in every lane), only the speed does.
+set(GR_ARCH "native" CACHE STRING "-march= for the build (native: the build machine's CPU; empty: the compiler's default)")
+if(GR_ARCH)
+  add_compile_options(-march=${GR_ARCH})
+endif()
 
 option(GR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)

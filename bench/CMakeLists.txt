@@ -1,6 +1,7 @@
-# Benchmark programs, one per file and named after it: bench_dem_* are Google
+# Programs, one per file and named after it: bench_dem_* are Google
 # Benchmark programs over the DEM kernels; bench_chute_* time whole continuum
-# solves (seconds each, so a plain program that prints a table).
+# solves (seconds each, so a plain program that prints a table); the others
+# are helpers of the bench scripts (start_state_from_checkpoint: bench/vs_lammps.py).
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)

@@ -10,8 +10,9 @@ Lees-Edwards shift wrapped into [-Lx/2, Lx/2). Read with
 (bench/vs_lammps.in).
 
 The checkpoint layout is dem/checkpoint.cpp: particles/{x,y,z,vx,...,wz,radius,
-final_radius,mass,inv_inertia,id,kind} and scalars/reals = [Lx, Ly, Lz,
-shear_rate, le_shift, ...], scalars/integers = [dimension, periodic_z, ...].
+final_radius,mass,inv_inertia,id,kind}, one dataset per real scalar
+(scalars/Lx, Ly, Lz, shear_rate, le_shift, ...; checkpoint format 2) and
+scalars/integers = [dimension, periodic_z, ...].
 
 Frames
 - 3D: identical axes. dem-run shears v_x along z (the image above, z + Lz, is
@@ -63,9 +64,9 @@ def main(argv=None):
         p = {k: np.asarray(f["particles/" + k][:]) for k in
              ("x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "radius", "final_radius", "mass",
               "inv_inertia", "id", "kind")}
-        reals = np.asarray(f["scalars/reals"][:])
+        Lx, Ly, Lz, rate, shift = (float(np.asarray(f["scalars/" + c][()]).ravel()[0])
+                                   for c in ("Lx", "Ly", "Lz", "shear_rate", "le_shift"))
         ints = np.asarray(f["scalars/integers"][:])
-    Lx, Ly, Lz, rate, shift = (float(v) for v in reals[:5])
     dim, periodic_z = int(ints[0]), int(ints[1])
     if not periodic_z:
         sys.exit("lammps_data_from_checkpoint: not a Lees-Edwards checkpoint (periodic_z = 0)")

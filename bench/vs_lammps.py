@@ -96,6 +96,11 @@ def run(cmd, log=None, env=None):
     return t
 
 
+def scalar(f, path):
+    """A scalar dataset of a checkpoint (stored with shape () or (1,))."""
+    return float(np.asarray(f[path][()]).ravel()[0])
+
+
 def copy_prefix(src, dst):
     for ext in (".ckpt.h5", ".dump.h5.part", ".run.h5"):
         shutil.copyfile(src + ext, dst + ext)
@@ -138,23 +143,17 @@ def prepare(a, dim, n, work):
     warm = K * max(1, int(round(a.warm_time / dt / K)))
     run(dem + ["--restart", "--max-steps", str(compaction + warm - 1)], prep + ".log")
     prep_seconds = time.perf_counter() - t0
-    shutil.copyfile(prep + ".ckpt.h5", start + ".ckpt.h5")
     shutil.copyfile(prep + ".run.h5", start + ".run.h5")
     # The start state for dem-run: the prepared checkpoint with no tangential
     # history (a LAMMPS data file cannot carry it, so both codes start from
     # the same springs: none) and no dump frames (the empty dump above).
-    with h5py.File(start + ".ckpt.h5", "r+") as f:
-        for c in ("xi_x", "xi_y", "xi_z"):
-            d = f["pairs/" + c]
-            d[...] = np.zeros(d.shape)
-        ints = f["scalars/integers"]
-        v = ints[:]
-        v[6] = 0
-        ints[...] = v
+    # (through the checkpoint code, so that the copy is checksummed and sealed)
+    run([a.start_state_tool, prep + ".ckpt.h5", start + ".ckpt.h5"], os.path.join(work, name + ".start.log"))
+    with h5py.File(start + ".ckpt.h5", "r") as f:
+        v = f["scalars/integers"][:]
         start_step = int(v[4])
         builds = int(v[2])
-        Lz = float(f["scalars/reals"][2])
-        Lx, Ly = float(f["scalars/reals"][0]), float(f["scalars/reals"][1])
+        Lx, Ly, Lz = (scalar(f, "scalars/" + c) for c in ("Lx", "Ly", "Lz"))
         mass = float(np.sum(f["particles/mass"][:]))
     with h5py.File(prep + ".run.h5", "r") as f:
         ts = f["timeseries"]
@@ -253,6 +252,8 @@ def mean_err(v):
 def main(argv=None):
     ap = argparse.ArgumentParser(description="dem-run against LAMMPS gran/hooke/history, same states, same steps")
     ap.add_argument("--dem-run", required=True, help="the dem-run binary")
+    ap.add_argument("--start-state-tool", required=True,
+                    help="bench/start_state_from_checkpoint (zeroes the contact histories of the start state)")
     ap.add_argument("--lmp", default="lmp", help="LAMMPS binary (default lmp)")
     ap.add_argument("--mpirun", default="mpirun", help="MPI launcher for 2 ranks (default mpirun)")
     ap.add_argument("--work", default=None, help="work folder (default: build/vs_lammps next to bench/)")

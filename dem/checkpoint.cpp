@@ -24,14 +24,6 @@ namespace {
 // mixed-unit arrays.
 constexpr long long kFormat = 2;
 
-template <class T>
-std::vector<T> widen(const std::vector<std::int8_t>& v) {
-  return std::vector<T>(v.begin(), v.end());
-}
-
-std::vector<std::int8_t> narrow(const std::vector<std::int32_t>& v) {
-  return std::vector<std::int8_t>(v.begin(), v.end());
-}
 
 // Units that depend on the dimension: [0] for 3D, [1] for 2D (a 2D mass is
 // rho_s times an area, a 2D force P0 times a length).
@@ -175,13 +167,13 @@ std::vector<T> get(h5::Location root, const std::string& file, const std::string
   return v;
 }
 
-// A periodic image per pair, each in {-1, 0, 1} (checked before narrowing).
-std::vector<std::int8_t> image(h5::Location root, const std::string& file, const std::string& path) {
+// A periodic image per pair, each in {-1, 0, 1}.
+std::vector<std::int32_t> image(h5::Location root, const std::string& file, const std::string& path) {
   const auto v = get<std::int32_t>(root, file, path);
   for (std::size_t k = 0; k < v.size(); ++k)
     if (v[k] < -1 || v[k] > 1)
       damaged(file, path, "pair " + std::to_string(k) + " has image " + std::to_string(v[k]) + " (not -1, 0 or 1)");
-  return narrow(v);
+  return v;
 }
 
 std::string show(double v) {
@@ -426,9 +418,9 @@ void write_checkpoint(const std::string& path, const SimulationState& s, const R
     put(root, "pairs/offset", l.offset, "1", "pairs of particle i (memory index): [offset[i], offset[i+1])");
     put(root, "pairs/i", l.i, "1", "first particle (memory index) of each pair, i < j");
     put(root, "pairs/j", l.j, "1", "second particle (memory index) of each pair");
-    put(root, "pairs/img_x", widen<std::int32_t>(l.img_x), "1", "periodic image of j in x used by the pair");
-    put(root, "pairs/img_y", widen<std::int32_t>(l.img_y), "1", "periodic image of j in y used by the pair");
-    put(root, "pairs/img_z", widen<std::int32_t>(l.img_z), "1", "periodic image of j in z used by the pair");
+    put(root, "pairs/img_x", l.img_x, "1", "periodic image of j in x used by the pair");
+    put(root, "pairs/img_y", l.img_y, "1", "periodic image of j in y used by the pair");
+    put(root, "pairs/img_z", l.img_z, "1", "periodic image of j in z used by the pair");
     put(root, "pairs/xi_x", l.xi_x, "d", "tangential displacement history of the contact, x");
     put(root, "pairs/xi_y", l.xi_y, "d", "tangential displacement history of the contact, y");
     put(root, "pairs/xi_z", l.xi_z, "d", "tangential displacement history of the contact, z");

@@ -3,107 +3,244 @@
 #include <cmath>
 #include <numbers>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace gr::dem {
 
-void PairForces::resize(std::size_t n) {
-  for (auto* v : {&fx, &fy, &fz, &nx_ftx, &nx_fty, &nx_ftz}) v->resize(n);
-  touching.resize(n);
+namespace {
+
+// Sizes the per-contact arrays for `contacts` contacts plus the zero slot
+// (and `spare` spare entries of `pair`, one per thread, for the numbering).
+void size_contacts(PairForces& out, std::size_t contacts, std::size_t spare) {
+  out.ncontacts = contacts;
+  out.pair.resize(contacts + spare);
+  for (auto* v : {&out.fx, &out.fy, &out.fz, &out.nx_ftx, &out.nx_fty, &out.nx_ftz}) {
+    v->resize(contacts + 1);
+    (*v)[contacts] = 0.0;
+  }
+}
+
+// Raw pointers for the loops: the vectoriser needs to see plain arrays.
+struct Arrays {
+  const double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz, *radius, *inv_mass;
+  const std::uint32_t *i, *j;
+  const std::int32_t *img_x, *img_y, *img_z;
+  double *xi_x, *xi_y, *xi_z;
+};
+
+struct BoxTerms {
+  double Lx, Ly, Lz, shift, le_v;
+};
+
+// Pass 1 over pairs [k0, k1): touching[k] set, the history of a pair that
+// does not touch ended; returns the number touching. The separation is
+// computed exactly as in pass 2, so the test and the force agree.
+std::uint32_t contact_test_pass(const Arrays a, const BoxTerms g, std::uint8_t* __restrict touching,
+                                std::size_t k0, std::size_t k1) {
+  std::uint32_t count = 0;
+#pragma omp simd reduction(+ : count)
+  for (std::size_t k = k0; k < k1; ++k) {
+    const std::uint32_t i = a.i[k], j = a.j[k];
+    const double iz_img = a.img_z[k];
+    const double dx = a.x[j] + a.img_x[k] * g.Lx + iz_img * g.shift - a.x[i];
+    const double dy = a.y[j] + a.img_y[k] * g.Ly - a.y[i];
+    const double dz = a.z[j] + iz_img * g.Lz - a.z[i];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double rsum = a.radius[i] + a.radius[j];
+    const bool touch = !(r2 >= rsum * rsum);   // NaN counts as touching: pass 2 flags it
+    touching[k] = touch;
+    if (!touch) a.xi_x[k] = a.xi_y[k] = a.xi_z[k] = 0.0;  // contact lost: history ends
+    count += touch;
+  }
+  return count;
+}
+
+// Pass 2 over contacts [c0, c1): force and torque lever of each, history advanced.
+// Called by every thread with its own block; the caller synchronises.
+template <DampingModel M>
+void contact_pass(const Arrays a, const BoxTerms g, const ContactParams law, double dt,
+                  const std::uint32_t* __restrict pair, double* __restrict ofx, double* __restrict ofy,
+                  double* __restrict ofz, double* __restrict otx, double* __restrict oty,
+                  double* __restrict otz, std::size_t c0, std::size_t c1, double& max_overlap, int& bad) {
+  double mo = max_overlap;
+  int b = bad;
+#pragma omp simd reduction(max : mo) reduction(| : b)
+  for (std::size_t c = c0; c < c1; ++c) {
+    const std::uint32_t k = pair[c];
+    const std::uint32_t i = a.i[k], j = a.j[k];
+    const double iz_img = a.img_z[k];
+    const double dx = a.x[j] + a.img_x[k] * g.Lx + iz_img * g.shift - a.x[i];
+    const double dy = a.y[j] + a.img_y[k] * g.Ly - a.y[i];
+    const double dz = a.z[j] + iz_img * g.Lz - a.z[i];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double ri = a.radius[i], rj = a.radius[j];
+    const double rsum = ri + rj;
+    const double r = std::sqrt(r2);
+    const double inv_r = 1.0 / r;
+    const Vec3 n{dx * inv_r, dy * inv_r, dz * inv_r};  // from i to j
+    const double overlap = rsum - r;
+    mo = std::max(mo, overlap);
+
+    // Velocity of i relative to (the image of) j.
+    const double vrx = a.vx[i] - (a.vx[j] + iz_img * g.le_v);
+    const double vry = a.vy[i] - a.vy[j];
+    const double vrz = a.vz[i] - a.vz[j];
+    const double vn = vrx * n.x + vry * n.y + vrz * n.z;  // > 0 approaching
+    // Slip at the contact: translational part minus normal, plus rolling part
+    // (r_i w_i + r_j w_j) x n, with the full radii as lever arms (as LAMMPS).
+    const double wsx = ri * a.wx[i] + rj * a.wx[j];
+    const double wsy = ri * a.wy[i] + rj * a.wy[j];
+    const double wsz = ri * a.wz[i] + rj * a.wz[j];
+    const Vec3 vt{vrx - vn * n.x + (wsy * n.z - wsz * n.y),
+                  vry - vn * n.y + (wsz * n.x - wsx * n.z),
+                  vrz - vn * n.z + (wsx * n.y - wsy * n.x)};
+
+    const double gamma = pair_damping_as<M>(law, a.inv_mass[i], a.inv_mass[j]);
+    const double fn = hooke_normal(law.k_n, gamma, overlap, vn);
+    Vec3 xi{a.xi_x[k], a.xi_y[k], a.xi_z[k]};
+    const Vec3 ft = tangential_history_force(law.k_t, law.mu_p, fn, n, vt, dt, xi);
+    a.xi_x[k] = xi.x;
+    a.xi_y[k] = xi.y;
+    a.xi_z[k] = xi.z;
+
+    const double fx = -fn * n.x + ft.x, fy = -fn * n.y + ft.y, fz = -fn * n.z + ft.z;
+    ofx[c] = fx;
+    ofy[c] = fy;
+    ofz[c] = fz;
+    otx[c] = n.y * ft.z - n.z * ft.y;
+    oty[c] = n.z * ft.x - n.x * ft.z;
+    otz[c] = n.x * ft.y - n.y * ft.x;
+    b |= std::isfinite(fx + fy + fz) ? 0 : 1;
+  }
+  max_overlap = std::max(max_overlap, mo);
+  bad |= b;
+}
+
+}  // namespace
+
+void PairForces::reset(std::size_t npairs, std::size_t nparticles) {
+  touching.assign(npairs, 0);
+  contact_of_pair.assign(npairs + 1, 0);
+  first_contact.assign(nparticles + 1, 0);
+  size_contacts(*this, 0, 0);
 }
 
 ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList& list,
                                       const ContactParams& law, double dt, PairForces& out) {
   const std::size_t npairs = list.size();
-  out.resize(npairs);
-  const double le_v = box.le_velocity();
-  const double Lx = box.Lx, Ly = box.Ly, Lz = box.Lz, shift = box.le_shift;
+  const std::size_t n = s.size();
+  out.touching.resize(npairs);
+  out.contact_of_pair.resize(npairs + 1);
+  out.first_contact.resize(n + 1);
+  const BoxTerms g{box.Lx, box.Ly, box.Lz, box.le_shift, box.le_velocity()};
+  const Arrays a{s.x.data(), s.y.data(), s.z.data(), s.vx.data(), s.vy.data(), s.vz.data(),
+                 s.wx.data(), s.wy.data(), s.wz.data(), s.radius.data(), s.inv_mass.data(),
+                 list.i.data(), list.j.data(), list.img_x.data(), list.img_y.data(), list.img_z.data(),
+                 list.xi_x.data(), list.xi_y.data(), list.xi_z.data()};
+  std::uint8_t* __restrict touching = out.touching.data();
+  std::uint32_t* __restrict number = out.contact_of_pair.data();
   double max_overlap = 0.0;
   int bad = 0;
+  std::vector<std::uint32_t> thread_first;  // contacts of thread t's pairs start at thread_first[t]
 
-#pragma omp parallel for schedule(static) reduction(max : max_overlap) reduction(| : bad)
-  for (std::size_t k = 0; k < npairs; ++k) {
-    const std::uint32_t i = list.i[k], j = list.j[k];
-    const double iz_img = list.img_z[k];
-    const double dx = s.x[j] + list.img_x[k] * Lx + iz_img * shift - s.x[i];
-    const double dy = s.y[j] + list.img_y[k] * Ly - s.y[i];
-    const double dz = s.z[j] + iz_img * Lz - s.z[i];
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    const double ri = s.radius[i], rj = s.radius[j];
-    const double rsum = ri + rj;
-    if (r2 >= rsum * rsum) {
-      out.fx[k] = out.fy[k] = out.fz[k] = 0.0;
-      out.nx_ftx[k] = out.nx_fty[k] = out.nx_ftz[k] = 0.0;
-      out.touching[k] = 0;
-      list.xi_x[k] = list.xi_y[k] = list.xi_z[k] = 0.0;  // contact lost: history ends
-      continue;
+#pragma omp parallel reduction(max : max_overlap) reduction(| : bad)
+  {
+#ifdef _OPENMP
+    const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+#else
+    const std::size_t nt = 1, t = 0;
+#endif
+#pragma omp single
+    thread_first.assign(nt + 1, 0);
+    // Pass 1, contact test, over this thread's block of pairs.
+    const std::size_t k0 = npairs * t / nt, k1 = npairs * (t + 1) / nt;
+    const std::uint32_t count = contact_test_pass(a, g, touching, k0, k1);
+    thread_first[t + 1] = count;
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t u = 0; u < nt; ++u) thread_first[u + 1] += thread_first[u];
+      size_contacts(out, thread_first[nt], nt);
+      number[npairs] = thread_first[nt];
     }
-    const double r = std::sqrt(r2);
-    const double inv_r = 1.0 / r;
-    const Vec3 n{dx * inv_r, dy * inv_r, dz * inv_r};  // from i to j
-    const double overlap = rsum - r;
-    max_overlap = std::max(max_overlap, overlap);
-
-    // Velocity of i relative to (the image of) j.
-    const double vrx = s.vx[i] - (s.vx[j] + iz_img * le_v);
-    const double vry = s.vy[i] - s.vy[j];
-    const double vrz = s.vz[i] - s.vz[j];
-    const double vn = vrx * n.x + vry * n.y + vrz * n.z;  // > 0 approaching
-    // Slip at the contact: translational part minus normal, plus rolling part
-    // (r_i w_i + r_j w_j) x n, with the full radii as lever arms (as LAMMPS).
-    const double wsx = ri * s.wx[i] + rj * s.wx[j];
-    const double wsy = ri * s.wy[i] + rj * s.wy[j];
-    const double wsz = ri * s.wz[i] + rj * s.wz[j];
-    const Vec3 vt{vrx - vn * n.x + (wsy * n.z - wsz * n.y),
-                  vry - vn * n.y + (wsz * n.x - wsx * n.z),
-                  vrz - vn * n.z + (wsx * n.y - wsy * n.x)};
-
-    const double gamma = pair_damping(law, s.inv_mass[i], s.inv_mass[j]);
-    const double fn = hooke_normal(law.k_n, gamma, overlap, vn);
-    Vec3 xi{list.xi_x[k], list.xi_y[k], list.xi_z[k]};
-    const Vec3 ft = tangential_history_force(law.k_t, law.mu_p, fn, n, vt, dt, xi);
-    list.xi_x[k] = xi.x;
-    list.xi_y[k] = xi.y;
-    list.xi_z[k] = xi.z;
-
-    const double fx = -fn * n.x + ft.x, fy = -fn * n.y + ft.y, fz = -fn * n.z + ft.z;
-    out.fx[k] = fx;
-    out.fy[k] = fy;
-    out.fz[k] = fz;
-    out.nx_ftx[k] = n.y * ft.z - n.z * ft.y;
-    out.nx_fty[k] = n.z * ft.x - n.x * ft.z;
-    out.nx_ftz[k] = n.x * ft.y - n.y * ft.x;
-    out.touching[k] = 1;
-    if (!std::isfinite(fx + fy + fz)) bad = 1;
-  }
-
-  // Gather: each particle sums its pairs as i, then its pairs as j, in list order.
-  const std::size_t n = s.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t p = 0; p < n; ++p) {
-    double fx = 0, fy = 0, fz = 0, cx = 0, cy = 0, cz = 0;
-    for (std::uint32_t k = list.offset[p]; k < list.offset[p + 1]; ++k) {
-      fx += out.fx[k];
-      fy += out.fy[k];
-      fz += out.fz[k];
-      cx += out.nx_ftx[k];
-      cy += out.nx_fty[k];
-      cz += out.nx_ftz[k];
+    // Number the contacts in list order: number[k] = contacts before pair k.
+    {
+      std::uint32_t c = thread_first[t];
+      std::uint32_t* __restrict pair = out.pair.data();
+      // Branch-free: a pair that does not touch writes its index to this
+      // thread's spare slot past the contacts instead.
+      const std::size_t spare = thread_first[nt] + t;
+      for (std::size_t k = k0; k < k1; ++k) {
+        number[k] = c;
+        const std::uint32_t touch = touching[k];
+        pair[touch ? c : spare] = static_cast<std::uint32_t>(k);
+        c += touch;
+      }
     }
-    for (std::uint32_t m = list.as_j_offset[p]; m < list.as_j_offset[p + 1]; ++m) {
-      const std::uint32_t k = list.as_j_pair[m];
-      fx -= out.fx[k];
-      fy -= out.fy[k];
-      fz -= out.fz[k];
-      cx += out.nx_ftx[k];
-      cy += out.nx_fty[k];
-      cz += out.nx_ftz[k];
+#pragma omp barrier
+#pragma omp for schedule(static)
+    for (std::size_t p = 0; p <= n; ++p) out.first_contact[p] = number[list.offset[p]];
+
+    // Pass 2: the force of every contact, each thread a block of them.
+    const std::size_t ncontacts = out.contacts();
+    const std::size_t c0 = ncontacts * t / nt, c1 = ncontacts * (t + 1) / nt;
+    switch (law.damping) {
+      case DampingModel::Characteristic:
+        contact_pass<DampingModel::Characteristic>(a, g, law, dt, out.pair.data(), out.fx.data(), out.fy.data(),
+                                                   out.fz.data(), out.nx_ftx.data(), out.nx_fty.data(),
+                                                   out.nx_ftz.data(), c0, c1, max_overlap, bad);
+        break;
+      case DampingModel::ConstantRestitution:
+        contact_pass<DampingModel::ConstantRestitution>(a, g, law, dt, out.pair.data(), out.fx.data(),
+                                                        out.fy.data(), out.fz.data(), out.nx_ftx.data(),
+                                                        out.nx_fty.data(), out.nx_ftz.data(), c0, c1,
+                                                        max_overlap, bad);
+        break;
+      case DampingModel::Lammps:
+        contact_pass<DampingModel::Lammps>(a, g, law, dt, out.pair.data(), out.fx.data(), out.fy.data(),
+                                           out.fz.data(), out.nx_ftx.data(), out.nx_fty.data(),
+                                           out.nx_ftz.data(), c0, c1, max_overlap, bad);
+        break;
     }
-    const double r = s.radius[p];
-    s.fx[p] = fx;
-    s.fy[p] = fy;
-    s.fz[p] = fz;
-    s.tx[p] = r * cx;
-    s.ty[p] = r * cy;
-    s.tz[p] = r * cz;
+#pragma omp barrier
+
+    // Pass 3, gather: each particle sums its contacts as i, then its pairs as
+    // j (non-touching ones read the zero slot), in list order.
+    const std::uint32_t zero_slot = static_cast<std::uint32_t>(ncontacts);
+    const double *ffx = out.fx.data(), *ffy = out.fy.data(), *ffz = out.fz.data();
+    const double *ftx = out.nx_ftx.data(), *fty = out.nx_fty.data(), *ftz = out.nx_ftz.data();
+#pragma omp for schedule(static)
+    for (std::size_t p = 0; p < n; ++p) {
+      double fx = 0, fy = 0, fz = 0, cx = 0, cy = 0, cz = 0;
+      for (std::uint32_t c = out.first_contact[p]; c < out.first_contact[p + 1]; ++c) {
+        fx += ffx[c];
+        fy += ffy[c];
+        fz += ffz[c];
+        cx += ftx[c];
+        cy += fty[c];
+        cz += ftz[c];
+      }
+      for (std::uint32_t m = list.as_j_offset[p]; m < list.as_j_offset[p + 1]; ++m) {
+        const std::uint32_t k = list.as_j_pair[m];
+        const std::uint32_t c = touching[k] ? number[k] : zero_slot;
+        fx -= ffx[c];
+        fy -= ffy[c];
+        fz -= ffz[c];
+        cx += ftx[c];
+        cy += fty[c];
+        cz += ftz[c];
+      }
+      const double r = s.radius[p];
+      s.fx[p] = fx;
+      s.fy[p] = fy;
+      s.fz[p] = fz;
+      s.tx[p] = r * cx;
+      s.ty[p] = r * cy;
+      s.tz[p] = r * cz;
+    }
   }
   return ContactSummary{max_overlap, bad == 0};
 }
@@ -111,8 +248,8 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
 std::vector<std::uint32_t> contacts_per_particle(const ParticleState& s, const PairList& list,
                                                  const PairForces& pf) {
   std::vector<std::uint32_t> z(s.size(), 0);
-  for (std::size_t k = 0; k < list.size(); ++k) {
-    if (!pf.touching[k]) continue;
+  for (std::size_t c = 0; c < pf.contacts(); ++c) {
+    const std::uint32_t k = pf.pair[c];
     ++z[list.i[k]];
     ++z[list.j[k]];
   }
@@ -123,8 +260,8 @@ std::vector<double> particle_contact_stress(const ParticleState& s, const Box& b
                                             const PairForces& pf) {
   const std::size_t n = s.size();
   std::vector<double> sigma(9 * n, 0.0);
-  for (std::size_t k = 0; k < list.size(); ++k) {
-    if (!pf.touching[k]) continue;
+  for (std::size_t c = 0; c < pf.contacts(); ++c) {
+    const std::uint32_t k = pf.pair[c];
     const std::uint32_t i = list.i[k], j = list.j[k];
     const double iz = list.img_z[k];
     const double dx = s.x[j] + list.img_x[k] * box.Lx + iz * box.le_shift - s.x[i];
@@ -133,7 +270,7 @@ std::vector<double> particle_contact_stress(const ParticleState& s, const Box& b
     const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
     const double overlap = s.radius[i] + s.radius[j] - r;
     const double n[3] = {dx / r, dy / r, dz / r};
-    const double f[3] = {pf.fx[k], pf.fy[k], pf.fz[k]};
+    const double f[3] = {pf.fx[c], pf.fy[c], pf.fz[c]};
     const double li = s.radius[i] - 0.5 * overlap;   // i's centre to contact, along +n
     const double lj = s.radius[j] - 0.5 * overlap;   // j's centre to contact, along -n
     for (int a = 0; a < 3; ++a) {

@@ -1,9 +1,15 @@
 #pragma once
-// The force loop: every pair of the list is evaluated independently (so the
-// loop parallelises without races), its force and torque lever are stored per
-// pair, and each particle then sums its pairs in list order. No atomics, no
-// reduction that depends on scheduling: the sums are bitwise the same for any
-// thread count (docs/dem-model.md, determinism contract).
+// The force loop, in three passes over flat arrays (docs/dem-model.md,
+// determinism contract):
+//   1. contact test: every pair of the list is tested for overlap; touching
+//      pairs are numbered in list order (a compacted contact list);
+//   2. contact forces: every contact is evaluated independently (no races),
+//      its force and torque lever stored per contact;
+//   3. gather: each particle sums its contacts as i, then as j, in list order.
+// No atomics, no reduction that depends on scheduling: the contact list and
+// the sums are bitwise the same for any thread count. Pairs that do not touch
+// contribute exactly +0 to the sums of the original all-pairs loop, so
+// skipping them changes no bit.
 #include <cstdint>
 #include <vector>
 
@@ -14,12 +20,21 @@
 
 namespace gr::dem {
 
-// Per-pair results of the last evaluation.
+// Results of the last evaluation, per contact (a touching pair of the list).
 struct PairForces {
-  std::vector<double> fx, fy, fz;   // force on i from j
+  std::vector<std::uint8_t> touching;          // per pair of the list: 1 if it touched
+  std::vector<std::uint32_t> contact_of_pair;  // per pair (and one past the end): contacts before it
+  std::vector<std::uint32_t> first_contact;    // per particle i: contacts with this i
+  std::vector<std::uint32_t> pair;             // per contact: its pair (increasing); spare entries after
+  std::size_t ncontacts = 0;
+  // Per contact, plus one zero slot at the end (index contacts()) that the
+  // gather reads for a pair that does not touch.
+  std::vector<double> fx, fy, fz;              // force on i from j
   std::vector<double> nx_ftx, nx_fty, nx_ftz;  // n x F_t: torque on i is r_i n x F_t, on j r_j n x F_t
-  std::vector<std::uint8_t> touching;
-  void resize(std::size_t n);
+
+  std::size_t contacts() const { return ncontacts; }
+  // No contacts: the state right after a restart, before the first evaluation.
+  void reset(std::size_t npairs, std::size_t nparticles);
 };
 
 struct ContactSummary {
@@ -27,8 +42,9 @@ struct ContactSummary {
   bool finite = true;        // false if any force was not finite
 };
 
-// Evaluates every pair (advancing the tangential histories by dt) and writes
-// the summed contact force and torque of every particle into s.f*, s.t*.
+// Evaluates every pair (advancing the tangential histories by dt, ending the
+// history of pairs that no longer touch) and writes the summed contact force
+// and torque of every particle into s.f*, s.t*.
 ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList& list,
                                       const ContactParams& law, double dt, PairForces& out);
 

@@ -33,18 +33,28 @@ struct ContactParams {
   double m_char = 0;         // characteristic mass
 };
 
-// Damping coefficient of a pair (the force is gamma times the approach speed).
+// Damping coefficient of a pair (the force is gamma times the approach speed),
+// the model fixed at compile time (the force loop is compiled once per model,
+// so that it has no switch in it).
+template <DampingModel M>
+inline double pair_damping_as(const ContactParams& p, double inv_mass_i, double inv_mass_j) {
+  if constexpr (M == DampingModel::Characteristic) {
+    return p.gamma_n_char;
+  } else if constexpr (M == DampingModel::ConstantRestitution) {
+    const double m_eff = 1.0 / (inv_mass_i + inv_mass_j);
+    return p.gamma_n_char * std::sqrt(2.0 * m_eff / p.m_char);
+  } else {
+    const double m_eff = 1.0 / (inv_mass_i + inv_mass_j);
+    return m_eff * (2.0 * p.gamma_n_char / p.m_char);
+  }
+}
+
 inline double pair_damping(const ContactParams& p, double inv_mass_i, double inv_mass_j) {
   switch (p.damping) {
-    case DampingModel::Characteristic: return p.gamma_n_char;
-    case DampingModel::ConstantRestitution: {
-      const double m_eff = 1.0 / (inv_mass_i + inv_mass_j);
-      return p.gamma_n_char * std::sqrt(2.0 * m_eff / p.m_char);
-    }
-    case DampingModel::Lammps: {
-      const double m_eff = 1.0 / (inv_mass_i + inv_mass_j);
-      return m_eff * (2.0 * p.gamma_n_char / p.m_char);
-    }
+    case DampingModel::Characteristic: return pair_damping_as<DampingModel::Characteristic>(p, inv_mass_i, inv_mass_j);
+    case DampingModel::ConstantRestitution:
+      return pair_damping_as<DampingModel::ConstantRestitution>(p, inv_mass_i, inv_mass_j);
+    case DampingModel::Lammps: return pair_damping_as<DampingModel::Lammps>(p, inv_mass_i, inv_mass_j);
   }
   return p.gamma_n_char;
 }
@@ -67,31 +77,35 @@ struct Vec3 {
   double x, y, z;
 };
 
+// Written with selects instead of branches (the values are the same as with
+// the branches: every unused lane is discarded), so that the force loop can
+// evaluate several contacts per vector instruction.
 inline Vec3 tangential_history_force(double k_t, double mu_p, double fn, const Vec3& n, const Vec3& vt,
                                      double dt, Vec3& xi) {
   const double old_len2 = xi.x * xi.x + xi.y * xi.y + xi.z * xi.z;
-  if (old_len2 > 0.0) {
-    const double xn = xi.x * n.x + xi.y * n.y + xi.z * n.z;
-    Vec3 p{xi.x - xn * n.x, xi.y - xn * n.y, xi.z - xn * n.z};
-    const double new_len2 = p.x * p.x + p.y * p.y + p.z * p.z;
-    if (new_len2 > 0.0) {
-      const double s = std::sqrt(old_len2 / new_len2);
-      xi = Vec3{p.x * s, p.y * s, p.z * s};
-    } else {
-      xi = Vec3{0.0, 0.0, 0.0};
-    }
-  }
+  const double xn = xi.x * n.x + xi.y * n.y + xi.z * n.z;
+  const Vec3 p{xi.x - xn * n.x, xi.y - xn * n.y, xi.z - xn * n.z};
+  const double new_len2 = p.x * p.x + p.y * p.y + p.z * p.z;
+  const double s = std::sqrt(old_len2 / new_len2);
+  // A history of zero length stays as it is; one normal to the new tangent
+  // plane (new length zero) ends.
+  const bool rotate = old_len2 > 0.0, keep = new_len2 > 0.0;
+  xi.x = rotate ? (keep ? p.x * s : 0.0) : xi.x;
+  xi.y = rotate ? (keep ? p.y * s : 0.0) : xi.y;
+  xi.z = rotate ? (keep ? p.z * s : 0.0) : xi.z;
   xi.x += vt.x * dt;
   xi.y += vt.y * dt;
   xi.z += vt.z * dt;
-  Vec3 ft{-k_t * xi.x, -k_t * xi.y, -k_t * xi.z};
-  const double ft2 = ft.x * ft.x + ft.y * ft.y + ft.z * ft.z;
+  const Vec3 spring{-k_t * xi.x, -k_t * xi.y, -k_t * xi.z};
+  const double ft2 = spring.x * spring.x + spring.y * spring.y + spring.z * spring.z;
   const double cap = mu_p * std::fabs(fn);
-  if (ft2 > cap * cap) {
-    const double s = cap / std::sqrt(ft2);
-    ft = Vec3{ft.x * s, ft.y * s, ft.z * s};
-    xi = Vec3{-ft.x / k_t, -ft.y / k_t, -ft.z / k_t};
-  }
+  const bool slide = ft2 > cap * cap;
+  const double c = cap / std::sqrt(ft2);
+  const Vec3 capped{spring.x * c, spring.y * c, spring.z * c};
+  const Vec3 ft{slide ? capped.x : spring.x, slide ? capped.y : spring.y, slide ? capped.z : spring.z};
+  xi.x = slide ? -capped.x / k_t : xi.x;
+  xi.y = slide ? -capped.y / k_t : xi.y;
+  xi.z = slide ? -capped.z / k_t : xi.z;
   return ft;
 }
 

@@ -197,8 +197,8 @@ void rebuild_pair_list(ParticleState& s, Box& box, PairList& list, const Neighbo
             const double dz = s.z[j] + static_cast<double>(img_z) * box.Lz - zi;
             const double cut = ri + s.final_radius[j] + ns.skin;
             if (dx * dx + dy * dy + dz * dz < cut * cut) {
-              emit(j, static_cast<std::int8_t>(img_x), static_cast<std::int8_t>(img_y),
-                   static_cast<std::int8_t>(img_z));
+              emit(j, static_cast<std::int32_t>(img_x), static_cast<std::int32_t>(img_y),
+                   static_cast<std::int32_t>(img_z));
             }
           }
         }
@@ -210,7 +210,7 @@ void rebuild_pair_list(ParticleState& s, Box& box, PairList& list, const Neighbo
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t c = 0;
-    visit(i, [&](std::uint32_t, std::int8_t, std::int8_t, std::int8_t) { ++c; });
+    visit(i, [&](std::uint32_t, std::int32_t, std::int32_t, std::int32_t) { ++c; });
     count[i + 1] = c;
   }
   list.offset.assign(n + 1, 0);
@@ -229,7 +229,7 @@ void rebuild_pair_list(ParticleState& s, Box& box, PairList& list, const Neighbo
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t at = list.offset[i];
     const std::int64_t id_i = s.id[i];
-    visit(i, [&](std::uint32_t j, std::int8_t ix, std::int8_t iy, std::int8_t iz) {
+    visit(i, [&](std::uint32_t j, std::int32_t ix, std::int32_t iy, std::int32_t iz) {
       list.i[at] = static_cast<std::uint32_t>(i);
       list.j[at] = j;
       list.img_x[at] = ix;

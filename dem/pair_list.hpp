@@ -19,7 +19,9 @@ namespace gr::dem {
 struct PairList {
   std::vector<std::uint32_t> offset;   // pairs of i: [offset[i], offset[i+1])
   std::vector<std::uint32_t> i, j;     // the pair's particles (i < j)
-  std::vector<std::int8_t> img_x, img_y, img_z;  // image of j used by the pair
+  // Image of j used by the pair, in {-1, 0, 1}; 32-bit so that the force
+  // loop can load them with vector gathers (there are no byte gathers).
+  std::vector<std::int32_t> img_x, img_y, img_z;
   std::vector<double> xi_x, xi_y, xi_z;          // tangential history
   // Transpose, for the deterministic gather: pairs in which k is the j.
   std::vector<std::uint32_t> as_j_offset, as_j_pair;

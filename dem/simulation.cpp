@@ -170,8 +170,7 @@ Simulation::Simulation(const DemConfig& config, SimulationState state)
   // next half kick is exactly the one the uninterrupted run would make. The
   // per-pair results are not stored (they are rebuilt by the next step);
   // until then they read as "no pair touching".
-  pair_forces_.resize(s_.pairs.size());
-  std::fill(pair_forces_.touching.begin(), pair_forces_.touching.end(), std::uint8_t{0});
+  pair_forces_.reset(s_.pairs.size(), s_.particles.size());
 }
 
 void Simulation::initialise_forces() {
@@ -192,29 +191,39 @@ void Simulation::half_kick() {
   ParticleState& p = s_.particles;
   const double h = 0.5 * config_.dt;
   const std::size_t n = p.size();
+  // Written with selects on the kind (walls keep their velocities), not
+  // branches, so that the loop is vectorised; the values are the same.
+  const std::uint8_t* __restrict kind = p.kind.data();
+  const double *__restrict inv_m = p.inv_mass.data(), *__restrict inv_i = p.inv_inertia.data();
+  const double *__restrict fx = p.fx.data(), *__restrict fy = p.fy.data(), *__restrict fz = p.fz.data();
+  const double *__restrict tx = p.tx.data(), *__restrict ty = p.ty.data(), *__restrict tz = p.tz.data();
+  double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data(), *__restrict vz = p.vz.data();
+  double *__restrict wx = p.wx.data(), *__restrict wy = p.wy.data(), *__restrict wz = p.wz.data();
+#pragma omp parallel for simd schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool free = kind[k] == Free;
+    const double a = h * inv_m[k], b = h * inv_i[k];
+    vx[k] = free ? vx[k] + a * fx[k] : vx[k];
+    vy[k] = free ? vy[k] + a * fy[k] : vy[k];
+    vz[k] = free ? vz[k] + a * fz[k] : vz[k];
+    wx[k] = free ? wx[k] + b * tx[k] : wx[k];
+    wy[k] = free ? wy[k] + b * ty[k] : wy[k];
+    wz[k] = free ? wz[k] + b * tz[k] : wz[k];
+  }
   // While compacting, speeds are capped: particles settle and get pushed
   // without ever striking hard enough to overlap much (a deterministic
   // rescaling, unlike a thermostat it only acts on the fastest particles).
-  const bool cap = s_.phase == Phase::Compaction;
+  if (s_.phase != Phase::Compaction) return;
   const double vmax2 = config_.compaction_speed * config_.compaction_speed;
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
-    if (p.kind[k] != Free) continue;
-    const double a = h * p.inv_mass[k], b = h * p.inv_inertia[k];
-    p.vx[k] += a * p.fx[k];
-    p.vy[k] += a * p.fy[k];
-    p.vz[k] += a * p.fz[k];
-    p.wx[k] += b * p.tx[k];
-    p.wy[k] += b * p.ty[k];
-    p.wz[k] += b * p.tz[k];
-    if (cap) {
-      const double v2 = p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k] + p.vz[k] * p.vz[k];
-      if (v2 > vmax2) {
-        const double s = std::sqrt(vmax2 / v2);
-        p.vx[k] *= s;
-        p.vy[k] *= s;
-        p.vz[k] *= s;
-      }
+    if (kind[k] != Free) continue;
+    const double v2 = vx[k] * vx[k] + vy[k] * vy[k] + vz[k] * vz[k];
+    if (v2 > vmax2) {
+      const double s = std::sqrt(vmax2 / v2);
+      vx[k] *= s;
+      vy[k] *= s;
+      vz[k] *= s;
     }
   }
 }
@@ -242,19 +251,21 @@ void Simulation::drift() {
   const double dt = config_.dt;
   const std::size_t n = p.size();
   const TopWallBody& w = s_.top_wall;
-  const double wall_dx = dt * w.vx, wall_dz = dt * w.vz;
-#pragma omp parallel for schedule(static)
+  const double wall_dx = dt * w.vx, wall_dz = dt * w.vz, wall_vx = w.vx, wall_vz = w.vz;
+  // Selects on the kind instead of branches (vectorised; the same values):
+  // free particles move with their velocity, top-wall particles with the
+  // wall, bottom-wall particles not at all.
+  const std::uint8_t* __restrict kind = p.kind.data();
+  double *__restrict x = p.x.data(), *__restrict y = p.y.data(), *__restrict z = p.z.data();
+  double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data(), *__restrict vz = p.vz.data();
+#pragma omp parallel for simd schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
-    if (p.kind[k] == Free) {
-      p.x[k] += dt * p.vx[k];
-      p.y[k] += dt * p.vy[k];
-      p.z[k] += dt * p.vz[k];
-    } else if (p.kind[k] == TopWall) {
-      p.x[k] += wall_dx;
-      p.z[k] += wall_dz;
-      p.vx[k] = w.vx;
-      p.vz[k] = w.vz;
-    }
+    const bool free = kind[k] == Free, top = kind[k] == TopWall;
+    x[k] = free ? x[k] + dt * vx[k] : (top ? x[k] + wall_dx : x[k]);
+    y[k] = free ? y[k] + dt * vy[k] : y[k];
+    z[k] = free ? z[k] + dt * vz[k] : (top ? z[k] + wall_dz : z[k]);
+    vx[k] = top ? wall_vx : vx[k];
+    vz[k] = top ? wall_vz : vz[k];
   }
   if (config_.has_top_wall()) s_.top_wall.z += wall_dz;
   if (s_.box.periodic_z) s_.box.le_shift += dt * s_.box.le_velocity();
@@ -329,7 +340,8 @@ void Simulation::apply_body_forces() {
   // the serial pass of the wall forces: one pass, a fixed summation order.
   const bool plate = c.has_bottom_wall();
   double wall_fx = 0, wall_fz = 0, bottom_fx = 0, bottom_fz = 0, plate_fz = 0;
-  for (std::size_t k = 0; k < n; ++k) {  // serial: fixed summation order of the wall forces
+  const bool walls = c.has_bottom_wall() || c.has_top_wall();  // else the pass finds nothing to do
+  for (std::size_t k = 0; walls && k < n; ++k) {  // serial: fixed summation order of the wall forces
     if (p.kind[k] == TopWall) {
       wall_fx += p.fx[k];
       wall_fz += p.fz[k];
@@ -348,8 +360,11 @@ void Simulation::apply_body_forces() {
     }
   }
   bottom_fz += plate_fz;
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < n; ++k) {
+  // Without body forces (Lees-Edwards, simple shear) the pass would add +-0
+  // to every force, which changes no bit: skipped.
+  const bool body = gx != 0 || gz != 0 || concave;
+#pragma omp parallel for schedule(static) if (body)
+  for (std::size_t k = 0; k < (body ? n : 0); ++k) {
     if (p.kind[k] != Free) continue;
     const double m = p.mass[k];
     double sx = gx;

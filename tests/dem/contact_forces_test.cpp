@@ -438,12 +438,13 @@ TEST(CoulombFriction, ObliqueCollisionStaysInTheConeAndSlides) {
     EXPECT_EQ(p.fz[0], -p.fz[1]);
     const PairForces& pf = sim.pair_forces();
     const PairList& list = sim.state().pairs;
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      if (!pf.touching[k]) continue;
+    for (std::size_t q = 0; q < pf.contacts(); ++q) {
+      const std::size_t k = pf.pair[q];
+      ASSERT_TRUE(pf.touching[k]);
       ++touching;
       const test::Sep d = test::pair_separation(p, sim.state().box, list, k);
       const double n_[3] = {d.dx / d.r, d.dy / d.r, d.dz / d.r};
-      const double f[3] = {pf.fx[k], pf.fy[k], pf.fz[k]};
+      const double f[3] = {pf.fx[q], pf.fy[q], pf.fz[q]};
       const double fnorm = f[0] * n_[0] + f[1] * n_[1] + f[2] * n_[2];  // = -F_n
       double ft2 = 0;
       for (int a = 0; a < 3; ++a) ft2 += (f[a] - fnorm * n_[a]) * (f[a] - fnorm * n_[a]);

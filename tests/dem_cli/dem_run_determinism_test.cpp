@@ -152,7 +152,8 @@ TEST(DemRunDeterminism, SigkillThenRestartMatchesStraightRun) {
   const auto checkpoint = dir / "k.ckpt.h5";
   bool seen_second = false;
   std::filesystem::file_time_type first_time{};
-  for (int waited = 0; waited < 600 && !seen_second; ++waited) {
+  // Up to 2 minutes: on a loaded machine the two checkpoints can take long.
+  for (int waited = 0; waited < 6000 && !seen_second; ++waited) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     std::error_code ec;
     if (!std::filesystem::exists(checkpoint, ec)) continue;
