@@ -122,7 +122,8 @@ void contact_pass(const Arrays a, const BoxTerms g, const ContactParams law, dou
 
 void PairForces::reset(std::size_t npairs, std::size_t nparticles) {
   touching.assign(npairs, 0);
-  contact_of_pair.assign(npairs + 1, 0);
+  contact_of_pair.assign(npairs, 0);
+  contacts_before.assign(npairs + 1, 0);
   first_contact.assign(nparticles + 1, 0);
   size_contacts(*this, 0, 0);
 }
@@ -132,7 +133,8 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
   const std::size_t npairs = list.size();
   const std::size_t n = s.size();
   out.touching.resize(npairs);
-  out.contact_of_pair.resize(npairs + 1);
+  out.contact_of_pair.resize(npairs);
+  out.contacts_before.resize(npairs + 1);
   out.first_contact.resize(n + 1);
   const BoxTerms g{box.Lx, box.Ly, box.Lz, box.le_shift, box.le_velocity()};
   const Arrays a{s.x.data(), s.y.data(), s.z.data(), s.vx.data(), s.vy.data(), s.vz.data(),
@@ -140,7 +142,8 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
                  list.i.data(), list.j.data(), list.img_x.data(), list.img_y.data(), list.img_z.data(),
                  list.xi_x.data(), list.xi_y.data(), list.xi_z.data()};
   std::uint8_t* __restrict touching = out.touching.data();
-  std::uint32_t* __restrict number = out.contact_of_pair.data();
+  std::uint32_t* __restrict before = out.contacts_before.data();
+  std::uint32_t* __restrict contact_of = out.contact_of_pair.data();
   double max_overlap = 0.0;
   int bad = 0;
   std::vector<std::uint32_t> thread_first;  // contacts of thread t's pairs start at thread_first[t]
@@ -164,25 +167,27 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
     {
       for (std::size_t u = 0; u < nt; ++u) thread_first[u + 1] += thread_first[u];
       size_contacts(out, thread_first[nt], nt);
-      number[npairs] = thread_first[nt];
+      before[npairs] = thread_first[nt];
     }
-    // Number the contacts in list order: number[k] = contacts before pair k.
+    // Number the contacts in list order, branch-free: a pair that does not
+    // touch points to the zero slot, and writes its index to this thread's
+    // spare entry of `pair` past the contacts.
     {
       std::uint32_t c = thread_first[t];
       std::uint32_t* __restrict pair = out.pair.data();
-      // Branch-free: a pair that does not touch writes its index to this
-      // thread's spare slot past the contacts instead.
+      const std::uint32_t zero_slot = thread_first[nt];
       const std::size_t spare = thread_first[nt] + t;
       for (std::size_t k = k0; k < k1; ++k) {
-        number[k] = c;
+        before[k] = c;
         const std::uint32_t touch = touching[k];
+        contact_of[k] = touch ? c : zero_slot;
         pair[touch ? c : spare] = static_cast<std::uint32_t>(k);
         c += touch;
       }
     }
 #pragma omp barrier
 #pragma omp for schedule(static)
-    for (std::size_t p = 0; p <= n; ++p) out.first_contact[p] = number[list.offset[p]];
+    for (std::size_t p = 0; p <= n; ++p) out.first_contact[p] = before[list.offset[p]];
 
     // Pass 2: the force of every contact, each thread a block of them.
     const std::size_t ncontacts = out.contacts();
@@ -209,7 +214,6 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
 
     // Pass 3, gather: each particle sums its contacts as i, then its pairs as
     // j (non-touching ones read the zero slot), in list order.
-    const std::uint32_t zero_slot = static_cast<std::uint32_t>(ncontacts);
     const double *ffx = out.fx.data(), *ffy = out.fy.data(), *ffz = out.fz.data();
     const double *ftx = out.nx_ftx.data(), *fty = out.nx_fty.data(), *ftz = out.nx_ftz.data();
 #pragma omp for schedule(static)
@@ -225,7 +229,7 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
       }
       for (std::uint32_t m = list.as_j_offset[p]; m < list.as_j_offset[p + 1]; ++m) {
         const std::uint32_t k = list.as_j_pair[m];
-        const std::uint32_t c = touching[k] ? number[k] : zero_slot;
+        const std::uint32_t c = contact_of[k];
         fx -= ffx[c];
         fy -= ffy[c];
         fz -= ffz[c];

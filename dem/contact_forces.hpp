@@ -23,7 +23,8 @@ namespace gr::dem {
 // Results of the last evaluation, per contact (a touching pair of the list).
 struct PairForces {
   std::vector<std::uint8_t> touching;          // per pair of the list: 1 if it touched
-  std::vector<std::uint32_t> contact_of_pair;  // per pair (and one past the end): contacts before it
+  std::vector<std::uint32_t> contact_of_pair;  // per pair: its contact, or the zero slot
+  std::vector<std::uint32_t> contacts_before;  // per pair (and one past the end): contacts before it
   std::vector<std::uint32_t> first_contact;    // per particle i: contacts with this i
   std::vector<std::uint32_t> pair;             // per contact: its pair (increasing); spare entries after
   std::size_t ncontacts = 0;
