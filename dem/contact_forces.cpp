@@ -11,11 +11,10 @@ namespace gr::dem {
 
 namespace {
 
-// Sizes the per-contact arrays for `contacts` contacts plus the zero slot
-// (and `spare` spare entries of `pair`, one per thread, for the numbering).
-void size_contacts(PairForces& out, std::size_t contacts, std::size_t spare) {
+// Sizes the per-contact arrays for `contacts` contacts plus the zero slot.
+void size_contacts(PairForces& out, std::size_t contacts) {
   out.ncontacts = contacts;
-  out.pair.resize(contacts + spare);
+  out.pair.resize(contacts);
   for (auto* v : {&out.fx, &out.fy, &out.fz, &out.nx_ftx, &out.nx_fty, &out.nx_ftz}) {
     v->resize(contacts + 1);
     (*v)[contacts] = 0.0;
@@ -125,7 +124,7 @@ void PairForces::reset(std::size_t npairs, std::size_t nparticles) {
   contact_of_pair.assign(npairs, 0);
   contacts_before.assign(npairs + 1, 0);
   first_contact.assign(nparticles + 1, 0);
-  size_contacts(*this, 0, 0);
+  size_contacts(*this, 0);
 }
 
 ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList& list,
@@ -166,23 +165,29 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
 #pragma omp single
     {
       for (std::size_t u = 0; u < nt; ++u) thread_first[u + 1] += thread_first[u];
-      size_contacts(out, thread_first[nt], nt);
+      size_contacts(out, thread_first[nt]);
       before[npairs] = thread_first[nt];
     }
     // Number the contacts in list order, branch-free: a pair that does not
-    // touch points to the zero slot, and writes its index to this thread's
-    // spare entry of `pair` past the contacts.
+    // touch points to the zero slot. Up to the block's last contact every
+    // pair writes its index at the next contact's place (a pair apart is
+    // overwritten by the next touching one); after it, no pair writes.
     {
       std::uint32_t c = thread_first[t];
       std::uint32_t* __restrict pair = out.pair.data();
       const std::uint32_t zero_slot = thread_first[nt];
-      const std::size_t spare = thread_first[nt] + t;
-      for (std::size_t k = k0; k < k1; ++k) {
-        before[k] = c;
+      std::size_t k_end = k1;
+      while (k_end > k0 && !touching[k_end - 1]) --k_end;
+      for (std::size_t k = k0; k < k_end; ++k) {
         const std::uint32_t touch = touching[k];
+        before[k] = c;
         contact_of[k] = touch ? c : zero_slot;
-        pair[touch ? c : spare] = static_cast<std::uint32_t>(k);
+        pair[c] = static_cast<std::uint32_t>(k);
         c += touch;
+      }
+      for (std::size_t k = k_end; k < k1; ++k) {
+        before[k] = c;
+        contact_of[k] = zero_slot;
       }
     }
 #pragma omp barrier

@@ -26,7 +26,7 @@ struct PairForces {
   std::vector<std::uint32_t> contact_of_pair;  // per pair: its contact, or the zero slot
   std::vector<std::uint32_t> contacts_before;  // per pair (and one past the end): contacts before it
   std::vector<std::uint32_t> first_contact;    // per particle i: contacts with this i
-  std::vector<std::uint32_t> pair;             // per contact: its pair (increasing); spare entries after
+  std::vector<std::uint32_t> pair;             // per contact: its pair (increasing)
   std::size_t ncontacts = 0;
   // Per contact, plus one zero slot at the end (index contacts()) that the
   // gather reads for a pair that does not touch.
