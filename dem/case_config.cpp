@@ -74,7 +74,8 @@ Geometry parse_geometry(const std::string& g) {
 
 // Quantities derived from several keys, checked before anything is allocated
 // or stepped (issue 13 B): in floating point, so that nothing overflows.
-void check_derived(const ParamSet& p, const DemConfig& c, std::int64_t production_steps) {
+// Returns the estimated number of steps of the whole run.
+double check_derived(const ParamSet& p, const DemConfig& c, std::int64_t production_steps) {
   const bool three_d = c.dimension == 3;
   if (!(c.tau_c > 0) || !std::isfinite(c.tau_c) || !(c.dt > 0) || !std::isfinite(c.dt))
     p.fail("contact.kappa", "the time step dt = " + num(c.dt) + " (tau_c = " + num(c.tau_c) +
@@ -114,6 +115,7 @@ void check_derived(const ParamSet& p, const DemConfig& c, std::int64_t productio
                     num(c.dt) + " t0 = " + num(compaction_steps) + ", production " + std::to_string(production_steps) +
                     "), above the limit 2^53 = " + std::to_string(kMaxSteps));
   }
+  const double total_steps = total;
 
   // Memory: particles (walls included) with their pair lists, and the cell
   // grids of the insertion and of the pair list over the particle region.
@@ -147,6 +149,7 @@ void check_derived(const ParamSet& p, const DemConfig& c, std::int64_t productio
                (three_d ? num(c.Lx) + " x " + num(c.Ly) + " d^2" : num(c.Lx) + " d") +
                " wall); at least one particle diameter (" + num(2 * max_r) + " d) is needed: use at least " +
                num(std::ceil(2 * max_r * area * c.insertion_packing / mean_volume)) + " particles or a smaller box");
+  return total_steps;
 }
 
 }  // namespace
@@ -252,7 +255,8 @@ std::vector<ParamSpec> dem_param_specs() {
       integer("run", "delta_n", std::nullopt, 1, 9e15, "steps between outputs (the paper's Delta n)"),
       integer("run", "n_out", std::nullopt, 1, 9e15, "number of outputs (the paper's N_out)"),
       integer("run", "checkpoint_every", "0", 0, 9e15,
-              "steps between checkpoints of the production phase; 0 picks max(delta_n, total/20)"),
+              "steps between checkpoints (counted from step 0, compaction included); 0 picks the multiple of "
+              "delta_n nearest below 1/20 of the estimated run length (at least delta_n)"),
       real("run", "skin", "0.2", "d", 0, 2, true, false, "Verlet-list skin"),
       integer("run", "sort_every", "20", 0, 1e9,
               "neighbour rebuilds between spatial re-sorts of the particle arrays (0: never)"),
@@ -333,7 +337,6 @@ DemCase load_case(const IniDocument& doc, const std::vector<std::string>& overri
   if (__builtin_mul_overflow(c.delta_n, c.n_out, &production_steps) || production_steps >= kMaxSteps)
     p.fail("run.n_out", "run.n_out x run.delta_n = " + num(static_cast<double>(c.n_out) * static_cast<double>(c.delta_n)) +
                             " production steps, above the limit 2^53 = " + std::to_string(kMaxSteps));
-  if (c.checkpoint_every == 0) c.checkpoint_every = std::max<std::int64_t>(c.delta_n, production_steps / 20);
   c.skin = p.real("run.skin");
   c.sort_every = p.integer("run.sort_every");
   c.dump_every = p.integer("output.dump_every");
@@ -404,7 +407,15 @@ DemCase load_case(const IniDocument& doc, const std::vector<std::string>& overri
   if (c.dump_every > 0 && c.dump_every > c.n_out)
     p.fail("output.dump_every", "larger than run.n_out: no dump would be written");
 
-  check_derived(p, c, production_steps);
+  const double total_steps = check_derived(p, c, production_steps);
+  // The automatic interval spreads about 20 checkpoints over the whole run,
+  // compaction included, on output steps. (Over the production alone, a
+  // small case with a long compaction wrote a checkpoint every output: 540
+  // of them, a fifth of its CPU time, in cases/small/shear3d-small.)
+  if (c.checkpoint_every == 0) {
+    const double outputs = std::floor(total_steps / 20.0 / static_cast<double>(c.delta_n));
+    c.checkpoint_every = c.delta_n * static_cast<std::int64_t>(std::max(1.0, outputs));
+  }
 
   DemCase out;
   out.source = doc.source;
