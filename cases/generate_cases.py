@@ -414,6 +414,15 @@ def small_cases():
          dict(dimension=3, geometry="lees_edwards", n=1000, Lx=8, Ly=8, mu_p="0.4",
               load={"shear_rate": "0.05"}, delta_n=400, n_out=50,
               system_extra=[("packing_fraction", "0.56")])),
+        ("lees-edwards2d-small.ini",
+         "2D wall-free homogeneous shear (Lees-Edwards), 500 disks: the check of the Theta definitions",
+         ["against the imposed profile (workflow/theta_definitions.sh sets packing_fraction per I).",
+          "Lx = 80 makes the box wide and short (Lz ~ 6.5 d at phi 0.72), so that each plane holds",
+          "~70 disks; packing_fraction 0.72 gives I ~ 0.3 at shear_rate 0.5 / t0. The scripts add",
+          "output.dump_every = 1 (theta-check reads every frame) and a shorter compaction."],
+         dict(dimension=2, geometry="lees_edwards", n=500, Lx=80, Ly=None, mu_p="0.4",
+              load={"shear_rate": "0.5"}, delta_n=200, n_out=100,
+              system_extra=[("packing_fraction", "0.72")])),
     ]
 
 

@@ -10,6 +10,7 @@ add_library(gr_coarsegrain
   block_jackknife.cpp
   line_series.cpp
   line_fields.cpp
+  imposed_shear.cpp
 )
 target_link_libraries(gr_coarsegrain PUBLIC gr_common PRIVATE PkgConfig::FFTW3)
 target_sources(gr_coarsegrain PRIVATE dump_reader.cpp)
@@ -18,4 +19,11 @@ add_executable(cg apps/cg.cpp)
 target_link_libraries(cg PRIVATE gr_coarsegrain fmt::fmt)
 if(TARGET CLI11::CLI11)
   target_link_libraries(cg PRIVATE CLI11::CLI11)
+endif()
+
+# The Lees-Edwards check of the temperature definitions (docs/coarse-graining.md).
+add_executable(theta-check apps/theta_check.cpp)
+target_link_libraries(theta-check PRIVATE gr_coarsegrain fmt::fmt)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(theta-check PRIVATE CLI11::CLI11)
 endif()

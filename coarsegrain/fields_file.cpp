@@ -63,10 +63,14 @@ ComponentDoc planar_component_doc(std::size_t c, int dimension) {
   if (c >= kVx && c <= kVz) return {"d t0-1", std::string("instantaneous velocity ") + planar_component_name(c)};
   if (c >= kTxx && c <= kTyz)
     return {"d+2 t0-2", std::string("instantaneous temperature ") + planar_component_name(c) +
-                            " about the plane's velocity"};
+                            " about the plane's velocity (the paper's definition)"};
+  if (c == kTxxCentre)
+    return {"d+2 t0-2",
+            "instantaneous temperature T_xx about the mean velocity at each particle's own centre, interpolated "
+            "linearly between this snapshot's plane velocities"};
   if (c >= kSxx && c <= kSyz)
     return {"P0", std::string("instantaneous total stress ") + planar_component_name(c) +
-                      " (tension positive, kinetic + contact; Sxz and Szx kept apart)"};
+                      " (tension positive, kinetic + symmetrised contact)"};
   if (c == kWallBottom) return {"d", "bottom wall surface (highest bottom-wall particle top), the same on every plane"};
   return {"d", "top wall surface (lowest top-wall particle bottom), the same on every plane"};
 }
@@ -230,8 +234,15 @@ PlanarProfiles read_planar_profiles(h5::Location loc, const std::string& group) 
   if (!h5::exists(loc, group + "/z")) throw IoError(h5::file_name(loc) + ": no planar profiles at " + group);
   h5::Handle g = h5::open_group(loc, group);
   p.z = h5::read_array<double>(g.id(), "z");
-  for (const char* name : {"phi", "vx", "Txx", "Tyy", "Tzz", "sigma_xz", "sigma_zz", "sigma_xx", "P", "tau",
-                           "gamma_dot", "mu", "I", "Theta"}) {
+  // The centre and collective temperatures were added later (issue 12):
+  // files written before lack them and are still read.
+  const std::vector<std::pair<const char*, bool>> names = {
+      {"phi", true}, {"vx", true}, {"Txx", true}, {"Tyy", true}, {"Tzz", true}, {"sigma_xz", true},
+      {"sigma_zz", true}, {"sigma_xx", true}, {"P", true}, {"tau", true}, {"gamma_dot", true}, {"mu", true},
+      {"I", true}, {"Theta", true}, {"Txx_centre", false}, {"vx_variance", false}, {"Theta_centre", false},
+      {"Theta_collective", false}};
+  for (const auto& [name, required] : names) {
+    if (!required && !h5::exists(g.id(), name)) continue;
     Profile f;
     f.name = name;
     f.value = h5::read_array_shaped<double>(g.id(), name, {p.z.size()});
@@ -263,6 +274,10 @@ PlanarSeries read_planar_series(h5::Location loc, const std::string& group) {
   s.area = h5::read_double_attribute(sg.id(), "area");
   s.periodic_z = h5::read_integer_attribute(sg.id(), "periodic_z") != 0;
   s.time = h5::read_array<double>(sg.id(), "time");
+  if (!h5::exists(sg.id(), planar_component_name(kTxxCentre)))
+    throw IoError(h5::file_name(loc) + ": the coarse-graining series at " + sg_path +
+                  " predates the centre temperature (no Txx_centre): it cannot be re-derived; its stored fields "
+                  "are still readable, or rerun the case");
   const h5::Dims dims = h5::shape(sg.id(), planar_component_name(kPhi));
   if (dims.size() != 2 || dims[0] != s.time.size())
     throw IoError(h5::file_name(loc) + ": coarse-graining series at " + sg_path + " has an unexpected shape");

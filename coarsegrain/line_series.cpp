@@ -1,9 +1,11 @@
 #include "coarsegrain/line_series.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
+#include "coarsegrain/contact_stress.hpp"
 #include "coarsegrain/weights.hpp"
 
 namespace gr::cg {
@@ -72,6 +74,7 @@ void add_line_snapshot(LineSeries& s, const ParticleFrame& f) {
   for (std::size_t i = 0; i < f.n; ++i) {
     if (f.kind[i] != 0) continue;
     const double* sig = f.contact_stress ? f.contact_stress + 9 * i : nullptr;
+    const std::array<double, kSymComponents> sym = sig ? symmetric_part(sig) : std::array<double, kSymComponents>{};
     for_lines(i, [&](std::size_t l, double len) {
       double* p = &row[l * nc];
       p[kLWeight] += len;
@@ -79,12 +82,12 @@ void add_line_snapshot(LineSeries& s, const ParticleFrame& f) {
       p[kLVy] += len * f.vy[i];
       p[kLVz] += len * f.vz[i];
       if (sig) {
-        p[kLSxx] += len * sig[0];
-        p[kLSyy] += len * sig[4];
-        p[kLSzz] += len * sig[8];
-        p[kLSxy] += len * 0.5 * (sig[1] + sig[3]);
-        p[kLSxz] += len * 0.5 * (sig[2] + sig[6]);
-        p[kLSyz] += len * 0.5 * (sig[5] + sig[7]);
+        p[kLSxx] += len * sym[kSymXX];
+        p[kLSyy] += len * sym[kSymYY];
+        p[kLSzz] += len * sym[kSymZZ];
+        p[kLSxy] += len * sym[kSymXY];
+        p[kLSxz] += len * sym[kSymXZ];
+        p[kLSyz] += len * sym[kSymYZ];
       }
     });
   }

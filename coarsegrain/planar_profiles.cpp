@@ -32,29 +32,63 @@ const std::vector<std::array<const char*, 3>>& field_table() {
       {"gamma_dot", "t0-1", "shear rate |d<v_x>/dz| (central differences)"},
       {"mu", "1", "stress ratio mu = tau/P (0 where P <= 0)"},
       {"I", "1", "inertial number (3D: gamma_dot d/sqrt(P/rho_s); 2D: gamma_dot/sqrt(P/m), m = rho_s pi d^2/4; 0 where P <= 0)"},
-      {"Theta", "1", "dimensionless temperature Theta = rho_s T_xx / P (0 where P <= 0)"},
+      {"Theta", "1", "dimensionless temperature Theta = rho_s T_xx / P (0 where P <= 0); the paper's definition"},
+      {"Txx_centre", "d+2 t0-2",
+       "granular temperature <T_xx> about the mean velocity at each particle's own centre (interpolated linearly "
+       "between the snapshot's plane velocities), phi-weighted"},
+      {"vx_variance", "d+2 t0-2",
+       "variance over the steady snapshots of the plane's instantaneous velocity v_x(z_k, t), phi-weighted: "
+       "<phi v_x^2>/<phi> - <v_x>^2 (the collective motion the plane mean removes)"},
+      {"Theta_centre", "1", "Theta_centre = rho_s T_xx_centre / P (0 where P <= 0)"},
+      {"Theta_collective", "1",
+       "Theta_collective = rho_s (T_xx_centre + vx_variance) / P: the fluctuation about the time-mean flow "
+       "at the particle's centre (0 where P <= 0)"},
   };
   return t;
 }
 
 // The averaged rows hold phi-weighted velocity and temperature (see
 // weighted_values), so that snapshots in which a plane is empty do not count
-// as zero velocity: <v> = <phi v>/<phi>, <T> = <phi T>/<phi>.
-bool is_weighted(std::size_t c) { return (c >= kVx && c <= kVz) || (c >= kTxx && c <= kTyz); }
+// as zero velocity: <v> = <phi v>/<phi>, <T> = <phi T>/<phi>. They also hold
+// one column more than the series, phi (v_x - s_k)^2, so that the variance
+// over snapshots of the plane velocity comes out of the same (jackknifed)
+// means. The shift s_k (the plane's plain mean velocity over all snapshots)
+// leaves the variance unchanged and keeps <(v - s)^2> - (<v> - s)^2 from
+// cancelling away its digits when the flow is fast and its fluctuations small.
+constexpr std::size_t kPhiVx2 = kPlanarComponents;      // the extra column
+constexpr std::size_t kAveraged = kPlanarComponents + 1;  // columns of an averaged row
 
-std::vector<double> weighted_values(const PlanarSeries& s) {
-  std::vector<double> w = s.values;
-  const std::size_t rows = w.size() / kPlanarComponents;
+bool is_weighted(std::size_t c) {
+  return (c >= kVx && c <= kVz) || (c >= kTxx && c <= kTxxCentre) || c == kPhiVx2;
+}
+
+std::vector<double> velocity_shift(const PlanarSeries& s) {
+  const std::size_t nk = s.grid.count, ns = s.snapshots();
+  std::vector<double> shift(nk, 0.0);
+  for (std::size_t t = 0; t < ns; ++t)
+    for (std::size_t k = 0; k < nk; ++k) shift[k] += s.at(t, k, kVx);
+  for (double& v : shift) v /= static_cast<double>(std::max<std::size_t>(ns, 1));
+  return shift;
+}
+
+std::vector<double> weighted_values(const PlanarSeries& s, const std::vector<double>& shift) {
+  const std::size_t rows = s.values.size() / kPlanarComponents, nk = s.grid.count;
+  std::vector<double> w(rows * kAveraged);
   for (std::size_t r = 0; r < rows; ++r) {
-    double* p = &w[r * kPlanarComponents];
-    for (std::size_t c = 0; c < kPlanarComponents; ++c)
+    const double* in = &s.values[r * kPlanarComponents];
+    double* p = &w[r * kAveraged];
+    for (std::size_t c = 0; c < kPlanarComponents; ++c) p[c] = in[c];
+    const double dv = in[kVx] - shift[r % nk];
+    p[kPhiVx2] = dv * dv;
+    for (std::size_t c = 0; c < kAveraged; ++c)
       if (is_weighted(c)) p[c] *= p[kPhi];
   }
   return w;
 }
 
-Derived derive(const std::vector<double>& mean, std::size_t nk, double h, int dimension) {
-  const std::size_t nc = kPlanarComponents;
+Derived derive(const std::vector<double>& mean, const std::vector<double>& shift, std::size_t nk, double h,
+              int dimension) {
+  const std::size_t nc = kAveraged;
   Derived d;
   d.v.assign(field_table().size(), std::vector<double>(nk, 0.0));
   auto m = [&](std::size_t k, std::size_t c) {
@@ -66,7 +100,7 @@ Derived derive(const std::vector<double>& mean, std::size_t nk, double h, int di
   auto occupied = [&](std::size_t k) { return mean[k * nc + kPhi] > 0; };
   const double m_disk = std::numbers::pi / 4.0;  // 2D characteristic mass
   for (std::size_t k = 0; k < nk; ++k) {
-    const double sxz = 0.5 * (m(k, kSxz) + m(k, kSzx));
+    const double sxz = m(k, kSxz);  // symmetrised as accumulated (contact_stress.hpp)
     const double P = -m(k, kSzz);
     double dv = 0;
     if (nk > 1 && occupied(k)) {
@@ -79,8 +113,12 @@ Derived derive(const std::vector<double>& mean, std::size_t nk, double h, int di
     const double tau = std::fabs(sxz);
     const bool ok = P > 0;
     const double I = ok ? (dimension == 3 ? gd / std::sqrt(P) : gd * std::sqrt(m_disk / P)) : 0.0;
-    const double vals[] = {m(k, kPhi), m(k, kVx), m(k, kTxx), m(k, kTyy), m(k, kTzz), sxz, m(k, kSzz),
-                           m(k, kSxx), P, tau, gd, ok ? tau / P : 0.0, I, ok ? m(k, kTxx) / P : 0.0};
+    const double vx = m(k, kVx), tc = m(k, kTxxCentre);
+    // <v^2> - <v>^2 is not negative in exact arithmetic; round-off can make it so.
+    const double var = std::max(0.0, m(k, kPhiVx2) - (vx - shift[k]) * (vx - shift[k]));
+    const double vals[] = {m(k, kPhi), vx, m(k, kTxx), m(k, kTyy), m(k, kTzz), sxz, m(k, kSzz),
+                           m(k, kSxx), P, tau, gd, ok ? tau / P : 0.0, I, ok ? m(k, kTxx) / P : 0.0,
+                           tc, var, ok ? tc / P : 0.0, ok ? (tc + var) / P : 0.0};
     for (std::size_t f = 0; f < field_table().size(); ++f) d.v[f][k] = vals[f];
   }
   return d;
@@ -104,7 +142,7 @@ std::vector<std::pair<std::string, std::vector<double>>> indicators(const Planar
     double slope = 0, sxz = 0, txx = 0, phi = 0;
     for (std::size_t k = 0; k < nk; ++k) {
       slope += s.at(t, k, kVx) * (s.grid.z(k) - zbar);
-      sxz += 0.5 * (s.at(t, k, kSxz) + s.at(t, k, kSzx));
+      sxz += s.at(t, k, kSxz);
       txx += s.at(t, k, kTxx);
       phi += s.at(t, k, kPhi);
     }
@@ -162,9 +200,10 @@ PlanarProfiles planar_profiles(const PlanarSeries& s, const ProfileOptions& o) {
   out.blocks = std::clamp<std::size_t>(used / std::max<std::size_t>(1, min_len), 2, o.max_blocks);
   out.blocks = std::min(out.blocks, used);
 
+  const std::vector<double> shift = velocity_shift(s);
   const JackknifeResult jk = block_jackknife(
-      weighted_values(s), nk * kPlanarComponents, out.start, ns, out.blocks,
-      [&](const std::vector<double>& mean) { return derive(mean, nk, s.grid.spacing, s.dimension).v; });
+      weighted_values(s, shift), nk * kAveraged, out.start, ns, out.blocks,
+      [&](const std::vector<double>& mean) { return derive(mean, shift, nk, s.grid.spacing, s.dimension).v; });
   const std::vector<double>& mean = jk.mean;
   for (std::size_t f = 0; f < jk.value.size(); ++f) {
     Profile p;

@@ -1,17 +1,92 @@
 #include "coarsegrain/planar_series.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
+#include "coarsegrain/contact_stress.hpp"
 #include "coarsegrain/weights.hpp"
 
 namespace gr::cg {
+namespace {
+
+// The snapshot's mean x velocity at height z, linear between the centres of
+// the two planes that bracket z (row: this snapshot's [plane][component],
+// plane velocities already divided by their weights). An empty plane has no
+// velocity, so the other one is used alone; beyond the grid's ends the end
+// plane's. In a Lees-Edwards box the plane above the last is plane 0's image,
+// moving faster by the image velocity. Returns false when neither bracketing
+// plane holds material (the particle then has no fluctuation to charge).
+bool mean_vx_at(const PlanarSeries& s, const std::vector<double>& row, double Lz, double le_velocity, double z,
+                double* v) {
+  const std::size_t nk = s.grid.count, nc = kPlanarComponents;
+  // In a periodic box, a position m periods above the box sees the flow of
+  // the box shifted by m image velocities.
+  double image_shift = 0;
+  if (s.periodic_z) {
+    const double m = std::floor(z / Lz);
+    z -= m * Lz;
+    image_shift = m * le_velocity;
+  }
+  const double u = (z - s.grid.z0) / s.grid.spacing;
+  const double below = std::floor(u);
+  double w = u - below;  // weight of the upper plane
+  long k0 = static_cast<long>(below), k1 = k0 + 1;
+  double upper_shift = 0;  // plane 0 seen from above the last plane is its image
+  if (s.periodic_z) {
+    const long n = static_cast<long>(nk);
+    k0 = std::clamp(k0, 0L, n - 1);  // round-off at z = Lz
+    k1 = k0 + 1;
+    if (k1 == n) {
+      k1 = 0;
+      upper_shift = le_velocity;
+    }
+  } else if (k0 < 0) {
+    k0 = k1 = 0;
+  } else if (k1 >= static_cast<long>(nk)) {
+    k0 = k1 = static_cast<long>(nk) - 1;
+  }
+  const double* p0 = &row[static_cast<std::size_t>(k0) * nc];
+  const double* p1 = &row[static_cast<std::size_t>(k1) * nc];
+  const bool has0 = p0[kWeight] > 0, has1 = p1[kWeight] > 0;
+  if (!has0 && !has1) return false;
+  if (!has0) w = 1;
+  if (!has1) w = 0;
+  *v = (1 - w) * p0[kVx] + w * (p1[kVx] + upper_shift) + image_shift;
+  return true;
+}
+
+// Visits every plane that free particle i (or, in a periodic box, its image
+// above or below) cuts: fn(k, weight A_ki, the particle's x velocity as seen
+// on that side). Each particle touches the planes within its radius only.
+template <class Fn>
+void for_planes(const PlanarSeries& s, const ParticleFrame& f, std::size_t i, Fn&& fn) {
+  const std::size_t nk = s.grid.count;
+  const double h = s.grid.spacing, r = f.radius[i];
+  // A particle near z = 0 or Lz also cuts the planes of its neighbouring
+  // image (moving with the Lees-Edwards image velocity).
+  const int images = s.periodic_z ? 1 : 0;
+  for (int image = -images; image <= images; ++image) {
+    const double zi = f.z[i] + image * f.Lz;
+    const double vxi = f.vx[i] + image * f.le_velocity;
+    const double a = std::ceil((zi - r - s.grid.z0) / h), b = std::floor((zi + r - s.grid.z0) / h);
+    if (!(a <= b && b >= 0 && a <= static_cast<double>(nk) - 1.0)) continue;
+    const auto k0 = static_cast<std::size_t>(std::max(0.0, a));
+    const auto k1 = static_cast<std::size_t>(std::min(static_cast<double>(nk) - 1.0, b));
+    for (std::size_t k = k0; k <= k1; ++k) {
+      const double w = plane_weight(f.dimension, r, zi - s.grid.z(k));
+      if (w != 0.0) fn(k, w, vxi);
+    }
+  }
+}
+
+}  // namespace
 
 const char* planar_component_name(std::size_t c) {
   static const char* const names[kPlanarComponents] = {
-      "weight", "phi", "vx", "vy", "vz", "Txx", "Tyy", "Tzz", "Txy", "Txz", "Tyz",
-      "Sxx", "Syy", "Szz", "Sxy", "Sxz", "Szx", "Syz", "wall_bottom", "wall_top"};
+      "weight", "phi", "vx", "vy", "vz", "Txx", "Tyy", "Tzz", "Txy", "Txz", "Tyz", "Txx_centre",
+      "Sxx", "Syy", "Szz", "Sxy", "Sxz", "Syz", "wall_bottom", "wall_top"};
   return c < kPlanarComponents ? names[c] : "?";
 }
 
@@ -51,31 +126,9 @@ void add_planar_snapshot(PlanarSeries& s, const ParticleFrame& f) {
   const std::size_t nk = s.grid.count;
   const std::size_t nc = kPlanarComponents;
   std::vector<double> row(nk * nc, 0.0);
-  const double h = s.grid.spacing;
-  // Each particle touches the planes within its radius only.
-  auto plane_range = [&](double z, double r, std::size_t* k0, std::size_t* k1) {
-    const double a = std::ceil((z - r - s.grid.z0) / h), b = std::floor((z + r - s.grid.z0) / h);
-    *k0 = static_cast<std::size_t>(std::max(0.0, a));
-    *k1 = static_cast<std::size_t>(std::min(static_cast<double>(nk) - 1.0, b));
-    return a <= b && b >= 0 && a <= static_cast<double>(nk) - 1.0;
-  };
-  // In a periodic box a particle near z = 0 or Lz also cuts the planes of its
-  // neighbouring image (moving with the Lees-Edwards image velocity).
-  const int images = s.periodic_z ? 1 : 0;
-  // Visits every plane that free particle i (or its image) cuts, with the
-  // weight and the particle's x velocity as seen on that side.
-  auto for_planes = [&](std::size_t i, auto&& fn) {
-    const double r = f.radius[i];
-    for (int image = -images; image <= images; ++image) {
-      const double zi = f.z[i] + image * f.Lz;
-      const double vxi = f.vx[i] + image * f.le_velocity;
-      std::size_t k0, k1;
-      if (!plane_range(zi, r, &k0, &k1)) continue;
-      for (std::size_t k = k0; k <= k1; ++k) {
-        const double a = plane_weight(f.dimension, r, zi - s.grid.z(k));
-        if (a != 0.0) fn(&row[k * nc], a, vxi);
-      }
-    }
+  // The plane visitor with a pointer to the plane's row.
+  auto planes_of = [&](std::size_t i, auto&& fn) {
+    for_planes(s, f, i, [&](std::size_t k, double a, double vxi) { fn(&row[k * nc], a, vxi); });
   };
   double wall_bottom = s.grid.z(0), wall_top = s.grid.z(nk - 1);
   bool has_bottom = false, has_top = false;
@@ -93,19 +146,19 @@ void add_planar_snapshot(PlanarSeries& s, const ParticleFrame& f) {
       continue;
     }
     const double* sig = f.contact_stress ? f.contact_stress + 9 * i : nullptr;
-    for_planes(i, [&](double* p, double a, double vxi) {
+    const std::array<double, kSymComponents> sym = sig ? symmetric_part(sig) : std::array<double, kSymComponents>{};
+    planes_of(i, [&](double* p, double a, double vxi) {
       p[kWeight] += a;
       p[kVx] += a * vxi;
       p[kVy] += a * f.vy[i];
       p[kVz] += a * f.vz[i];
       if (sig) {
-        p[kSxx] += a * sig[0];
-        p[kSxy] += a * sig[1];
-        p[kSxz] += a * sig[2];
-        p[kSzx] += a * sig[6];
-        p[kSyy] += a * sig[4];
-        p[kSyz] += a * sig[5];
-        p[kSzz] += a * sig[8];
+        p[kSxx] += a * sym[kSymXX];
+        p[kSyy] += a * sym[kSymYY];
+        p[kSzz] += a * sym[kSymZZ];
+        p[kSxy] += a * sym[kSymXY];
+        p[kSxz] += a * sym[kSymXZ];
+        p[kSyz] += a * sym[kSymYZ];
       }
     });
   }
@@ -118,13 +171,14 @@ void add_planar_snapshot(PlanarSeries& s, const ParticleFrame& f) {
       p[kVy] /= w;
       p[kVz] /= w;
     }
-    for (std::size_t c : {kSxx, kSyy, kSzz, kSxy, kSxz, kSzx, kSyz}) p[c] /= s.area;
+    for (std::size_t c : {kSxx, kSyy, kSzz, kSxy, kSxz, kSyz}) p[c] /= s.area;
   }
   // Pass 2: temperature about the instantaneous field (two passes avoid the
-  // cancellation of <v v> - <v><v>).
+  // cancellation of <v v> - <v><v>). The paper's T takes each plane's own
+  // velocity, for every plane the particle cuts.
   for (std::size_t i = 0; i < f.n; ++i) {
     if (f.kind[i] != 0) continue;
-    for_planes(i, [&](double* p, double a, double vxi) {
+    planes_of(i, [&](double* p, double a, double vxi) {
       const double dx = vxi - p[kVx], dy = f.vy[i] - p[kVy], dz = f.vz[i] - p[kVz];
       p[kTxx] += a * dx * dx;
       p[kTyy] += a * dy * dy;
@@ -134,6 +188,17 @@ void add_planar_snapshot(PlanarSeries& s, const ParticleFrame& f) {
       p[kTyz] += a * dy * dz;
     });
   }
+  // T_xx_centre: one fluctuation per particle, about the mean flow at its own
+  // centre, charged to every plane the particle cuts (the generic kernel
+  // below, the one the Lees-Edwards check uses with the imposed profile).
+  std::vector<double> v_centre(f.n, 0.0);
+  for (std::size_t i = 0; i < f.n; ++i) {
+    if (f.kind[i] != 0) continue;
+    v_centre[i] = f.vx[i];  // no material around: no fluctuation to charge
+    mean_vx_at(s, row, f.Lz, f.le_velocity, f.z[i], &v_centre[i]);
+  }
+  const std::vector<double> t_centre = planar_txx_about(s, f, v_centre);
+  for (std::size_t k = 0; k < nk; ++k) row[k * nc + kTxxCentre] = t_centre[k];
   for (std::size_t k = 0; k < nk; ++k) {
     double* p = &row[k * nc];
     const double w = p[kWeight];
@@ -146,13 +211,30 @@ void add_planar_snapshot(PlanarSeries& s, const ParticleFrame& f) {
     p[kSzz] -= phi * p[kTzz];
     p[kSxy] -= phi * p[kTxy];
     p[kSxz] -= phi * p[kTxz];
-    p[kSzx] -= phi * p[kTxz];
     p[kSyz] -= phi * p[kTyz];
     p[kWallBottom] = has_bottom ? wall_bottom : s.grid.z(0);
     p[kWallTop] = has_top ? wall_top : s.grid.z(nk - 1);
   }
   s.time.push_back(f.time);
   s.values.insert(s.values.end(), row.begin(), row.end());
+}
+
+std::vector<double> planar_txx_about(const PlanarSeries& s, const ParticleFrame& f,
+                                     const std::vector<double>& reference_vx) {
+  if (reference_vx.size() != f.n) throw std::invalid_argument("planar_txx_about: one reference velocity per particle");
+  const std::size_t nk = s.grid.count;
+  std::vector<double> sum(nk, 0.0), weight(nk, 0.0);
+  for (std::size_t i = 0; i < f.n; ++i) {
+    if (f.kind[i] != 0) continue;
+    // The same for an image: its velocity and the flow there both carry the shift.
+    const double d = f.vx[i] - reference_vx[i];
+    for_planes(s, f, i, [&](std::size_t k, double a, double) {
+      sum[k] += a * d * d;
+      weight[k] += a;
+    });
+  }
+  for (std::size_t k = 0; k < nk; ++k) sum[k] = weight[k] > 0 ? sum[k] / weight[k] : 0.0;
+  return sum;
 }
 
 }  // namespace gr::cg

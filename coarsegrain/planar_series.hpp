@@ -29,8 +29,9 @@ enum PlanarComponent : std::size_t {
   kWeight = 0,          // sum_i A_ki (area in 3D, length in 2D)
   kPhi,                 // sum_i A_ki / A
   kVx, kVy, kVz,        // instantaneous velocity field
-  kTxx, kTyy, kTzz, kTxy, kTxz, kTyz,  // temperature tensor about that field
-  kSxx, kSyy, kSzz, kSxy, kSxz, kSzx, kSyz,  // total stress (kinetic + contact); Sxz and Szx kept apart
+  kTxx, kTyy, kTzz, kTxy, kTxz, kTyz,  // temperature tensor about the plane's velocity (the paper's)
+  kTxxCentre,           // T_xx about the mean velocity at each particle's own centre (interpolated)
+  kSxx, kSyy, kSzz, kSxy, kSxz, kSyz,  // symmetrised total stress (kinetic + contact), as on lines
   kWallBottom, kWallTop,  // wall surfaces of this snapshot (same value on every plane)
   kPlanarComponents
 };
@@ -56,6 +57,19 @@ PlanarSeries make_planar_series(const ParticleFrame& frame, double spacing);
 // Adds one snapshot. Only free particles (kind 0) contribute; the wall
 // surfaces are the highest bottom-wall particle top and the lowest top-wall
 // particle bottom (NaN-free: absent walls give the grid's ends).
+// Two temperatures are kept (docs/coarse-graining.md, "Temperature"): T about
+// the plane's own velocity for every plane a particle cuts (the paper's), and
+// T_xx about the mean velocity at the particle's centre, interpolated
+// linearly between the planes that bracket it.
 void add_planar_snapshot(PlanarSeries& series, const ParticleFrame& frame);
+
+// T_xx on each plane of the series' grid about a reference x velocity given per
+// particle (evaluated at its centre, in the frame's own image): sum_i A_ki
+// (v_x,i - reference_i)^2 / sum_i A_ki, 0 on an empty plane; wall particles
+// (and their entries) are ignored. add_planar_snapshot's T_xx_centre is this
+// with the interpolated plane means; the Lees-Edwards check
+// (coarsegrain/imposed_shear.hpp) uses the imposed profile.
+std::vector<double> planar_txx_about(const PlanarSeries& series, const ParticleFrame& frame,
+                                     const std::vector<double>& reference_vx);
 
 }  // namespace gr::cg

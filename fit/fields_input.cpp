@@ -1,5 +1,6 @@
 #include "fit/fields_input.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -8,6 +9,11 @@
 #include "common/hdf5_file.hpp"
 
 namespace gr::fit {
+
+const std::vector<std::string>& theta_dataset_names() {
+  static const std::vector<std::string> names = {"Theta", "Theta_centre", "Theta_collective"};
+  return names;
+}
 
 void parse_family(const std::string& family, int* dimension, double* mu_p) {
   int d = 0;
@@ -39,15 +45,24 @@ void read_fields_file(const std::string& path, FieldsInput& into) {
       return;
     }
   }
+  const std::string& theta = into.theta_dataset;
+  const auto& known = theta_dataset_names();
+  if (std::find(known.begin(), known.end(), theta) == known.end())
+    throw InputError("--theta", 0, theta, "not a Theta dataset (Theta, Theta_centre or Theta_collective)");
   int groups = 0;
   const std::size_t id = into.runs.size();
   for (const std::string g : {cg::kPlanarGroup, cg::kLinesGroup}) {
     if (!h5::exists(root, g + "/I")) continue;
     ++groups;
+    if (!h5::exists(root, g + "/" + theta))
+      throw InputError(path, 0, g,
+                       "no dataset " + theta +
+                           " (fields written before the centre temperature was stored, or line fields, which "
+                           "hold only the paper's Theta): fit with --theta Theta, or recoarse-grain");
     const auto I = h5::read_array<double>(root, g + "/I"), mu = h5::read_array<double>(root, g + "/mu");
-    const auto th = h5::read_array<double>(root, g + "/Theta"), phi = h5::read_array<double>(root, g + "/phi");
+    const auto th = h5::read_array<double>(root, g + "/" + theta), phi = h5::read_array<double>(root, g + "/phi");
     const auto Ie = h5::read_array<double>(root, g + "/I_error"), mue = h5::read_array<double>(root, g + "/mu_error");
-    const auto the = h5::read_array<double>(root, g + "/Theta_error");
+    const auto the = h5::read_array<double>(root, g + "/" + theta + "_error");
     const auto phie = h5::read_array<double>(root, g + "/phi_error");
     const auto cut = h5::read_array<std::uint8_t>(root, g + "/cut");
     for (const auto* v : {&mu, &th, &phi, &Ie, &mue, &the, &phie})
@@ -67,6 +82,7 @@ void read_fields_file(const std::string& path, FieldsInput& into) {
 
 FieldsInput select_family(const FieldsInput& all, int dimension, double mu_p) {
   FieldsInput out;
+  out.theta_dataset = all.theta_dataset;
   std::vector<long> remap(all.runs.size(), -1);
   for (std::size_t r = 0; r < all.runs.size(); ++r) {
     const RunInfo& run = all.runs[r];

@@ -10,14 +10,21 @@
 
 namespace gr::fit {
 
+// The temperature datasets a fit can use (docs/rheology.md, "Which Theta"):
+// the paper's (default), about the mean flow at each particle's centre, and
+// that plus the collective variance of the plane velocity.
+const std::vector<std::string>& theta_dataset_names();
+
 struct FieldsInput {
+  std::string theta_dataset = "Theta";  // which Theta the points carry (set before reading)
   std::vector<RunInfo> runs;
   std::vector<RheologyPoint> points;
   std::vector<std::string> skipped;  // files or groups left out, with the reason
 };
 
-// Adds the file's points; throws InputError naming the file when it holds no
-// coarse-grained fields or no case information. An unfinished dem-run run
+// Adds the file's points, with Theta from the dataset into.theta_dataset;
+// throws InputError naming the file when it holds no coarse-grained fields,
+// no case information, or not that Theta dataset. An unfinished dem-run run
 // file is skipped (listed in `skipped`).
 void read_fields_file(const std::string& path, FieldsInput& into);
 

@@ -16,9 +16,10 @@ function(gr_test_binary name folder)
     GR_CG="$<TARGET_FILE:cg>"
     GR_FIT="$<TARGET_FILE:fit>"
     GR_FV_CHUTE="$<TARGET_FILE:fv-chute>"
-    GR_FV_PLANAR="$<TARGET_FILE:fv-planar>")
+    GR_FV_PLANAR="$<TARGET_FILE:fv-planar>"
+    GR_THETA_CHECK="$<TARGET_FILE:theta-check>")
   add_dependencies(${name} dem-run)
-  add_dependencies(${name} cg fit fv-chute fv-planar)
+  add_dependencies(${name} cg fit fv-chute fv-planar theta-check)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

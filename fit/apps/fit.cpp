@@ -39,12 +39,18 @@ int run(int argc, char** argv) {
   app.add_option("--bootstrap", o.bootstrap, "bootstrap resamples of whole runs (fit-free minimum)");
   app.add_option("--bootstrap-fits", o.bootstrap_fits, "of those, how many also refit f(I) at every p");
   app.add_option("--seed", o.seed, "seed of the bootstrap resampling");
+  std::string theta = "Theta";
+  app.add_option("--theta", theta,
+                 "which temperature: Theta (the paper's, default), Theta_centre (about the mean flow at each "
+                 "particle's centre) or Theta_collective (that plus the plane velocity's variance); docs/rheology.md")
+      ->check(CLI::IsMember(gr::fit::theta_dataset_names()));
   if (const auto code = gr::parse_command_line(app, "fit", argc, argv)) return *code;
   if (inputs.empty() || family.empty()) throw gr::InputError("fit", 0, "", "needs fields files and --family (see --help)");
   int dim = 0;
   double mu_p = 0;
   gr::fit::parse_family(family, &dim, &mu_p);
   gr::fit::FieldsInput all;
+  all.theta_dataset = theta;
   for (const auto& f : inputs) {
     if (!std::filesystem::exists(f)) throw gr::InputError(f, 0, "input", "no such file");
     gr::fit::read_fields_file(f, all);
@@ -55,7 +61,8 @@ int run(int argc, char** argv) {
   const std::string csv = std::filesystem::path(output).replace_extension(".points.csv").string();
   write_text(csv, gr::fit::points_csv(rep));
   const auto& c = rep.collapse;
-  fmt::print("family {}: {} runs, {} points\n", family, fam.runs.size(), fam.points.size());
+  fmt::print("family {}: {} runs, {} points, temperature {}\n", family, fam.runs.size(), fam.points.size(),
+             fam.theta_dataset);
   for (const auto& s : fam.skipped) fmt::print("skipped: {}\n", s);
   fmt::print("p (min chi2/dof of f)   = {:.4f} +- {:.4f}\n", c.p_best_fit, c.p_best_fit_err);
   fmt::print("p (fit-free, B&S 2001)  = {:.4f} +- {:.4f}  quality {:.4g}\n", c.p_best_free, c.p_best_free_err,

@@ -8,10 +8,12 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <tuple>
 #include <cmath>
 #include <numbers>
 #include <vector>
 
+#include "coarsegrain/imposed_shear.hpp"
 #include "coarsegrain/planar_profiles.hpp"
 #include "coarsegrain/weights.hpp"
 #include "common/rng.hpp"
@@ -181,7 +183,7 @@ TEST(PlanarSeries, UniformTranslationGivesThatVelocityNoTemperatureNoStress) {
       EXPECT_NEAR(s.at(0, k, kVy), v[1], 1e-15);
       EXPECT_NEAR(s.at(0, k, kVz), v[2], 1e-15);
       // Deviations are round-off (1e-16), so T and the kinetic stress are 1e-32.
-      for (std::size_t c : {kTxx, kTyy, kTzz, kTxy, kTxz, kTyz, kSxx, kSyy, kSzz, kSxy, kSxz, kSzx, kSyz})
+      for (std::size_t c : {kTxx, kTyy, kTzz, kTxy, kTxz, kTyz, kTxxCentre, kSxx, kSyy, kSzz, kSxy, kSxz, kSyz})
         EXPECT_LE(std::fabs(s.at(0, k, c)), 1e-28) << planar_component_name(c) << " at z = " << s.grid.z(k);
     }
     EXPECT_GT(covered, 30u);
@@ -231,6 +233,9 @@ TEST(PlanarSeries, LinearVelocityProfileOnAPlaneSymmetricLattice) {
     EXPECT_NEAR(s.at(0, k, kTxx), layer_plane ? 0.0 : gdot * gdot / 16.0, 1e-14) << z;
     EXPECT_NEAR(s.at(0, k, kSxx), -s.at(0, k, kPhi) * s.at(0, k, kTxx), 1e-14) << z;
     EXPECT_NEAR(s.at(0, k, kTxz), 0.0, 1e-15) << z;
+    // About the flow at each particle's centre: the interpolated plane means
+    // are gdot z_i exactly, so no fluctuation is left on any plane.
+    EXPECT_NEAR(s.at(0, k, kTxxCentre), 0.0, 1e-26) << z;
   }
   EXPECT_EQ(interior, 37u);
   ProfileOptions o;
@@ -249,7 +254,8 @@ TEST(PlanarSeries, TwoTouchingSpheresGiveTheirHandComputedContactStress) {
   // part kn delta = 1000 * 0.02 and a tangential part). Contact point in the
   // middle of the overlap: l_1 = 0.49 e_z, l_2 = -0.49 e_z, f_2 = -f_1, so
   // sigma_1 = sigma_2 = f (x) l / V, nonzero only in the column b = z:
-  //   sigma_xz = 0.3*0.49/V, sigma_yz = -0.2*0.49/V, sigma_zz = -20*0.49/V.
+  //   sigma_xz = 0.3*0.49/V, sigma_yz = -0.2*0.49/V, sigma_zz = -20*0.49/V,
+  // and sigma_zx = sigma_zy = 0: the stored (symmetrised) xz and yz are half.
   const double V = 4.0 / 3.0 * kPi * 0.125;
   const double f[3] = {0.3, -0.2, -20.0};
   std::array<double, 9> sig{};
@@ -266,34 +272,35 @@ TEST(PlanarSeries, TwoTouchingSpheresGiveTheirHandComputedContactStress) {
     cut += a > 0;
     // sum_i A_ki sigma_i / A with A = Lx Ly = 4; a few ulps of the sums.
     EXPECT_NEAR(s.at(0, k, kSzz), a * (-20.0 * 0.49 / V) / 4.0, 1e-14) << z;
-    EXPECT_NEAR(s.at(0, k, kSxz), a * (0.3 * 0.49 / V) / 4.0, 1e-15) << z;
-    EXPECT_NEAR(s.at(0, k, kSyz), a * (-0.2 * 0.49 / V) / 4.0, 1e-15) << z;
-    // f_z l_x = 0: sigma_zx must not be confused with sigma_xz.
-    for (std::size_t c : {kSzx, kSxx, kSyy, kSxy}) EXPECT_EQ(s.at(0, k, c), 0.0) << planar_component_name(c);
+    EXPECT_NEAR(s.at(0, k, kSxz), a * (0.5 * 0.3 * 0.49 / V) / 4.0, 1e-15) << z;
+    EXPECT_NEAR(s.at(0, k, kSyz), a * (0.5 * -0.2 * 0.49 / V) / 4.0, 1e-15) << z;
+    for (std::size_t c : {kSxx, kSyy, kSxy}) EXPECT_EQ(s.at(0, k, c), 0.0) << planar_component_name(c);
   }
   EXPECT_EQ(cut, 15u);  // planes within 1/2 of either centre: z in (1.5, 3.48)
 }
 
 TEST(PlanarSeries, EveryStressComponentIsTheCrossSectionWeightedSum) {
   // Random sigma_i (all nine entries distinct), static particles: each plane
-  // component is sum_i A_ki sigma_i[ab] / A with the stored (a, b) mapping
-  // xx=0, xy=1, xz=2, yy=4, yz=5, zx=6, zz=8 (row-major, tension positive).
+  // component is sum_i A_ki sym(sigma_i)[ab] / A, the symmetric part of the
+  // row-major tensor (xx=0, yy=4, zz=8; xy = (1+3)/2, xz = (2+6)/2, yz = (5+7)/2),
+  // the one definition the lines use too (coarsegrain/contact_stress.hpp).
   for (int dim : {3, 2}) {
     SCOPED_TRACE(dim);
     const Particles p = random_cloud(dim, 200, 11);
     const PlanarSeries s = one_snapshot(p, 0.25);
     const double area = dim == 3 ? 25.0 : 5.0;
-    const std::pair<std::size_t, int> map[] = {{kSxx, 0}, {kSxy, 1}, {kSxz, 2}, {kSyy, 4},
-                                               {kSyz, 5}, {kSzx, 6}, {kSzz, 8}};
+    const std::tuple<std::size_t, int, int> map[] = {{kSxx, 0, 0}, {kSxy, 1, 3}, {kSxz, 2, 6},
+                                                     {kSyy, 4, 4}, {kSyz, 5, 7}, {kSzz, 8, 8}};
     for (std::size_t k = 0; k < s.grid.count; ++k) {
       double w = 0;
       for (std::size_t i = 0; i < p.x.size(); ++i) w += plane_weight(dim, p.radius[i], s.grid.z(k) - p.z[i]);
       EXPECT_NEAR(s.at(0, k, kWeight), w, 1e-12);
       EXPECT_NEAR(s.at(0, k, kPhi), w / area, 1e-13);
-      for (const auto& [c, e] : map) {
+      for (const auto& [c, e1, e2] : map) {
         double sum = 0;
         for (std::size_t i = 0; i < p.x.size(); ++i)
-          sum += plane_weight(dim, p.radius[i], s.grid.z(k) - p.z[i]) * p.stress[9 * i + e];
+          sum += plane_weight(dim, p.radius[i], s.grid.z(k) - p.z[i]) * 0.5 *
+                 (p.stress[9 * i + e1] + p.stress[9 * i + e2]);
         // Sums of ~20 terms of order 1: 1e-13 absolute is a few ulps each.
         EXPECT_NEAR(s.at(0, k, c), sum / area, 1e-13) << planar_component_name(c) << " z = " << s.grid.z(k);
       }
@@ -354,8 +361,9 @@ TEST(PlanarSeries, LeesEdwardsImagesCrossThePeriodicBoundary) {
   EXPECT_NEAR(s.at(0, 39, kVx), v39, 1e-14);  // 10.1 - 9.75 is 0.35 to round-off only
   EXPECT_NEAR(s.at(0, 39, kTxx), (wb * (-0.1 - v39) * (-0.1 - v39) + wa * (2.3 - v39) * (2.3 - v39)) / (wa + wb),
               1e-14);
-  // A's contact stress is carried by its image too (kinetic part: T_xz = 0).
-  EXPECT_NEAR(s.at(0, 39, kSxz), wa * 1.5 / 4.0, 1e-15);
+  // A's contact stress is carried by its image too (kinetic part: T_xz = 0);
+  // symmetrised, sigma_zx = 0 halves it.
+  EXPECT_NEAR(s.at(0, 39, kSxz), wa * 0.75 / 4.0, 1e-15);
   // Plane z = 0.25: A at 0.15, B's image at 0.35.
   EXPECT_NEAR(s.at(0, 1, kVx), (wb * 0.3 + wa * -2.1) / (wa + wb), 1e-14);
   // z = 0.5 and 9.5 see one particle only; the middle of the box nothing.
@@ -365,6 +373,94 @@ TEST(PlanarSeries, LeesEdwardsImagesCrossThePeriodicBoundary) {
   // The box has no walls: the surfaces are the grid's ends.
   EXPECT_EQ(s.at(0, 0, kWallBottom), s.grid.z(0));
   EXPECT_EQ(s.at(0, 0, kWallTop), s.grid.z(39));
+}
+
+// --- The temperature about the mean flow at each particle's centre (issue 12) ---
+
+TEST(CentreTemperature, TwoParticlesAtOneHeightGiveTheSameTemperatureBothWays) {
+  // Disks at one height moving at +-0.4: the mean flow is 0 at that height and
+  // on every plane either cuts, so both definitions give 0.4^2.
+  Particles p;
+  p.dimension = 2;
+  p.Lx = 4;
+  p.add(1, 0, 3.0, 0.5, {0.4, 0, 0});
+  p.add(3, 0, 3.0, 0.5, {-0.4, 0, 0});
+  const PlanarSeries s = one_snapshot(p, 0.25, false);
+  std::size_t cut = 0;
+  for (std::size_t k = 0; k < s.grid.count; ++k) {
+    if (s.at(0, k, kWeight) == 0) continue;
+    ++cut;
+    EXPECT_NEAR(s.at(0, k, kTxx), 0.16, 1e-15) << s.grid.z(k);
+    EXPECT_NEAR(s.at(0, k, kTxxCentre), 0.16, 1e-15) << s.grid.z(k);
+  }
+  EXPECT_EQ(cut, 3u);  // z = 2.75, 3, 3.25 (2.5 and 3.5 are tangent)
+}
+
+TEST(CentreTemperature, APeriodicLatticeInLinearShearHasNoCentreFluctuationAcrossTheBoundary) {
+  // Lees-Edwards box Lz = 10, layers every 1/2 d moving at gdot z, the image
+  // above at gdot Lz: every plane is a mirror plane, so the plane means are
+  // gdot z_k, across z = 0 and Lz too. The paper's T_xx is gdot^2/16 on the
+  // mid-planes (two layers at +-1/4); about the centre there is nothing left,
+  // also for the planes that interpolate between plane 39 and plane 0's image,
+  // and for layer 0 stored as its image at z = Lz (moving at gdot Lz).
+  const double gdot = 0.3, Lz = 10;
+  Particles p;
+  p.dimension = 2;
+  p.Lx = 3;
+  p.periodic_z = true;
+  p.Lz = Lz;
+  p.le_velocity = gdot * Lz;
+  for (int m = 0; m < 20; ++m)
+    for (int i = 0; i < 3; ++i) {
+      const double z = m == 0 ? Lz : 0.5 * m;
+      p.add(i + 0.5, 0, z, 0.5, {gdot * z, 0, 0});
+    }
+  const PlanarSeries s = one_snapshot(p, 0.25, false);
+  ASSERT_EQ(s.grid.count, 40u);
+  const std::vector<double> imposed = planar_txx_about(s, p.frame(false), imposed_profile_velocity(p.frame(false), gdot));
+  for (std::size_t k = 0; k < s.grid.count; ++k) {
+    const double z = s.grid.z(k);
+    EXPECT_NEAR(s.at(0, k, kVx), gdot * z, 1e-14) << z;
+    const bool layer_plane = std::fmod(z, 0.5) == 0.0;
+    EXPECT_NEAR(s.at(0, k, kTxx), layer_plane ? 0.0 : gdot * gdot / 16.0, 1e-14) << z;
+    EXPECT_NEAR(s.at(0, k, kTxxCentre), 0.0, 1e-26) << z;
+    EXPECT_NEAR(imposed[k], 0.0, 1e-26) << z;
+  }
+}
+
+TEST(CentreTemperature, ARandomCloudInLinearShearChargesThePaperDefinitionWithTheSpread) {
+  // Overlapping disks of radius 0.4-0.6 moving exactly with v_x = gdot z_i: no
+  // fluctuation at all. The paper's T_xx on a plane is then the spread of
+  // gdot z_i over the disks it cuts, gdot^2 <dz^2> (r^2/4 for a disk), the
+  // bias the centre definition removes; the centre definition keeps only the
+  // error of interpolating the (noisy) plane means, an order smaller.
+  const double gdot = 0.5;
+  Particles p = random_cloud(2, 400, 21);
+  for (std::size_t i = 0; i < p.x.size(); ++i) p.vx[i] = gdot * p.z[i];
+  const PlanarSeries s = one_snapshot(p, 0.25, false);
+  double w = 0, paper = 0, centre = 0;
+  for (std::size_t k = 0; k < s.grid.count; ++k) {
+    if (s.grid.z(k) < 2 || s.grid.z(k) > 8) continue;  // away from the cloud's edges
+    const double a = s.at(0, k, kWeight);
+    w += a;
+    paper += a * s.at(0, k, kTxx);
+    centre += a * s.at(0, k, kTxxCentre);
+  }
+  paper /= w;
+  centre /= w;
+  const double expected = gdot * gdot * mean_square_plane_offset(p.frame(false));
+  EXPECT_NEAR(paper / expected, 1.0, 0.15) << paper << " vs " << expected;
+  EXPECT_LT(centre, 0.2 * paper) << centre << " vs " << paper;
+  EXPECT_GT(centre, 0.0);  // the plane means of a random cloud are not exactly linear
+}
+
+TEST(CentreTemperature, ImposedProfileTakesTheMassWeightedOffset) {
+  // v_x = gdot z + 0.2 for every particle: the profile's constant is found.
+  Particles p = random_cloud(3, 50, 5);
+  for (std::size_t i = 0; i < p.x.size(); ++i) p.vx[i] = 0.7 * p.z[i] + 0.2;
+  const std::vector<double> v = imposed_profile_velocity(p.frame(false), 0.7);
+  for (std::size_t i = 0; i < p.x.size(); ++i) EXPECT_NEAR(v[i], p.vx[i], 1e-14);
+  EXPECT_THROW(planar_txx_about(one_snapshot(p, 0.25, false), p.frame(false), {1.0}), std::invalid_argument);
 }
 
 }  // namespace

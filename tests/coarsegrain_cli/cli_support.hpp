@@ -57,7 +57,8 @@ struct PlanarGroup {
 
 inline const std::vector<std::string>& profile_names() {
   static const std::vector<std::string> names = {"phi", "vx", "Txx", "Tyy", "Tzz", "sigma_xz", "sigma_zz",
-                                                 "sigma_xx", "P", "tau", "gamma_dot", "mu", "I", "Theta"};
+                                                 "sigma_xx", "P", "tau", "gamma_dot", "mu", "I", "Theta",
+                                                 "Txx_centre", "vx_variance", "Theta_centre", "Theta_collective"};
   return names;
 }
 

@@ -150,7 +150,7 @@ Measured run_and_measure(const Flow& flow) {
       if (i > 0) cumulative += 0.5 * h * (at(t, k - 1, gr::cg::kPhi) + at(t, k, gr::cg::kPhi));
       Phi.push_back(cumulative);
       szz.push_back(at(t, k, gr::cg::kSzz));
-      sig.push_back(shear_balance ? 0.5 * (at(t, k, gr::cg::kSxz) + at(t, k, gr::cg::kSzx)) : at(t, k, gr::cg::kSzz));
+      sig.push_back(shear_balance ? at(t, k, gr::cg::kSxz) : at(t, k, gr::cg::kSzz));
     }
     const double bs = slope(zb, sig);
     const double bw = -(shear_balance ? Gx : Gz) * slope(zb, Phi);  // rho_s = 1

@@ -324,3 +324,47 @@ TEST(FieldsInput, DatasetsOfDifferentLengthsAreAnInputError) {
 }
 
 }  // namespace
+
+namespace {
+
+// fit --theta: the points carry the Theta dataset asked for, errors included,
+// and a file without it is refused naming the file and the dataset.
+TEST(FieldsInput, TheThetaDatasetIsTheOneAskedFor) {
+  Planar p = planar(4);
+  const gr::CaseInfo info = run_case(2, 0.4);
+  const std::string path = temp_path("centre");
+  write_fields_file(path, &info, &p);
+  {
+    gr::h5::File f(path, gr::h5::Mode::ReadWrite);
+    std::vector<double> centre, centre_err;
+    for (double t : p.theta) {
+      centre.push_back(0.9 * t);
+      centre_err.push_back(0.02 * t);
+    }
+    gr::h5::write_array(f.id(), "fields/planar/Theta_centre", centre, {centre.size()});
+    gr::h5::write_array(f.id(), "fields/planar/Theta_centre_error", centre_err, {centre.size()});
+  }
+  FieldsInput paper, centre;
+  gr::fit::read_fields_file(path, paper);
+  centre.theta_dataset = "Theta_centre";
+  gr::fit::read_fields_file(path, centre);
+  ASSERT_EQ(paper.points.size(), 4u);
+  ASSERT_EQ(centre.points.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(paper.points[k].theta, p.theta[k]);
+    EXPECT_EQ(centre.points[k].theta, 0.9 * p.theta[k]);
+    EXPECT_EQ(centre.points[k].theta_err, 0.02 * p.theta[k]);
+    EXPECT_EQ(centre.points[k].mu, paper.points[k].mu);
+  }
+  EXPECT_EQ(gr::fit::select_family(centre, 2, 0.4).theta_dataset, "Theta_centre");
+
+  FieldsInput collective;
+  collective.theta_dataset = "Theta_collective";
+  expect_input_error([&] { gr::fit::read_fields_file(path, collective); }, "no dataset Theta_collective");
+  EXPECT_TRUE(collective.runs.empty());
+  FieldsInput unknown;
+  unknown.theta_dataset = "Txx";
+  expect_input_error([&] { gr::fit::read_fields_file(path, unknown); }, "not a Theta dataset");
+}
+
+}  // namespace

@@ -79,7 +79,7 @@ TEST_P(DemGoldenRun, RerunMatchesBitForBit) {
       EXPECT_EQ(a.time, b.time) << group << "/series/time";
     }
     for (const char* name : {"z", "phi", "vx", "Txx", "P", "tau", "gamma_dot", "mu", "I", "Theta", "mu_error",
-                             "P_error", "Theta_error"}) {
+                             "P_error", "Theta_error", "Theta_centre", "Theta_collective", "vx_variance"}) {
       const std::string path = std::string(group) + "/" + name;
       if (!gr::h5::exists(golden.id(), path)) continue;
       EXPECT_EQ(gr::h5::read_array<double>(fresh.id(), path), gr::h5::read_array<double>(golden.id(), path)) << path;
