@@ -70,8 +70,14 @@ def main():
         for key, label, colour, marker in SERIES:
             left.errorbar(d["I"], d[key], yerr=d[key + "_err"], color=colour, marker=marker, lw=1, ls=ls, mfc=face,
                           label=label + tag if n == 0 else None)
-            # Relative difference, jackknifed as a ratio by theta-check.
-            rel, err = d[REL[key]], d[REL[key] + "_err"]
+            # Relative difference, jackknifed as a ratio by theta-check; a CSV
+            # without those columns gets the two errors combined as independent
+            # (an overestimate: the definitions share their particles).
+            if REL[key] in d:
+                rel, err = d[REL[key]], d[REL[key] + "_err"]
+            else:
+                rel = d[key] / ref - 1
+                err = np.hypot(d[key + "_err"] / ref, d[key] * ref_err / ref**2)
             right.errorbar(d["I"], 100 * rel, yerr=100 * err, color=colour, marker=marker, lw=1, ls=ls, mfc=face,
                            capsize=2, label=label + tag)
         if n == 0:
