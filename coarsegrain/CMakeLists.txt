@@ -7,6 +7,7 @@ add_library(gr_coarsegrain
   planar_profiles.cpp
   time_statistics.cpp
   fields_file.cpp
+  fields_checks.cpp
   block_jackknife.cpp
   line_series.cpp
   line_fields.cpp

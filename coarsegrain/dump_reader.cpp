@@ -1,7 +1,9 @@
 #include "coarsegrain/dump_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "common/case_info.hpp"
 #include "common/errors.hpp"
 
 namespace gr::cg {
@@ -25,6 +27,11 @@ DumpReader::DumpReader(const std::string& path) : file_(path, h5::Mode::ReadOnly
   const h5::Location f = file_.id();
   if (!h5::exists(f, "h5md") || !h5::exists(f, kAll + "position/value") || !h5::exists(f, kAll + "box/edges/value"))
     throw InputError(path, 0, "", "not an H5MD particle dump (or one older than the layout of docs/file-formats.md)");
+  h5::check_format(f, "particle dump", kDumpFormat);
+  // The frames are read one at a time (read_rows, unverified), so their
+  // checksums are verified here, streaming, before any frame is used.
+  for (const char* d : {"position/value", "velocity/value", "contact_stress/value", "box/edges/value"})
+    h5::verify_checksum(f, kAll + d);
   h5::Handle box = h5::open_group(f, kAll + "box");
   dimension_ = static_cast<int>(h5::read_integer_attribute(box.id(), "dimension"));
   if (dimension_ != 2 && dimension_ != 3)
@@ -45,7 +52,19 @@ DumpReader::DumpReader(const std::string& path) : file_(path, h5::Mode::ReadOnly
       throw IoError(path + ": damaged dump: " + kAll + "position/time has " + std::to_string(time_.size()) +
                     " entries for " + std::to_string(frames_) + " frames of position/value");
     require_finite(time_, path, kAll + "position/time", 0, 0);
+    for (std::size_t k = 1; k < time_.size(); ++k)
+      if (!(time_[k] > time_[k - 1]))
+        throw IoError(path + ": damaged dump: " + kAll + "position/time is not increasing at frame " + std::to_string(k));
     require_finite(radius_, path, kAll + "radius", 0, 1);
+    for (std::size_t i = 0; i < n_; ++i) {
+      if (!(radius_[i] > 0) || radius_[i] > 1e3)
+        throw IoError(path + ": damaged dump: " + kAll + "radius of particle " + std::to_string(i) + " is " +
+                      std::to_string(radius_[i]));
+      if (species[i] < 0 || species[i] > 2)
+        throw IoError(path + ": damaged dump: " + kAll + "species of particle " + std::to_string(i) + " is " +
+                      std::to_string(species[i]) + " (0 free, 1 bottom wall, 2 top wall)");
+    }
+    if (n_ == 0) throw IoError(path + ": damaged dump: " + kAll + "radius: no particles");
   }
   const auto check = [&](const std::string& p, h5::Dims row) {
     row.insert(row.begin(), frames_);
@@ -62,6 +81,29 @@ DumpReader::DumpReader(const std::string& path) : file_(path, h5::Mode::ReadOnly
   frame_.n = n_;
   for (auto* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_}) v->assign(n_, 0.0);
   stress_.assign(9 * n_, 0.0);
+}
+
+// Finite is not enough: the planes and lines are sized from the frame's
+// extent, so a box length or a position far beyond any case's would size an
+// absurd grid (or overflow an index). Limits well above the largest case.
+void DumpReader::check_geometry(std::size_t k) const {
+  const std::string& path = file_.path();
+  auto bad = [&](const std::string& what) {
+    throw IoError(path + ": damaged dump: frame " + std::to_string(k) + ": " + what);
+  };
+  constexpr double kMaxLength = 1e6, kMaxHeight = 1e5;
+  if (!(frame_.Lx > 0) || frame_.Lx > kMaxLength) bad("box/edges/value: Lx = " + std::to_string(frame_.Lx));
+  if (dimension_ == 3 && (!(frame_.Ly > 0) || frame_.Ly > kMaxLength)) bad("box/edges/value: Ly = " + std::to_string(frame_.Ly));
+  if (frame_.periodic_z && (!(frame_.Lz > 0) || frame_.Lz > kMaxLength)) bad("box/edges/value: Lz = " + std::to_string(frame_.Lz));
+  double lo = z_[0], hi = z_[0];
+  for (std::size_t i = 0; i < n_; ++i) {
+    if (x_[i] < -frame_.Lx || x_[i] > 2 * frame_.Lx) bad("position/value: x of particle " + std::to_string(i) + " far outside the box");
+    if (dimension_ == 3 && (y_[i] < -frame_.Ly || y_[i] > 2 * frame_.Ly))
+      bad("position/value: y of particle " + std::to_string(i) + " far outside the box");
+    lo = std::min(lo, z_[i]);
+    hi = std::max(hi, z_[i]);
+  }
+  if (hi - lo > kMaxHeight) bad("position/value: heights span " + std::to_string(hi - lo) + " d, far beyond a case's");
 }
 
 const ParticleFrame& DumpReader::frame(std::size_t k) {
@@ -105,6 +147,7 @@ const ParticleFrame& DumpReader::frame(std::size_t k) {
     frame_.Ly = 0.0;
     frame_.Lz = frame_.periodic_z ? edges[3] : 0.0;
   }
+  check_geometry(k);
   frame_.x = x_.data();
   frame_.y = y_.data();
   frame_.z = z_.data();

@@ -22,6 +22,7 @@ class DumpReader {
   const ParticleFrame& frame(std::size_t k);
 
  private:
+  void check_geometry(std::size_t k) const;  // IoError for a box or position no case has
   h5::File file_;
   std::size_t frames_ = 0, n_ = 0;
   int dimension_ = 3;

@@ -98,6 +98,11 @@ void write_components(h5::Location sg, const std::vector<double>& values, std::s
 }
 
 std::vector<double> read_components(h5::Location sg, std::size_t ncomp, const h5::Dims& dims, const std::function<const char*(std::size_t)>& name) {
+  // The stored shape first: the buffer below is sized from `dims`, which a
+  // damaged attribute could make absurd.
+  if (h5::shape(sg, name(0)) != dims)
+    throw IoError(h5::file_name(sg) + ": damaged fields file: " + name(0) +
+                  ": its shape does not match the series' snapshot and grid counts");
   std::size_t rows = 1;
   for (auto n : dims) rows *= static_cast<std::size_t>(n);
   std::vector<double> values(rows * ncomp);
@@ -136,6 +141,37 @@ double required_double(h5::Location g, const std::string& file, const std::strin
 
 long long required_integer(h5::Location g, const std::string& file, const std::string& name) {
   return required(g, file, name, h5::read_integer_attribute);
+}
+
+// Series checks: a damaged series is an IoError naming the file and dataset
+// (exit 4), caught before it sizes a grid or indexes a snapshot.
+[[noreturn]] void damaged_series(h5::Location loc, const std::string& dataset, const std::string& what) {
+  throw IoError(h5::file_name(loc) + ": damaged fields file: " + dataset + ": " + what);
+}
+
+void require_finite(h5::Location loc, const std::string& dataset, const std::vector<double>& v) {
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (!std::isfinite(v[k]))
+      damaged_series(loc, dataset, "non-finite value at index " + std::to_string(k));
+}
+
+// Snapshot times: finite and strictly increasing.
+void require_times(h5::Location loc, const std::string& dataset, const std::vector<double>& t) {
+  require_finite(loc, dataset, t);
+  for (std::size_t k = 1; k < t.size(); ++k)
+    if (!(t[k] > t[k - 1])) damaged_series(loc, dataset, "times not increasing at snapshot " + std::to_string(k));
+}
+
+double positive_attribute(h5::Handle& g, h5::Location loc, const std::string& group, const char* name) {
+  const double v = h5::read_double_attribute(g.id(), name);
+  if (!(v > 0) || !std::isfinite(v)) damaged_series(loc, group + "@" + name, "not a positive finite number");
+  return v;
+}
+
+double finite_attribute(h5::Handle& g, h5::Location loc, const std::string& group, const char* name) {
+  const double v = h5::read_double_attribute(g.id(), name);
+  if (!std::isfinite(v)) damaged_series(loc, group + "@" + name, "not finite");
+  return v;
 }
 
 }  // namespace
@@ -257,17 +293,23 @@ PlanarSeries read_planar_series(h5::Location loc, const std::string& group) {
   if (!h5::exists(loc, sg_path))
     throw IoError(h5::file_name(loc) + ": no coarse-graining series at " + sg_path);
   h5::Handle sg = h5::open_group(loc, sg_path);
-  s.grid.z0 = h5::read_double_attribute(sg.id(), "z0");
-  s.grid.spacing = h5::read_double_attribute(sg.id(), "spacing");
-  s.dimension = static_cast<int>(h5::read_integer_attribute(sg.id(), "dimension"));
-  s.area = h5::read_double_attribute(sg.id(), "area");
-  s.periodic_z = h5::read_integer_attribute(sg.id(), "periodic_z") != 0;
+  s.grid.z0 = finite_attribute(sg, loc, sg_path, "z0");
+  s.grid.spacing = positive_attribute(sg, loc, sg_path, "spacing");
+  const long long dimension = h5::read_integer_attribute(sg.id(), "dimension");
+  if (dimension != 2 && dimension != 3) damaged_series(loc, sg_path + "@dimension", std::to_string(dimension) + ", not 2 or 3");
+  s.dimension = static_cast<int>(dimension);
+  s.area = positive_attribute(sg, loc, sg_path, "area");
+  const long long periodic = h5::read_integer_attribute(sg.id(), "periodic_z");
+  if (periodic != 0 && periodic != 1) damaged_series(loc, sg_path + "@periodic_z", std::to_string(periodic) + ", not 0 or 1");
+  s.periodic_z = periodic != 0;
   s.time = h5::read_array<double>(sg.id(), "time");
+  require_times(loc, sg_path + "/time", s.time);
   const h5::Dims dims = h5::shape(sg.id(), planar_component_name(kPhi));
-  if (dims.size() != 2 || dims[0] != s.time.size())
-    throw IoError(h5::file_name(loc) + ": coarse-graining series at " + sg_path + " has an unexpected shape");
+  if (dims.size() != 2 || dims[0] != s.time.size() || dims[1] == 0)
+    damaged_series(loc, sg_path + "/phi", "shape does not match the " + std::to_string(s.time.size()) + " snapshot times");
   s.grid.count = dims[1];
   s.values = read_components(sg.id(), kPlanarComponents, dims, planar_component_name);
+  require_finite(loc, sg_path, s.values);
   return s;
 }
 
@@ -319,16 +361,22 @@ LineSeries read_line_series(h5::Location loc, const std::string& group) {
   const std::string sg_path = group + "/series";
   if (!h5::exists(loc, sg_path)) throw IoError(h5::file_name(loc) + ": no line series at " + sg_path);
   h5::Handle sg = h5::open_group(loc, sg_path);
-  s.grid.ny = static_cast<std::size_t>(h5::read_integer_attribute(sg.id(), "ny"));
-  s.grid.nz = static_cast<std::size_t>(h5::read_integer_attribute(sg.id(), "nz"));
-  s.grid.Ly = h5::read_double_attribute(sg.id(), "Ly");
-  s.grid.z0 = h5::read_double_attribute(sg.id(), "z0");
-  s.grid.dz = h5::read_double_attribute(sg.id(), "dz");
-  s.Lx = h5::read_double_attribute(sg.id(), "Lx");
-  s.floor = h5::read_double_attribute(sg.id(), "floor");
+  // The line counts size every array: bounded before they are used.
+  for (const char* n : {"ny", "nz"}) {
+    const long long v = h5::read_integer_attribute(sg.id(), n);
+    if (v < 1 || v > 100000) damaged_series(loc, sg_path + "@" + n, std::to_string(v) + " lines, outside [1, 100000]");
+    (n[1] == 'y' ? s.grid.ny : s.grid.nz) = static_cast<std::size_t>(v);
+  }
+  s.grid.Ly = positive_attribute(sg, loc, sg_path, "Ly");
+  s.grid.z0 = finite_attribute(sg, loc, sg_path, "z0");
+  s.grid.dz = positive_attribute(sg, loc, sg_path, "dz");
+  s.Lx = positive_attribute(sg, loc, sg_path, "Lx");
+  s.floor = finite_attribute(sg, loc, sg_path, "floor");
   s.time = h5::read_array<double>(sg.id(), "time");
+  require_times(loc, sg_path + "/time", s.time);
   s.values = read_components(sg.id(), kLineComponents, {s.time.size(), s.grid.ny, s.grid.nz},
                              line_component_name);
+  require_finite(loc, sg_path, s.values);
   return s;
 }
 

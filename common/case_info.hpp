@@ -40,6 +40,14 @@ inline constexpr const char* kCaseUnits =
     "seed, dimension, mu_p, tan_theta: 1; Lx, Ly: d; P_wall: P0; V_wall: d t0-1; G: d t0-2; theta_deg: degree; "
     "shear_rate: t0-1 (simulation units d = rho_s = P0 = 1, t0 = d sqrt(rho_s/P0); docs/units.md)";
 
+// The format version of run files and fields files (the root attribute
+// `format`, h5::check_format): 2 = every dataset checksummed
+// (h5::mark_checksummed); 1 (no attribute) = the files written before,
+// still read with every structural check but no checksums.
+inline constexpr long long kFieldsFormat = 2;
+// The same for particle dumps (dem/h5md_dump.cpp writes, coarsegrain/dump_reader.cpp reads).
+inline constexpr long long kDumpFormat = 2;
+
 // Writes /case (created) under `file`: the datasets text and effective and
 // the attributes; an absent optional is not written.
 void write_case_group(h5::Location file, const CaseInfo& info);

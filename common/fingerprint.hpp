@@ -11,6 +11,10 @@ namespace gr {
 
 class Fingerprint {
  public:
+  Fingerprint() = default;
+  // Continues a hash from its value (FNV-1a is a running state): the checksum
+  // of an appended dataset grows with it without rereading the old rows.
+  explicit Fingerprint(std::uint64_t state) : h_(state) {}
   void add_bytes(const void* data, std::size_t n) {
     const auto* p = static_cast<const unsigned char*>(data);
     for (std::size_t i = 0; i < n; ++i) {

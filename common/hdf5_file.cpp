@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "common/errors.hpp"
+#include "common/fingerprint.hpp"
 
 namespace gr::h5 {
 
@@ -223,6 +224,124 @@ const std::vector<T>& without_negative_zero(const std::vector<T>& data, std::vec
 }
 
 
+// --- Per-dataset checksums -------------------------------------------------
+
+// The dataset's absolute name in its file (for messages).
+std::string object_name(hid_t id, const std::string& fallback) {
+  const ssize_t n = H5Iget_name(id, nullptr, 0);
+  if (n <= 0) return fallback;
+  std::string s(static_cast<std::size_t>(n) + 1, '\0');
+  H5Iget_name(id, s.data(), s.size());
+  s.resize(static_cast<std::size_t>(n));
+  return !s.empty() && s[0] == '/' ? s.substr(1) : s;
+}
+
+[[noreturn]] void damaged(Location loc, hid_t dataset, const std::string& path, const std::string& what) {
+  throw IoError(file_name(loc) + ": damaged file: " + object_name(dataset, path) + ": " + what);
+}
+
+void store_checksum(hid_t dataset, const Fingerprint& h) {
+  write_attribute(Location(dataset), kChecksumAttribute, h.hex());
+}
+
+// The stored checksum as a running hash state; false when there is none.
+bool stored_checksum(hid_t dataset, Location loc, const std::string& path, std::uint64_t* state) {
+  if (!has_attribute(Location(dataset), kChecksumAttribute)) return false;
+  const std::string hex = read_string_attribute(Location(dataset), kChecksumAttribute);
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long v = hex.size() == 16 ? std::strtoull(hex.c_str(), &end, 16) : 0;
+  if (hex.size() != 16 || errno != 0 || end != hex.c_str() + 16)
+    damaged(loc, dataset, path, kChecksumAttribute + std::string(" is not 16 hex digits"));
+  *state = v;
+  return true;
+}
+
+bool is_virtual(hid_t dataset) {
+  const hid_t plist = H5Dget_create_plist(dataset);
+  if (plist < 0) return false;
+  const bool v = H5Pget_layout(plist) == H5D_VIRTUAL;
+  H5Pclose(plist);
+  return v;
+}
+
+// The hash of a whole dataset's stored values, read back in native byte
+// order by blocks of rows (so a large dump frame series needs no large buffer).
+Fingerprint hash_stored(hid_t dataset, Location loc, const std::string& path) {
+  Temp ftype(check(H5Dget_type(dataset), loc, "type of " + path), H5Tclose);
+  Temp space(check(H5Dget_space(dataset), loc, "space of " + path), H5Sclose);
+  const Dims dims = extent(space.id(), loc, path);
+  Fingerprint h;
+  if (H5Tget_class(ftype.id()) == H5T_STRING) {
+    Size n = 1;
+    for (auto x : dims) n *= x;
+    if (n > (Size{1} << 20)) damaged(loc, dataset, path, "implausible extent " + shape_text(dims));
+    for (const auto& str : read_strings(ftype.id(), static_cast<std::size_t>(n), loc, path, [&](hid_t mem, void* buf) {
+           return H5Dread(dataset, mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf);
+         }))
+      h.add_bytes(str.data(), str.size());
+    return h;
+  }
+  Temp mtype(check(H5Tget_native_type(ftype.id(), H5T_DIR_ASCEND), loc, "native type of " + path), H5Tclose);
+  const std::size_t width = H5Tget_size(mtype.id());
+  if (dims.empty()) {
+    std::vector<unsigned char> one(width);
+    check_status(H5Dread(dataset, mtype.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, one.data()), loc, "read " + path);
+    h.add_bytes(one.data(), one.size());
+    return h;
+  }
+  Size row = width;
+  for (std::size_t i = 1; i < dims.size(); ++i) {
+    if (dims[i] != 0 && row > (Size{1} << 40) / dims[i]) damaged(loc, dataset, path, "implausible extent " + shape_text(dims));
+    row *= dims[i];
+  }
+  if (row == 0 || dims[0] == 0) return h;
+  const Size block = std::max<Size>(1, (Size{1} << 22) / row);
+  std::vector<unsigned char> buf;
+  for (Size first = 0; first < dims[0]; first += block) {
+    Dims start(dims.size(), 0), count = dims;
+    start[0] = first;
+    count[0] = std::min(block, dims[0] - first);
+    Temp fspace(check(H5Dget_space(dataset), loc, "space of " + path), H5Sclose);
+    check_status(H5Sselect_hyperslab(fspace.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), loc,
+                 "select " + path);
+    Temp mspace = simple_space(loc, count);
+    buf.resize(static_cast<std::size_t>(count[0] * row));
+    check_status(H5Dread(dataset, mtype.id(), mspace.id(), fspace.id(), H5P_DEFAULT, buf.data()), loc, "read " + path);
+    h.add_bytes(buf.data(), buf.size());
+  }
+  return h;
+}
+
+// Checks a dataset just read (`bytes` of it in memory when `in_memory` is
+// true, i.e. it was read in its own native type; otherwise it is read again).
+void verify(hid_t dataset, Location loc, const std::string& path, const void* data, std::size_t bytes,
+            bool in_memory) {
+  std::uint64_t state = 0;
+  if (!stored_checksum(dataset, loc, path, &state)) {
+    if (is_checksummed(loc) && !is_virtual(dataset))
+      damaged(loc, dataset, path, std::string("no ") + kChecksumAttribute +
+                                      " attribute (the file's root says every dataset has one)");
+    return;
+  }
+  Fingerprint h;
+  if (in_memory) h.add_bytes(data, bytes);
+  else h = hash_stored(dataset, loc, path);
+  if (h.value() != state)
+    damaged(loc, dataset, path, "checksum mismatch (stored " + Fingerprint(state).hex() + ", data " + h.hex() +
+                                    "): the values were altered since they were written");
+}
+
+// True when the dataset's stored type is exactly T's native type.
+template <class T>
+bool stored_as(hid_t dataset) {
+  const hid_t t = H5Dget_type(dataset);
+  if (t < 0) return false;
+  const bool same = H5Tequal(t, native_type<T>()) > 0;
+  H5Tclose(t);
+  return same;
+}
+
 }  // namespace
 
 Handle& Handle::operator=(Handle&& o) noexcept {
@@ -308,6 +427,40 @@ std::string file_name(Location loc) {
   H5Fget_name(raw(loc), s.data(), s.size());
   s.resize(static_cast<std::size_t>(n));
   return s;
+}
+
+void mark_checksummed(Location file) {
+  write_attribute(file, kChecksumsRootAttribute,
+                  std::string("every dataset carries checksum_fnv1a: the FNV-1a 64 hash (16 hex digits) of its "
+                              "values as stored, native byte order (a string dataset: its UTF-8 bytes)"));
+}
+
+bool is_checksummed(Location loc) {
+  const hid_t file = H5Iget_file_id(raw(loc));
+  if (file < 0) return false;
+  const htri_t r = H5Aexists_by_name(file, "/", kChecksumsRootAttribute, H5P_DEFAULT);
+  H5Fclose(file);
+  return r > 0;
+}
+
+void verify_checksum(Location loc, const std::string& path) {
+  Handle d = open_dataset(loc, path);
+  verify(raw(d.id()), loc, path, nullptr, 0, false);
+}
+
+long long check_format(Location file, const std::string& kind, long long newest) {
+  if (!has_attribute(file, "format")) return 1;
+  long long v = 0;
+  try {
+    v = read_integer_attribute(file, "format");
+  } catch (const IoError&) {
+    throw IoError(file_name(file) + ": damaged file: the root attribute format is not an integer");
+  }
+  if (v < 1 || v > newest)
+    throw IoError(file_name(file) + ": " + kind + " format " + std::to_string(v) +
+                  " is not one this build reads (1 to " + std::to_string(newest) +
+                  "): written by a newer version, or damaged");
+  return v;
 }
 
 bool exists(Location loc, const std::string& path) {
@@ -517,6 +670,9 @@ void write_array_bitwise(Location loc, const std::string& path, const std::vecto
   if (!data.empty())
     check_status(H5Dwrite(d.id(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), loc,
                  "write " + path);
+  Fingerprint h;
+  h.add(data);
+  store_checksum(d.id(), h);
 }
 
 Dims shape(Location loc, const std::string& path) {
@@ -544,6 +700,7 @@ std::vector<T> read_array(Location loc, const std::string& path, Dims* dims_out)
   if (n > 0)
     check_status(H5Dread(raw(d.id()), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), loc,
                  "read " + path);
+  verify(raw(d.id()), loc, path, out.data(), out.size() * sizeof(T), stored_as<T>(raw(d.id())));
   if (dims_out) *dims_out = dims;
   return out;
 }
@@ -573,6 +730,7 @@ void create_extendible(Location loc, const std::string& path, const Dims& row_di
                           H5P_DEFAULT),
                loc, "create dataset " + path),
          H5Dclose);
+  store_checksum(d.id(), Fingerprint());  // of no rows; append_rows continues it
 }
 
 template <class T>
@@ -599,6 +757,14 @@ void append_rows(Location loc, const std::string& path, const std::vector<T>& in
   Temp mspace = simple_space(loc, count);
   check_status(H5Dwrite(did, native_type<T>(), mspace.id(), fspace.id(), H5P_DEFAULT, data.data()), loc,
                "append " + path);
+  // The rows follow the stored ones byte for byte, so the hash continues
+  // (datasets of older files without a checksum stay without).
+  std::uint64_t state = 0;
+  if (stored_checksum(did, loc, path, &state)) {
+    Fingerprint h(state);
+    h.add(data);
+    store_checksum(did, h);
+  }
 }
 
 template <class T>
@@ -630,6 +796,9 @@ void set_rows(Location loc, const std::string& path, Size n) {
   if (dims.empty()) fail(loc, path + " is a scalar");
   dims[0] = n;
   check_status(H5Dset_extent(raw(d.id()), dims.data()), loc, "resize " + path);
+  // The kept rows are hashed anew (the old checksum covered the dropped ones).
+  std::uint64_t state = 0;
+  if (stored_checksum(raw(d.id()), loc, path, &state)) store_checksum(raw(d.id()), hash_stored(raw(d.id()), loc, path));
 }
 
 Size rows(Location loc, const std::string& path) {
@@ -696,6 +865,9 @@ void write_string(Location loc, const std::string& path, const std::string& valu
          H5Dclose);
   const char* p = value.c_str();
   check_status(H5Dwrite(d.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &p), loc, "write " + path);
+  Fingerprint h;
+  h.add_bytes(value.data(), value.size());
+  store_checksum(d.id(), h);
 }
 
 std::string read_string(Location loc, const std::string& path) {
@@ -703,8 +875,11 @@ std::string read_string(Location loc, const std::string& path) {
   Temp type(check(H5Dget_type(raw(d.id())), loc, "type of " + path), H5Tclose);
   Temp space(check(H5Dget_space(raw(d.id())), loc, "space of " + path), H5Sclose);
   if (H5Sget_simple_extent_npoints(space.id()) != 1) fail(loc, path + " is not a single string");
-  return read_strings(type.id(), 1, loc, path,
-                      [&](hid_t mem, void* buf) { return H5Dread(raw(d.id()), mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf); })[0];
+  std::string value = read_strings(type.id(), 1, loc, path, [&](hid_t mem, void* buf) {
+    return H5Dread(raw(d.id()), mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf);
+  })[0];
+  verify(raw(d.id()), loc, path, value.data(), value.size(), true);
+  return value;
 }
 
 #define GR_H5_INSTANTIATE(T)                                                                        \

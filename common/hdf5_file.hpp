@@ -8,6 +8,16 @@
 //
 // Strings are written as variable-length UTF-8 (h5py returns str, not bytes);
 // the readers accept fixed-length strings too, so older files still open.
+//
+// Integrity (docs/file-formats.md, "Integrity"): every dataset this layer
+// writes carries `checksum_fnv1a`, the FNV-1a 64 hash of its values as stored
+// (native byte order; a string dataset: its UTF-8 bytes), kept up to date by
+// append_rows and set_rows. read_array and read_string verify it whenever it
+// is present, so a damaged byte is an IoError naming the file and the dataset
+// wherever the file is read. A file whose root carries the attribute
+// `checksums` (mark_checksummed) promises one on every dataset: there a
+// missing checksum is damage too. Files written before this had neither and
+// are still read (the committed golden and results files among them).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -75,6 +85,25 @@ class File {
 
 // The name of the file a location belongs to (for error messages).
 std::string file_name(Location loc);
+
+// The per-dataset checksum attribute, and the root attribute that makes it
+// required on every dataset of the file.
+inline constexpr const char* kChecksumAttribute = "checksum_fnv1a";
+inline constexpr const char* kChecksumsRootAttribute = "checksums";
+// Writers call this on the root of every new file.
+void mark_checksummed(Location file);
+// True when the file of `loc` carries the root attribute above.
+bool is_checksummed(Location loc);
+// Verifies a dataset's checksum by streaming it (for datasets read in parts,
+// e.g. a dump's frames): IoError "FILE: damaged file: DATASET: ..." on a
+// mismatch, or when it is missing in a checksummed file.
+void verify_checksum(Location loc, const std::string& path);
+
+// The file's format version: the root attribute `format` (an integer), 1 when
+// absent (files written before versions were recorded). A value outside
+// [1, newest] is an IoError naming the file and `kind` (a newer program's
+// file, or damage).
+long long check_format(Location file, const std::string& kind, long long newest);
 
 // True when every link along the '/'-separated path exists.
 bool exists(Location loc, const std::string& path);

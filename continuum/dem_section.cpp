@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "coarsegrain/fields_checks.hpp"
 #include "coarsegrain/fields_file.hpp"
 #include "common/errors.hpp"
 #include "common/hdf5_file.hpp"
@@ -51,6 +52,7 @@ DemLineFields read_dem_line_fields(const std::string& path) {
     throw IoError(path + ": no inclined-chute line fields (/" + std::string(cg::kLinesGroup) +
                   " with Theta); run dem-run on an inclined_chute case, or cg --lines");
   d.group = cg::kLinesGroup;
+  cg::check_fields_file(file.id());  // format, shapes, finite values (checksums: on every read)
   d.run_case = cg::read_case_info(file.id());
   const std::string g = d.group + "/";
   d.y = h5::read_array<double>(file.id(), g + "y");

@@ -137,6 +137,17 @@ void check_derived(const ParamSet& p, const DemConfig& c, std::int64_t productio
                     " GB (80% of this machine's memory)");
   }
 
+  // The top wall's feedback is integrated explicitly: each half kick scales
+  // its velocity by (1 - damping dt / 2), so from damping x dt = 4 on the
+  // wall's speed grows without bound (NaN heights within steps), and from 2
+  // on it flips sign every step. Below 1 it is a plain, stable damping.
+  if (c.has_top_wall() && !(c.top_wall_damping * c.dt < 1.0))
+    p.fail("load.top_wall_damping",
+           "the feedback damping " + num(c.top_wall_damping) + " t0-1 times the time step dt = " + num(c.dt) +
+               " t0 is " + num(c.top_wall_damping * c.dt) +
+               ": the explicit wall update overshoots and diverges from 2 (oscillates) and 4 (grows); it must be "
+               "below 1, i.e. load.top_wall_damping < " + num(1.0 / c.dt) + " t0-1");
+
   // A walled box needs a layer at least one particle thick at insertion:
   // otherwise the top wall is placed onto the particles and the first step
   // explodes, which is not a time-step problem.

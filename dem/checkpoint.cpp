@@ -135,44 +135,24 @@ void describe(h5::Location loc, const std::string& path, const std::string& unit
   h5::write_attribute(d.id(), "description", description);
 }
 
-// The arrays are written bit for bit (-0 kept): the restart must be the same computation.
-// Every dataset carries the FNV-1a hash of its values (native byte order, as
-// written) in the attribute `checksum_fnv1a` (16 hex digits); the reader
-// verifies it, so a damaged byte in the data is reported, not restarted from.
-constexpr const char* kChecksumAttribute = "checksum_fnv1a";
-
-template <class T>
-std::string checksum(const std::vector<T>& data) {
-  Fingerprint h;
-  h.add(data);
-  return h.hex();
-}
-
+// The arrays are written bit for bit (-0 kept): the restart must be the same
+// computation. The HDF5 layer stores each dataset's checksum
+// (checksum_fnv1a) and verifies it on every read (common/hdf5_file.hpp), so
+// a damaged byte in the data is reported, not restarted from.
 template <class T>
 void put(h5::Location loc, const std::string& path, const std::vector<T>& data, const std::string& unit,
          const std::string& description) {
   h5::write_array_bitwise(loc, path, data, {data.size()});
   describe(loc, path, unit, description);
-  const h5::Handle d = h5::open_dataset(loc, path);
-  h5::write_attribute(d.id(), kChecksumAttribute, checksum(data));
 }
 
 [[noreturn]] void damaged(const std::string& file, const std::string& dataset, const std::string& what) {
   throw IoError(file + ": damaged checkpoint: " + dataset + ": " + what);
 }
 
-// Reads a dataset and verifies its checksum (when the writer stored one:
-// checkpoints of older versions have none).
 template <class T>
-std::vector<T> get(h5::Location root, const std::string& file, const std::string& path) {
-  std::vector<T> v = h5::read_array<T>(root, path);
-  const h5::Handle d = h5::open_dataset(root, path);
-  if (h5::has_attribute(d.id(), kChecksumAttribute)) {
-    const std::string stored = h5::read_string_attribute(d.id(), kChecksumAttribute);
-    const std::string found = checksum(v);
-    if (stored != found) damaged(file, path, "checksum mismatch (stored " + stored + ", data " + found + ")");
-  }
-  return v;
+std::vector<T> get(h5::Location root, const std::string& /*file*/, const std::string& path) {
+  return h5::read_array<T>(root, path);
 }
 
 // A periodic image per pair, each in {-1, 0, 1} (checked before narrowing).
@@ -402,6 +382,7 @@ void write_checkpoint(const std::string& path, const SimulationState& s, const R
     const h5::Location root = f.id();
     const int dim = s.box.dimension;
     h5::write_attribute(root, "format", kFormat);
+    h5::mark_checksummed(root);
     h5::write_attribute(root, "version", std::string(kGitDescribe));
     h5::write_attribute(root, "seed", static_cast<long long>(seed));
     h5::write_attribute(root, "units", std::string(kUnitsConvention));
@@ -410,11 +391,6 @@ void write_checkpoint(const std::string& path, const SimulationState& s, const R
                                     "far, bit for bit (negative zeros kept); `dem-run --restart` continues it"));
     h5::write_string(root, "case_effective", case_effective);
     describe(root, "case_effective", "", "the effective case (every key, defaults included) the run was started with");
-    {
-      const h5::Handle d = h5::open_dataset(root, "case_effective");
-      h5::write_attribute(d.id(), kChecksumAttribute,
-                          checksum(std::vector<char>(case_effective.begin(), case_effective.end())));
-    }
 
     const ParticleState& p = s.particles;
     for (const auto& a : kParticleArrays)
@@ -492,14 +468,7 @@ CheckpointData read_checkpoint(const std::string& path) {
   if (format != 1 && format != kFormat) throw IoError(path + ": unknown checkpoint format " + std::to_string(format));
   CheckpointData out;
   out.seed = static_cast<std::uint64_t>(h5::read_integer_attribute(root, "seed"));
-  out.case_effective = h5::read_string(root, "case_effective");
-  {
-    const h5::Handle d = h5::open_dataset(root, "case_effective");
-    if (h5::has_attribute(d.id(), kChecksumAttribute) &&
-        h5::read_string_attribute(d.id(), kChecksumAttribute) !=
-            checksum(std::vector<char>(out.case_effective.begin(), out.case_effective.end())))
-      damaged(path, "case_effective", "checksum mismatch");
-  }
+  out.case_effective = h5::read_string(root, "case_effective");  // its checksum verified by the layer
   SimulationState& s = out.state;
   ParticleState& p = s.particles;
   for (const auto& a : kParticleArrays) p.*(a.member) = get<double>(root, path, std::string("particles/") + a.name);

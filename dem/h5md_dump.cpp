@@ -6,6 +6,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/errors.hpp"
+#include "common/case_info.hpp"
 #include "common/hdf5_file.hpp"
 #include "common/version.hpp"
 
@@ -82,6 +83,8 @@ H5mdDump::H5mdDump(const std::string& path, const SimulationState& s, bool resta
 
   h5::File f(part, h5::Mode::Truncate);
   const h5::Location root = f.id();
+  h5::write_attribute(root, "format", kDumpFormat);
+  h5::mark_checksummed(root);  // every dataset's checksum grows with its frames (append_rows)
   {
     h5::Handle h = h5::ensure_group(root, "h5md");
     h5::write_attribute(h.id(), "version", std::vector<std::int32_t>{1, 1});

@@ -42,6 +42,8 @@ CaseInfo case_info(const DemCase& dem_case, std::uint64_t seed) {
 void write_provenance(h5::Location file, const RunMetadata& meta, const std::string& program) {
   h5::write_attribute(file, "program", program);
   h5::write_attribute(file, "version", std::string(kGitDescribe));
+  h5::write_attribute(file, "format", kFieldsFormat);
+  h5::mark_checksummed(file);
   write_case_group(file, meta.case_info);
   h5::write_attribute(file, "units", std::string(kUnitsConvention));
 }

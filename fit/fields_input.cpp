@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "coarsegrain/fields_checks.hpp"
 #include "coarsegrain/fields_file.hpp"
 #include "common/errors.hpp"
 #include "common/hdf5_file.hpp"
@@ -26,6 +27,7 @@ void read_fields_file(const std::string& path, FieldsInput& into) {
   RunInfo run;
   run.source = path;
   const CaseInfo info = cg::read_case_info(root);
+  cg::check_fields_file(root);  // format, shapes, finite values (checksums: on every read)
   run.geometry = info.geometry;
   run.dimension = info.dimension;
   run.mu_p = info.mu_p;

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "coarsegrain/dump_reader.hpp"
+#include "coarsegrain/fields_checks.hpp"
 #include "coarsegrain/fields_file.hpp"
 #include "coarsegrain/planar_profiles.hpp"
 #include "common/atomic_file.hpp"
@@ -44,12 +45,15 @@ std::string run_path_for(const std::string& input) {
 void write_provenance(const std::string& input, gr::h5::Location out) {
   gr::h5::write_attribute(out, "program", std::string("cg"));
   gr::h5::write_attribute(out, "version", std::string(gr::kGitDescribe));
+  gr::h5::write_attribute(out, "format", gr::kFieldsFormat);
+  gr::h5::mark_checksummed(out);
   gr::h5::write_attribute(out, "source", input);
   gr::h5::write_attribute(out, "units",
                           std::string("d = 1, rho_s = 1, P0 = 1; t0 = d sqrt(rho_s/P0); units per dataset"));
   const std::string run_file = run_path_for(input);
   if (fs::exists(run_file)) {
     gr::h5::File in(run_file, gr::h5::Mode::ReadOnly);
+    gr::h5::check_format(in.id(), "run file", gr::kFieldsFormat);
     if (gr::h5::exists(in.id(), gr::kCaseGroup)) {
       gr::cg::copy_case_group(in.id(), out);
       return;
@@ -65,6 +69,7 @@ int run_lines(const std::string& input, const std::string& output, std::size_t n
   gr::cg::LineSeries series;
   if (in_situ) {
     gr::h5::File f(input, gr::h5::Mode::ReadOnly);
+    gr::cg::check_fields_file(f.id());
     series = gr::cg::read_line_series(f.id(), gr::cg::kLinesGroup);
   } else {
     const std::string dump = dump_path_for(input);
@@ -116,6 +121,7 @@ int run(int argc, char** argv) {
   if (!summary.empty()) {
     if (!fs::exists(summary)) throw gr::InputError(summary, 0, "--summary", "no such file");
     gr::h5::File f(summary, gr::h5::Mode::ReadOnly);
+    gr::cg::check_fields_file(f.id());
     if (!gr::cg::has_planar_fields(f.id()))
       throw gr::InputError(summary, 0, "--summary", std::string("no planar profiles (") + gr::cg::kPlanarGroup + ") in this file");
     fmt::print("{}", gr::cg::planar_summary(gr::cg::read_planar_profiles(f.id(), gr::cg::kPlanarGroup)));
@@ -128,6 +134,7 @@ int run(int argc, char** argv) {
   gr::cg::PlanarSeries series;
   if (in_situ) {
     gr::h5::File f(input, gr::h5::Mode::ReadOnly);
+    gr::cg::check_fields_file(f.id());
     series = gr::cg::read_planar_series(f.id(), gr::cg::kPlanarGroup);
   } else {
     const std::string dump = dump_path_for(input);

@@ -134,6 +134,7 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
   gr::h5::File f(gr::partial_name(a.output), gr::h5::Mode::Truncate);
   const gr::h5::Location root = f.id();
   gr::h5::write_attribute(root, "program", std::string("fv-chute"));
+  gr::h5::mark_checksummed(root);  // every dataset carries checksum_fnv1a
   gr::h5::write_attribute(root, "version", std::string(gr::kGitDescribe));
   gr::h5::write_attribute(root, "description",
                           std::string("steady inclined-chute flow on the cross-section (docs/continuum.md): nodes "

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "coarsegrain/fields_checks.hpp"
 #include "coarsegrain/fields_file.hpp"
 #include "coarsegrain/planar_profiles.hpp"
 #include "common/atomic_file.hpp"
@@ -126,6 +127,7 @@ int run(int argc, char** argv) {
 
   gr::h5::File in(input, gr::h5::Mode::ReadOnly);  // IoError (exit 4) when missing or not HDF5
   const gr::h5::Location root = in.id();
+  gr::cg::check_fields_file(root);  // format, shapes, finite values (exit 4 when damaged)
   const gr::CaseInfo run_case = gr::cg::read_case_info(root);  // the run's dimension and mu_p
   const int dimension = run_case.dimension;
   const double mu_p = run_case.mu_p;
@@ -183,6 +185,7 @@ int run(int argc, char** argv) {
     gr::h5::File f(partial.part(), gr::h5::Mode::Truncate);
     const gr::h5::Location out = f.id();
     gr::h5::write_attribute(out, "program", std::string("fv-planar"));
+    gr::h5::mark_checksummed(out);  // every dataset carries checksum_fnv1a
     gr::h5::write_attribute(out, "version", std::string(gr::kGitDescribe));
     gr::h5::write_attribute(out, "source", input);
     gr::h5::write_attribute(out, "source_group", group);

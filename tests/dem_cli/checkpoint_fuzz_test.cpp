@@ -115,7 +115,7 @@ TEST_F(CheckpointFuzz, ChangedValueUnderAKeptChecksumIsReported) {
   gr::dem::seal_checkpoint(ckpt());
   const auto r = restart();
   EXPECT_EQ(r.exit_code, 4) << r.err;
-  EXPECT_NE(r.err.find("c.ckpt.h5: damaged checkpoint: particles/vx: checksum mismatch"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("c.ckpt.h5: damaged file: particles/vx: checksum mismatch"), std::string::npos) << r.err;
 }
 
 TEST_F(CheckpointFuzz, UnsealedChangeFlippedBitAndTruncationAreReported) {

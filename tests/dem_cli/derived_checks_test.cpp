@@ -97,10 +97,20 @@ TEST(DemRunDerived, NonFiniteWallIsExit3AndTheKeptRunFileHasNoNaN) {
     if (!gr::h5::exists(f.id(), std::string("timeseries/") + name)) continue;
     for (double v : gr::h5::read_array<double>(f.id(), std::string("timeseries/") + name)) EXPECT_TRUE(std::isfinite(v));
   }
+}
 
-  ScratchDir damp("damping");
-  const auto d = dem_run(damp, {"case.ini", "-q", "--set", "load.top_wall_damping=1e308"});
-  EXPECT_EQ(d.exit_code, 3) << d.err;
+// Issue 13 (d): a feedback damping the explicit wall update cannot integrate
+// is an input error naming the key, not an instability with "lower dt" advice.
+TEST(DemRunDerived, TopWallDampingBeyondTheStableRangeIsRefusedNamingTheKey) {
+  expect_refused({"case.ini", "-q", "--set", "load.top_wall_damping=1e308"},
+                 "--set: load.top_wall_damping: the feedback damping 1e+308 t0-1 times the time step");
+  std::string text = kCase;
+  text.replace(text.find("V_wall_over_V0 = 0.1"), 20, "V_wall_over_V0 = 0.1\ntop_wall_damping = 1e9");
+  expect_refused({"case.ini", "-q"}, "case.ini:14: load.top_wall_damping: the feedback damping 1e+09", text);
+  // A damping well inside the range runs.
+  ScratchDir ok("damping-ok");
+  const auto r = dem_run(ok, {"case.ini", "-q", "--set", "load.top_wall_damping=10", "--max-steps", "50"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
 TEST(DemRunDerived, InstabilityBeforeTheFirstCheckpointSaysNothingWasKept) {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "common/case_info.hpp"
+#include "common/errors.hpp"
 #include "common/hdf5_file.hpp"
 #include "fit/gaussian.hpp"
 
@@ -68,7 +69,7 @@ Planar planar(std::size_t n) {
 
 std::vector<double> percent(const std::vector<double>& v) {
   std::vector<double> e;
-  for (double x : v) e.push_back(0.01 * x);
+  for (double x : v) e.push_back(0.01 * std::fabs(x));  // a standard error is never negative
   return e;
 }
 
@@ -91,7 +92,9 @@ void write_fields_file(const std::string& path, const gr::CaseInfo* info, const 
   put("mu", p->mu);
   put("Theta", p->theta);
   put("phi", p->phi);
-  gr::h5::write_array(f.id(), group + "/z", std::vector<double>(n, 1.0), {n});
+  std::vector<double> z(n);
+  for (std::size_t k = 0; k < n; ++k) z[k] = 1.0 + 0.25 * static_cast<double>(k);
+  gr::h5::write_array(f.id(), group + "/z", z, {n});
   gr::h5::write_array(f.id(), group + "/cut", p->cut, {p->cut.size()});
 }
 
@@ -119,7 +122,7 @@ TEST(FieldsInput, KeepsExactlyTheUncutPointsWithPositiveIMuTheta) {
   p.I[3] = 0.0;        // not flowing
   p.mu[4] = -0.1;      // sign trouble
   p.theta[5] = 0.0;
-  p.I[6] = kNaN;
+  p.I[6] = -0.5;
   p.cut[9] = 8;        // P <= 0
   const std::vector<std::size_t> kept = {0, 7, 8};
   const gr::CaseInfo info = run_case(2, 0.4);
@@ -312,15 +315,43 @@ TEST(FieldsInput, BadCaseValuesAreInputErrorsNamingTheFile) {
   }
 }
 
-TEST(FieldsInput, DatasetsOfDifferentLengthsAreAnInputError) {
-  Planar p = planar(6);
-  p.cut.resize(2);  // 6 values of I, mu, ... but 2 cut flags
+// Damage is an I/O error (exit 4) naming the file, the dataset and what is
+// wrong (issue 13, item 2): lengths that disagree, a NaN (no fields file
+// holds one), a cut flag outside 1 | 2 | 4 | 8, heights out of order.
+void expect_damaged(const Planar& p, const std::string& what) {
   const gr::CaseInfo info = run_case(3, 0.4);
-  const std::string path = temp_path("a");
+  const std::string path = temp_path("damaged");
   write_fields_file(path, &info, &p);
   FieldsInput in;
-  expect_input_error([&] { gr::fit::read_fields_file(path, in); }, path);
+  try {
+    gr::fit::read_fields_file(path, in);
+    ADD_FAILURE() << "accepted: " << what;
+  } catch (const gr::IoError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": damaged fields file: " + what), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(in.points.empty());
   std::filesystem::remove(path);
+}
+
+TEST(FieldsInput, DatasetsOfDifferentLengthsAreDamage) {
+  Planar p = planar(6);
+  p.cut.resize(2);  // 6 values of I, mu, ... but 2 cut flags
+  expect_damaged(p, "fields/planar/cut: shape (2), expected (6)");
+}
+
+TEST(FieldsInput, NonFiniteValuesAndUnknownCutFlagsAreDamage) {
+  Planar p = planar(6);
+  p.I[2] = kNaN;
+  expect_damaged(p, "fields/planar/I: non-finite value nan at index 2");
+  p = planar(6);
+  p.theta[4] = std::numeric_limits<double>::infinity();
+  expect_damaged(p, "fields/planar/Theta: non-finite value inf at index 4");
+  p = planar(6);
+  p.cut[3] = 16;
+  expect_damaged(p, "fields/planar/cut: flags 16 at index 3");
+  p = planar(6);
+  p.phi[0] = -kNaN;
+  expect_damaged(p, "fields/planar/phi: non-finite value");
 }
 
 }  // namespace
