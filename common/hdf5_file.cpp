@@ -240,8 +240,12 @@ std::string object_name(hid_t id, const std::string& fallback) {
   throw IoError(file_name(loc) + ": damaged file: " + object_name(dataset, path) + ": " + what);
 }
 
+// Fixed-length ASCII, stored in the attribute itself: a variable-length
+// string lives in the file's global heap, whose damaged bytes HDF5 1.10
+// trusts (a flipped length there crashes H5Aread), and this attribute is read
+// on every dataset.
 void store_checksum(hid_t dataset, const Fingerprint& h) {
-  write_attribute(Location(dataset), kChecksumAttribute, h.hex());
+  write_fixed_ascii_attribute(Location(dataset), kChecksumAttribute, h.hex());
 }
 
 // The stored checksum as a running hash state; false when there is none.
@@ -764,6 +768,10 @@ void append_rows(Location loc, const std::string& path, const std::vector<T>& in
     Fingerprint h(state);
     h.add(data);
     store_checksum(did, h);
+  } else if (is_checksummed(loc)) {
+    // A checksummed file whose attribute went missing (a kill while it was
+    // being replaced): hash the whole dataset again rather than go without.
+    store_checksum(did, hash_stored(did, loc, path));
   }
 }
 
@@ -798,7 +806,8 @@ void set_rows(Location loc, const std::string& path, Size n) {
   check_status(H5Dset_extent(raw(d.id()), dims.data()), loc, "resize " + path);
   // The kept rows are hashed anew (the old checksum covered the dropped ones).
   std::uint64_t state = 0;
-  if (stored_checksum(raw(d.id()), loc, path, &state)) store_checksum(raw(d.id()), hash_stored(raw(d.id()), loc, path));
+  if (stored_checksum(raw(d.id()), loc, path, &state) || is_checksummed(loc))
+    store_checksum(raw(d.id()), hash_stored(raw(d.id()), loc, path));
 }
 
 Size rows(Location loc, const std::string& path) {

@@ -50,29 +50,31 @@ IniDocument parse_ini_text(const std::string& text, const std::string& source) {
     if (s[0] == '[') {
       const auto close = s.find(']');
       if (close == std::string::npos || trim(strip_inline_comment(s.substr(close + 1))) != "") {
-        throw InputError(source, line, "", "malformed section header '" + printable(s) + "'");
+        throw InputError(source, line, printable(s), "malformed section header (expected [name] alone on the line)");
       }
       section = trim(s.substr(1, close - 1));
       for (auto& c : section) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      if (section.empty()) throw InputError(source, line, "", "empty section name");
+      if (section.empty()) throw InputError(source, line, printable(s), "empty section name");
+      doc.section_lines.emplace(section, line);
       continue;
     }
     const auto eq = s.find('=');
     if (eq == std::string::npos) {
-      throw InputError(source, line, "", "expected 'key = value', got '" + printable(s) + "'");
+      throw InputError(source, line, printable(s), "expected 'key = value' (no '=' on the line)");
     }
     IniEntry e;
     e.section = section;
     e.key = trim(s.substr(0, eq));
     e.value = trim(strip_inline_comment(s.substr(eq + 1)));
     e.line = line;
-    if (e.key.empty()) throw InputError(source, line, "", "missing key before '='");
+    if (e.key.empty()) throw InputError(source, line, printable(s), "missing key before '='");
     const std::string full = section + "." + e.key;
     if (!seen.insert(full).second) {
       throw InputError(source, line, printable(full), "key given twice");
     }
     doc.entries.push_back(std::move(e));
   }
+  doc.line_count = line;
   return doc;
 }
 

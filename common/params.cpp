@@ -151,6 +151,8 @@ std::string ParamSet::unknown_key_message(const std::string& name) const {
 
 void ParamSet::load(const IniDocument& doc) {
   source_ = doc.source;
+  section_lines_ = doc.section_lines;
+  line_count_ = doc.line_count;
   for (const auto& e : doc.entries) {
     const std::string name = e.section + "." + e.key;
     const auto it = index_.find(name);
@@ -178,7 +180,11 @@ void ParamSet::apply_override(const std::string& assignment) {
 void ParamSet::require_all() const {
   for (const auto& s : specs_) {
     if (!s.default_value && !values_.count(s.full_name())) {
-      throw InputError(source_, 0, s.full_name(), "required key is missing (" + s.doc + ")");
+      const bool has_section = section_lines_.count(s.section) != 0;
+      throw InputError(source_, fallback_line(s.section), s.full_name(),
+                       "required key is missing (" + s.doc + "): add '" + s.key + " = ...' " +
+                           (has_section ? "under [" + s.section + "]" : "in a section [" + s.section + "]") +
+                           " or --set " + s.full_name() + "=...");
     }
   }
 }
@@ -222,15 +228,25 @@ std::string ParamSet::text(const std::string& full_name) const {
   return *v;
 }
 
+int ParamSet::fallback_line(const std::string& section) const {
+  const auto it = section_lines_.find(section);
+  return it != section_lines_.end() ? it->second : line_count_;
+}
+
 ParamOrigin ParamSet::origin(const std::string& full_name) const {
   const auto it = values_.find(full_name);
   if (it != values_.end()) return it->second.origin;
-  return ParamOrigin{source_, 0};
+  return ParamOrigin{source_, fallback_line(spec(full_name).section)};
 }
 
 void ParamSet::fail(const std::string& full_name, const std::string& what) const {
   const ParamOrigin o = origin(full_name);
-  throw InputError(o.source, o.line, full_name, what);
+  if (values_.count(full_name)) throw InputError(o.source, o.line, full_name, what);
+  // The file does not set the key: say that its default is what is wrong.
+  const auto& s = spec(full_name);
+  throw InputError(o.source, o.line, full_name,
+                   what + " (not set in the file: its default " + (s.default_value ? *s.default_value : "?") +
+                       " applies; set it under [" + s.section + "] or with --set " + full_name + "=...)");
 }
 
 std::string ParamSet::documented_template() const {

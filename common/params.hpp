@@ -54,6 +54,9 @@ class ParamSet {
   long long integer(const std::string& full_name) const;
   bool boolean(const std::string& full_name) const;
   std::string text(const std::string& full_name) const;  // Text or Choice
+  // Where the value came from: its line, "--set", or for a key the file
+  // does not set (its default) the line of its section's header, else the
+  // file's last line (where it would be added).
   ParamOrigin origin(const std::string& full_name) const;
   // Convenience for cross-key checks in the caller: throws an InputError
   // located at the key's origin.
@@ -80,6 +83,10 @@ class ParamSet {
   std::map<std::string, std::size_t> index_;
   std::map<std::string, Value> values_;
   std::string source_ = "<case>";
+  // Of the loaded document: where a key it does not set would go.
+  std::map<std::string, int> section_lines_;
+  int line_count_ = 0;
+  int fallback_line(const std::string& section) const;
 };
 
 }  // namespace gr

@@ -162,6 +162,12 @@ void check_derived(const ParamSet& p, const DemConfig& c, std::int64_t productio
 
 }  // namespace
 
+InputError DemConfig::input_error(const std::string& key, const std::string& what) const {
+  const auto it = origins.find(key);
+  if (it == origins.end()) return InputError(source, 0, key, what);
+  return InputError(it->second.source, it->second.line, key, what);
+}
+
 std::string to_string(Geometry g) {
   switch (g) {
     case Geometry::SimpleShear: return "simple_shear";
@@ -290,6 +296,7 @@ DemCase load_case(const IniDocument& doc, const std::vector<std::string>& overri
 
   DemConfig c;
   c.source = doc.source;
+  for (const auto& spec : p.specs()) c.origins[spec.full_name()] = p.origin(spec.full_name());
   c.dimension = static_cast<int>(p.integer("system.dimension"));
   c.geometry = parse_geometry(p.text("system.geometry"));
   c.n_particles = p.integer("system.n_particles");

@@ -4,9 +4,11 @@
 // and validated into a DemConfig of plain values in simulation units
 // (d = 1, rho_s = 1, P0 = 1; docs/units.md). Physics only ever sees DemConfig.
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "common/errors.hpp"
 #include "common/ini_file.hpp"
 #include "common/params.hpp"
 #include "dem/contact_law.hpp"
@@ -20,6 +22,11 @@ std::string to_string(DampingModel m);
 
 struct DemConfig {
   std::string source;               // case file name, for error messages
+  // Where each key's value came from (FILE:LINE, --set, or for a default the
+  // line of its section): the errors found after parsing (the insertion)
+  // locate it like the parser's do.
+  std::map<std::string, ParamOrigin> origins;
+  InputError input_error(const std::string& key, const std::string& what) const;
   // [system]
   int dimension = 3;
   Geometry geometry = Geometry::SimpleShear;

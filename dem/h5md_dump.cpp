@@ -1,6 +1,7 @@
 #include "dem/h5md_dump.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 
@@ -63,6 +64,15 @@ H5mdDump::H5mdDump(const std::string& path, const SimulationState& s, bool resta
   const std::string part = partial_name(path);
   const int D = dimension_;
   if (restart) {
+    // A run killed after its dump was renamed into place (the last steps of a
+    // finished run: the run file, then the dump, then the xdmf) restarts from
+    // its checkpoint too: the finished dump becomes the live one again, and
+    // the frames after the checkpoint are dropped below like any others.
+    std::error_code ec;
+    if (!std::filesystem::exists(part, ec) && std::filesystem::exists(path, ec)) {
+      std::filesystem::rename(path, part, ec);
+      if (ec) throw IoError(path + ": cannot reopen as " + part + " to restart: " + ec.message());
+    }
     h5::File f(part, h5::Mode::ReadWrite);
     const h5::Location root = f.id();
     const auto keep = static_cast<h5::Size>(keep_frames);

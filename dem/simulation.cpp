@@ -78,13 +78,13 @@ Simulation::Simulation(const DemConfig& config, std::uint64_t seed) : config_(co
     std::ostringstream m;
     m << "random insertion placed only " << k << " of " << c.n_particles
       << " particles: more particles than the box can hold at this insertion packing; lower it";
-    return InputError(c.source, 0, "prepare.insertion_packing", m.str());
+    return c.input_error("prepare.insertion_packing", m.str());
   };
   if (c.geometry == Geometry::LeesEdwards) {
     box.periodic_z = true;
     box.Lz = volume / (area * c.packing_fraction);
     if (box.Lz < 3.0 * (2.0 * max_r + c.skin)) {
-      throw InputError(c.source, 0, "system.n_particles", "box too small: Lz shorter than three neighbour cells");
+      throw c.input_error("system.n_particles", "box too small: Lz shorter than three neighbour cells");
     }
     // Insert shrunken particles, grown to full size during compaction.
     s_.growth_start_scale = std::min(1.0, std::pow(c.insertion_packing / c.packing_fraction, 1.0 / c.dimension));

@@ -19,12 +19,17 @@ function(gr_test_binary name folder)
     GR_FV_PLANAR="$<TARGET_FILE:fv-planar>")
   add_dependencies(${name} dem-run)
   add_dependencies(${name} cg fit fv-chute fv-planar)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # GR_TEST_LABELS (set by the caller) labels every test of the binary.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${GR_TEST_LABELS}")
 endfunction()
 
 gr_test_binary(test_common common gr_common)
 gr_test_binary(test_dem dem gr_dem)
 gr_test_binary(test_dem_cli dem_cli gr_dem)
+# Seeded fuzz tests and the kill -9 soak (issue 13, item 7): `ctest -L fuzz`.
+set(GR_TEST_LABELS fuzz)
+gr_test_binary(test_fuzz fuzz gr_dem gr_coarsegrain)
+unset(GR_TEST_LABELS)
 gr_test_binary(test_coarsegrain coarsegrain gr_coarsegrain)
 gr_test_binary(test_coarsegrain_cli coarsegrain_cli gr_coarsegrain)
 find_package(nlohmann_json REQUIRED)

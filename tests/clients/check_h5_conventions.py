@@ -51,6 +51,9 @@ H5MD_FIXED_LENGTH = (
     (re.compile(r"^(.*/)?h5md/creator$"), "version"),
     (re.compile(r"^(.*/)?particles/[^/]+/box$"), "boundary"),
     (re.compile(r"^(.*/)?particles/[^/]+/charge(/value)?$"), "type"),
+    # Ours: the per-dataset checksum (docs/file-formats.md, "Integrity") is 16
+    # ASCII hex digits stored in the attribute, out of the global heap.
+    (re.compile(r".*"), "checksum_fnv1a"),
 )
 
 BLOCK_ELEMENTS = 1 << 22  # read big datasets in slabs of about 32 MiB of float64

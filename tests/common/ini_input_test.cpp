@@ -83,7 +83,7 @@ TEST(IniInput, ControlCharactersAreShownEscaped) {
   } catch (const InputError& e) {
     msg = e.what();
   }
-  EXPECT_EQ(msg, "case.ini:2: expected 'key = value', got 'bad\\x01line'");
+  EXPECT_EQ(msg, "case.ini:2: bad\\x01line: expected 'key = value' (no '=' on the line)");
 
   ParamSpec s;
   s.section = "system";

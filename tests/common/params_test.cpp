@@ -139,8 +139,14 @@ TEST(ParamSet, OutOfRangeNamesTheRange) {
 
 TEST(ParamSet, MissingRequiredKey) {
   const std::string msg = load_error("[contact]\nmu_p = 0.4\n");
-  EXPECT_TRUE(contains(msg, "case.ini: system.dimension: required key is missing")) << msg;
+  // The section is absent: the file's last line (where it would go) is named.
+  EXPECT_TRUE(contains(msg, "case.ini:2: system.dimension: required key is missing")) << msg;
   EXPECT_TRUE(contains(msg, "doc of dimension")) << msg;  // says what the key is
+  EXPECT_TRUE(contains(msg, "in a section [system] or --set system.dimension=...")) << msg;
+  // The section is there: its header's line.
+  const std::string in = load_error("[contact]\nmu_p = 0.4\n\n[system]\n# nothing\n");
+  EXPECT_TRUE(contains(in, "case.ini:4: system.dimension: required key is missing")) << in;
+  EXPECT_TRUE(contains(in, "under [system]")) << in;
 }
 
 TEST(ParamSet, OverridesApplyAndReportSet) {
@@ -165,10 +171,12 @@ TEST(ParamSet, FailLocatesCrossKeyErrorsAtTheKey) {
   const std::string msg = load_error("[system]\ndimension = 3\n[contact]\n\nmu_p = 0.4\n", {},
                                      [](const ParamSet& p) { p.fail("contact.mu_p", "conflicts with X"); });
   EXPECT_EQ(msg, "case.ini:5: contact.mu_p: conflicts with X");
-  // A key left at its default is located at the file, without a line.
+  // A key left at its default is located at its section (here absent: the
+  // last line), and the message says the default is what is wrong.
   const std::string def = load_error("[system]\ndimension = 3\n", {},
                                      [](const ParamSet& p) { p.fail("contact.restitution", "bad"); });
-  EXPECT_EQ(def, "case.ini: contact.restitution: bad");
+  EXPECT_EQ(def, "case.ini:2: contact.restitution: bad (not set in the file: its default 0.24 applies; set it under "
+                 "[contact] or with --set contact.restitution=...)");
 }
 
 TEST(ParamSet, DocumentedTemplateReparsesToTheDefaults) {

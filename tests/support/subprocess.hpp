@@ -50,11 +50,13 @@ inline ProcessResult run_process(const std::vector<std::string>& argv, const std
   return r;
 }
 
-inline pid_t start_process(const std::vector<std::string>& argv, const std::filesystem::path& cwd) {
+// stderr_path: where its stderr goes (relative to cwd; default nowhere).
+inline pid_t start_process(const std::vector<std::string>& argv, const std::filesystem::path& cwd,
+                           const std::string& stderr_path = "/dev/null") {
   const pid_t pid = fork();
   if (pid == 0) {
     if (chdir(cwd.c_str()) != 0) _exit(127);
-    if (!freopen("/dev/null", "w", stdout) || !freopen("/dev/null", "w", stderr)) _exit(127);
+    if (!freopen("/dev/null", "w", stdout) || !freopen(stderr_path.c_str(), "w", stderr)) _exit(127);
     std::vector<char*> args;
     for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
