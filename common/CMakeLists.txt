@@ -4,6 +4,7 @@ add_library(gr_common
   params.cpp
   hdf5_file.cpp
   case_info.cpp
+  file_seal.cpp
 )
 target_include_directories(gr_common PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 # HDF5 stays behind common/hdf5_file.hpp: nothing else includes <hdf5.h>.

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "coarsegrain/fields_checks.hpp"
+#include "common/file_seal.hpp"
 #include "coarsegrain/fields_file.hpp"
 #include "common/errors.hpp"
 #include "common/hdf5_file.hpp"
@@ -47,6 +48,7 @@ std::optional<double> interpolate(const DemLineFields& d, const std::vector<doub
 DemLineFields read_dem_line_fields(const std::string& path) {
   DemLineFields d;
   d.path = path;
+  verify_seal(path, "fields file");  // before HDF5 parses a byte of it
   h5::File file(path, h5::Mode::ReadOnly);
   if (!cg::has_line_fields(file.id()))
     throw IoError(path + ": no inclined-chute line fields (/" + std::string(cg::kLinesGroup) +

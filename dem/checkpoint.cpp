@@ -11,6 +11,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/errors.hpp"
+#include "common/file_seal.hpp"
 #include "common/fingerprint.hpp"
 #include "common/hdf5_file.hpp"
 #include "common/version.hpp"
@@ -306,72 +307,15 @@ void validate(const CheckpointData& cp, const std::string& file) {
       damaged(file, "pairs/x0", "non-finite reference position at index " + std::to_string(k));
 }
 
-// The whole file is sealed: its first kSealBytes (an HDF5 user block, which
-// HDF5 never touches) hold the FNV-1a hash and length of everything after
-// them. The reader checks the seal before HDF5 parses a single byte, so a
-// flipped bit or a truncation is reported rather than handed to the library
-// (which may crash on damaged metadata).
-constexpr h5::Size kSealBytes = 512;
+// The whole file is sealed (common/file_seal.hpp) under the checkpoint's own
+// magic line, as since the first sealed checkpoints.
 constexpr char kSealMagic[] = "granular-rheology checkpoint seal 1\n";
-constexpr unsigned char kHdf5Signature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
-
-struct FileDigest {
-  std::uint64_t bytes = 0;
-  std::string hash;
-};
-
-FileDigest digest_after_seal(std::istream& in) {
-  in.clear();
-  in.seekg(static_cast<std::streamoff>(kSealBytes));
-  Fingerprint h;
-  FileDigest d;
-  std::vector<char> buf(1 << 16);
-  while (in) {
-    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-    const auto got = static_cast<std::size_t>(in.gcount());
-    h.add_bytes(buf.data(), got);
-    d.bytes += got;
-  }
-  d.hash = h.hex();
-  return d;
-}
-
-std::string seal_text(const FileDigest& d) {
-  return std::string(kSealMagic) + "fnv1a " + d.hash + "\nbytes " + std::to_string(d.bytes) + "\n";
-}
 
 }  // namespace
 
-void seal_checkpoint(const std::string& path) {
-  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
-  if (!f) throw IoError(path + ": cannot open to seal");
-  const FileDigest d = digest_after_seal(f);
-  std::string block = seal_text(d);
-  block.resize(kSealBytes, '\0');
-  f.clear();
-  f.seekp(0);
-  f.write(block.data(), static_cast<std::streamsize>(block.size()));
-  f.flush();
-  if (!f) throw IoError(path + ": could not write the checkpoint's seal (disk full?)");
-}
+void seal_checkpoint(const std::string& path) { seal_file(path, kSealMagic); }
 
-void verify_checkpoint_seal(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw IoError(path + ": cannot open checkpoint");
-  std::string head(kSealBytes, '\0');
-  f.read(head.data(), static_cast<std::streamsize>(head.size()));
-  const auto got = static_cast<std::size_t>(f.gcount());
-  if (got >= sizeof kHdf5Signature && std::memcmp(head.data(), kHdf5Signature, sizeof kHdf5Signature) == 0)
-    return;  // a checkpoint of an older version, without a seal
-  if (got < kSealBytes || head.compare(0, std::strlen(kSealMagic), kSealMagic) != 0)
-    throw IoError(path + ": damaged checkpoint: neither sealed nor an HDF5 file (overwritten or truncated)");
-  const FileDigest d = digest_after_seal(f);
-  const std::string want = seal_text(d);
-  if (head.compare(0, want.size(), want) != 0 || head.find_first_not_of('\0', want.size()) != std::string::npos)
-    throw IoError(path + ": damaged checkpoint: the file's checksum or length does not match its seal (" +
-                  std::to_string(d.bytes + kSealBytes) + " bytes, fnv1a " + d.hash +
-                  "): altered or truncated since it was written");
-}
+void verify_checkpoint_seal(const std::string& path) { verify_seal(path, "checkpoint", kSealMagic); }
 
 void write_checkpoint(const std::string& path, const SimulationState& s, const RunSeries& series,
                       std::int64_t dump_frames, std::uint64_t seed, const std::string& case_effective,

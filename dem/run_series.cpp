@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "common/atomic_file.hpp"
+#include "common/file_seal.hpp"
 #include "common/version.hpp"
 #include "dem/observables.hpp"
 
@@ -52,7 +53,7 @@ void write_run_file(const std::string& path, const RunMetadata& meta, const RunS
                     const std::string& fingerprint, bool finished, const std::vector<RunFileExtra>& extras) {
   PartialFile out(path);  // removes the .part unless committed below
   {
-    h5::File f(out.part(), h5::Mode::Truncate);
+    h5::File f(out.part(), h5::Mode::Truncate, kSealBytes);
     write_provenance(f.id(), meta, "dem-run");
     {
       h5::Handle g = h5::ensure_group(f.id(), "run");
@@ -89,6 +90,7 @@ void write_run_file(const std::string& path, const RunMetadata& meta, const RunS
     for (const auto& extra : extras) extra(f.id());
     f.close();  // a write error (a full disk) surfaces here, before the rename
   }
+  seal_file(out.part());  // readers verify it before HDF5 parses the file
   out.commit();
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "coarsegrain/fields_checks.hpp"
+#include "common/file_seal.hpp"
 #include "coarsegrain/fields_file.hpp"
 #include "common/errors.hpp"
 #include "common/hdf5_file.hpp"
@@ -22,6 +23,7 @@ void parse_family(const std::string& family, int* dimension, double* mu_p) {
 }
 
 void read_fields_file(const std::string& path, FieldsInput& into) {
+  verify_seal(path, "fields file");  // before HDF5 parses a byte of it
   h5::File f(path, h5::Mode::ReadOnly);
   const h5::Location root = f.id();
   RunInfo run;

@@ -11,6 +11,7 @@
 #include "coarsegrain/fields_file.hpp"
 #include "coarsegrain/planar_profiles.hpp"
 #include "common/atomic_file.hpp"
+#include "common/file_seal.hpp"
 #include "common/command_line.hpp"
 #include "common/errors.hpp"
 #include "common/program_main.hpp"
@@ -52,6 +53,7 @@ void write_provenance(const std::string& input, gr::h5::Location out) {
                           std::string("d = 1, rho_s = 1, P0 = 1; t0 = d sqrt(rho_s/P0); units per dataset"));
   const std::string run_file = run_path_for(input);
   if (fs::exists(run_file)) {
+    gr::verify_seal(run_file, "run file");
     gr::h5::File in(run_file, gr::h5::Mode::ReadOnly);
     gr::h5::check_format(in.id(), "run file", gr::kFieldsFormat);
     if (gr::h5::exists(in.id(), gr::kCaseGroup)) {
@@ -68,6 +70,7 @@ int run_lines(const std::string& input, const std::string& output, std::size_t n
               const gr::cg::ProfileOptions& options, bool with_series) {
   gr::cg::LineSeries series;
   if (in_situ) {
+    gr::verify_seal(input, "fields file");
     gr::h5::File f(input, gr::h5::Mode::ReadOnly);
     gr::cg::check_fields_file(f.id());
     series = gr::cg::read_line_series(f.id(), gr::cg::kLinesGroup);
@@ -85,11 +88,12 @@ int run_lines(const std::string& input, const std::string& output, std::size_t n
   const gr::cg::LineFields fields = gr::cg::line_fields(series, options);
   gr::PartialFile partial(output);  // removes the .part unless committed
   {
-    gr::h5::File out(partial.part(), gr::h5::Mode::Truncate);
+    gr::h5::File out(partial.part(), gr::h5::Mode::Truncate, gr::kSealBytes);
     write_provenance(input, out.id());
     gr::cg::write_line_group(out.id(), gr::cg::kLinesGroup, fields, series, with_series);
     out.close();
   }
+  gr::seal_file(partial.part());  // readers verify it before HDF5 parses the file
   partial.commit();
   std::size_t kept = 0;
   for (auto c : fields.cut) kept += c == 0;
@@ -120,6 +124,7 @@ int run(int argc, char** argv) {
   if (start >= 0) options.start = static_cast<std::size_t>(start);
   if (!summary.empty()) {
     if (!fs::exists(summary)) throw gr::InputError(summary, 0, "--summary", "no such file");
+    gr::verify_seal(summary, "fields file");
     gr::h5::File f(summary, gr::h5::Mode::ReadOnly);
     gr::cg::check_fields_file(f.id());
     if (!gr::cg::has_planar_fields(f.id()))
@@ -133,6 +138,7 @@ int run(int argc, char** argv) {
   if (!lines.empty()) return run_lines(input, output, lines[0], lines[1], in_situ, options, !no_series);
   gr::cg::PlanarSeries series;
   if (in_situ) {
+    gr::verify_seal(input, "fields file");
     gr::h5::File f(input, gr::h5::Mode::ReadOnly);
     gr::cg::check_fields_file(f.id());
     series = gr::cg::read_planar_series(f.id(), gr::cg::kPlanarGroup);
@@ -151,11 +157,12 @@ int run(int argc, char** argv) {
   const gr::cg::PlanarProfiles profiles = gr::cg::planar_profiles(series, options);
   gr::PartialFile partial(output);  // removes the .part unless committed
   {
-    gr::h5::File out(partial.part(), gr::h5::Mode::Truncate);
+    gr::h5::File out(partial.part(), gr::h5::Mode::Truncate, gr::kSealBytes);
     write_provenance(input, out.id());
     gr::cg::write_planar_group(out.id(), gr::cg::kPlanarGroup, profiles, series, !no_series);
     out.close();
   }
+  gr::seal_file(partial.part());  // readers verify it before HDF5 parses the file
   partial.commit();
   const std::string csv = fs::path(output).replace_extension(".csv").string();
   gr::cg::write_planar_csv(csv, profiles);

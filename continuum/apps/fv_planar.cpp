@@ -8,10 +8,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
 #include "coarsegrain/fields_checks.hpp"
+#include "common/file_seal.hpp"
 #include "coarsegrain/fields_file.hpp"
 #include "coarsegrain/planar_profiles.hpp"
 #include "common/atomic_file.hpp"
@@ -125,6 +127,7 @@ int run(int argc, char** argv) {
   app.add_option("--csv", csv, "also write a CSV, one row per plane");
   if (const auto code = gr::parse_command_line(app, "fv-planar", argc, argv)) return *code;
 
+  gr::verify_seal(input, "fields file");  // before HDF5 parses a byte of it
   gr::h5::File in(input, gr::h5::Mode::ReadOnly);  // IoError (exit 4) when missing or not HDF5
   const gr::h5::Location root = in.id();
   gr::cg::check_fields_file(root);  // format, shapes, finite values (exit 4 when damaged)

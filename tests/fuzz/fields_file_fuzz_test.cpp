@@ -1,13 +1,15 @@
 // Issue 13, items 2 and 7: seeded mutations of fields files given to their
-// readers: a fresh planar fields file (dem-run's in-situ fields through
-// cg --in-situ) to fit, fv-planar, cg --summary and cg --in-situ; the golden
-// inclined-chute run file (line fields) to fv-chute --theta-file/--compare
-// and fit. Every reader ends with exit 0, 2, 3 or 4 (fv-chute also 5 or 6:
-// a damaged but finite Theta can make a law without a steady state or an
-// iteration that does not converge, which it reports as such), never a
-// signal or exit 1, leaves no .part and writes no output unless it succeeds.
-// A value changed under its old checksum must always be exit 4 naming the
-// file and the dataset.
+// readers: a planar fields file with uncut planes (a golden one copied into
+// the current format) to fit, fv-planar and cg --summary; a fresh one with
+// its snapshot series to cg --in-situ; line fields (cg --lines of the golden
+// inclined-chute run) to fv-chute --theta-file/--compare, fit and cg. Every
+// reader ends with exit 0, 2, 3 or 4 (fv-chute also 5 or 6: a damaged but
+// finite Theta can make a law without a steady state or an iteration that
+// does not converge, which it reports as such), never a signal or exit 1,
+// leaves no .part and writes no output unless it succeeds. Raw bit flips
+// meet the whole-file seal; edits through the HDF5 layer are resealed, so
+// the checks behind the seal must catch them. A value changed under its old
+// checksum must always be exit 4 naming the file and the dataset.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,6 +26,9 @@
 #include <tuple>
 #include <vector>
 
+#include "coarsegrain/fields_file.hpp"
+#include "common/case_info.hpp"
+#include "common/file_seal.hpp"
 #include "common/hdf5_file.hpp"
 #include "dem_cli/tiny_case.hpp"
 #include "support/subprocess.hpp"
@@ -60,29 +65,41 @@ std::vector<char> bytes_of(const fs::path& p) {
   return std::vector<char>(std::istreambuf_iterator<char>(in), {});
 }
 
-// A committed fields file of an earlier version (no checksums) rewritten
-// through the HDF5 layer, so that it is a current one: every dataset the
-// readers use gets its checksum, the root its format and mark.
-void restamp_planar(const fs::path& path) {
-  h5::File f(path.string(), h5::Mode::ReadWrite);
-  const std::string g = "fields/planar/";
-  for (const char* name : {"z", "phi", "vx", "Txx", "Tyy", "Tzz", "sigma_xz", "sigma_zz", "sigma_xx", "P", "tau",
-                           "gamma_dot", "mu", "I", "Theta"}) {
-    for (const std::string suffix : {"", "_error"}) {
-      const std::string d = g + name + suffix;
-      if (suffix == "_error" && std::string(name) == "z") continue;
-      h5::Dims dims;
-      const auto v = h5::read_array<double>(f.id(), d, &dims);
-      h5::write_array(f.id(), d, v, dims);
+// A committed fields file of an earlier version (no checksums, no seal)
+// copied through the HDF5 layer into a current one: every dataset the readers
+// use with its checksum, the format, the mark and the seal.
+void restamp_planar(const fs::path& from, const fs::path& to) {
+  {
+    h5::File in(from.string(), h5::Mode::ReadOnly);
+    h5::File out(to.string(), h5::Mode::Truncate, gr::kSealBytes);
+    const std::string g = "fields/planar/";
+    for (const char* name : {"z", "phi", "vx", "Txx", "Tyy", "Tzz", "sigma_xz", "sigma_zz", "sigma_xx", "P", "tau",
+                             "gamma_dot", "mu", "I", "Theta"}) {
+      for (const std::string suffix : {"", "_error"}) {
+        if (suffix == "_error" && std::string(name) == "z") continue;
+        h5::Dims dims;
+        const auto v = h5::read_array<double>(in.id(), g + name + suffix, &dims);
+        h5::write_array(out.id(), g + name + suffix, v, dims);
+      }
     }
+    h5::Dims dims;
+    const auto cut = h5::read_array<std::uint8_t>(in.id(), g + "cut", &dims);
+    h5::write_array(out.id(), g + "cut", cut, dims);
+    {
+      const h5::Handle gi = h5::open_group(in.id(), "fields/planar"), go = h5::open_group(out.id(), "fields/planar");
+      for (const char* a : {"start_snapshot", "steady_state_doubtful", "snapshots_used", "jackknife_blocks"})
+        h5::write_attribute(go.id(), a, h5::read_integer_attribute(gi.id(), a));
+      for (const char* a : {"statistical_inefficiency", "averaging_time", "wall_bottom", "wall_top"})
+        h5::write_attribute(go.id(), a, h5::read_double_attribute(gi.id(), a));
+      h5::write_attribute(go.id(), "start_indicator", h5::read_string_attribute(gi.id(), "start_indicator"));
+    }
+    gr::write_case_group(out.id(), gr::cg::read_case_info(in.id()));
+    h5::write_attribute(out.id(), "program", std::string("cg"));
+    h5::write_attribute(out.id(), "format", 2LL);
+    h5::mark_checksummed(out.id());
+    out.close();
   }
-  h5::Dims dims;
-  const auto cut = h5::read_array<std::uint8_t>(f.id(), g + "cut", &dims);
-  h5::write_array(f.id(), g + "cut", cut, dims);
-  for (const char* d : {"case/text", "case/effective"}) h5::write_string(f.id(), d, h5::read_string(f.id(), d));
-  h5::write_attribute(f.id(), "format", 2LL);
-  h5::mark_checksummed(f.id());
-  f.close();
+  gr::seal_file(to.string());
 }
 
 class FieldsFileFuzz : public ::testing::Test {
@@ -91,9 +108,8 @@ class FieldsFileFuzz : public ::testing::Test {
     dir_ = new ScratchDir("fields-fuzz");
     // A planar fields file with uncut planes (fv-planar needs some): a
     // golden shear-gravity run's, brought to the current format.
-    fs::copy_file(fs::path(GR_SOURCE_DIR) / "golden" / "fit" / "S3-16-2d-mup0.4-shear_gravity.seed1.fields.h5",
-                  *dir_ / "planar.fields.h5");
-    restamp_planar(*dir_ / "planar.fields.h5");
+    restamp_planar(fs::path(GR_SOURCE_DIR) / "golden" / "fit" / "S3-16-2d-mup0.4-shear_gravity.seed1.fields.h5",
+                   *dir_ / "planar.fields.h5");
     // A fresh one with its snapshot series (cg --in-situ re-derives from it).
     std::ofstream(*dir_ / "case.ini") << gr::testing::kTinyShear2dCase;
     const auto run = run_process({GR_DEM_RUN, "case.ini", "-q", "--threads", "1", "-o", "tiny", "--set",
@@ -102,8 +118,11 @@ class FieldsFileFuzz : public ::testing::Test {
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto cg = run_process({GR_CG, "tiny.run.h5", "--in-situ", "-o", "series.fields.h5"}, dir_->path());
     ASSERT_EQ(cg.exit_code, 0) << cg.err;
-    // Line fields with their series: the golden inclined-chute run file.
-    fs::copy_file(fs::path(GR_SOURCE_DIR) / "golden" / "dem" / "inclined3d.run.h5", *dir_ / "lines.run.h5");
+    // Line fields with their series: cg's of the golden inclined-chute run.
+    const auto lines = run_process({GR_CG, (fs::path(GR_SOURCE_DIR) / "golden" / "dem" / "inclined3d.run.h5").string(),
+                                    "--in-situ", "--lines", "20", "20", "-o", "lines.fields.h5"},
+                                   dir_->path());
+    ASSERT_EQ(lines.exit_code, 0) << lines.err;
   }
   static void TearDownTestSuite() {
     delete dir_;
@@ -131,10 +150,10 @@ const std::vector<Input>& planar_inputs() {
 
 const std::vector<Input>& line_inputs() {
   static const std::vector<Input> r = {
-      {"lines.run.h5", {"fv-chute", {GR_FV_CHUTE, "--mu-model", "theta", "--theta-file", "FILE", "--compare", "FILE",
+      {"lines.fields.h5", {"fv-chute", {GR_FV_CHUTE, "--mu-model", "theta", "--theta-file", "FILE", "--compare", "FILE",
                                      "--W", "10", "--ny", "21", "--nz", "25", "-o", "out.h5"}, "out.h5", true}},
-      {"lines.run.h5", {"fit", {GR_FIT, "FILE", "--family", "3d-mup0.4", "--bootstrap", "2", "-o", "out.json"}, "out.json"}},
-      {"lines.run.h5", {"cg --in-situ --lines", {GR_CG, "FILE", "--in-situ", "--lines", "20", "20", "-o", "out.h5"}, "out.h5"}},
+      {"lines.fields.h5", {"fit", {GR_FIT, "FILE", "--family", "3d-mup0.4", "--bootstrap", "2", "-o", "out.json"}, "out.json"}},
+      {"lines.fields.h5", {"cg --in-situ --lines", {GR_CG, "FILE", "--in-situ", "--lines", "20", "20", "-o", "out.h5"}, "out.h5"}},
   };
   return r;
 }
@@ -153,6 +172,7 @@ ProcessResult run_reader(const fs::path& work, const Reader& reader, const std::
     EXPECT_EQ(e.path().filename().string().find(".part"), std::string::npos) << where << "\nleft " << e.path();
   if (r.exit_code != 0 && !reader.output.empty())
     EXPECT_FALSE(fs::exists(work / reader.output)) << where << "\nwrote its output on failure";
+  if (r.exit_code == 4) EXPECT_NE(r.err.find(input), std::string::npos) << where << "\nthe damaged file is not named";
   return r;
 }
 
@@ -191,6 +211,7 @@ TEST_F(FieldsFileFuzz, AValueChangedUnderItsChecksumIsExit4NamingTheDataset) {
         h5::write_attribute(d.id(), h5::kChecksumAttribute, sum);
         f.close();
       }
+      gr::seal_file((work / "in.h5").string());  // resealed: the dataset's checksum must catch it
       const auto r = run_reader(work.path(), reader, "in.h5", file + " " + dataset);
       EXPECT_EQ(r.exit_code, 4) << reader.name << ": " << r.err;
       EXPECT_NE(r.err.find("in.h5: damaged file: " + dataset + ": checksum mismatch"), std::string::npos)
@@ -205,7 +226,7 @@ TEST_F(FieldsFileFuzz, SeededMutationsNeverCrash) {
   auto pick = [&](std::uint64_t n) { return std::uniform_int_distribution<std::uint64_t>(0, n - 1)(rng); };
   ScratchDir work("fields-fuzz-mut");
   int counts[256] = {};
-  const int kMutations = 160;
+  const int kMutations = 240;
   const double kValues[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
                             -std::numeric_limits<double>::infinity(), 1e308, -1e308, 1e117, -1.0, 0.0, 1e-300};
   for (int m = 0; m < kMutations; ++m) {
@@ -266,11 +287,18 @@ TEST_F(FieldsFileFuzz, SeededMutationsNeverCrash) {
         }
       }
       f.close();
+      gr::seal_file(in.string());  // resealed: the checks behind the seal must catch it
     }
     if (const char* keep = std::getenv("GR_FUZZ_KEEP"))  // debugging: keep every mutated file
       fs::copy_file(in, fs::path(keep) / ("mutation" + std::to_string(m) + ".h5"), fs::copy_options::overwrite_existing);
-    const auto r = run_reader(work.path(), reader, "in.h5", "mutation " + std::to_string(m) + " of " + file + " (" + what + ")");
+    const std::string context = "mutation " + std::to_string(m) + " of " + file + " (" + what + ")";
+    const auto r = run_reader(work.path(), reader, "in.h5", context);
     ++counts[r.exit_code & 255];
+    // Raw damage to a sealed file never reaches HDF5: the seal reports it.
+    if (kind <= 2) {
+      EXPECT_EQ(r.exit_code, 4) << context << ": " << r.err;
+      EXPECT_NE(r.err.find("in.h5: damaged fields file"), std::string::npos) << context << ": " << r.err;
+    }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("fields-file fuzz: %d mutations in %.1f s: exit 0: %d, 2: %d, 4: %d, 5: %d, 6: %d\n", kMutations,
