@@ -139,6 +139,17 @@ double check_derived(const ParamSet& p, const DemConfig& c, std::int64_t product
                     " GB (80% of this machine's memory)");
   }
 
+  // The top wall's feedback is integrated explicitly: each half kick scales
+  // its velocity by (1 - damping dt / 2), so from damping x dt = 4 on the
+  // wall's speed grows without bound (NaN heights within steps), and from 2
+  // on it flips sign every step. Below 1 it is a plain, stable damping.
+  if (c.has_top_wall() && !(c.top_wall_damping * c.dt < 1.0))
+    p.fail("load.top_wall_damping",
+           "the feedback damping " + num(c.top_wall_damping) + " t0-1 times the time step dt = " + num(c.dt) +
+               " t0 is " + num(c.top_wall_damping * c.dt) +
+               ": the explicit wall update overshoots and diverges from 2 (oscillates) and 4 (grows); it must be "
+               "below 1, i.e. load.top_wall_damping < " + num(1.0 / c.dt) + " t0-1");
+
   // A walled box needs a layer at least one particle thick at insertion:
   // otherwise the top wall is placed onto the particles and the first step
   // explodes, which is not a time-step problem.
@@ -153,6 +164,12 @@ double check_derived(const ParamSet& p, const DemConfig& c, std::int64_t product
 }
 
 }  // namespace
+
+InputError DemConfig::input_error(const std::string& key, const std::string& what) const {
+  const auto it = origins.find(key);
+  if (it == origins.end()) return InputError(source, 0, key, what);
+  return InputError(it->second.source, it->second.line, key, what);
+}
 
 std::string to_string(Geometry g) {
   switch (g) {
@@ -283,6 +300,7 @@ DemCase load_case(const IniDocument& doc, const std::vector<std::string>& overri
 
   DemConfig c;
   c.source = doc.source;
+  for (const auto& spec : p.specs()) c.origins[spec.full_name()] = p.origin(spec.full_name());
   c.dimension = static_cast<int>(p.integer("system.dimension"));
   c.geometry = parse_geometry(p.text("system.geometry"));
   c.n_particles = p.integer("system.n_particles");

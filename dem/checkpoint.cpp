@@ -11,6 +11,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/errors.hpp"
+#include "common/file_seal.hpp"
 #include "common/fingerprint.hpp"
 #include "common/hdf5_file.hpp"
 #include "common/version.hpp"
@@ -127,44 +128,24 @@ void describe(h5::Location loc, const std::string& path, const std::string& unit
   h5::write_attribute(d.id(), "description", description);
 }
 
-// The arrays are written bit for bit (-0 kept): the restart must be the same computation.
-// Every dataset carries the FNV-1a hash of its values (native byte order, as
-// written) in the attribute `checksum_fnv1a` (16 hex digits); the reader
-// verifies it, so a damaged byte in the data is reported, not restarted from.
-constexpr const char* kChecksumAttribute = "checksum_fnv1a";
-
-template <class T>
-std::string checksum(const std::vector<T>& data) {
-  Fingerprint h;
-  h.add(data);
-  return h.hex();
-}
-
+// The arrays are written bit for bit (-0 kept): the restart must be the same
+// computation. The HDF5 layer stores each dataset's checksum
+// (checksum_fnv1a) and verifies it on every read (common/hdf5_file.hpp), so
+// a damaged byte in the data is reported, not restarted from.
 template <class T>
 void put(h5::Location loc, const std::string& path, const std::vector<T>& data, const std::string& unit,
          const std::string& description) {
   h5::write_array_bitwise(loc, path, data, {data.size()});
   describe(loc, path, unit, description);
-  const h5::Handle d = h5::open_dataset(loc, path);
-  h5::write_attribute(d.id(), kChecksumAttribute, checksum(data));
 }
 
 [[noreturn]] void damaged(const std::string& file, const std::string& dataset, const std::string& what) {
   throw IoError(file + ": damaged checkpoint: " + dataset + ": " + what);
 }
 
-// Reads a dataset and verifies its checksum (when the writer stored one:
-// checkpoints of older versions have none).
 template <class T>
-std::vector<T> get(h5::Location root, const std::string& file, const std::string& path) {
-  std::vector<T> v = h5::read_array<T>(root, path);
-  const h5::Handle d = h5::open_dataset(root, path);
-  if (h5::has_attribute(d.id(), kChecksumAttribute)) {
-    const std::string stored = h5::read_string_attribute(d.id(), kChecksumAttribute);
-    const std::string found = checksum(v);
-    if (stored != found) damaged(file, path, "checksum mismatch (stored " + stored + ", data " + found + ")");
-  }
-  return v;
+std::vector<T> get(h5::Location root, const std::string& /*file*/, const std::string& path) {
+  return h5::read_array<T>(root, path);
 }
 
 // A periodic image per pair, each in {-1, 0, 1}.
@@ -318,72 +299,15 @@ void validate(const CheckpointData& cp, const std::string& file) {
       damaged(file, "pairs/x0", "non-finite reference position at index " + std::to_string(k));
 }
 
-// The whole file is sealed: its first kSealBytes (an HDF5 user block, which
-// HDF5 never touches) hold the FNV-1a hash and length of everything after
-// them. The reader checks the seal before HDF5 parses a single byte, so a
-// flipped bit or a truncation is reported rather than handed to the library
-// (which may crash on damaged metadata).
-constexpr h5::Size kSealBytes = 512;
+// The whole file is sealed (common/file_seal.hpp) under the checkpoint's own
+// magic line, as since the first sealed checkpoints.
 constexpr char kSealMagic[] = "granular-rheology checkpoint seal 1\n";
-constexpr unsigned char kHdf5Signature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
-
-struct FileDigest {
-  std::uint64_t bytes = 0;
-  std::string hash;
-};
-
-FileDigest digest_after_seal(std::istream& in) {
-  in.clear();
-  in.seekg(static_cast<std::streamoff>(kSealBytes));
-  Fingerprint h;
-  FileDigest d;
-  std::vector<char> buf(1 << 16);
-  while (in) {
-    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-    const auto got = static_cast<std::size_t>(in.gcount());
-    h.add_bytes(buf.data(), got);
-    d.bytes += got;
-  }
-  d.hash = h.hex();
-  return d;
-}
-
-std::string seal_text(const FileDigest& d) {
-  return std::string(kSealMagic) + "fnv1a " + d.hash + "\nbytes " + std::to_string(d.bytes) + "\n";
-}
 
 }  // namespace
 
-void seal_checkpoint(const std::string& path) {
-  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
-  if (!f) throw IoError(path + ": cannot open to seal");
-  const FileDigest d = digest_after_seal(f);
-  std::string block = seal_text(d);
-  block.resize(kSealBytes, '\0');
-  f.clear();
-  f.seekp(0);
-  f.write(block.data(), static_cast<std::streamsize>(block.size()));
-  f.flush();
-  if (!f) throw IoError(path + ": could not write the checkpoint's seal (disk full?)");
-}
+void seal_checkpoint(const std::string& path) { seal_file(path, kSealMagic); }
 
-void verify_checkpoint_seal(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw IoError(path + ": cannot open checkpoint");
-  std::string head(kSealBytes, '\0');
-  f.read(head.data(), static_cast<std::streamsize>(head.size()));
-  const auto got = static_cast<std::size_t>(f.gcount());
-  if (got >= sizeof kHdf5Signature && std::memcmp(head.data(), kHdf5Signature, sizeof kHdf5Signature) == 0)
-    return;  // a checkpoint of an older version, without a seal
-  if (got < kSealBytes || head.compare(0, std::strlen(kSealMagic), kSealMagic) != 0)
-    throw IoError(path + ": damaged checkpoint: neither sealed nor an HDF5 file (overwritten or truncated)");
-  const FileDigest d = digest_after_seal(f);
-  const std::string want = seal_text(d);
-  if (head.compare(0, want.size(), want) != 0 || head.find_first_not_of('\0', want.size()) != std::string::npos)
-    throw IoError(path + ": damaged checkpoint: the file's checksum or length does not match its seal (" +
-                  std::to_string(d.bytes + kSealBytes) + " bytes, fnv1a " + d.hash +
-                  "): altered or truncated since it was written");
-}
+void verify_checkpoint_seal(const std::string& path) { verify_seal(path, "checkpoint", kSealMagic); }
 
 void write_checkpoint(const std::string& path, const SimulationState& s, const RunSeries& series,
                       std::int64_t dump_frames, std::uint64_t seed, const std::string& case_effective,
@@ -394,6 +318,7 @@ void write_checkpoint(const std::string& path, const SimulationState& s, const R
     const h5::Location root = f.id();
     const int dim = s.box.dimension;
     h5::write_attribute(root, "format", kFormat);
+    h5::mark_checksummed(root);
     h5::write_attribute(root, "version", std::string(kGitDescribe));
     h5::write_attribute(root, "seed", static_cast<long long>(seed));
     h5::write_attribute(root, "units", std::string(kUnitsConvention));
@@ -402,11 +327,6 @@ void write_checkpoint(const std::string& path, const SimulationState& s, const R
                                     "far, bit for bit (negative zeros kept); `dem-run --restart` continues it"));
     h5::write_string(root, "case_effective", case_effective);
     describe(root, "case_effective", "", "the effective case (every key, defaults included) the run was started with");
-    {
-      const h5::Handle d = h5::open_dataset(root, "case_effective");
-      h5::write_attribute(d.id(), kChecksumAttribute,
-                          checksum(std::vector<char>(case_effective.begin(), case_effective.end())));
-    }
 
     const ParticleState& p = s.particles;
     for (const auto& a : kParticleArrays)
@@ -484,14 +404,7 @@ CheckpointData read_checkpoint(const std::string& path) {
   if (format != 1 && format != kFormat) throw IoError(path + ": unknown checkpoint format " + std::to_string(format));
   CheckpointData out;
   out.seed = static_cast<std::uint64_t>(h5::read_integer_attribute(root, "seed"));
-  out.case_effective = h5::read_string(root, "case_effective");
-  {
-    const h5::Handle d = h5::open_dataset(root, "case_effective");
-    if (h5::has_attribute(d.id(), kChecksumAttribute) &&
-        h5::read_string_attribute(d.id(), kChecksumAttribute) !=
-            checksum(std::vector<char>(out.case_effective.begin(), out.case_effective.end())))
-      damaged(path, "case_effective", "checksum mismatch");
-  }
+  out.case_effective = h5::read_string(root, "case_effective");  // its checksum verified by the layer
   SimulationState& s = out.state;
   ParticleState& p = s.particles;
   for (const auto& a : kParticleArrays) p.*(a.member) = get<double>(root, path, std::string("particles/") + a.name);

@@ -1,11 +1,13 @@
 #include "dem/h5md_dump.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 
 #include "common/atomic_file.hpp"
 #include "common/errors.hpp"
+#include "common/case_info.hpp"
 #include "common/hdf5_file.hpp"
 #include "common/version.hpp"
 
@@ -62,6 +64,15 @@ H5mdDump::H5mdDump(const std::string& path, const SimulationState& s, bool resta
   const std::string part = partial_name(path);
   const int D = dimension_;
   if (restart) {
+    // A run killed after its dump was renamed into place (the last steps of a
+    // finished run: the run file, then the dump, then the xdmf) restarts from
+    // its checkpoint too: the finished dump becomes the live one again, and
+    // the frames after the checkpoint are dropped below like any others.
+    std::error_code ec;
+    if (!std::filesystem::exists(part, ec) && std::filesystem::exists(path, ec)) {
+      std::filesystem::rename(path, part, ec);
+      if (ec) throw IoError(path + ": cannot reopen as " + part + " to restart: " + ec.message());
+    }
     h5::File f(part, h5::Mode::ReadWrite);
     const h5::Location root = f.id();
     const auto keep = static_cast<h5::Size>(keep_frames);
@@ -82,6 +93,8 @@ H5mdDump::H5mdDump(const std::string& path, const SimulationState& s, bool resta
 
   h5::File f(part, h5::Mode::Truncate);
   const h5::Location root = f.id();
+  h5::write_attribute(root, "format", kDumpFormat);
+  h5::mark_checksummed(root);  // every dataset's checksum grows with its frames (append_rows)
   {
     h5::Handle h = h5::ensure_group(root, "h5md");
     h5::write_attribute(h.id(), "version", std::vector<std::int32_t>{1, 1});

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "coarsegrain/fields_checks.hpp"
+#include "common/file_seal.hpp"
 #include "coarsegrain/fields_file.hpp"
 #include "common/errors.hpp"
 #include "common/hdf5_file.hpp"
@@ -27,11 +29,13 @@ void parse_family(const std::string& family, int* dimension, double* mu_p) {
 }
 
 void read_fields_file(const std::string& path, FieldsInput& into) {
+  verify_seal(path, "fields file");  // before HDF5 parses a byte of it
   h5::File f(path, h5::Mode::ReadOnly);
   const h5::Location root = f.id();
   RunInfo run;
   run.source = path;
   const CaseInfo info = cg::read_case_info(root);
+  cg::check_fields_file(root);  // format, shapes, finite values (checksums: on every read)
   run.geometry = info.geometry;
   run.dimension = info.dimension;
   run.mu_p = info.mu_p;
