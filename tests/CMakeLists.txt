@@ -16,7 +16,8 @@ function(gr_test_binary name folder)
     GR_CG="$<TARGET_FILE:cg>"
     GR_FIT="$<TARGET_FILE:fit>"
     GR_FV_CHUTE="$<TARGET_FILE:fv-chute>"
-    GR_FV_PLANAR="$<TARGET_FILE:fv-planar>")
+    GR_FV_PLANAR="$<TARGET_FILE:fv-planar>"
+    GR_CMAKE="${CMAKE_COMMAND}")
   add_dependencies(${name} dem-run)
   add_dependencies(${name} cg fit fv-chute fv-planar)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

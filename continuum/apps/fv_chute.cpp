@@ -21,6 +21,7 @@
 #include "continuum/chute_energy.hpp"
 #include "continuum/chute_flow.hpp"
 #include "continuum/dem_section.hpp"
+#include "continuum/default_theta_field.hpp"
 #include "continuum/spd_solver.hpp"
 
 namespace {
@@ -30,13 +31,52 @@ using namespace gr::continuum;
 struct Arguments {
   std::string model = "local", method = "newton", rheology_file, builtin = "3d-mup0.4", output = "chute.h5";
   std::string theta_file, compare_file;
+  // Where the theta law's Theta comes from: "--theta-file", "--theta-constant",
+  // "default" (the installed DEM field) or "" (another law).
+  std::string theta_source;
   ChuteProblem problem;
   std::size_t ny = 41, nz = 50;
   double W = 20, H = 20, theta_constant = 0, eta = 1, K = 1, n = 0.5;
   SolverOptions solver;
   bool no_sequencing = false;
-  bool tan_theta_given = false, allow_slope_mismatch = false;
+  bool tan_theta_given = false, allow_slope_mismatch = false, theta_constant_given = false;
 };
+
+// The theta law's Theta: --theta-file, --theta-constant, or, with neither, the
+// default DEM field installed with the program (default_theta_field.hpp).
+void choose_theta_source(Arguments& a) {
+  if (a.model != "theta") return;
+  if (!a.theta_file.empty() && a.theta_constant_given)
+    throw gr::InputError("--theta-constant", 0, "theta", "give either --theta-file or --theta-constant, not both");
+  if (a.theta_constant_given) {
+    if (!(a.theta_constant > 0))
+      throw gr::InputError("--theta-constant", 0, "theta", fmt::format("must be > 0 (got {})", a.theta_constant));
+    a.theta_source = "--theta-constant";
+    return;
+  }
+  if (!a.theta_file.empty()) {
+    a.theta_source = "--theta-file";
+    return;
+  }
+  const std::vector<std::string> candidates = default_theta_field_candidates(executable_directory());
+  const std::optional<std::string> found = first_existing_file(candidates);
+  if (!found) {
+    std::string where;
+    for (const auto& c : candidates) where += (where.empty() ? "" : ", ") + c;
+    throw gr::InputError("--theta-file", 0, "theta",
+                         fmt::format("not given, and the default Theta field ({}) is not installed: looked for {}; "
+                                     "pass --theta-file FIELDS.h5 or --theta-constant THETA",
+                                     kDefaultThetaFieldDescription, where));
+  }
+  a.theta_file = *found;
+  a.theta_source = "default";
+}
+
+std::string theta_source_sentence(const Arguments& a) {
+  if (a.theta_source == "default") return fmt::format("{} (the default: {})", a.theta_file, kDefaultThetaFieldDescription);
+  if (a.theta_source == "--theta-file") return fmt::format("{} (--theta-file)", a.theta_file);
+  return fmt::format("uniform Theta = {} (--theta-constant)", a.theta_constant);
+}
 
 // The section spans one DEM half, between two planes of zero mean velocity.
 void check_width(const Arguments& a, const DemLineFields& dem) {
@@ -47,8 +87,9 @@ void check_width(const Arguments& a, const DemLineFields& dem) {
 }
 
 // The slope must be the DEM run's (from its /case), unless overridden.
-void check_slope(const Arguments& a, const DemLineFields& dem, const std::string& flag) {
+void check_slope(const Arguments& a, const DemLineFields& dem, std::string flag) {
   if (a.allow_slope_mismatch) return;
+  if (flag == "--theta-file" && a.theta_source == "default") flag = "--theta-file not given, the default Theta field";
   const double t = a.problem.tan_theta;
   const std::string given = a.tan_theta_given ? "" : " (the default; --tan-theta not given)";
   if (!dem.run_case.tan_theta)
@@ -78,18 +119,14 @@ LawFactory make_law(const Arguments& a, const gr::fit::Rheology& rheology, std::
                                           "accelerates without bound", a.problem.tan_theta, mu_max, rheology.name));
     return [rheology](const ChuteGrid&) { return local_law(rheology); };
   }
-  // theta: from the DEM, or uniform.
-  if (!a.theta_file.empty() && a.theta_constant > 0)
-    throw gr::InputError("--theta-constant", 0, "theta", "give either --theta-file or --theta-constant, not both");
-  if (!a.theta_file.empty()) {
+  // theta: from a DEM fields file (given or the default), or uniform (choose_theta_source).
+  if (a.theta_source != "--theta-constant") {
     auto dem = std::make_shared<const DemLineFields>(read_dem_line_fields(a.theta_file));
     check_width(a, *dem);
     check_slope(a, *dem, "--theta-file");
     *theta_cells = theta_at_cells(*dem, a.problem.grid);
     return [rheology, dem](const ChuteGrid& g) { return theta_law(rheology, theta_at_cells(*dem, g)); };
   }
-  if (!(a.theta_constant > 0))
-    throw gr::InputError("--theta-file", 0, "theta", "the theta model needs --theta-file FIELDS.h5 or --theta-constant > 0");
   theta_cells->assign(a.problem.grid.cells(), a.theta_constant);
   return [rheology, t = a.theta_constant](const ChuteGrid& g) {
     return theta_law(rheology, std::vector<double>(g.cells(), t));
@@ -138,7 +175,8 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
   gr::h5::write_attribute(root, "description",
                           std::string("steady inclined-chute flow on the cross-section (docs/continuum.md): nodes "
                                       "(y[j], z[k]), cells between them; root attributes: mu_model, method, rheology "
-                                      "(JSON), tan_theta, G (unit G_unit), phi, theta_file, solve_seconds "
+                                      "(JSON), tan_theta, G (unit G_unit), phi, theta_file, theta_source "
+                                      "(--theta-file, --theta-constant, default: the installed DEM field), solve_seconds "
                                       "(the solve's wall-clock time)"));
   gr::h5::write_attribute(root, "mu_model", a.model);
   gr::h5::write_attribute(root, "method", a.method);
@@ -148,6 +186,7 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
   gr::h5::write_attribute(root, "G_unit", std::string("d t0-2"));
   gr::h5::write_attribute(root, "phi", a.problem.phi);
   gr::h5::write_attribute(root, "theta_file", a.theta_file);
+  gr::h5::write_attribute(root, "theta_source", a.theta_source);
   gr::h5::write_attribute(root, "units",
                           std::string("simulation units: d = 1 (mean diameter), rho_s = 1, P0 = 1, t0 = d "
                                       "sqrt(rho_s/P0); every dataset has a `unit` attribute (docs/file-formats.md); a "
@@ -175,7 +214,7 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
   put(root, "cells/mu", mu, {cy, cz}, "1", "friction coefficient eta gamma_dot / P");
   if (!theta_cells.empty())
     put(root, "cells/Theta", theta_cells, {cy, cz}, "1",
-        a.theta_file.empty() ? "Theta of the theta law: the uniform --theta-constant"
+        a.theta_source == "--theta-constant" ? "Theta of the theta law: the uniform --theta-constant"
                              : "Theta of the theta law, from the DEM line fields of theta_file (cells without usable "
                                "DEM data take the nearest usable value of their column)");
   std::vector<double> residual, change, energy, step, evaluations;
@@ -253,8 +292,9 @@ int run(int argc, char** argv) {
   app.add_option("--nz", a.nz, "velocity nodes across z (paper: 50)")->check(CLI::Range(2, 100000));
   app.add_option("--W", a.W, "width between the no-slip planes, d (paper: 20)")->check(gr::kFinite)->check(CLI::PositiveNumber);
   app.add_option("--H", a.H, "depth, d (paper: 20)")->check(gr::kFinite)->check(CLI::PositiveNumber);
-  app.add_option("--theta-file", a.theta_file, "theta model: DEM fields file (dem-run run file or cg output) with line fields");
-  app.add_option("--theta-constant", a.theta_constant, "theta model: a uniform Theta instead of the DEM field")
+  app.add_option("--theta-file", a.theta_file, "theta model: DEM fields file (dem-run run file or cg output) with line "
+                                              "fields (default: the installed tan 0.5 DEM chute's)");
+  auto* theta_constant_opt = app.add_option("--theta-constant", a.theta_constant, "theta model: a uniform Theta instead of the DEM field")
       ->check(gr::kFinite)->check(CLI::NonNegativeNumber);
   app.add_option("--compare", a.compare_file, "DEM fields file: store its velocity on the grid, the relative L2 error and "
                                               "the centre-plane profiles");
@@ -273,6 +313,8 @@ int run(int argc, char** argv) {
   app.add_option("-o,--output", a.output, "output HDF5 file");
   if (const auto code = gr::parse_command_line(app, "fv-chute", argc, argv)) return *code;
   a.tan_theta_given = tan_opt->count() > 0;
+  a.theta_constant_given = theta_constant_opt->count() > 0;
+  choose_theta_source(a);
   {
     // The grid must fit in memory: nodes, cells, the sparse matrix and its
     // Cholesky factor (fill-in ~ 60 entries per node at these sizes, and
@@ -293,6 +335,7 @@ int run(int argc, char** argv) {
       a.rheology_file.empty() ? gr::fit::builtin_rheology(a.builtin) : gr::fit::load_rheology_json(a.rheology_file);
   std::vector<double> theta_cells;
   const LawFactory law = make_law(a, rheology, &theta_cells);
+  if (!a.theta_source.empty()) fmt::print("theta field: {}\n", theta_source_sentence(a));
   // Read the DEM comparison before solving: a bad file fails fast.
   std::optional<DemLineFields> dem;
   if (!a.compare_file.empty()) {

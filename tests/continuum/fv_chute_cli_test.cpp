@@ -47,7 +47,72 @@ TEST(FvChuteCli, NonConvergenceIsReportedNotWritten) {
 TEST(FvChuteCli, BadOptionIsBadInput) {
   ScratchDir dir("fv");
   EXPECT_EQ(run_process({GR_FV_CHUTE, "--mu-model", "magic"}, dir.path()).exit_code, 2);
-  EXPECT_EQ(run_process({GR_FV_CHUTE, "--mu-model", "theta"}, dir.path()).exit_code, 2);
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{"--theta-constant", "0"},
+        std::vector<std::string>{"--theta-constant", "1e-3", "--theta-file", "x.h5"}}) {
+    std::vector<std::string> argv = {GR_FV_CHUTE, "--mu-model", "theta", "-o", "c.h5"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    const auto r = run_process(argv, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("--theta-constant"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "c.h5"));
+}
+
+// Issue 14 item 1: `fv-chute --mu-model theta` alone runs on the default Theta
+// field, the committed tan 0.5 DEM line fields copied into the build tree
+// beside the program, and says so; it is the same flow as naming that file.
+TEST(FvChuteCli, ThetaModelWithNoOtherOptionRunsOnTheDefaultDemField) {
+  ScratchDir dir("fv");
+  const auto r = run_process({GR_FV_CHUTE, "--mu-model", "theta", "-o", "default.h5"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string build_tree = std::filesystem::path(GR_FV_CHUTE).parent_path().parent_path().string();
+  const std::string expected = build_tree + "/share/granular-rheology/chute-tan0.5.lines.fields.h5";
+  const std::string said = gr::testing::field(r.out, "theta field");
+  EXPECT_EQ(said.rfind(expected + " (the default: ", 0), 0u) << r.out;
+  const std::string committed = std::string(GR_SOURCE_DIR) + "/results/inclined-chute/tan0.5/lines.fields.h5";
+  const auto named = run_process({GR_FV_CHUTE, "--mu-model", "theta", "--theta-file", committed, "-o", "named.h5"},
+                                 dir.path());
+  ASSERT_EQ(named.exit_code, 0) << named.err;
+  EXPECT_EQ(gr::testing::field(named.out, "theta field"), committed + " (--theta-file)");
+  gr::h5::File a((dir / "default.h5").string(), gr::h5::Mode::ReadOnly);
+  gr::h5::File b((dir / "named.h5").string(), gr::h5::Mode::ReadOnly);
+  EXPECT_EQ(gr::h5::read_string_attribute(a.id(), "theta_source"), "default");
+  EXPECT_EQ(gr::h5::read_string_attribute(a.id(), "theta_file"), expected);
+  EXPECT_EQ(gr::h5::read_string_attribute(b.id(), "theta_source"), "--theta-file");
+  const auto va = gr::h5::read_array<double>(a.id(), "velocity");
+  EXPECT_EQ(va, gr::h5::read_array<double>(b.id(), "velocity"));
+  EXPECT_EQ(gr::h5::read_array<double>(a.id(), "cells/Theta"), gr::h5::read_array<double>(b.id(), "cells/Theta"));
+  double vmax = 0;
+  for (double v : va) vmax = std::max(vmax, v);
+  EXPECT_GT(vmax, 0.0);
+}
+
+// The default field's slope is tan 0.5: another --tan-theta is refused like a
+// named file's, and the message says the field was the default.
+TEST(FvChuteCli, DefaultThetaFieldAtAnotherSlopeIsRefused) {
+  ScratchDir dir("fv");
+  const auto r = run_process({GR_FV_CHUTE, "--mu-model", "theta", "--tan-theta", "0.6", "-o", "c.h5"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("the default Theta field"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--allow-slope-mismatch"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "c.h5"));
+}
+
+// The install rules put the program and its default field under a prefix, and
+// the installed program finds its own copy (PREFIX/share/granular-rheology).
+TEST(FvChuteCli, InstalledProgramFindsItsInstalledThetaField) {
+  ScratchDir dir("fv");
+  const std::string build_tree = std::filesystem::path(GR_FV_CHUTE).parent_path().parent_path().string();
+  const std::string prefix = (dir / "prefix").string();
+  const auto install = run_process({GR_CMAKE, "--install", build_tree, "--prefix", prefix}, dir.path());
+  ASSERT_EQ(install.exit_code, 0) << install.out << install.err;
+  const std::string field_path = prefix + "/share/granular-rheology/chute-tan0.5.lines.fields.h5";
+  ASSERT_TRUE(std::filesystem::is_regular_file(field_path));
+  const auto r = run_process({prefix + "/bin/fv-chute", "--mu-model", "theta", "--ny", "11", "--nz", "11", "-o", "c.h5"},
+                             dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(gr::testing::field(r.out, "theta field").rfind(field_path + " (the default: ", 0), 0u) << r.out;
 }
 
 // The golden inclined-chute run (Ly = 20, so W = 10): Theta from its line
