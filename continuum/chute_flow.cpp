@@ -142,34 +142,39 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
     for (double& x : u) x *= start.alpha;
   }
 
+  const std::size_t energy_every = o.energy_every ? o.energy_every : (o.method == Method::Newton ? 1 : 50);
+  auto energy_due = [&](std::size_t it, bool last) {
+    return o.record_energy && (it % energy_every == 0 || it == 1 || last);
+  };
+  // The stop needs a small step and a small residual at the new iterate.
+  const double residual_tolerance = std::max(o.tolerance, o.residual_tolerance);
+
   if (o.method == Method::Picard) {
+    std::vector<double> eta;
+    std::vector<double> grad = energy.gradient(u, &eta);
     for (std::size_t it = 1; it <= max_iterations; ++it) {
-      std::vector<double> eta;
-      const std::vector<double> grad = energy.gradient(u, &eta);
       picard_solver.factorize(op.matrix(eta));
       const std::vector<double> u_new = picard_solver.solve(b);
       std::vector<double> du(u.size());
       for (std::size_t i = 0; i < u.size(); ++i) du[i] = u_new[i] - u[i];
       const double change = norm(du) / std::max(norm(u_new), 1e-300);
       for (std::size_t i = 0; i < u.size(); ++i) u[i] += o.relaxation * du[i];
-      // The energy costs ~50 law evaluations per cell, several times a Picard
-      // step: recorded every 50th iteration and at the end.
-      const bool last = change < o.tolerance || it == max_iterations;
-      const bool with_energy = o.record_energy && (it % 50 == 0 || it == 1 || last);
-      s.history.push_back({it, norm(grad) / b_norm, change, with_energy ? energy.energy(u) : nan, o.relaxation, 0});
-      if (change < o.tolerance) {
+      const double residual = norm(grad) / b_norm;
+      grad = energy.gradient(u, &eta);  // at the new iterate: the stop's residual and the next matrix
+      const bool converged = change < o.tolerance && norm(grad) / b_norm < residual_tolerance;
+      const bool last = converged || it == max_iterations || out_of_time();
+      s.history.push_back({it, residual, change, energy_due(it, last) ? energy.energy(u) : nan, o.relaxation, 0});
+      if (converged) {
         s.converged = true;
         break;
       }
-      if (out_of_time()) break;
+      if (last) break;
     }
     s.factorizations = picard_solver.numeric_factorizations();
   } else {
     SpdSolver newton_solver(energy.hessian_pattern());
-    // The stop needs both a small step and a small residual at the new
-    // iterate: a short line-search step makes a small change far from the
-    // solution (--tolerance 3e-3 once stopped 54% off that way).
-    const double residual_tolerance = std::max(o.tolerance, o.residual_tolerance);
+    // A short line-search step makes a small change far from the solution
+    // (--tolerance 3e-3 once stopped 54% off that way): hence the residual.
     std::vector<double> grad = energy.gradient(u);
     for (std::size_t it = 1; it <= max_iterations; ++it) {
       newton_solver.factorize(energy.hessian(u));
@@ -177,21 +182,24 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
       for (double& x : d) x = -x;
       const double slope0 = dot(grad, d);
       if (!(slope0 < 0)) {  // the gradient vanished to round-off: nothing left to do
-        s.history.push_back({it, norm(grad) / b_norm, 0.0, o.record_energy ? energy.energy(u) : nan, 0.0, 0});
+        s.history.push_back({it, norm(grad) / b_norm, 0.0, energy_due(it, true) ? energy.energy(u) : nan, 0.0, 0});
         s.converged = true;
         break;
       }
       const LineSearchResult ls = line_minimise(energy, u, d, slope0);
       u = axpy(u, ls.alpha, d);
       const double change = std::abs(ls.alpha) * norm(d) / std::max(norm(u), 1e-300);
-      s.history.push_back({it, norm(grad) / b_norm, change, o.record_energy ? energy.energy(u) : nan, ls.alpha,
-                           ls.evaluations});
+      const double residual = norm(grad) / b_norm;
       grad = energy.gradient(u);
-      if (change < o.tolerance && norm(grad) / b_norm < residual_tolerance) {
+      const bool converged = change < o.tolerance && norm(grad) / b_norm < residual_tolerance;
+      const bool last = converged || it == max_iterations || out_of_time();
+      s.history.push_back({it, residual, change, energy_due(it, last) ? energy.energy(u) : nan, ls.alpha,
+                           ls.evaluations});
+      if (converged) {
         s.converged = true;
         break;
       }
-      if (out_of_time()) break;
+      if (last) break;
     }
     s.factorizations = newton_solver.numeric_factorizations();
   }

@@ -12,7 +12,8 @@
 //    along the step (a line search on the convex function of one variable);
 //    quadratic convergence near the solution.
 // Both stop when the relative norm of the velocity change falls below the
-// tolerance. Units: d = rho_s = 1.
+// tolerance and the relative residual at the new iterate below
+// max(tolerance, residual_tolerance). Units: d = rho_s = 1.
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -37,13 +38,18 @@ const char* method_name(Method method);
 struct SolverOptions {
   Method method = Method::Newton;
   double tolerance = 1e-8;          // relative Frobenius norm of the velocity change
-  // Newton also needs the relative residual ||grad E|| / ||b|| at the new
-  // iterate below max(tolerance, residual_tolerance).
+  // Both methods also need the relative residual ||grad E|| / ||b|| at the
+  // new iterate below max(tolerance, residual_tolerance): a small change
+  // alone can come from a short step (Newton) or a slow contraction (Picard).
   double residual_tolerance = 1e-6;
   std::size_t max_iterations = 0;   // 0: 200 for Newton, 5000 for Picard
   double relaxation = 0.5;          // Picard only
   double gamma_dot_floor = 1e-10;   // below it the law continues as Newtonian (eta finite at rest)
-  bool record_energy = true;        // every Newton step; Picard: every 50th and the last
+  bool record_energy = true;        // false: never (the history's energy is all NaN)
+  // Record the energy every energy_every iterations (and at the first and
+  // the last); 0: every iteration for Newton, every 50th for Picard, whose
+  // steps cost a few law evaluations per cell against the energy's ~50.
+  std::size_t energy_every = 0;
   double time_limit_seconds = 0;    // stop (not converged) once exceeded; 0: no limit
   std::vector<double> initial_v;    // start from these node velocities (empty: the scaled Newtonian flow)
 };

@@ -157,10 +157,14 @@ void describe_group(gr::h5::Location root, const std::string& path, const std::s
   gr::h5::write_attribute(g.id(), "description", description);
 }
 
-const char* kEnergyNanMeans =
-    "not evaluated at this iteration: the energy costs about 50 law evaluations per cell, several Picard steps, so "
-    "Picard evaluates it only at iteration 1, every 50th iteration and the last; Newton evaluates it at every "
-    "iteration, so a Newton history holds no NaN";
+// Why /history/energy has NaN where it has (the energy costs about 50 law
+// evaluations per cell, several Picard steps, hence Picard's default of 50).
+std::string energy_nan_means(std::size_t every) {
+  return fmt::format("not evaluated at this iteration: the energy costs about 50 law evaluations per cell, several "
+                     "Picard steps, so it is evaluated only at iteration 1, every {}th iteration and the last "
+                     "(--energy-every; default 1 for Newton, 50 for Picard)",
+                     every);
+}
 const char* kNoDemNanMeans =
     "no DEM data at this node: it lies outside the DEM's z range, or none of its four mirror images in the DEM "
     "section has a usable line (lines with phi < 0.4 or P <= 0 are not used)";
@@ -230,10 +234,18 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
   put(root, "history/residual", residual, {residual.size()}, "1",
       "||grad E(v)|| / ||b||, the relative residual at the iterate the step starts from");
   put(root, "history/change", change, {change.size()}, "1", "relative velocity change of the step ||v_new - v|| / ||v_new||");
+  const std::size_t every = a.solver.energy_every ? a.solver.energy_every : (a.solver.method == Method::Newton ? 1 : 50);
+  bool energy_has_nan = false;
+  for (double e : energy) energy_has_nan = energy_has_nan || std::isnan(e);
   put(root, "history/energy", energy, {energy.size()}, "P0 d+2 t0-1",
       "discrete energy E(v) after the step (dissipation potential minus the work of gravity, per unit length "
-      "downslope); the solution minimises it",
-      kEnergyNanMeans);
+      "downslope); the solution minimises it; attribute recorded_every: evaluated at iteration 1, every "
+      "recorded_every-th and the last",
+      energy_has_nan ? energy_nan_means(every) : "");
+  {
+    const gr::h5::Handle d = gr::h5::open_dataset(root, "history/energy");
+    gr::h5::write_attribute(d.id(), "recorded_every", static_cast<long long>(every));
+  }
   put(root, "history/step", step, {step.size()}, "1",
       "Newton: the line-search step length along the Newton direction; Picard: the relaxation");
   put(root, "history/line_search_evaluations", evaluations, {evaluations.size()}, "1",
@@ -302,9 +314,13 @@ int run(int argc, char** argv) {
   app.add_option("--K", a.K, "power-law: consistency")->check(gr::kFinite)->check(CLI::PositiveNumber);
   app.add_option("--n", a.n, "power-law: exponent")->check(gr::kFinite)->check(CLI::PositiveNumber);
   app.add_option("--relaxation", a.solver.relaxation, "Picard relaxation")->check(gr::kFinite)->check(CLI::Range(0.01, 1.0));
-  app.add_option("--tolerance", a.solver.tolerance, "relative velocity change that ends the iteration")
+  app.add_option("--tolerance", a.solver.tolerance, "relative velocity change that ends the iteration (with a relative residual below max(it, 1e-6))")
       ->check(gr::kFinite)->check(CLI::PositiveNumber);
   app.add_option("--max-iterations", a.solver.max_iterations, "iterations at most (0: 200 Newton, 5000 Picard)");
+  app.add_option("--energy-every", a.solver.energy_every,
+                 "record the energy in the history every N iterations (and the first and last; default 0: every "
+                 "Newton iteration, every 50th Picard iteration)")
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1000000000}));
   app.add_option("--time-limit", a.solver.time_limit_seconds, "seconds of iteration at most on each grid, then not converged (0: none)")
       ->check(gr::kFinite)->check(CLI::NonNegativeNumber);
   app.add_flag("--no-sequencing", a.no_sequencing,

@@ -244,3 +244,56 @@ TEST(GridSequencing, SameFlowInFewerFineIterations) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 14 item 6: Picard's stop includes the residual. On the paper's local
+// case its contraction is slow (successive changes shrink by ~0.998), so a
+// change of 1e-8 leaves an error hundreds of times larger; requiring also a
+// residual below 1e-6 at the new iterate brings it closer to Newton's answer.
+TEST(ChuteFlow, PicardStopNeedsTheResidualAsWellAsTheChange) {
+  const ChuteProblem p = paper_chute();
+  const gr::fit::Rheology r = gr::fit::builtin_rheology("3d-mup0.4");
+  SolverOptions o;
+  o.record_energy = false;
+  o.tolerance = 1e-11;
+  const ChuteSolution newton = solve_chute(p, local_law(r), o);
+  ASSERT_TRUE(newton.converged);
+  o.method = Method::Picard;
+  o.tolerance = 1e-8;
+  o.max_iterations = 20000;
+  const ChuteSolution with_residual = solve_chute(p, local_law(r), o);
+  o.residual_tolerance = 1e300;  // the change alone, as before
+  const ChuteSolution change_only = solve_chute(p, local_law(r), o);
+  ASSERT_TRUE(with_residual.converged);
+  ASSERT_TRUE(change_only.converged);
+  const double e_with = relative_l2(with_residual.v, newton.v), e_only = relative_l2(change_only.v, newton.v);
+  std::printf("[picard stop] change only: %zu iterations, error %.2e; with the residual: %zu iterations, error %.2e\n",
+              change_only.history.size(), e_only, with_residual.history.size(), e_with);
+  EXPECT_GT(with_residual.history.size(), change_only.history.size());
+  EXPECT_LT(e_with, 0.5 * e_only);
+}
+
+// Energies are recorded at the first, every energy_every-th and the last
+// iteration; with energy_every = 1 a Picard history has one at every iteration.
+TEST(ChuteFlow, PicardRecordsTheEnergyWhereAsked) {
+  ChuteProblem p = paper_chute();
+  p.grid = ChuteGrid(21, 25, 20.0, 20.0);
+  const gr::fit::Rheology r = gr::fit::builtin_rheology("3d-mup0.4");
+  SolverOptions o;
+  o.method = Method::Picard;
+  o.relaxation = 0.3;  // some hundred iterations under the theta law
+  for (const std::size_t every : {std::size_t{0}, std::size_t{1}, std::size_t{7}}) {
+    o.energy_every = every;
+    const ChuteSolution s = solve_chute(p, theta_law(r, std::vector<double>(p.grid.cells(), 1e-3)), o);
+    ASSERT_TRUE(s.converged);
+    const std::size_t n = s.history.size(), step = every ? every : 50;
+    ASSERT_GT(n, 2 * step);
+    for (const auto& h : s.history) {
+      const bool due = h.iteration == 1 || h.iteration % step == 0 || h.iteration == n;
+      EXPECT_EQ(std::isfinite(h.energy), due) << "every " << every << " iteration " << h.iteration;
+    }
+  }
+}
+
+}  // namespace

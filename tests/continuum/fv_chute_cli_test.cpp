@@ -316,3 +316,32 @@ TEST(FvChuteCli, LooseToleranceStillStopsNearTheSolution) {
   const double loose = vmax({"--tolerance", "3e-3"}, "loose.h5");
   EXPECT_NEAR(loose, tight, 3e-3 * tight);
 }
+
+// /history/energy says how often it was recorded, and where it holds NaN its
+// nan_means says why; --energy-every 1 gives a Picard history an energy at
+// every iteration and then no NaN and no nan_means.
+TEST(FvChuteCli, PicardEnergyHistoryIsCompleteOrSaysWhyNot) {
+  ScratchDir dir("fv");
+  for (const std::string every : {"", "1"}) {
+    std::vector<std::string> argv = {GR_FV_CHUTE, "--mu-model", "theta", "--theta-constant", "1e-3", "--method",
+                                     "picard", "--relaxation", "0.3", "--ny", "21", "--nz", "25", "-o",
+                                     "p" + every + ".h5"};
+    if (!every.empty()) argv.insert(argv.end(), {"--energy-every", every});
+    const auto r = run_process(argv, dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    gr::h5::File f((dir / ("p" + every + ".h5")).string(), gr::h5::Mode::ReadOnly);
+    const auto energy = gr::h5::read_array<double>(f.id(), "history/energy");
+    std::size_t nans = 0;
+    for (double e : energy) nans += std::isnan(e) ? 1 : 0;
+    const gr::h5::Handle d = gr::h5::open_dataset(f.id(), "history/energy");
+    EXPECT_EQ(gr::h5::read_integer_attribute(d.id(), "recorded_every"), every.empty() ? 50 : 1);
+    ASSERT_TRUE(std::isfinite(energy.back()));
+    if (every.empty()) {
+      EXPECT_GT(nans, 0u);
+      EXPECT_NE(gr::h5::read_string_attribute(d.id(), "nan_means").find("every 50th iteration"), std::string::npos);
+    } else {
+      EXPECT_EQ(nans, 0u);
+      EXPECT_FALSE(gr::h5::has_attribute(d.id(), "nan_means"));
+    }
+  }
+}
