@@ -58,10 +58,12 @@ DemLineFields read_dem_line_fields(const std::string& path) {
   d.theta = h5::read_array<double>(file.id(), g + "Theta");
   d.vx = h5::read_array<double>(file.id(), g + "vx");
   d.vx_error = h5::read_array<double>(file.id(), g + "vx_error");
+  d.phi = h5::read_array<double>(file.id(), g + "phi");
   const std::vector<std::uint8_t> cut = h5::read_array<std::uint8_t>(file.id(), g + "cut");
   d.ny = d.y.size();
   d.nz = d.z.size();
   if (d.ny < 2 || d.nz < 2 || d.theta.size() != d.ny * d.nz || d.vx.size() != d.theta.size() ||
+      d.phi.size() != d.theta.size() ||
       cut.size() != d.theta.size())
     throw IoError(path + ": " + d.group + " has inconsistent shapes");
   // Lines sit at y_j = (j + 1/2) Ly / ny (coarsegrain/line_series.hpp), so
@@ -124,6 +126,36 @@ std::vector<double> theta_at_cells(const DemLineFields& d, const ChuteGrid& g) {
     }
   }
   return theta;
+}
+
+double mass_equivalent_depth(const DemLineFields& d, double phi, const std::string& flag) {
+  if (!(phi > 0)) throw std::invalid_argument("mass_equivalent_depth needs phi > 0");
+  if (d.nz < 2 || d.phi.size() != d.ny * d.nz) throw InputError(d.path, 0, flag, "no packing fraction on the lines");
+  const double dz = d.z[1] - d.z[0];
+  double column = 0, top = 0;
+  for (std::size_t k = 0; k < d.nz; ++k) {
+    double sum = 0;
+    std::size_t n = 0;
+    for (std::size_t j = 0; j < d.ny; ++j) {
+      const double p = d.phi[j * d.nz + k];
+      if (!std::isfinite(p)) continue;
+      sum += p;
+      ++n;
+    }
+    const double mean = n ? sum / static_cast<double>(n) : 0.0;
+    column += mean * dz;
+    if (k + 1 == d.nz) top = mean;
+  }
+  // The top row must lie above the surface (dilute, phi < 0.4 like the
+  // coarse-graining's cut; in practice ~0): otherwise mass above the grid is missed.
+  if (!(column > 0) || top >= 0.4)
+    throw InputError(d.path, 0, flag,
+                     "cannot measure the DEM layer's depth: " +
+                         (column > 0 ? "the line fields end at " + std::to_string(d.z.back() - d.floor) +
+                                           " d above the floor inside the layer (mean phi " + std::to_string(top) + ")"
+                                     : std::string("no finite packing fraction on the lines")) +
+                         "; pass --H");
+  return column / phi;
 }
 
 double relative_l2_error(const std::vector<double>& model, const std::vector<double>& ref) {

@@ -28,6 +28,7 @@ struct DemLineFields {
   double Ly = 0, floor = 0;
   std::vector<double> y, z;                   // line positions (DEM frame)
   std::vector<double> theta, vx, vx_error;    // indexed j * nz + k
+  std::vector<double> phi;                    // packing fraction on the lines, j * nz + k
   std::vector<std::uint8_t> usable;           // not dilute, P > 0
 };
 
@@ -54,6 +55,17 @@ struct SectionComparison {
 };
 
 SectionComparison compare_with_dem(const DemLineFields& dem, const ChuteGrid& grid, const std::vector<double>& v_nodes);
+
+// The DEM layer's mass-equivalent depth: the height of a layer at the
+// continuum's packing fraction phi with the DEM's mass per unit floor area,
+//     H = (1 / phi) int phi_DEM(z) dz,
+// phi_DEM the mean over all lines in y at each height (dilute lines
+// included: mass is mass), integrated from the floor by the midpoint rule on
+// the lines z_k = floor + (k + 1/2) dz. With it the continuum's lithostatic
+// floor pressure equals the DEM layer's weight. InputError (naming `flag`)
+// when the line grid stops inside the layer (its top row not dilute) or
+// holds no finite phi.
+double mass_equivalent_depth(const DemLineFields& dem, double phi, const std::string& flag);
 
 double relative_l2_error(const std::vector<double>& model, const std::vector<double>& reference);
 

@@ -5,7 +5,10 @@
 #   usage: workflow/compare_chute.sh RUN.run.h5 OUT_DIR [BUILD_DIR] [extra fv-chute options...]
 # Writes OUT_DIR/lines.fields.h5 (the DEM line fields without the snapshot
 # series: small enough to keep), chute_theta.h5, chute_local.h5 and
-# chute_comparison.png.
+# chute_comparison.png. RUN may also be a line-fields file already made
+# (OUT_DIR/lines.fields.h5 of an earlier call: the results are remade from it
+# without the 80 MB run file). H is the DEM layer's mass-equivalent depth
+# unless the extra options give --H.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 run=$1
@@ -17,7 +20,11 @@ mkdir -p "$out"
 read -r tan Ly < <(/usr/bin/python3 "$root/workflow/fields_file.py" case "$run" tan_theta Ly)
 W=$(awk -v Ly="$Ly" 'BEGIN { printf "%.17g\n", Ly / 2 }')
 # --in-situ: the line grid is the run's (coarsegrain.lines_y x lines_z), whatever --lines says.
-"$build/coarsegrain/cg" "$run" --lines 50 60 --in-situ --no-series -o "$out/lines.fields.h5"
+if /usr/bin/python3 -c 'import h5py, sys; sys.exit(0 if "timeseries" in h5py.File(sys.argv[1], "r") else 1)' "$run"; then
+  "$build/coarsegrain/cg" "$run" --lines 50 60 --in-situ --no-series -o "$out/lines.fields.h5"
+elif [ "$(realpath "$run")" != "$(realpath -m "$out/lines.fields.h5")" ]; then
+  cp "$run" "$out/lines.fields.h5.part" && mv "$out/lines.fields.h5.part" "$out/lines.fields.h5"
+fi
 for model in theta local; do
   extra=()
   [ "$model" = theta ] && extra=(--theta-file "$out/lines.fields.h5")

@@ -39,7 +39,8 @@ struct Arguments {
   double W = 20, H = 20, theta_constant = 0, eta = 1, K = 1, n = 0.5;
   SolverOptions solver;
   bool no_sequencing = false;
-  bool tan_theta_given = false, allow_slope_mismatch = false, theta_constant_given = false;
+  bool tan_theta_given = false, allow_slope_mismatch = false, theta_constant_given = false, H_given = false;
+  std::string H_source;  // how H was chosen, for the output line and attribute
 };
 
 // The theta law's Theta: --theta-file, --theta-constant, or, with neither, the
@@ -72,6 +73,26 @@ void choose_theta_source(Arguments& a) {
   a.theta_source = "default";
 }
 
+// H: --H if given; else, with a DEM file, the DEM layer's mass-equivalent
+// depth (the --compare run's, the flow being predicted, else the
+// --theta-file's); else the 20 d default. a.H_source says which.
+void choose_depth(Arguments& a, const DemLineFields* theta_dem, const DemLineFields* compare_dem) {
+  if (a.H_given) {
+    a.H_source = fmt::format("H = {} d (--H)", a.H);
+    return;
+  }
+  const DemLineFields* dem = compare_dem ? compare_dem : theta_dem;
+  if (!dem) {
+    a.H_source = fmt::format("H = {} d (the default; no DEM file to take it from)", a.H);
+    return;
+  }
+  const char* flag = compare_dem ? "--compare" : "--theta-file";
+  a.H = mass_equivalent_depth(*dem, a.problem.phi, flag);
+  a.H_source = fmt::format("H = {:.4f} d, the mass-equivalent depth of the DEM layer of {} ({}): its integral of "
+                           "phi over z divided by --phi {} (--H sets H)",
+                           a.H, dem->path, flag, a.problem.phi);
+}
+
 std::string theta_source_sentence(const Arguments& a) {
   if (a.theta_source == "default") return fmt::format("{} (the default: {})", a.theta_file, kDefaultThetaFieldDescription);
   if (a.theta_source == "--theta-file") return fmt::format("{} (--theta-file)", a.theta_file);
@@ -80,9 +101,9 @@ std::string theta_source_sentence(const Arguments& a) {
 
 // The section spans one DEM half, between two planes of zero mean velocity.
 void check_width(const Arguments& a, const DemLineFields& dem) {
-  if (std::fabs(dem.Ly / 2 - a.problem.grid.W) > 1e-9 * dem.Ly)
+  if (std::fabs(dem.Ly / 2 - a.W) > 1e-9 * dem.Ly)
     throw gr::InputError(dem.path, 0, "--W",
-                         fmt::format("is {}, but the DEM halves are Ly/2 = {} wide; pass --W {}", a.problem.grid.W,
+                         fmt::format("is {}, but the DEM halves are Ly/2 = {} wide; pass --W {}", a.W,
                                      dem.Ly / 2, dem.Ly / 2));
 }
 
@@ -108,7 +129,8 @@ void check_slope(const Arguments& a, const DemLineFields& dem, std::string flag)
 
 // The law on a given grid (grid sequencing solves on coarser ones too); the
 // Theta of the output grid is kept for the output.
-LawFactory make_law(const Arguments& a, const gr::fit::Rheology& rheology, std::vector<double>* theta_cells) {
+LawFactory make_law(const Arguments& a, const gr::fit::Rheology& rheology,
+                    const std::shared_ptr<const DemLineFields>& theta_dem, std::vector<double>* theta_cells) {
   if (a.model == "newtonian") return [eta = a.eta](const ChuteGrid&) { return newtonian_law(eta); };
   if (a.model == "power-law") return [K = a.K, n = a.n](const ChuteGrid&) { return power_law(K, n); };
   if (a.model == "local") {
@@ -120,12 +142,9 @@ LawFactory make_law(const Arguments& a, const gr::fit::Rheology& rheology, std::
     return [rheology](const ChuteGrid&) { return local_law(rheology); };
   }
   // theta: from a DEM fields file (given or the default), or uniform (choose_theta_source).
-  if (a.theta_source != "--theta-constant") {
-    auto dem = std::make_shared<const DemLineFields>(read_dem_line_fields(a.theta_file));
-    check_width(a, *dem);
-    check_slope(a, *dem, "--theta-file");
-    *theta_cells = theta_at_cells(*dem, a.problem.grid);
-    return [rheology, dem](const ChuteGrid& g) { return theta_law(rheology, theta_at_cells(*dem, g)); };
+  if (theta_dem) {
+    *theta_cells = theta_at_cells(*theta_dem, a.problem.grid);
+    return [rheology, theta_dem](const ChuteGrid& g) { return theta_law(rheology, theta_at_cells(*theta_dem, g)); };
   }
   theta_cells->assign(a.problem.grid.cells(), a.theta_constant);
   return [rheology, t = a.theta_constant](const ChuteGrid& g) {
@@ -180,7 +199,8 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
                           std::string("steady inclined-chute flow on the cross-section (docs/continuum.md): nodes "
                                       "(y[j], z[k]), cells between them; root attributes: mu_model, method, rheology "
                                       "(JSON), tan_theta, G (unit G_unit), phi, theta_file, theta_source "
-                                      "(--theta-file, --theta-constant, default: the installed DEM field), solve_seconds "
+                                      "(--theta-file, --theta-constant, default: the installed DEM field), H (the depth, unit H_unit), H_source (--H, "
+                                      "the DEM's mass-equivalent depth, or the default), solve_seconds "
                                       "(the solve's wall-clock time)"));
   gr::h5::write_attribute(root, "mu_model", a.model);
   gr::h5::write_attribute(root, "method", a.method);
@@ -191,6 +211,9 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
   gr::h5::write_attribute(root, "phi", a.problem.phi);
   gr::h5::write_attribute(root, "theta_file", a.theta_file);
   gr::h5::write_attribute(root, "theta_source", a.theta_source);
+  gr::h5::write_attribute(root, "H", a.H);
+  gr::h5::write_attribute(root, "H_unit", std::string("d"));
+  gr::h5::write_attribute(root, "H_source", a.H_source);
   gr::h5::write_attribute(root, "units",
                           std::string("simulation units: d = 1 (mean diameter), rho_s = 1, P0 = 1, t0 = d "
                                       "sqrt(rho_s/P0); every dataset has a `unit` attribute (docs/file-formats.md); a "
@@ -303,7 +326,9 @@ int run(int argc, char** argv) {
   app.add_option("--ny", a.ny, "velocity nodes across y (paper: 41)")->check(CLI::Range(3, 100000));
   app.add_option("--nz", a.nz, "velocity nodes across z (paper: 50)")->check(CLI::Range(2, 100000));
   app.add_option("--W", a.W, "width between the no-slip planes, d (paper: 20)")->check(gr::kFinite)->check(CLI::PositiveNumber);
-  app.add_option("--H", a.H, "depth, d (paper: 20)")->check(gr::kFinite)->check(CLI::PositiveNumber);
+  auto* H_opt = app.add_option("--H", a.H, "depth, d (default: the DEM layer's mass-equivalent depth with --theta-file "
+                                           "or --compare, else 20 as in the paper)")
+                    ->check(gr::kFinite)->check(CLI::PositiveNumber);
   app.add_option("--theta-file", a.theta_file, "theta model: DEM fields file (dem-run run file or cg output) with line "
                                               "fields (default: the installed tan 0.5 DEM chute's)");
   auto* theta_constant_opt = app.add_option("--theta-constant", a.theta_constant, "theta model: a uniform Theta instead of the DEM field")
@@ -330,6 +355,7 @@ int run(int argc, char** argv) {
   if (const auto code = gr::parse_command_line(app, "fv-chute", argc, argv)) return *code;
   a.tan_theta_given = tan_opt->count() > 0;
   a.theta_constant_given = theta_constant_opt->count() > 0;
+  a.H_given = H_opt->count() > 0;
   choose_theta_source(a);
   {
     // The grid must fit in memory: nodes, cells, the sparse matrix and its
@@ -345,19 +371,29 @@ int run(int argc, char** argv) {
                                        "of this machine's memory); use fewer nodes (--ny, --nz)",
                                        a.ny, a.nz, bytes / 1e9, limit / 1e9));
   }
-  a.problem.grid = ChuteGrid(a.ny, a.nz, a.W, a.H);
-  a.solver.method = parse_method(a.method);
-  const gr::fit::Rheology rheology =
-      a.rheology_file.empty() ? gr::fit::builtin_rheology(a.builtin) : gr::fit::load_rheology_json(a.rheology_file);
-  std::vector<double> theta_cells;
-  const LawFactory law = make_law(a, rheology, &theta_cells);
-  if (!a.theta_source.empty()) fmt::print("theta field: {}\n", theta_source_sentence(a));
-  // Read the DEM comparison before solving: a bad file fails fast.
+  // The DEM files, read and checked before anything is solved: a bad file fails fast.
+  std::shared_ptr<const DemLineFields> theta_dem;
+  if (a.model == "theta" && a.theta_source != "--theta-constant") {
+    theta_dem = std::make_shared<const DemLineFields>(read_dem_line_fields(a.theta_file));
+    check_width(a, *theta_dem);
+    check_slope(a, *theta_dem, "--theta-file");
+  }
   std::optional<DemLineFields> dem;
   if (!a.compare_file.empty()) {
     dem = read_dem_line_fields(a.compare_file);
     check_width(a, *dem);
     check_slope(a, *dem, "--compare");
+  }
+  choose_depth(a, theta_dem.get(), dem ? &*dem : nullptr);
+  a.problem.grid = ChuteGrid(a.ny, a.nz, a.W, a.H);
+  a.solver.method = parse_method(a.method);
+  const gr::fit::Rheology rheology =
+      a.rheology_file.empty() ? gr::fit::builtin_rheology(a.builtin) : gr::fit::load_rheology_json(a.rheology_file);
+  std::vector<double> theta_cells;
+  const LawFactory law = make_law(a, rheology, theta_dem, &theta_cells);
+  if (!a.theta_source.empty()) fmt::print("theta field: {}\n", theta_source_sentence(a));
+  fmt::print("depth: {}\n", a.H_source);
+  if (dem) {
     // A comparison needs DEM velocities at some node and a nonzero DEM flow to measure against.
     const SectionComparison probe = compare_with_dem(*dem, a.problem.grid, std::vector<double>(a.problem.grid.nodes(), 0.0));
     if (probe.nodes_compared == 0 || !std::isfinite(probe.relative_l2))

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "continuum/dem_section.hpp"
+#include "common/errors.hpp"
 
 namespace {
 
@@ -70,6 +71,28 @@ TEST(DemSection, ThetaAboveTheSurfaceTakesTheNearestUsableValue) {
 TEST(DemSection, RelativeErrorSkipsNodesWithoutData) {
   const double nan = std::nan("");
   EXPECT_NEAR(relative_l2_error({1.1, 2.0, 5.0}, {1.0, 2.0, nan}), 0.1 / std::sqrt(5.0), 1e-12);
+}
+
+}  // namespace
+
+namespace {
+
+// The mass-equivalent depth of a layer of phi = 0.6 up to 15 d above the
+// floor (lines every 0.5 d) and empty above: 15 d at the continuum's 0.6,
+// 18 d at 0.5; a line grid that ends inside the layer is refused.
+TEST(DemSection, MassEquivalentDepthOfAUniformLayer) {
+  DemLineFields d = synthetic();
+  for (std::size_t j = 0; j < d.ny; ++j)
+    for (std::size_t k = 0; k < d.nz; ++k) d.phi.push_back(k < 30 ? 0.6 : 0.0);
+  EXPECT_NEAR(mass_equivalent_depth(d, 0.6, "--compare"), 15.0, 1e-12);
+  EXPECT_NEAR(mass_equivalent_depth(d, 0.5, "--compare"), 18.0, 1e-12);
+  for (std::size_t j = 0; j < d.ny; ++j) d.phi[j * d.nz + d.nz - 1] = 0.55;
+  try {
+    mass_equivalent_depth(d, 0.6, "--compare");
+    ADD_FAILURE() << "a layer reaching the top line row was accepted";
+  } catch (const gr::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--H"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -220,23 +220,73 @@ TEST(FvChuteCli, PicardAndNewtonGiveTheSameFlow) {
 
 // The paper's claim on our own DEM (results/inclined-chute): with Theta from
 // the DEM, mu(I, Theta) predicts the inclined-chute velocity and mu(I) does not
-// (measured 0.121 and 0.884 relative L2 on the 41 x 50 grid, H = 20).
+// (measured relative L2 on the 41 x 50 grid: 0.084 and 0.359 at the DEM's
+// mass-equivalent depth 21.15 d, the default with a DEM file; 0.121 and 0.884
+// at --H 20).
 TEST(FvChuteCli, ThetaLawPredictsTheDemChuteAndTheLocalLawDoesNot) {
   ScratchDir dir("fv");
   const std::string lines = std::string(GR_SOURCE_DIR) + "/results/inclined-chute/tan0.5/lines.fields.h5";
-  auto error_of = [&](const std::string& model) {
+  auto error_of = [&](const std::string& model, const std::vector<std::string>& extra) {
     std::vector<std::string> argv = {GR_FV_CHUTE, "--mu-model", model, "--compare", lines, "-o", model + ".h5"};
     if (model == "theta") argv.insert(argv.end(), {"--theta-file", lines});
+    argv.insert(argv.end(), extra.begin(), extra.end());
     const auto r = run_process(argv, dir.path());
     EXPECT_EQ(r.exit_code, 0) << r.err;
     gr::h5::File f((dir / (model + ".h5")).string(), gr::h5::Mode::ReadOnly);
     gr::h5::Handle g = gr::h5::open_group(f.id(), "compare");
     return gr::h5::read_double_attribute(g.id(), "relative_l2");
   };
-  const double theta = error_of("theta"), local = error_of("local");
-  EXPECT_LT(theta, 0.15);
-  EXPECT_GT(local, 0.6);
-  EXPECT_GT(local, 4 * theta);
+  const double theta = error_of("theta", {}), local = error_of("local", {});
+  EXPECT_LT(theta, 0.12);
+  EXPECT_GT(local, 0.25);
+  EXPECT_GT(local, 3 * theta);
+  // At the paper's 20 d the surface sits ~1 d below the DEM's: both laws do worse.
+  const double theta20 = error_of("theta", {"--H", "20"}), local20 = error_of("local", {"--H", "20"});
+  EXPECT_GT(theta20, theta);
+  EXPECT_GT(local20, 1.5 * local);
+}
+
+// Issue 14 item 5: with a DEM file and no --H, H is the DEM layer's
+// mass-equivalent depth (its integral of phi over z over the continuum's phi,
+// recomputed here from the file); --H overrides; without a DEM file it is 20 d.
+// The output says which.
+TEST(FvChuteCli, DepthComesFromTheDemUnlessGiven) {
+  ScratchDir dir("fv");
+  const std::string lines = std::string(GR_SOURCE_DIR) + "/results/inclined-chute/tan0.5/lines.fields.h5";
+  double expected = 0;
+  {
+    gr::h5::File f(lines, gr::h5::Mode::ReadOnly);
+    std::vector<gr::h5::Size> dims;
+    const auto phi = gr::h5::read_array<double>(f.id(), "fields/lines/phi", &dims);
+    const auto z = gr::h5::read_array<double>(f.id(), "fields/lines/z");
+    double sum = 0;
+    for (double p : phi) sum += p;
+    expected = sum / static_cast<double>(dims[0]) * (z[1] - z[0]) / 0.6;
+  }
+  auto run = [&](const std::vector<std::string>& extra, const std::string& out, const std::string& model = "local") {
+    std::vector<std::string> argv = {GR_FV_CHUTE, "--mu-model", model, "--ny", "11", "--nz", "11", "-o", out};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    const auto r = run_process(argv, dir.path());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    gr::h5::File f((dir / out).string(), gr::h5::Mode::ReadOnly);
+    const auto z = gr::h5::read_array<double>(f.id(), "z");
+    EXPECT_DOUBLE_EQ(z.back(), gr::h5::read_double_attribute(f.id(), "H"));
+    return std::pair{gr::h5::read_double_attribute(f.id(), "H"), gr::testing::field(r.out, "depth")};
+  };
+  const auto [h_dem, said_dem] = run({"--compare", lines}, "dem.h5");
+  EXPECT_NEAR(h_dem, expected, 1e-9 * expected);
+  EXPECT_GT(h_dem, 21.0);  // the DEM layer is about 1 d deeper than the paper's 20 d
+  EXPECT_NE(said_dem.find("mass-equivalent depth"), std::string::npos) << said_dem;
+  EXPECT_NE(said_dem.find(lines), std::string::npos) << said_dem;
+  const auto [h_given, said_given] = run({"--compare", lines, "--H", "20"}, "given.h5");
+  EXPECT_EQ(h_given, 20.0);
+  EXPECT_EQ(said_given, "H = 20 d (--H)");
+  const auto [h_default, said_default] = run({}, "default.h5");
+  EXPECT_EQ(h_default, 20.0);
+  EXPECT_NE(said_default.find("the default"), std::string::npos) << said_default;
+  // The default Theta field is a DEM file too.
+  const auto [h_theta, said_theta] = run({}, "theta.h5", "theta");
+  EXPECT_NEAR(h_theta, expected, 1e-9 * expected);
 }
 
 }  // namespace
