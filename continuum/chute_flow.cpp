@@ -1,5 +1,8 @@
 #include "continuum/chute_flow.hpp"
 
+#include <memory>
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -11,6 +14,25 @@
 
 namespace gr::continuum {
 namespace {
+
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Adds the CPU time of its scope to a counter.
+class CpuTimer {
+ public:
+  explicit CpuTimer(double& sum) : sum_(sum), start_(cpu_seconds()) {}
+  ~CpuTimer() { sum_ += cpu_seconds() - start_; }
+  CpuTimer(const CpuTimer&) = delete;
+  CpuTimer& operator=(const CpuTimer&) = delete;
+
+ private:
+  double& sum_;
+  double start_;
+};
 
 double norm(const std::vector<double>& a) {
   double s = 0;
@@ -111,6 +133,8 @@ double body_force(const ChuteProblem& pr) {
 ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const SolverOptions& o) {
   const ChuteGrid& g = pr.grid;
   ChuteSolution s;
+  SolveTiming& t = s.timing;
+  const double cpu_started = cpu_seconds();
   s.pressure = cell_pressure(pr);
   const ChuteEnergy energy(g, law, s.pressure, body_force(pr), o.gamma_dot_floor);
   const std::vector<double>& b = energy.load();
@@ -126,10 +150,15 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
   // Start from the given velocities or from the Newtonian flow of unit
   // viscosity, scaled to the minimum of the energy along it (a good start
   // whatever the law's viscosity scale).
+  const double start_began = cpu_seconds();
   CrossSectionOperator op(g);
-  SpdSolver picard_solver(op.pattern());
-  picard_solver.factorize(op.matrix(std::vector<double>(g.cells(), 1.0)));
-  std::vector<double> u = picard_solver.solve(b);
+  std::unique_ptr<SpdSolver> picard_solver;
+  {
+    CpuTimer timer(t.analysis);
+    picard_solver = std::make_unique<SpdSolver>(op.pattern());
+  }
+  picard_solver->factorize(op.matrix(std::vector<double>(g.cells(), 1.0)));
+  std::vector<double> u = picard_solver->solve(b);
   if (!o.initial_v.empty()) {
     if (o.initial_v.size() != g.nodes()) throw std::invalid_argument("initial_v needs one value per node");
     for (std::size_t j = 1; j + 1 < g.ny; ++j)
@@ -141,6 +170,11 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
     const LineSearchResult start = line_minimise(energy, zero, u, -dot(b, u));
     for (double& x : u) x *= start.alpha;
   }
+  t.start = cpu_seconds() - start_began - t.analysis;
+  auto timed_energy = [&](const std::vector<double>& x) {
+    CpuTimer timer(t.energy);
+    return energy.energy(x);
+  };
 
   const std::size_t energy_every = o.energy_every ? o.energy_every : (o.method == Method::Newton ? 1 : 50);
   auto energy_due = [&](std::size_t it, bool last) {
@@ -153,47 +187,85 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
     std::vector<double> eta;
     std::vector<double> grad = energy.gradient(u, &eta);
     for (std::size_t it = 1; it <= max_iterations; ++it) {
-      picard_solver.factorize(op.matrix(eta));
-      const std::vector<double> u_new = picard_solver.solve(b);
+      std::vector<double> values;
+      {
+        CpuTimer timer(t.assembly);
+        values = op.matrix(eta);
+      }
+      {
+        CpuTimer timer(t.factorisation);
+        picard_solver->factorize(values);
+      }
+      std::vector<double> u_new;
+      {
+        CpuTimer timer(t.solves);
+        u_new = picard_solver->solve(b);
+      }
       std::vector<double> du(u.size());
       for (std::size_t i = 0; i < u.size(); ++i) du[i] = u_new[i] - u[i];
       const double change = norm(du) / std::max(norm(u_new), 1e-300);
       for (std::size_t i = 0; i < u.size(); ++i) u[i] += o.relaxation * du[i];
       const double residual = norm(grad) / b_norm;
-      grad = energy.gradient(u, &eta);  // at the new iterate: the stop's residual and the next matrix
+      {
+        CpuTimer timer(t.line_search);
+        grad = energy.gradient(u, &eta);  // at the new iterate: the stop's residual and the next matrix
+      }
       const bool converged = change < o.tolerance && norm(grad) / b_norm < residual_tolerance;
       const bool last = converged || it == max_iterations || out_of_time();
-      s.history.push_back({it, residual, change, energy_due(it, last) ? energy.energy(u) : nan, o.relaxation, 0});
+      s.history.push_back({it, residual, change, energy_due(it, last) ? timed_energy(u) : nan, o.relaxation, 0});
       if (converged) {
         s.converged = true;
         break;
       }
       if (last) break;
     }
-    s.factorizations = picard_solver.numeric_factorizations();
+    s.factorizations = picard_solver->numeric_factorizations();
   } else {
-    SpdSolver newton_solver(energy.hessian_pattern());
+    std::unique_ptr<SpdSolver> newton_solver;
+    {
+      CpuTimer timer(t.analysis);
+      newton_solver = std::make_unique<SpdSolver>(energy.hessian_pattern());
+    }
     // A short line-search step makes a small change far from the solution
     // (--tolerance 3e-3 once stopped 54% off that way): hence the residual.
     std::vector<double> grad = energy.gradient(u);
     for (std::size_t it = 1; it <= max_iterations; ++it) {
-      newton_solver.factorize(energy.hessian(u));
-      std::vector<double> d = newton_solver.solve(grad);
+      std::vector<double> values;
+      {
+        CpuTimer timer(t.assembly);
+        values = energy.hessian(u);
+      }
+      {
+        CpuTimer timer(t.factorisation);
+        newton_solver->factorize(values);
+      }
+      std::vector<double> d;
+      {
+        CpuTimer timer(t.solves);
+        d = newton_solver->solve(grad);
+      }
       for (double& x : d) x = -x;
       const double slope0 = dot(grad, d);
       if (!(slope0 < 0)) {  // the gradient vanished to round-off: nothing left to do
-        s.history.push_back({it, norm(grad) / b_norm, 0.0, energy_due(it, true) ? energy.energy(u) : nan, 0.0, 0});
+        s.history.push_back({it, norm(grad) / b_norm, 0.0, energy_due(it, true) ? timed_energy(u) : nan, 0.0, 0});
         s.converged = true;
         break;
       }
-      const LineSearchResult ls = line_minimise(energy, u, d, slope0);
-      u = axpy(u, ls.alpha, d);
+      LineSearchResult ls{};
+      {
+        CpuTimer timer(t.line_search);
+        ls = line_minimise(energy, u, d, slope0);
+        u = axpy(u, ls.alpha, d);
+      }
       const double change = std::abs(ls.alpha) * norm(d) / std::max(norm(u), 1e-300);
       const double residual = norm(grad) / b_norm;
-      grad = energy.gradient(u);
+      {
+        CpuTimer timer(t.line_search);
+        grad = energy.gradient(u);
+      }
       const bool converged = change < o.tolerance && norm(grad) / b_norm < residual_tolerance;
       const bool last = converged || it == max_iterations || out_of_time();
-      s.history.push_back({it, residual, change, energy_due(it, last) ? energy.energy(u) : nan, ls.alpha,
+      s.history.push_back({it, residual, change, energy_due(it, last) ? timed_energy(u) : nan, ls.alpha,
                            ls.evaluations});
       if (converged) {
         s.converged = true;
@@ -201,7 +273,7 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
       }
       if (last) break;
     }
-    s.factorizations = newton_solver.numeric_factorizations();
+    s.factorizations = newton_solver->numeric_factorizations();
   }
 
   s.v = op.to_nodes(u);
@@ -210,6 +282,7 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
   for (std::size_t c = 0; c < g.cells(); ++c) s.eta[c] = energy.viscosity(c, s.gamma_dot[c]);
   for (double x : s.v)
     if (!std::isfinite(x)) throw std::runtime_error("the chute solver produced a non-finite velocity");
+  t.total = cpu_seconds() - cpu_started;
   return s;
 }
 
@@ -235,6 +308,7 @@ ChuteSolution solve_chute_sequenced(const ChuteProblem& pr, const LawFactory& la
   const std::size_t ny_c = (g.ny + 1) / 2, nz_c = (g.nz + 1) / 2;
   SolverOptions fine = o;
   std::vector<ChuteSolution::Level> levels;
+  double coarse_cpu = 0;
   if (ny_c - 1 >= min_cells && nz_c - 1 >= min_cells && o.initial_v.empty()) {
     ChuteProblem coarse = pr;
     coarse.grid = ChuteGrid(ny_c, nz_c, g.W, g.H);
@@ -242,6 +316,7 @@ ChuteSolution solve_chute_sequenced(const ChuteProblem& pr, const LawFactory& la
     co.tolerance = std::max(o.tolerance, 1e-5);
     co.record_energy = false;
     const ChuteSolution cs = solve_chute_sequenced(coarse, law, co, min_cells);
+    coarse_cpu = cs.timing.total + cs.timing.coarse;
     levels = cs.coarse_levels;
     levels.push_back({ny_c, nz_c, cs.history.size()});
     // A coarse failure only costs its time: the fine solve starts afresh.
@@ -249,6 +324,7 @@ ChuteSolution solve_chute_sequenced(const ChuteProblem& pr, const LawFactory& la
   }
   ChuteSolution s = solve_chute(pr, law(g), fine);
   s.coarse_levels = std::move(levels);
+  s.timing.coarse = coarse_cpu;
   return s;
 }
 

@@ -63,6 +63,20 @@ struct IterationRecord {
   std::size_t line_search_evaluations;
 };
 
+// Where a solve's CPU time went (process CPU seconds, user + system), summed
+// over the iterations on the grid of the solution.
+struct SolveTiming {
+  double start = 0;          // the Newtonian start and its scaling
+  double analysis = 0;       // CHOLMOD's ordering and symbolic factorisation
+  double assembly = 0;       // Hessian (Newton) or 5-point matrix (Picard) values
+  double factorisation = 0;  // numeric LL^T
+  double solves = 0;         // triangular solves
+  double line_search = 0;    // Newton: gradients along the step; Picard: the gradient
+  double energy = 0;         // energies recorded in the history
+  double total = 0;          // the solve on this grid
+  double coarse = 0;         // grid sequencing's coarser solves (their totals)
+};
+
 struct ChuteSolution {
   std::vector<double> v;                          // nodes, node(j, k)
   std::vector<double> gamma_dot, eta, pressure;   // cells, cell(j, k)
@@ -75,6 +89,7 @@ struct ChuteSolution {
     std::size_t ny, nz, iterations;
   };
   std::vector<Level> coarse_levels;
+  SolveTiming timing;
 };
 
 ChuteSolution solve_chute(const ChuteProblem& problem, const ViscosityLaw& law, const SolverOptions& options);

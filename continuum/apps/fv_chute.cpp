@@ -417,6 +417,14 @@ int run(int argc, char** argv) {
   for (const auto& l : s.coarse_levels)
     fmt::print(stderr, "grid sequencing: {} x {} nodes, {} iterations\n", l.ny, l.nz, l.iterations);
   print_history(s, a.solver.method);
+  {
+    const SolveTiming& t = s.timing;
+    fmt::print(stderr,
+               "cpu seconds: {:.4f} ({:.4f} coarser grids; this grid: start {:.4f}, analysis {:.4f}, assembly {:.4f}, "
+               "factorisation {:.4f}, solves {:.4f}, gradients and line search {:.4f}, energy {:.4f})\n",
+               t.total + t.coarse, t.coarse, t.start, t.analysis, t.assembly, t.factorisation, t.solves, t.line_search,
+               t.energy);
+  }
   if (!s.converged)
     throw gr::NotConverged(fmt::format("{} stopped after {} iterations at a relative change of {:.3e} (tolerance {:.1e})",
                                        a.method, s.history.size(), s.history.back().change, a.solver.tolerance));
