@@ -55,6 +55,7 @@ std::vector<double> axpy(const std::vector<double>& u, double alpha, const std::
 struct LineSearchResult {
   double alpha;
   std::size_t evaluations;
+  std::vector<double> gradient;  // grad E(u + alpha d): the next iteration's, not evaluated again
 };
 
 // Minimises the convex phi(alpha) = E(u + alpha d) through its derivative
@@ -65,34 +66,40 @@ struct LineSearchResult {
 // first, then the zero of phi' is bracketed (by doubling) and closed in by
 // regula falsi (Illinois variant). Accepting points just past the minimum
 // would be cheaper but can raise the energy where tau is steep (the
-// regularised yield), which was measured.
+// regularised yield), which was measured. grad0 is grad E(u).
 LineSearchResult line_minimise(const ChuteEnergy& energy, const std::vector<double>& u, const std::vector<double>& d,
-                               double slope0) {
+                               double slope0, const std::vector<double>& grad0) {
   constexpr double c = 0.25;
   constexpr std::size_t max_evaluations = 60;
-  auto slope = [&](double alpha) { return dot(energy.gradient(axpy(u, alpha, d)), d); };
+  std::vector<double> g_eval, g_lo = grad0, g_hi;
+  auto slope = [&](double alpha) {
+    g_eval = energy.gradient(axpy(u, alpha, d));
+    return dot(g_eval, d);
+  };
   auto accept = [&](double s) { return s <= 0 && s >= c * slope0; };
   std::size_t n = 0;
   double lo = 0, s_lo = slope0, hi = 1, s_hi = slope(hi);
   ++n;
-  if (accept(s_hi)) return {1.0, n};
+  if (accept(s_hi)) return {1.0, n, std::move(g_eval)};
   while (s_hi < 0 && n < max_evaluations) {  // still descending: expand
     lo = hi;
     s_lo = s_hi;
+    g_lo = std::move(g_eval);
     hi *= 2;
     s_hi = slope(hi);
     ++n;
-    if (accept(s_hi)) return {hi, n};
+    if (accept(s_hi)) return {hi, n, std::move(g_eval)};
   }
   int side = 0;
   while (n < max_evaluations) {
     const double a = (lo * s_hi - hi * s_lo) / (s_hi - s_lo);
     const double s = slope(a);
     ++n;
-    if (accept(s)) return {a, n};
+    if (accept(s)) return {a, n, std::move(g_eval)};
     if (s < 0) {
       lo = a;
       s_lo = s;
+      g_lo = std::move(g_eval);
       if (side == -1) s_hi *= 0.5;
       side = -1;
     } else {
@@ -102,7 +109,7 @@ LineSearchResult line_minimise(const ChuteEnergy& energy, const std::vector<doub
       side = 1;
     }
   }
-  return {lo, n};  // the best point known on the descending side
+  return {lo, n, std::move(g_lo)};  // the best point known on the descending side
 }
 
 }  // namespace
@@ -152,22 +159,27 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
   // whatever the law's viscosity scale).
   const double start_began = cpu_seconds();
   CrossSectionOperator op(g);
-  std::unique_ptr<SpdSolver> picard_solver;
-  {
+  std::unique_ptr<SpdSolver> picard_solver;  // Picard's, and the Newtonian start's
+  auto make_picard_solver = [&] {
+    if (picard_solver) return;
     CpuTimer timer(t.analysis);
     picard_solver = std::make_unique<SpdSolver>(op.pattern());
-  }
-  picard_solver->factorize(op.matrix(std::vector<double>(g.cells(), 1.0)));
-  std::vector<double> u = picard_solver->solve(b);
-  if (!o.initial_v.empty()) {
+  };
+  std::vector<double> u;
+  if (!o.initial_v.empty()) {  // a given start (grid sequencing): no Newtonian solve needed
     if (o.initial_v.size() != g.nodes()) throw std::invalid_argument("initial_v needs one value per node");
+    u.assign(g.unknowns(), 0.0);
     for (std::size_t j = 1; j + 1 < g.ny; ++j)
       for (std::size_t k = 1; k < g.nz; ++k) u[g.unknown(j, k)] = o.initial_v[g.node(j, k)];
+  } else {
+    make_picard_solver();
+    picard_solver->factorize(op.matrix(std::vector<double>(g.cells(), 1.0)));
+    u = picard_solver->solve(b);
   }
   {
     // Scaled to the minimum of the energy along the start.
     const std::vector<double> zero(u.size(), 0.0);
-    const LineSearchResult start = line_minimise(energy, zero, u, -dot(b, u));
+    const LineSearchResult start = line_minimise(energy, zero, u, -dot(b, u), energy.gradient(zero));
     for (double& x : u) x *= start.alpha;
   }
   t.start = cpu_seconds() - start_began - t.analysis;
@@ -184,6 +196,7 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
   const double residual_tolerance = std::max(o.tolerance, o.residual_tolerance);
 
   if (o.method == Method::Picard) {
+    make_picard_solver();
     std::vector<double> eta;
     std::vector<double> grad = energy.gradient(u, &eta);
     for (std::size_t it = 1; it <= max_iterations; ++it) {
@@ -254,15 +267,12 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
       LineSearchResult ls{};
       {
         CpuTimer timer(t.line_search);
-        ls = line_minimise(energy, u, d, slope0);
+        ls = line_minimise(energy, u, d, slope0, grad);
         u = axpy(u, ls.alpha, d);
       }
       const double change = std::abs(ls.alpha) * norm(d) / std::max(norm(u), 1e-300);
       const double residual = norm(grad) / b_norm;
-      {
-        CpuTimer timer(t.line_search);
-        grad = energy.gradient(u);
-      }
+      grad = std::move(ls.gradient);  // at the new iterate, from the line search
       const bool converged = change < o.tolerance && norm(grad) / b_norm < residual_tolerance;
       const bool last = converged || it == max_iterations || out_of_time();
       s.history.push_back({it, residual, change, energy_due(it, last) ? timed_energy(u) : nan, ls.alpha,
