@@ -188,10 +188,8 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
     return energy.energy(x);
   };
 
-  const std::size_t energy_every = o.energy_every ? o.energy_every : (o.method == Method::Newton ? 1 : 50);
-  auto energy_due = [&](std::size_t it, bool last) {
-    return o.record_energy && (it % energy_every == 0 || it == 1 || last);
-  };
+  const std::size_t energy_every = o.energy_every ? o.energy_every : 50;
+  auto energy_due = [&](std::size_t it, bool last) { return o.record_energy && (it % energy_every == 0 || last); };
   // The stop needs a small step and a small residual at the new iterate.
   const double residual_tolerance = std::max(o.tolerance, o.residual_tolerance);
 

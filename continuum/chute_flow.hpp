@@ -46,9 +46,9 @@ struct SolverOptions {
   double relaxation = 0.5;          // Picard only
   double gamma_dot_floor = 1e-10;   // below it the law continues as Newtonian (eta finite at rest)
   bool record_energy = true;        // false: never (the history's energy is all NaN)
-  // Record the energy every energy_every iterations (and at the first and
-  // the last); 0: every iteration for Newton, every 50th for Picard, whose
-  // steps cost a few law evaluations per cell against the energy's ~50.
+  // Record the energy every energy_every iterations and at the last; 0: 50.
+  // The energy's quadrature costs ~50 law evaluations per cell, more than a
+  // whole Newton iteration (~5) and far more than a Picard one.
   std::size_t energy_every = 0;
   double time_limit_seconds = 0;    // stop (not converged) once exceeded; 0: no limit
   std::vector<double> initial_v;    // start from these node velocities (empty: the scaled Newtonian flow)

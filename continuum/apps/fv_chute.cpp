@@ -154,7 +154,7 @@ LawFactory make_law(const Arguments& a, const gr::fit::Rheology& rheology,
 
 void print_history(const ChuteSolution& s, Method method) {
   fmt::print(stderr, "{:>6} {:>11} {:>11} {:>16} {:>8} {:>4}\n", "iter", "residual", "change", "energy", "step", "ls");
-  const std::size_t every = method == Method::Newton ? 1 : 50;
+  const std::size_t every = method == Method::Newton ? 1 : 50;  // lines printed
   for (const auto& h : s.history)
     if (h.iteration % every == 1 || every == 1 || &h == &s.history.back())
       fmt::print(stderr, "{:6d} {:11.3e} {:11.3e} {:16.9e} {:8.4f} {:4d}\n", h.iteration, h.residual, h.change, h.energy,
@@ -176,12 +176,12 @@ void describe_group(gr::h5::Location root, const std::string& path, const std::s
   gr::h5::write_attribute(g.id(), "description", description);
 }
 
-// Why /history/energy has NaN where it has (the energy costs about 50 law
-// evaluations per cell, several Picard steps, hence Picard's default of 50).
+// Why /history/energy has NaN where it has (the energy's quadrature costs
+// about 50 law evaluations per cell, several Newton and many Picard steps).
 std::string energy_nan_means(std::size_t every) {
-  return fmt::format("not evaluated at this iteration: the energy costs about 50 law evaluations per cell, several "
-                     "Picard steps, so it is evaluated only at iteration 1, every {}th iteration and the last "
-                     "(--energy-every; default 1 for Newton, 50 for Picard)",
+  return fmt::format("not evaluated at this iteration: the energy costs about 50 law evaluations per cell, more than "
+                     "a Newton iteration and many Picard ones, so it is evaluated only every {}th iteration and at "
+                     "the last (--energy-every N, default 50; 1 for every iteration)",
                      every);
 }
 const char* kNoDemNanMeans =
@@ -257,13 +257,13 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
   put(root, "history/residual", residual, {residual.size()}, "1",
       "||grad E(v)|| / ||b||, the relative residual at the iterate the step starts from");
   put(root, "history/change", change, {change.size()}, "1", "relative velocity change of the step ||v_new - v|| / ||v_new||");
-  const std::size_t every = a.solver.energy_every ? a.solver.energy_every : (a.solver.method == Method::Newton ? 1 : 50);
+  const std::size_t every = a.solver.energy_every ? a.solver.energy_every : 50;
   bool energy_has_nan = false;
   for (double e : energy) energy_has_nan = energy_has_nan || std::isnan(e);
   put(root, "history/energy", energy, {energy.size()}, "P0 d+2 t0-1",
       "discrete energy E(v) after the step (dissipation potential minus the work of gravity, per unit length "
-      "downslope); the solution minimises it; attribute recorded_every: evaluated at iteration 1, every "
-      "recorded_every-th and the last",
+      "downslope); the solution minimises it; attribute recorded_every: evaluated at every recorded_every-th "
+      "iteration and the last",
       energy_has_nan ? energy_nan_means(every) : "");
   {
     const gr::h5::Handle d = gr::h5::open_dataset(root, "history/energy");
@@ -343,8 +343,8 @@ int run(int argc, char** argv) {
       ->check(gr::kFinite)->check(CLI::PositiveNumber);
   app.add_option("--max-iterations", a.solver.max_iterations, "iterations at most (0: 200 Newton, 5000 Picard)");
   app.add_option("--energy-every", a.solver.energy_every,
-                 "record the energy in the history every N iterations (and the first and last; default 0: every "
-                 "Newton iteration, every 50th Picard iteration)")
+                 "record the energy in the history every N iterations and at the last (0: the default, 50; it costs "
+                 "more than a Newton iteration)")
       ->check(CLI::Range(std::size_t{0}, std::size_t{1000000000}));
   app.add_option("--time-limit", a.solver.time_limit_seconds, "seconds of iteration at most on each grid, then not converged (0: none)")
       ->check(gr::kFinite)->check(CLI::NonNegativeNumber);

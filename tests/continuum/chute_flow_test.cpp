@@ -140,6 +140,7 @@ TEST(ChuteFlow, PicardAndNewtonAgreeOnThePaperGrid) {
   o.tolerance = 1e-11;
   o.method = Method::Newton;
   o.record_energy = true;
+  o.energy_every = 1;
   const ChuteSolution newton = solve_chute(p, local_law(r), o);
   // The line search only accepts steps on the descending side: the energy
   // never rises, even across the steep regularised yield.
@@ -171,6 +172,7 @@ TEST(ChuteFlow, NewtonConvergesSuperlinearlyUnderTheThetaLaw) {
       theta[p.grid.cell(j, k)] = 1e-3 * std::exp(3.0 * p.grid.z(k) / p.grid.H);
   SolverOptions o;
   o.tolerance = 1e-12;
+  o.energy_every = 1;
   const ChuteSolution s = solve_chute(p, theta_law(r, theta), o);
   ASSERT_TRUE(s.converged);
   EXPECT_LT(s.history.size(), 30u);
@@ -274,8 +276,8 @@ TEST(ChuteFlow, PicardStopNeedsTheResidualAsWellAsTheChange) {
   EXPECT_LT(e_with, 0.5 * e_only);
 }
 
-// Energies are recorded at the first, every energy_every-th and the last
-// iteration; with energy_every = 1 a Picard history has one at every iteration.
+// Energies are recorded at every energy_every-th and the last iteration
+// (default 50); with energy_every = 1 a Picard history has one at every iteration.
 TEST(ChuteFlow, PicardRecordsTheEnergyWhereAsked) {
   ChuteProblem p = paper_chute();
   p.grid = ChuteGrid(21, 25, 20.0, 20.0);
@@ -290,7 +292,7 @@ TEST(ChuteFlow, PicardRecordsTheEnergyWhereAsked) {
     const std::size_t n = s.history.size(), step = every ? every : 50;
     ASSERT_GT(n, 2 * step);
     for (const auto& h : s.history) {
-      const bool due = h.iteration == 1 || h.iteration % step == 0 || h.iteration == n;
+      const bool due = h.iteration % step == 0 || h.iteration == n;
       EXPECT_EQ(std::isfinite(h.energy), due) << "every " << every << " iteration " << h.iteration;
     }
   }
