@@ -240,13 +240,18 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
     // A short line-search step makes a small change far from the solution
     // (--tolerance 3e-3 once stopped 54% off that way): hence the residual.
     std::vector<double> grad = energy.gradient(u);
+    // Chord steps: near the solution the Hessian hardly changes, and on fine
+    // grids its factorisation costs ~20 solves, so a kept factor pays as long
+    // as it keeps cutting the residual fast (SolverOptions::reuse_factorisation).
+    bool refactorise = true;
     for (std::size_t it = 1; it <= max_iterations; ++it) {
-      std::vector<double> values;
-      {
-        CpuTimer timer(t.assembly);
-        values = energy.hessian(u);
-      }
-      {
+      const bool fresh = refactorise || !o.reuse_factorisation || g.unknowns() < o.reuse_min_unknowns;
+      if (fresh) {
+        std::vector<double> values;
+        {
+          CpuTimer timer(t.assembly);
+          values = energy.hessian(u);
+        }
         CpuTimer timer(t.factorisation);
         newton_solver->factorize(values);
       }
@@ -271,7 +276,10 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
       const double change = std::abs(ls.alpha) * norm(d) / std::max(norm(u), 1e-300);
       const double residual = norm(grad) / b_norm;
       grad = std::move(ls.gradient);  // at the new iterate, from the line search
-      const bool converged = change < o.tolerance && norm(grad) / b_norm < residual_tolerance;
+      const double residual_new = norm(grad) / b_norm;
+      const bool converged = change < o.tolerance && residual_new < residual_tolerance;
+      const bool full_step = ls.alpha == 1.0;
+      refactorise = !(full_step && (fresh ? residual_new < residual : residual_new < o.reuse_contraction * residual));
       const bool last = converged || it == max_iterations || out_of_time();
       s.history.push_back({it, residual, change, energy_due(it, last) ? timed_energy(u) : nan, ls.alpha,
                            ls.evaluations});

@@ -44,6 +44,16 @@ struct SolverOptions {
   double residual_tolerance = 1e-6;
   std::size_t max_iterations = 0;   // 0: 200 for Newton, 5000 for Picard
   double relaxation = 0.5;          // Picard only
+  // Newton: once a freshly factorised step was a full step (alpha = 1) that
+  // lowered the residual, keep the factor for the next steps (chord steps:
+  // a solve instead of a factorisation) while each cuts the residual by at
+  // least reuse_contraction and still takes the full step; else refactorise.
+  // Only from reuse_min_unknowns unknowns: below, a factorisation costs about
+  // as much as a chord step's gradients (41 x 50: 1 ms), and the exact Hessian
+  // wins on iterations.
+  bool reuse_factorisation = true;
+  double reuse_contraction = 0.5;
+  std::size_t reuse_min_unknowns = 20000;
   double gamma_dot_floor = 1e-10;   // below it the law continues as Newtonian (eta finite at rest)
   bool record_energy = true;        // false: never (the history's energy is all NaN)
   // Record the energy every energy_every iterations and at the last; 0: 50.
