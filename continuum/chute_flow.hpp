@@ -105,12 +105,13 @@ struct ChuteSolution {
 ChuteSolution solve_chute(const ChuteProblem& problem, const ViscosityLaw& law, const SolverOptions& options);
 
 // Grid sequencing: solve on grids coarsened by two (while they keep at least
-// min_cells cells a side), each start interpolated from the one below. The
+// min_cells cells a side: so from 40 cells a side, the paper's 41 x 50 grid
+// included), each start interpolated from the one below. The
 // law is made per grid (a DEM Theta field is interpolated anew), hence the
 // factory. The coarse solves stop at a looser tolerance (1e-5).
 using LawFactory = std::function<ViscosityLaw(const ChuteGrid&)>;
 ChuteSolution solve_chute_sequenced(const ChuteProblem& problem, const LawFactory& law, const SolverOptions& options,
-                                    std::size_t min_cells = 40);
+                                    std::size_t min_cells = 20);
 
 // Bilinear interpolation of a node field onto another grid of the same section.
 std::vector<double> interpolate_nodes(const ChuteGrid& from, const std::vector<double>& v, const ChuteGrid& to);

@@ -350,7 +350,7 @@ int run(int argc, char** argv) {
       ->check(gr::kFinite)->check(CLI::NonNegativeNumber);
   app.add_flag("--no-sequencing", a.no_sequencing,
                "start from the scaled Newtonian flow, not from the solution on a grid half as fine (used when the grid "
-               "has at least 80 cells a side)");
+               "has at least 40 cells a side)");
   app.add_option("-o,--output", a.output, "output HDF5 file");
   if (const auto code = gr::parse_command_line(app, "fv-chute", argc, argv)) return *code;
   a.tan_theta_given = tan_opt->count() > 0;

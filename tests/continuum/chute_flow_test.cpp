@@ -228,7 +228,8 @@ TEST(GridSequencing, InterpolationIsExactForABilinearField) {
 }
 
 TEST(GridSequencing, SameFlowInFewerFineIterations) {
-  // 81 x 100 nodes: the start comes from the 41 x 50 solution.
+  // 81 x 100 nodes: the start comes from the 41 x 50 solution, itself started
+  // from the 21 x 25 one.
   ChuteProblem p;
   p.grid = ChuteGrid(81, 100, 20.0, 20.0);
   const gr::fit::Rheology r = gr::fit::builtin_rheology("3d-mup0.4");
@@ -239,8 +240,9 @@ TEST(GridSequencing, SameFlowInFewerFineIterations) {
   const ChuteSolution seq = solve_chute_sequenced(p, [&](const ChuteGrid&) { return local_law(r); }, o);
   ASSERT_TRUE(plain.converged);
   ASSERT_TRUE(seq.converged);
-  ASSERT_EQ(seq.coarse_levels.size(), 1u);
-  EXPECT_EQ(seq.coarse_levels[0].ny, 41u);
+  ASSERT_EQ(seq.coarse_levels.size(), 2u);
+  EXPECT_EQ(seq.coarse_levels[0].ny, 21u);
+  EXPECT_EQ(seq.coarse_levels[1].ny, 41u);
   EXPECT_LT(seq.history.size(), plain.history.size() / 2);  // measured: 16 against 39 at tolerance 1e-8
   EXPECT_LT(relative_l2(seq.v, plain.v), 1e-7);
 }
