@@ -7,10 +7,13 @@
 // interpolated from the solution on a grid half as fine, recursively).
 // Prints a markdown table (and writes it as CSV with --csv FILE).
 //
-//   bench_chute_solvers [--time-limit S] [--csv FILE] [--largest NY NZ]
+//   bench_chute_solvers [--time-limit S] [--picard-time-limit S] [--csv FILE] [--largest NY NZ]
 //
-// Picard is cut off at the time limit (default 300 s per solve) and reported
-// as not converged, with the velocity change it had reached.
+// A solve is cut off at the time limit (default 300 s of wall clock per grid;
+// Picard's may be set apart, default the same) and reported as not
+// converged, with the velocity change it had reached.
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -26,6 +29,14 @@
 namespace {
 
 using namespace gr::continuum;
+
+// Process CPU seconds (user + system): the machine is shared, so wall time
+// measures the load as much as the solver.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 struct Grid {
   std::size_t ny, nz;
@@ -55,7 +66,7 @@ ViscosityLaw make_law(const std::string& name, const ChuteGrid& g) {
 struct Row {
   std::string law, method;
   Grid grid;
-  double seconds, change, error;
+  double seconds, cpu, change, error;
   std::size_t iterations, factorizations;
   bool converged;
   ChuteGrid g;
@@ -65,17 +76,18 @@ struct Row {
 }  // namespace
 
 int main(int argc, char** argv) {
-  double time_limit = 300;
+  double time_limit = 300, picard_time_limit = -1;
   std::string csv;
   std::vector<Grid> grids = {{41, 50}, {81, 100}, {161, 200}, {400, 500}};
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--time-limit") && i + 1 < argc) time_limit = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--picard-time-limit") && i + 1 < argc) picard_time_limit = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--csv") && i + 1 < argc) csv = argv[++i];
     else if (!std::strcmp(argv[i], "--largest") && i + 2 < argc) {
       grids.back() = {static_cast<std::size_t>(std::atol(argv[i + 1])), static_cast<std::size_t>(std::atol(argv[i + 2]))};
       i += 2;
     } else {
-      std::fprintf(stderr, "usage: %s [--time-limit S] [--csv FILE] [--largest NY NZ]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--time-limit S] [--picard-time-limit S] [--csv FILE] [--largest NY NZ]\n", argv[0]);
       return 2;
     }
   }
@@ -85,7 +97,7 @@ int main(int argc, char** argv) {
     for (const Grid& gr : grids) {
       for (const auto& [m, sequenced] : {std::pair{Method::Newton, false}, std::pair{Method::Newton, true},
                                          std::pair{Method::Picard, false}, std::pair{Method::Picard, true}}) {
-        if (sequenced && gr.ny < 81) continue;  // no coarser grid to start from
+        if (sequenced && gr.ny < 41) continue;  // no coarser grid to start from
         ChuteProblem p;
         p.grid = ChuteGrid(gr.ny, gr.nz, 20.0, 20.0);
         p.tan_theta = 0.5;
@@ -93,13 +105,15 @@ int main(int argc, char** argv) {
         o.method = m;
         o.tolerance = 1e-8;
         o.record_energy = false;
-        o.time_limit_seconds = time_limit;
+        o.time_limit_seconds = m == Method::Picard && picard_time_limit >= 0 ? picard_time_limit : time_limit;
         o.max_iterations = m == Method::Picard ? 100000 : 500;
         const auto t0 = std::chrono::steady_clock::now();
+        const double c0 = cpu_seconds();
         ChuteSolution s =
             sequenced ? solve_chute_sequenced(p, [&](const ChuteGrid& g) { return make_law(law, g); }, o)
                       : solve_chute(p, make_law(law, p.grid), o);
         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double cpu = cpu_seconds() - c0;
         std::string name = method_name(m);
         if (sequenced) {
           name += " + sequencing (";
@@ -107,10 +121,10 @@ int main(int argc, char** argv) {
           name.resize(name.size() - 2);
           name += ")";
         }
-        rows.push_back({law, name, gr, secs, s.history.back().change, 0, s.history.size(), s.factorizations,
+        rows.push_back({law, name, gr, secs, cpu, s.history.back().change, 0, s.history.size(), s.factorizations,
                         s.converged, p.grid, std::move(s.v)});
-        std::fprintf(stderr, "%s %s %zux%zu: %.2f s, %zu iterations%s\n", law.c_str(), name.c_str(), gr.ny, gr.nz,
-                     secs, rows.back().iterations, rows.back().converged ? "" : " (not converged)");
+        std::fprintf(stderr, "%s %s %zux%zu: %.2f s wall, %.3f s CPU, %zu iterations%s\n", law.c_str(), name.c_str(),
+                     gr.ny, gr.nz, secs, cpu, rows.back().iterations, rows.back().converged ? "" : " (not converged)");
       }
     }
   }
@@ -121,19 +135,21 @@ int main(int argc, char** argv) {
           f.grid.nz == grids.back().nz)
         r.error = error_against(r.g, r.v, f.g, f.v);
   }
-  std::printf("| law | grid (nodes) | method | seconds | iterations (finest grid) | factorisations | converged | final change | "
-              "error vs finest Newton |\n|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| law | grid (nodes) | method | CPU seconds | wall seconds | iterations (finest grid) | factorisations | "
+              "converged | final change | error vs finest Newton |\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows)
-    std::printf("| %s | %zu x %zu | %s | %.3f | %zu | %zu | %s | %.2e | %.2e |\n", r.law.c_str(), r.grid.ny, r.grid.nz,
-                r.method.c_str(), r.seconds, r.iterations, r.factorizations, r.converged ? "yes" : "no", r.change,
-                r.error);
+    std::printf("| %s | %zu x %zu | %s | %.3f | %.3f | %zu | %zu | %s | %.2e | %.2e |\n", r.law.c_str(), r.grid.ny,
+                r.grid.nz, r.method.c_str(), r.cpu, r.seconds, r.iterations, r.factorizations,
+                r.converged ? "yes" : "no", r.change, r.error);
   if (!csv.empty()) {
     std::ofstream o(csv);
-    o << "law,ny,nz,method,seconds,iterations,factorizations,converged,final_change,error_vs_finest\n";
-    // Units (docs/file-formats.md): text columns have none; seconds are wall-clock seconds.
-    o << "# ,1,1,,s,1,1,1,1,1\n";
+    o << "law,ny,nz,method,seconds,cpu_seconds,iterations,factorizations,converged,final_change,error_vs_finest\n";
+    // Units (docs/file-formats.md): text columns have none; seconds are wall-clock seconds, cpu_seconds the
+    // process's CPU (user + system) during the solve.
+    o << "# ,1,1,,s,s,1,1,1,1,1\n";
     for (const Row& r : rows)
-      o << r.law << "," << r.grid.ny << "," << r.grid.nz << ",\"" << r.method << "\"," << r.seconds << "," << r.iterations
+      o << r.law << "," << r.grid.ny << "," << r.grid.nz << ",\"" << r.method << "\"," << r.seconds << "," << r.cpu
+        << "," << r.iterations
         << "," << r.factorizations << "," << (r.converged ? 1 : 0) << "," << r.change << "," << r.error << "\n";
   }
   return 0;
