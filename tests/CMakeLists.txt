@@ -17,7 +17,8 @@ function(gr_test_binary name folder)
     GR_FIT="$<TARGET_FILE:fit>"
     GR_FV_CHUTE="$<TARGET_FILE:fv-chute>"
     GR_FV_PLANAR="$<TARGET_FILE:fv-planar>"
-    GR_THETA_CHECK="$<TARGET_FILE:theta-check>")
+    GR_THETA_CHECK="$<TARGET_FILE:theta-check>"
+    GR_CMAKE="${CMAKE_COMMAND}")
   add_dependencies(${name} dem-run)
   add_dependencies(${name} cg fit fv-chute fv-planar theta-check)
   # GR_TEST_LABELS (set by the caller) labels every test of the binary.

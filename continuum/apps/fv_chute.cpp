@@ -21,6 +21,7 @@
 #include "continuum/chute_energy.hpp"
 #include "continuum/chute_flow.hpp"
 #include "continuum/dem_section.hpp"
+#include "continuum/default_theta_field.hpp"
 #include "continuum/spd_solver.hpp"
 
 namespace {
@@ -30,25 +31,86 @@ using namespace gr::continuum;
 struct Arguments {
   std::string model = "local", method = "newton", rheology_file, builtin = "3d-mup0.4", output = "chute.h5";
   std::string theta_file, compare_file;
+  // Where the theta law's Theta comes from: "--theta-file", "--theta-constant",
+  // "default" (the installed DEM field) or "" (another law).
+  std::string theta_source;
   ChuteProblem problem;
   std::size_t ny = 41, nz = 50;
   double W = 20, H = 20, theta_constant = 0, eta = 1, K = 1, n = 0.5;
   SolverOptions solver;
   bool no_sequencing = false;
-  bool tan_theta_given = false, allow_slope_mismatch = false;
+  bool tan_theta_given = false, allow_slope_mismatch = false, theta_constant_given = false, H_given = false;
+  std::string H_source;  // how H was chosen, for the output line and attribute
 };
+
+// The theta law's Theta: --theta-file, --theta-constant, or, with neither, the
+// default DEM field installed with the program (default_theta_field.hpp).
+void choose_theta_source(Arguments& a) {
+  if (a.model != "theta") return;
+  if (!a.theta_file.empty() && a.theta_constant_given)
+    throw gr::InputError("--theta-constant", 0, "theta", "give either --theta-file or --theta-constant, not both");
+  if (a.theta_constant_given) {
+    if (!(a.theta_constant > 0))
+      throw gr::InputError("--theta-constant", 0, "theta", fmt::format("must be > 0 (got {})", a.theta_constant));
+    a.theta_source = "--theta-constant";
+    return;
+  }
+  if (!a.theta_file.empty()) {
+    a.theta_source = "--theta-file";
+    return;
+  }
+  const std::vector<std::string> candidates = default_theta_field_candidates(executable_directory());
+  const std::optional<std::string> found = first_existing_file(candidates);
+  if (!found) {
+    std::string where;
+    for (const auto& c : candidates) where += (where.empty() ? "" : ", ") + c;
+    throw gr::InputError("--theta-file", 0, "theta",
+                         fmt::format("not given, and the default Theta field ({}) is not installed: looked for {}; "
+                                     "pass --theta-file FIELDS.h5 or --theta-constant THETA",
+                                     kDefaultThetaFieldDescription, where));
+  }
+  a.theta_file = *found;
+  a.theta_source = "default";
+}
+
+// H: --H if given; else, with a DEM file, the DEM layer's mass-equivalent
+// depth (the --compare run's, the flow being predicted, else the
+// --theta-file's); else the 20 d default. a.H_source says which.
+void choose_depth(Arguments& a, const DemLineFields* theta_dem, const DemLineFields* compare_dem) {
+  if (a.H_given) {
+    a.H_source = fmt::format("H = {} d (--H)", a.H);
+    return;
+  }
+  const DemLineFields* dem = compare_dem ? compare_dem : theta_dem;
+  if (!dem) {
+    a.H_source = fmt::format("H = {} d (the default; no DEM file to take it from)", a.H);
+    return;
+  }
+  const char* flag = compare_dem ? "--compare" : "--theta-file";
+  a.H = mass_equivalent_depth(*dem, a.problem.phi, flag);
+  a.H_source = fmt::format("H = {:.4f} d, the mass-equivalent depth of the DEM layer of {} ({}): its integral of "
+                           "phi over z divided by --phi {} (--H sets H)",
+                           a.H, dem->path, flag, a.problem.phi);
+}
+
+std::string theta_source_sentence(const Arguments& a) {
+  if (a.theta_source == "default") return fmt::format("{} (the default: {})", a.theta_file, kDefaultThetaFieldDescription);
+  if (a.theta_source == "--theta-file") return fmt::format("{} (--theta-file)", a.theta_file);
+  return fmt::format("uniform Theta = {} (--theta-constant)", a.theta_constant);
+}
 
 // The section spans one DEM half, between two planes of zero mean velocity.
 void check_width(const Arguments& a, const DemLineFields& dem) {
-  if (std::fabs(dem.Ly / 2 - a.problem.grid.W) > 1e-9 * dem.Ly)
+  if (std::fabs(dem.Ly / 2 - a.W) > 1e-9 * dem.Ly)
     throw gr::InputError(dem.path, 0, "--W",
-                         fmt::format("is {}, but the DEM halves are Ly/2 = {} wide; pass --W {}", a.problem.grid.W,
+                         fmt::format("is {}, but the DEM halves are Ly/2 = {} wide; pass --W {}", a.W,
                                      dem.Ly / 2, dem.Ly / 2));
 }
 
 // The slope must be the DEM run's (from its /case), unless overridden.
-void check_slope(const Arguments& a, const DemLineFields& dem, const std::string& flag) {
+void check_slope(const Arguments& a, const DemLineFields& dem, std::string flag) {
   if (a.allow_slope_mismatch) return;
+  if (flag == "--theta-file" && a.theta_source == "default") flag = "--theta-file not given, the default Theta field";
   const double t = a.problem.tan_theta;
   const std::string given = a.tan_theta_given ? "" : " (the default; --tan-theta not given)";
   if (!dem.run_case.tan_theta)
@@ -67,7 +129,8 @@ void check_slope(const Arguments& a, const DemLineFields& dem, const std::string
 
 // The law on a given grid (grid sequencing solves on coarser ones too); the
 // Theta of the output grid is kept for the output.
-LawFactory make_law(const Arguments& a, const gr::fit::Rheology& rheology, std::vector<double>* theta_cells) {
+LawFactory make_law(const Arguments& a, const gr::fit::Rheology& rheology,
+                    const std::shared_ptr<const DemLineFields>& theta_dem, std::vector<double>* theta_cells) {
   if (a.model == "newtonian") return [eta = a.eta](const ChuteGrid&) { return newtonian_law(eta); };
   if (a.model == "power-law") return [K = a.K, n = a.n](const ChuteGrid&) { return power_law(K, n); };
   if (a.model == "local") {
@@ -78,18 +141,11 @@ LawFactory make_law(const Arguments& a, const gr::fit::Rheology& rheology, std::
                                           "accelerates without bound", a.problem.tan_theta, mu_max, rheology.name));
     return [rheology](const ChuteGrid&) { return local_law(rheology); };
   }
-  // theta: from the DEM, or uniform.
-  if (!a.theta_file.empty() && a.theta_constant > 0)
-    throw gr::InputError("--theta-constant", 0, "theta", "give either --theta-file or --theta-constant, not both");
-  if (!a.theta_file.empty()) {
-    auto dem = std::make_shared<const DemLineFields>(read_dem_line_fields(a.theta_file));
-    check_width(a, *dem);
-    check_slope(a, *dem, "--theta-file");
-    *theta_cells = theta_at_cells(*dem, a.problem.grid);
-    return [rheology, dem](const ChuteGrid& g) { return theta_law(rheology, theta_at_cells(*dem, g)); };
+  // theta: from a DEM fields file (given or the default), or uniform (choose_theta_source).
+  if (theta_dem) {
+    *theta_cells = theta_at_cells(*theta_dem, a.problem.grid);
+    return [rheology, theta_dem](const ChuteGrid& g) { return theta_law(rheology, theta_at_cells(*theta_dem, g)); };
   }
-  if (!(a.theta_constant > 0))
-    throw gr::InputError("--theta-file", 0, "theta", "the theta model needs --theta-file FIELDS.h5 or --theta-constant > 0");
   theta_cells->assign(a.problem.grid.cells(), a.theta_constant);
   return [rheology, t = a.theta_constant](const ChuteGrid& g) {
     return theta_law(rheology, std::vector<double>(g.cells(), t));
@@ -98,7 +154,7 @@ LawFactory make_law(const Arguments& a, const gr::fit::Rheology& rheology, std::
 
 void print_history(const ChuteSolution& s, Method method) {
   fmt::print(stderr, "{:>6} {:>11} {:>11} {:>16} {:>8} {:>4}\n", "iter", "residual", "change", "energy", "step", "ls");
-  const std::size_t every = method == Method::Newton ? 1 : 50;
+  const std::size_t every = method == Method::Newton ? 1 : 50;  // lines printed
   for (const auto& h : s.history)
     if (h.iteration % every == 1 || every == 1 || &h == &s.history.back())
       fmt::print(stderr, "{:6d} {:11.3e} {:11.3e} {:16.9e} {:8.4f} {:4d}\n", h.iteration, h.residual, h.change, h.energy,
@@ -120,10 +176,14 @@ void describe_group(gr::h5::Location root, const std::string& path, const std::s
   gr::h5::write_attribute(g.id(), "description", description);
 }
 
-const char* kEnergyNanMeans =
-    "not evaluated at this iteration: the energy costs about 50 law evaluations per cell, several Picard steps, so "
-    "Picard evaluates it only at iteration 1, every 50th iteration and the last; Newton evaluates it at every "
-    "iteration, so a Newton history holds no NaN";
+// Why /history/energy has NaN where it has (the energy's quadrature costs
+// about 50 law evaluations per cell, several Newton and many Picard steps).
+std::string energy_nan_means(std::size_t every) {
+  return fmt::format("not evaluated at this iteration: the energy costs about 50 law evaluations per cell, more than "
+                     "a Newton iteration and many Picard ones, so it is evaluated only every {}th iteration and at "
+                     "the last (--energy-every N, default 50; 1 for every iteration)",
+                     every);
+}
 const char* kNoDemNanMeans =
     "no DEM data at this node: it lies outside the DEM's z range, or none of its four mirror images in the DEM "
     "section has a usable line (lines with phi < 0.4 or P <= 0 are not used)";
@@ -139,7 +199,9 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
   gr::h5::write_attribute(root, "description",
                           std::string("steady inclined-chute flow on the cross-section (docs/continuum.md): nodes "
                                       "(y[j], z[k]), cells between them; root attributes: mu_model, method, rheology "
-                                      "(JSON), tan_theta, G (unit G_unit), phi, theta_file, solve_seconds "
+                                      "(JSON), tan_theta, G (unit G_unit), phi, theta_file, theta_source "
+                                      "(--theta-file, --theta-constant, default: the installed DEM field), H (the depth, unit H_unit), H_source (--H, "
+                                      "the DEM's mass-equivalent depth, or the default), solve_seconds "
                                       "(the solve's wall-clock time)"));
   gr::h5::write_attribute(root, "mu_model", a.model);
   gr::h5::write_attribute(root, "method", a.method);
@@ -149,6 +211,10 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
   gr::h5::write_attribute(root, "G_unit", std::string("d t0-2"));
   gr::h5::write_attribute(root, "phi", a.problem.phi);
   gr::h5::write_attribute(root, "theta_file", a.theta_file);
+  gr::h5::write_attribute(root, "theta_source", a.theta_source);
+  gr::h5::write_attribute(root, "H", a.H);
+  gr::h5::write_attribute(root, "H_unit", std::string("d"));
+  gr::h5::write_attribute(root, "H_source", a.H_source);
   gr::h5::write_attribute(root, "units",
                           std::string("simulation units: d = 1 (mean diameter), rho_s = 1, P0 = 1, t0 = d "
                                       "sqrt(rho_s/P0); every dataset has a `unit` attribute (docs/file-formats.md); a "
@@ -176,7 +242,7 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
   put(root, "cells/mu", mu, {cy, cz}, "1", "friction coefficient eta gamma_dot / P");
   if (!theta_cells.empty())
     put(root, "cells/Theta", theta_cells, {cy, cz}, "1",
-        a.theta_file.empty() ? "Theta of the theta law: the uniform --theta-constant"
+        a.theta_source == "--theta-constant" ? "Theta of the theta law: the uniform --theta-constant"
                              : "Theta of the theta law, from the DEM line fields of theta_file (cells without usable "
                                "DEM data take the nearest usable value of their column)");
   std::vector<double> residual, change, energy, step, evaluations;
@@ -192,10 +258,18 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
   put(root, "history/residual", residual, {residual.size()}, "1",
       "||grad E(v)|| / ||b||, the relative residual at the iterate the step starts from");
   put(root, "history/change", change, {change.size()}, "1", "relative velocity change of the step ||v_new - v|| / ||v_new||");
+  const std::size_t every = a.solver.energy_every ? a.solver.energy_every : 50;
+  bool energy_has_nan = false;
+  for (double e : energy) energy_has_nan = energy_has_nan || std::isnan(e);
   put(root, "history/energy", energy, {energy.size()}, "P0 d+2 t0-1",
       "discrete energy E(v) after the step (dissipation potential minus the work of gravity, per unit length "
-      "downslope); the solution minimises it",
-      kEnergyNanMeans);
+      "downslope); the solution minimises it; attribute recorded_every: evaluated at every recorded_every-th "
+      "iteration and the last",
+      energy_has_nan ? energy_nan_means(every) : "");
+  {
+    const gr::h5::Handle d = gr::h5::open_dataset(root, "history/energy");
+    gr::h5::write_attribute(d.id(), "recorded_every", static_cast<long long>(every));
+  }
   put(root, "history/step", step, {step.size()}, "1",
       "Newton: the line-search step length along the Newton direction; Picard: the relaxation");
   put(root, "history/line_search_evaluations", evaluations, {evaluations.size()}, "1",
@@ -253,9 +327,12 @@ int run(int argc, char** argv) {
   app.add_option("--ny", a.ny, "velocity nodes across y (paper: 41)")->check(CLI::Range(3, 100000));
   app.add_option("--nz", a.nz, "velocity nodes across z (paper: 50)")->check(CLI::Range(2, 100000));
   app.add_option("--W", a.W, "width between the no-slip planes, d (paper: 20)")->check(gr::kFinite)->check(CLI::PositiveNumber);
-  app.add_option("--H", a.H, "depth, d (paper: 20)")->check(gr::kFinite)->check(CLI::PositiveNumber);
-  app.add_option("--theta-file", a.theta_file, "theta model: DEM fields file (dem-run run file or cg output) with line fields");
-  app.add_option("--theta-constant", a.theta_constant, "theta model: a uniform Theta instead of the DEM field")
+  auto* H_opt = app.add_option("--H", a.H, "depth, d (default: the DEM layer's mass-equivalent depth with --theta-file "
+                                           "or --compare, else 20 as in the paper)")
+                    ->check(gr::kFinite)->check(CLI::PositiveNumber);
+  app.add_option("--theta-file", a.theta_file, "theta model: DEM fields file (dem-run run file or cg output) with line "
+                                              "fields (default: the installed tan 0.5 DEM chute's)");
+  auto* theta_constant_opt = app.add_option("--theta-constant", a.theta_constant, "theta model: a uniform Theta instead of the DEM field")
       ->check(gr::kFinite)->check(CLI::NonNegativeNumber);
   app.add_option("--compare", a.compare_file, "DEM fields file: store its velocity on the grid, the relative L2 error and "
                                               "the centre-plane profiles");
@@ -263,17 +340,24 @@ int run(int argc, char** argv) {
   app.add_option("--K", a.K, "power-law: consistency")->check(gr::kFinite)->check(CLI::PositiveNumber);
   app.add_option("--n", a.n, "power-law: exponent")->check(gr::kFinite)->check(CLI::PositiveNumber);
   app.add_option("--relaxation", a.solver.relaxation, "Picard relaxation")->check(gr::kFinite)->check(CLI::Range(0.01, 1.0));
-  app.add_option("--tolerance", a.solver.tolerance, "relative velocity change that ends the iteration")
+  app.add_option("--tolerance", a.solver.tolerance, "relative velocity change that ends the iteration (with a relative residual below max(it, 1e-6))")
       ->check(gr::kFinite)->check(CLI::PositiveNumber);
   app.add_option("--max-iterations", a.solver.max_iterations, "iterations at most (0: 200 Newton, 5000 Picard)");
+  app.add_option("--energy-every", a.solver.energy_every,
+                 "record the energy in the history every N iterations and at the last (0: the default, 50; it costs "
+                 "more than a Newton iteration)")
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1000000000}));
   app.add_option("--time-limit", a.solver.time_limit_seconds, "seconds of iteration at most on each grid, then not converged (0: none)")
       ->check(gr::kFinite)->check(CLI::NonNegativeNumber);
   app.add_flag("--no-sequencing", a.no_sequencing,
                "start from the scaled Newtonian flow, not from the solution on a grid half as fine (used when the grid "
-               "has at least 80 cells a side)");
+               "has at least 40 cells a side)");
   app.add_option("-o,--output", a.output, "output HDF5 file");
   if (const auto code = gr::parse_command_line(app, "fv-chute", argc, argv)) return *code;
   a.tan_theta_given = tan_opt->count() > 0;
+  a.theta_constant_given = theta_constant_opt->count() > 0;
+  a.H_given = H_opt->count() > 0;
+  choose_theta_source(a);
   {
     // The grid must fit in memory: nodes, cells, the sparse matrix and its
     // Cholesky factor (fill-in ~ 60 entries per node at these sizes, and
@@ -288,18 +372,29 @@ int run(int argc, char** argv) {
                                        "of this machine's memory); use fewer nodes (--ny, --nz)",
                                        a.ny, a.nz, bytes / 1e9, limit / 1e9));
   }
-  a.problem.grid = ChuteGrid(a.ny, a.nz, a.W, a.H);
-  a.solver.method = parse_method(a.method);
-  const gr::fit::Rheology rheology =
-      a.rheology_file.empty() ? gr::fit::builtin_rheology(a.builtin) : gr::fit::load_rheology_json(a.rheology_file);
-  std::vector<double> theta_cells;
-  const LawFactory law = make_law(a, rheology, &theta_cells);
-  // Read the DEM comparison before solving: a bad file fails fast.
+  // The DEM files, read and checked before anything is solved: a bad file fails fast.
+  std::shared_ptr<const DemLineFields> theta_dem;
+  if (a.model == "theta" && a.theta_source != "--theta-constant") {
+    theta_dem = std::make_shared<const DemLineFields>(read_dem_line_fields(a.theta_file));
+    check_width(a, *theta_dem);
+    check_slope(a, *theta_dem, "--theta-file");
+  }
   std::optional<DemLineFields> dem;
   if (!a.compare_file.empty()) {
     dem = read_dem_line_fields(a.compare_file);
     check_width(a, *dem);
     check_slope(a, *dem, "--compare");
+  }
+  choose_depth(a, theta_dem.get(), dem ? &*dem : nullptr);
+  a.problem.grid = ChuteGrid(a.ny, a.nz, a.W, a.H);
+  a.solver.method = parse_method(a.method);
+  const gr::fit::Rheology rheology =
+      a.rheology_file.empty() ? gr::fit::builtin_rheology(a.builtin) : gr::fit::load_rheology_json(a.rheology_file);
+  std::vector<double> theta_cells;
+  const LawFactory law = make_law(a, rheology, theta_dem, &theta_cells);
+  if (!a.theta_source.empty()) fmt::print("theta field: {}\n", theta_source_sentence(a));
+  fmt::print("depth: {}\n", a.H_source);
+  if (dem) {
     // A comparison needs DEM velocities at some node and a nonzero DEM flow to measure against.
     const SectionComparison probe = compare_with_dem(*dem, a.problem.grid, std::vector<double>(a.problem.grid.nodes(), 0.0));
     if (probe.nodes_compared == 0 || !std::isfinite(probe.relative_l2))
@@ -323,6 +418,14 @@ int run(int argc, char** argv) {
   for (const auto& l : s.coarse_levels)
     fmt::print(stderr, "grid sequencing: {} x {} nodes, {} iterations\n", l.ny, l.nz, l.iterations);
   print_history(s, a.solver.method);
+  {
+    const SolveTiming& t = s.timing;
+    fmt::print(stderr,
+               "cpu seconds: {:.4f} ({:.4f} coarser grids; this grid: start {:.4f}, analysis {:.4f}, assembly {:.4f}, "
+               "factorisation {:.4f}, solves {:.4f}, gradients and line search {:.4f}, energy {:.4f})\n",
+               t.total + t.coarse, t.coarse, t.start, t.analysis, t.assembly, t.factorisation, t.solves, t.line_search,
+               t.energy);
+  }
   if (!s.converged)
     throw gr::NotConverged(fmt::format("{} stopped after {} iterations at a relative change of {:.3e} (tolerance {:.1e})",
                                        a.method, s.history.size(), s.history.back().change, a.solver.tolerance));

@@ -140,6 +140,7 @@ TEST(ChuteFlow, PicardAndNewtonAgreeOnThePaperGrid) {
   o.tolerance = 1e-11;
   o.method = Method::Newton;
   o.record_energy = true;
+  o.energy_every = 1;
   const ChuteSolution newton = solve_chute(p, local_law(r), o);
   // The line search only accepts steps on the descending side: the energy
   // never rises, even across the steep regularised yield.
@@ -171,6 +172,7 @@ TEST(ChuteFlow, NewtonConvergesSuperlinearlyUnderTheThetaLaw) {
       theta[p.grid.cell(j, k)] = 1e-3 * std::exp(3.0 * p.grid.z(k) / p.grid.H);
   SolverOptions o;
   o.tolerance = 1e-12;
+  o.energy_every = 1;
   const ChuteSolution s = solve_chute(p, theta_law(r, theta), o);
   ASSERT_TRUE(s.converged);
   EXPECT_LT(s.history.size(), 30u);
@@ -226,7 +228,8 @@ TEST(GridSequencing, InterpolationIsExactForABilinearField) {
 }
 
 TEST(GridSequencing, SameFlowInFewerFineIterations) {
-  // 81 x 100 nodes: the start comes from the 41 x 50 solution.
+  // 81 x 100 nodes: the start comes from the 41 x 50 solution, itself started
+  // from the 21 x 25 one.
   ChuteProblem p;
   p.grid = ChuteGrid(81, 100, 20.0, 20.0);
   const gr::fit::Rheology r = gr::fit::builtin_rheology("3d-mup0.4");
@@ -237,10 +240,64 @@ TEST(GridSequencing, SameFlowInFewerFineIterations) {
   const ChuteSolution seq = solve_chute_sequenced(p, [&](const ChuteGrid&) { return local_law(r); }, o);
   ASSERT_TRUE(plain.converged);
   ASSERT_TRUE(seq.converged);
-  ASSERT_EQ(seq.coarse_levels.size(), 1u);
-  EXPECT_EQ(seq.coarse_levels[0].ny, 41u);
+  ASSERT_EQ(seq.coarse_levels.size(), 2u);
+  EXPECT_EQ(seq.coarse_levels[0].ny, 21u);
+  EXPECT_EQ(seq.coarse_levels[1].ny, 41u);
   EXPECT_LT(seq.history.size(), plain.history.size() / 2);  // measured: 16 against 39 at tolerance 1e-8
   EXPECT_LT(relative_l2(seq.v, plain.v), 1e-7);
+}
+
+}  // namespace
+
+namespace {
+
+// Issue 14 item 6: Picard's stop includes the residual. On the paper's local
+// case its contraction is slow (successive changes shrink by ~0.998), so a
+// change of 1e-8 leaves an error hundreds of times larger; requiring also a
+// residual below 1e-6 at the new iterate brings it closer to Newton's answer.
+TEST(ChuteFlow, PicardStopNeedsTheResidualAsWellAsTheChange) {
+  const ChuteProblem p = paper_chute();
+  const gr::fit::Rheology r = gr::fit::builtin_rheology("3d-mup0.4");
+  SolverOptions o;
+  o.record_energy = false;
+  o.tolerance = 1e-11;
+  const ChuteSolution newton = solve_chute(p, local_law(r), o);
+  ASSERT_TRUE(newton.converged);
+  o.method = Method::Picard;
+  o.tolerance = 1e-8;
+  o.max_iterations = 20000;
+  const ChuteSolution with_residual = solve_chute(p, local_law(r), o);
+  o.residual_tolerance = 1e300;  // the change alone, as before
+  const ChuteSolution change_only = solve_chute(p, local_law(r), o);
+  ASSERT_TRUE(with_residual.converged);
+  ASSERT_TRUE(change_only.converged);
+  const double e_with = relative_l2(with_residual.v, newton.v), e_only = relative_l2(change_only.v, newton.v);
+  std::printf("[picard stop] change only: %zu iterations, error %.2e; with the residual: %zu iterations, error %.2e\n",
+              change_only.history.size(), e_only, with_residual.history.size(), e_with);
+  EXPECT_GT(with_residual.history.size(), change_only.history.size());
+  EXPECT_LT(e_with, 0.5 * e_only);
+}
+
+// Energies are recorded at every energy_every-th and the last iteration
+// (default 50); with energy_every = 1 a Picard history has one at every iteration.
+TEST(ChuteFlow, PicardRecordsTheEnergyWhereAsked) {
+  ChuteProblem p = paper_chute();
+  p.grid = ChuteGrid(21, 25, 20.0, 20.0);
+  const gr::fit::Rheology r = gr::fit::builtin_rheology("3d-mup0.4");
+  SolverOptions o;
+  o.method = Method::Picard;
+  o.relaxation = 0.3;  // some hundred iterations under the theta law
+  for (const std::size_t every : {std::size_t{0}, std::size_t{1}, std::size_t{7}}) {
+    o.energy_every = every;
+    const ChuteSolution s = solve_chute(p, theta_law(r, std::vector<double>(p.grid.cells(), 1e-3)), o);
+    ASSERT_TRUE(s.converged);
+    const std::size_t n = s.history.size(), step = every ? every : 50;
+    ASSERT_GT(n, 2 * step);
+    for (const auto& h : s.history) {
+      const bool due = h.iteration % step == 0 || h.iteration == n;
+      EXPECT_EQ(std::isfinite(h.energy), due) << "every " << every << " iteration " << h.iteration;
+    }
+  }
 }
 
 }  // namespace
