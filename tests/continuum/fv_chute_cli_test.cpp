@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "common/file_seal.hpp"
 #include "common/hdf5_file.hpp"
 #include "support/subprocess.hpp"
 
@@ -324,6 +325,9 @@ std::string damaged_lines(const ScratchDir& dir, const std::string& dataset, dou
   for (double& x : v) x = value;
   gr::h5::write_array(f.id(), "fields/lines/" + dataset, v, dims);
   f.close();
+  // Sealed again, as if dem-run had written these values: the test is about
+  // the values, not about a damaged file (which the seal would report).
+  gr::seal_file(path.string());
   return path.string();
 }
 
