@@ -194,14 +194,17 @@ def dem_physics(prefix, info):
         g = f["particles/all"]
         fstep = np.asarray(g["contact_stress/step"][:])
         sel = np.nonzero(fstep > info["start_step"])[0]
-        sig = np.asarray(g["contact_stress/value"][sel[0]:sel[-1] + 1])      # frames x N x 9
+        value = g["contact_stress/value"]
+        sig = np.asarray(value[sel[0]:sel[-1] + 1])        # frames x N x D*D
+        names = [c.decode() if isinstance(c, bytes) else str(c) for c in value.attrs["components"]]
         r = np.asarray(g["radius"][:])
     vol_p = 4.0 / 3.0 * math.pi * r ** 3 if dim == 3 else math.pi * r ** 2
     Lx, Lb, Lc = info["box"]
     vbox = Lx * Lb * Lc if dim == 3 else Lx * Lb
-    s = np.einsum("fnc,n->fc", sig, vol_p) / vbox              # box contact stress, frames x 9
-    tau = s[:, 6]                                              # sigma_zx = (1/V) sum f_z (x_c - x_i)
-    p = -(s[:, 0] + s[:, 4] + s[:, 8]) / dim
+    s = np.einsum("fnc,n->fc", sig, vol_p) / vbox              # box contact stress, frames x D*D
+    # Components by name (a 2D dump stores xx xz zx zz, a 3D one all nine).
+    tau = s[:, names.index("zx")]                              # sigma_zx = (1/V) sum f_z (x_c - x_i)
+    p = -sum(s[:, names.index(c + c)] for c in ("xyz" if dim == 3 else "xz")) / dim
     return dict(z=zc, tau=tau, p=p, z_start=info["z_start_dem"])
 
 
