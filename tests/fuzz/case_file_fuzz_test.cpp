@@ -172,7 +172,9 @@ TEST(CaseFileFuzz, SeededMutationsOfTheSmallCasesEndWellAndWriteNothingOnBadInpu
       EXPECT_EQ(r.err.rfind("dem-run: error: case.ini", 0), 0u) << context;
       EXPECT_EQ(r.err.find('\x01'), std::string::npos) << context << "\na control character echoed raw";
     }
-    if (r.exit_code == 0) EXPECT_TRUE(fs::exists(dir / "out.ckpt.h5")) << context;
+    if (r.exit_code == 0) {
+      EXPECT_TRUE(fs::exists(dir / "out.ckpt.h5")) << context;
+    }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("case-file fuzz: %d mutations in %.1f s: exit 0: %d, 2: %d, 3: %d, 4: %d\n", kMutations, seconds,
