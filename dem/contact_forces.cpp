@@ -33,19 +33,28 @@ struct BoxTerms {
   double Lx, Ly, Lz, shift, le_v;
 };
 
+// Separation from i to the image of j that pair k uses, and that image's
+// z index. One expression for both passes, so the contact test and the
+// force agree on every pair bit for bit.
+struct Separation {
+  double dx, dy, dz, iz_img;
+};
+inline Separation separation(const Arrays& a, const BoxTerms& g, std::size_t k, std::uint32_t i, std::uint32_t j) {
+  const double iz_img = a.img_z[k];
+  return Separation{a.x[j] + a.img_x[k] * g.Lx + iz_img * g.shift - a.x[i], a.y[j] + a.img_y[k] * g.Ly - a.y[i],
+                    a.z[j] + iz_img * g.Lz - a.z[i], iz_img};
+}
+
 // Pass 1 over pairs [k0, k1): touching[k] set, the history of a pair that
-// does not touch ended; returns the number touching. The separation is
-// computed exactly as in pass 2, so the test and the force agree.
+// does not touch ended; returns the number touching.
 std::uint32_t contact_test_pass(const Arrays a, const BoxTerms g, std::uint8_t* __restrict touching,
                                 std::size_t k0, std::size_t k1) {
   std::uint32_t count = 0;
 #pragma omp simd reduction(+ : count)
   for (std::size_t k = k0; k < k1; ++k) {
     const std::uint32_t i = a.i[k], j = a.j[k];
-    const double iz_img = a.img_z[k];
-    const double dx = a.x[j] + a.img_x[k] * g.Lx + iz_img * g.shift - a.x[i];
-    const double dy = a.y[j] + a.img_y[k] * g.Ly - a.y[i];
-    const double dz = a.z[j] + iz_img * g.Lz - a.z[i];
+    const Separation d = separation(a, g, k, i, j);
+    const double dx = d.dx, dy = d.dy, dz = d.dz;
     const double r2 = dx * dx + dy * dy + dz * dz;
     const double rsum = a.radius[i] + a.radius[j];
     const bool touch = !(r2 >= rsum * rsum);   // NaN counts as touching: pass 2 flags it
@@ -69,10 +78,8 @@ void contact_pass(const Arrays a, const BoxTerms g, const ContactParams law, dou
   for (std::size_t c = c0; c < c1; ++c) {
     const std::uint32_t k = pair[c];
     const std::uint32_t i = a.i[k], j = a.j[k];
-    const double iz_img = a.img_z[k];
-    const double dx = a.x[j] + a.img_x[k] * g.Lx + iz_img * g.shift - a.x[i];
-    const double dy = a.y[j] + a.img_y[k] * g.Ly - a.y[i];
-    const double dz = a.z[j] + iz_img * g.Lz - a.z[i];
+    const Separation d = separation(a, g, k, i, j);
+    const double dx = d.dx, dy = d.dy, dz = d.dz, iz_img = d.iz_img;
     const double r2 = dx * dx + dy * dy + dz * dz;
     const double ri = a.radius[i], rj = a.radius[j];
     const double rsum = ri + rj;
