@@ -6,6 +6,7 @@ add_library(gr_dem
   contact_forces.cpp
   insertion.cpp
   simulation.cpp
+  planar_state.cpp
   observables.cpp
   run_series.cpp
   checkpoint.cpp

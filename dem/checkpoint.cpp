@@ -13,6 +13,7 @@
 #include "common/errors.hpp"
 #include "common/file_seal.hpp"
 #include "common/fingerprint.hpp"
+#include "dem/planar_state.hpp"
 #include "common/hdf5_file.hpp"
 #include "common/version.hpp"
 #include "dem/observables.hpp"
@@ -348,6 +349,13 @@ void validate(const CheckpointData& cp, const std::string& file) {
   validate_particles(cp.state.particles, file);
   validate_box_and_counters(cp, file);
   validate_pair_list(cp.state.pairs, n, file);
+  if (cp.state.box.dimension == 2) {
+    const std::string bad = planar_state_violation(cp.state.particles, cp.state.pairs);
+    if (!bad.empty()) {
+      const std::string dataset = bad.substr(0, bad.find(' '));
+      damaged(file, dataset, "a 2D state keeps every y component at +0 (" + bad + ")");
+    }
+  }
 }
 
 // The whole file is sealed (common/file_seal.hpp) under the checkpoint's own

@@ -33,21 +33,42 @@ inline Separation separation(const Arrays& a, const BoxTerms& g, std::size_t k, 
                     a.z[j] + iz_img * g.Lz - a.z[i], iz_img};
 }
 
+// The same in the x-z plane (dy = +0 there).
+struct PlanarSeparation {
+  double dx, dz, iz_img;
+};
+inline PlanarSeparation planar_separation(const Arrays& a, const BoxTerms& g, std::size_t k, std::uint32_t i,
+                                          std::uint32_t j) {
+  const double iz_img = a.img_z[k];
+  return PlanarSeparation{a.x[j] + a.img_x[k] * g.Lx + iz_img * g.shift - a.x[i], a.z[j] + iz_img * g.Lz - a.z[i],
+                          iz_img};
+}
+
 // Pass 1 over pairs [k0, k1): touching[k] set, the history of a pair that
-// does not touch ended; returns the number touching.
+// does not touch ended; returns the number touching. Planar (a 2D run, every
+// y at +0) leaves the y terms out: dx^2 + (+0) is dx^2, the same bits.
+template <bool Planar>
 std::uint32_t contact_test_pass(const Arrays a, const BoxTerms g, std::uint8_t* __restrict touching,
                                 std::size_t k0, std::size_t k1) {
   std::uint32_t count = 0;
 #pragma omp simd reduction(+ : count)
   for (std::size_t k = k0; k < k1; ++k) {
     const std::uint32_t i = a.i[k], j = a.j[k];
-    const Separation d = separation(a, g, k, i, j);
-    const double dx = d.dx, dy = d.dy, dz = d.dz;
-    const double r2 = dx * dx + dy * dy + dz * dz;
+    double r2;
+    if constexpr (Planar) {
+      const PlanarSeparation d = planar_separation(a, g, k, i, j);
+      r2 = d.dx * d.dx + d.dz * d.dz;
+    } else {
+      const Separation d = separation(a, g, k, i, j);
+      r2 = d.dx * d.dx + d.dy * d.dy + d.dz * d.dz;
+    }
     const double rsum = a.radius[i] + a.radius[j];
     const bool touch = !(r2 >= rsum * rsum);   // NaN counts as touching: pass 2 flags it
     touching[k] = touch;
-    if (!touch) a.xi_x[k] = a.xi_y[k] = a.xi_z[k] = 0.0;  // contact lost: history ends
+    if (!touch) {  // contact lost: history ends (xi_y of a planar run is zero and not used)
+      a.xi_x[k] = a.xi_z[k] = 0.0;
+      if constexpr (!Planar) a.xi_y[k] = 0.0;
+    }
     count += touch;
   }
   return count;
@@ -107,6 +128,61 @@ void contact_pass(const Arrays a, const BoxTerms g, const ContactParams law, dou
     oty[c] = n.z * ft.x - n.x * ft.z;
     otz[c] = n.x * ft.y - n.y * ft.x;
     b |= std::isfinite(fx + fy + fz) ? 0 : 1;
+  }
+  max_overlap = std::max(max_overlap, mo);
+  bad |= b;
+}
+
+// Pass 2 for a 2D run (disks in the x-z plane: y = v_y = w_x = w_z = +0 and
+// xi_y = +-0 throughout, dem/planar_state.hpp). contact_pass with every y
+// term written out as the value it has there, so each result is the 3D
+// pass's (bitwise; tangential_history_force_planar says where a zero may
+// differ in sign): n_y = v_ry = w_x = w_z = +0, a term that adds such a
+// product to a sum is kept as "+ 0.0" (it turns -0 into +0, as the 3D sum
+// does), one subtracted from a value is dropped (a - (+0) is a). The y force
+// and the x, z torque levers would be +-0 and sum to +0, which the arrays
+// already hold: they are not written, nor read by the planar gather.
+template <DampingModel M>
+void contact_pass_planar(const Arrays a, const BoxTerms g, const ContactParams law, double dt,
+                         const std::uint32_t* __restrict pair, double* __restrict ofx, double* __restrict ofz,
+                         double* __restrict oty, std::size_t c0, std::size_t c1, double& max_overlap, int& bad) {
+  double mo = max_overlap;
+  int b = bad;
+#pragma omp simd reduction(max : mo) reduction(| : b)
+  for (std::size_t c = c0; c < c1; ++c) {
+    const std::uint32_t k = pair[c];
+    const std::uint32_t i = a.i[k], j = a.j[k];
+    const PlanarSeparation d = planar_separation(a, g, k, i, j);
+    const double dx = d.dx, dz = d.dz, iz_img = d.iz_img;
+    const double r2 = dx * dx + dz * dz;
+    const double ri = a.radius[i], rj = a.radius[j];
+    const double rsum = ri + rj;
+    const double r = std::sqrt(r2);
+    const double inv_r = 1.0 / r;
+    const double nx = dx * inv_r, nz = dz * inv_r;  // from i to j
+    const double overlap = rsum - r;
+    mo = std::max(mo, overlap);
+
+    const double vrx = a.vx[i] - (a.vx[j] + iz_img * g.le_v);
+    const double vrz = a.vz[i] - a.vz[j];
+    const double vn = (vrx * nx + 0.0) + vrz * nz;  // + v_ry n_y = +0
+    const double wsy = ri * a.wy[i] + rj * a.wy[j];
+    // The 3D slip's x: (w_sy n_z - w_sz n_y), its z: (w_sx n_y - w_sy n_x)
+    // with w_sx n_y = +0; its y is +0.
+    const double vtx = (vrx - vn * nx) + wsy * nz, vtz = (vrz - vn * nz) + (0.0 - wsy * nx);
+
+    const double gamma = pair_damping_as<M>(law, a.inv_mass[i], a.inv_mass[j]);
+    const double fn = hooke_normal(law.k_n, gamma, overlap, vn);
+    double xix = a.xi_x[k], xiz = a.xi_z[k], ftx, ftz;
+    tangential_history_force_planar(law.k_t, law.mu_p, fn, nx, nz, vtx, vtz, dt, xix, xiz, ftx, ftz);
+    a.xi_x[k] = xix;
+    a.xi_z[k] = xiz;
+
+    const double fx = -fn * nx + ftx, fz = -fn * nz + ftz;
+    ofx[c] = fx;
+    ofz[c] = fz;
+    oty[c] = nz * ftx - nx * ftz;
+    b |= std::isfinite(fx + fz) ? 0 : 1;
   }
   max_overlap = std::max(max_overlap, mo);
   bad |= b;
@@ -195,7 +271,9 @@ void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, co
   // particles, so that it can also fill those particles' first_contact.
   const ParticleBlock pb = particle_block(list, s.size(), t, nt);
   const std::size_t k0 = list.offset[pb.begin], k1 = list.offset[pb.end];
-  out.block_contacts[t + 1] = contact_test_pass(a, g, touching, k0, k1);
+  const bool planar = box.dimension == 2;
+  out.block_contacts[t + 1] = planar ? contact_test_pass<true>(a, g, touching, k0, k1)
+                                     : contact_test_pass<false>(a, g, touching, k0, k1);
 #pragma omp barrier
   std::uint32_t c_begin = 0, total = 0;  // every thread sums the block counts itself: no second barrier
   for (std::size_t u = 0; u < nt; ++u) {
@@ -216,22 +294,18 @@ void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, co
   // the pair numbers it wrote itself, so no barrier is needed before it).
   double max_overlap = 0.0;
   int bad = 0;
+  auto pass = [&]<DampingModel M>() {
+    if (planar)
+      contact_pass_planar<M>(a, g, law, dt, pair, out.fx.data(), out.fz.data(), out.nx_fty.data(), c_begin, c_end,
+                             max_overlap, bad);
+    else
+      contact_pass<M>(a, g, law, dt, pair, out.fx.data(), out.fy.data(), out.fz.data(), out.nx_ftx.data(),
+                      out.nx_fty.data(), out.nx_ftz.data(), c_begin, c_end, max_overlap, bad);
+  };
   switch (law.damping) {
-    case DampingModel::Characteristic:
-      contact_pass<DampingModel::Characteristic>(a, g, law, dt, pair, out.fx.data(), out.fy.data(), out.fz.data(),
-                                                 out.nx_ftx.data(), out.nx_fty.data(), out.nx_ftz.data(), c_begin,
-                                                 c_end, max_overlap, bad);
-      break;
-    case DampingModel::ConstantRestitution:
-      contact_pass<DampingModel::ConstantRestitution>(a, g, law, dt, pair, out.fx.data(), out.fy.data(),
-                                                      out.fz.data(), out.nx_ftx.data(), out.nx_fty.data(),
-                                                      out.nx_ftz.data(), c_begin, c_end, max_overlap, bad);
-      break;
-    case DampingModel::Lammps:
-      contact_pass<DampingModel::Lammps>(a, g, law, dt, pair, out.fx.data(), out.fy.data(), out.fz.data(),
-                                         out.nx_ftx.data(), out.nx_fty.data(), out.nx_ftz.data(), c_begin, c_end,
-                                         max_overlap, bad);
-      break;
+    case DampingModel::Characteristic: pass.template operator()<DampingModel::Characteristic>(); break;
+    case DampingModel::ConstantRestitution: pass.template operator()<DampingModel::ConstantRestitution>(); break;
+    case DampingModel::Lammps: pass.template operator()<DampingModel::Lammps>(); break;
   }
   out.block_max_overlap[t] = max_overlap;
   out.block_bad[t] = bad;
@@ -246,8 +320,41 @@ ContactSummary team_contact_summary(const PairForces& out, std::size_t nt) {
   return cs;
 }
 
-void gather_contact_forces(ParticleState& s, const PairList& list, const PairForces& out, std::size_t p0,
-                           std::size_t p1) {
+namespace {
+
+// Pass 3 for a 2D run: only f_x, f_z and the y torque (the planar pass
+// writes no other component; s.fy, s.tx, s.tz keep the +0 that the 3D sums
+// of +-0 give).
+void gather_planar(ParticleState& s, const PairList& list, const PairForces& out, std::size_t p0, std::size_t p1) {
+  const double *ffx = out.fx.data(), *ffz = out.fz.data(), *fty = out.nx_fty.data();
+  const std::uint32_t* contact_of = out.contact_of_pair.data();
+  for (std::size_t p = p0; p < p1; ++p) {
+    double fx = 0, fz = 0, cy = 0;
+    for (std::uint32_t c = out.first_contact[p]; c < out.first_contact[p + 1]; ++c) {
+      fx += ffx[c];
+      fz += ffz[c];
+      cy += fty[c];
+    }
+    for (std::uint32_t m = list.as_j_offset[p]; m < list.as_j_offset[p + 1]; ++m) {
+      const std::uint32_t c = contact_of[list.as_j_pair[m]];
+      fx -= ffx[c];
+      fz -= ffz[c];
+      cy += fty[c];
+    }
+    s.fx[p] = fx;
+    s.fz[p] = fz;
+    s.ty[p] = s.radius[p] * cy;
+  }
+}
+
+}  // namespace
+
+void gather_contact_forces(ParticleState& s, const Box& box, const PairList& list, const PairForces& out,
+                           std::size_t p0, std::size_t p1) {
+  if (box.dimension == 2) {
+    gather_planar(s, list, out, p0, p1);
+    return;
+  }
   // Each particle sums its contacts as i, then its pairs as j (non-touching
   // ones read the zero slot), in list order.
   const double *ffx = out.fx.data(), *ffy = out.fy.data(), *ffz = out.fz.data();
@@ -293,7 +400,7 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
     contact_forces_in_team(s, box, list, law, dt, out, me.t, me.nt);
 #pragma omp barrier
     const ParticleBlock pb = even_block(s.size(), me.t, me.nt);
-    gather_contact_forces(s, list, out, pb.begin, pb.end);
+    gather_contact_forces(s, box, list, out, pb.begin, pb.end);
 #pragma omp single nowait
     cs = team_contact_summary(out, me.nt);
   }
@@ -325,7 +432,7 @@ std::vector<double> particle_contact_stress(const ParticleState& s, const Box& b
     const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
     const double overlap = s.radius[i] + s.radius[j] - r;
     const double n[3] = {dx / r, dy / r, dz / r};
-    const double f[3] = {pf.fx[c], pf.fy[c], pf.fz[c]};
+    const double f[3] = {pf.fx[c], box.dimension == 2 ? 0.0 : pf.fy[c], pf.fz[c]};  // planar: fy not written
     const double li = s.radius[i] - 0.5 * overlap;   // i's centre to contact, along +n
     const double lj = s.radius[j] - 0.5 * overlap;   // j's centre to contact, along -n
     for (int a = 0; a < 3; ++a) {

@@ -70,8 +70,8 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
 void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, const ContactParams& law, double dt,
                             PairForces& out, std::size_t t, std::size_t nt);
 ContactSummary team_contact_summary(const PairForces& out, std::size_t nt);
-void gather_contact_forces(ParticleState& s, const PairList& list, const PairForces& out, std::size_t p0,
-                           std::size_t p1);
+void gather_contact_forces(ParticleState& s, const Box& box, const PairList& list, const PairForces& out,
+                           std::size_t p0, std::size_t p1);
 // Thread t's particles in pass 1: a block whose pairs make about 1/nt of the list.
 ParticleBlock particle_block(const PairList& list, std::size_t nparticles, std::size_t t, std::size_t nt);
 

@@ -109,6 +109,45 @@ inline Vec3 tangential_history_force(double k_t, double mu_p, double fn, const V
   return ft;
 }
 
+// The same law in the x-z plane, for disks: the 3D function above with every
+// y component zero (the state of a 2D run: y = v_y = w_x = w_z = +0, xi_y =
+// +-0), written without them. Each value is bitwise the one the 3D function
+// gives there with xi_y = +0: a y term enters a sum either as +0 (kept as
+// "+ 0.0", which turns a -0 into +0 exactly as the 3D sum does) or as a
+// difference "a - (+0)", which is a for every a. With xi_y = -0 (a history
+// reversed with its pair) the 3D function may return a zero of the other
+// sign where the result is exactly zero, never another value: the law
+// neither divides by nor branches on a signed zero
+// (tests/dem/contact_law_test.cpp compares the two on random contacts).
+//
+// Scalars in and out rather than two-component structs: GCC keeps a
+// 16-byte struct in memory inside an `omp simd` loop (a per-lane array it
+// cannot scatter), which stops the force loop's vectorisation.
+inline void tangential_history_force_planar(double k_t, double mu_p, double fn, double nx, double nz, double vtx,
+                                            double vtz, double dt, double& xix, double& xiz, double& ftx,
+                                            double& ftz) {
+  const double old_len2 = xix * xix + xiz * xiz;
+  const double xn = (xix * nx + 0.0) + xiz * nz;
+  const double px = xix - xn * nx, pz = xiz - xn * nz;
+  const double new_len2 = px * px + pz * pz;
+  const double s = std::sqrt(old_len2 / new_len2);
+  const bool rotate = old_len2 > 0.0, keep = new_len2 > 0.0;
+  xix = rotate ? (keep ? px * s : 0.0) : xix;
+  xiz = rotate ? (keep ? pz * s : 0.0) : xiz;
+  xix += vtx * dt;
+  xiz += vtz * dt;
+  const double spring_x = -k_t * xix, spring_z = -k_t * xiz;
+  const double ft2 = spring_x * spring_x + spring_z * spring_z;
+  const double cap = mu_p * std::fabs(fn);
+  const bool slide = ft2 > cap * cap;
+  const double c = cap / std::sqrt(ft2);
+  const double capped_x = spring_x * c, capped_z = spring_z * c;
+  ftx = slide ? capped_x : spring_x;
+  ftz = slide ? capped_z : spring_z;
+  xix = slide ? -capped_x / k_t : xix;
+  xiz = slide ? -capped_z / k_t : xiz;
+}
+
 // The flat plate under a rough floor (the plane z = 0): the normal force on a
 // free particle of radius r at height z moving with vz, 0 without contact.
 // Frictionless, with the pair law's stiffness and damping (the plate counts

@@ -9,6 +9,7 @@
 #include "common/errors.hpp"
 #include "common/rng.hpp"
 #include "dem/insertion.hpp"
+#include "dem/planar_state.hpp"
 
 namespace gr::dem {
 namespace {
@@ -71,6 +72,7 @@ Simulation::Simulation(const DemConfig& config, std::uint64_t seed) : config_(co
   s_.phase = Phase::Compaction;
   if (s_.compaction_steps == 0) advance_phase();
   initialise_forces();
+  require_planar_invariant();
 }
 
 double Simulation::max_radius() const { return 0.5 * (1.0 + config_.polydispersity); }
@@ -189,6 +191,16 @@ Simulation::Simulation(const DemConfig& config, SimulationState state)
   // per-pair results are not stored (they are rebuilt by the next step);
   // until then they read as "no pair touching".
   pair_forces_.reset(s_.pairs.size(), s_.particles.size());
+  require_planar_invariant();
+}
+
+void Simulation::require_planar_invariant() const {
+  // The 2D force loop and integrator leave the y components out, which is
+  // exact only while they are +0 (dem/planar_state.hpp). A checkpoint is
+  // checked when read; this catches a state built any other way.
+  if (s_.box.dimension != 2) return;
+  const std::string bad = planar_state_violation(s_.particles, s_.pairs);
+  if (!bad.empty()) throw std::invalid_argument("2D state with a nonzero y component: " + bad);
 }
 
 void Simulation::initialise_forces() {
@@ -216,16 +228,28 @@ void Simulation::half_kick_block(std::size_t b, std::size_t e) {
   const double *__restrict tx = p.tx.data(), *__restrict ty = p.ty.data(), *__restrict tz = p.tz.data();
   double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data(), *__restrict vz = p.vz.data();
   double *__restrict wx = p.wx.data(), *__restrict wy = p.wy.data(), *__restrict wz = p.wz.data();
+  if (s_.box.dimension == 2) {
+    // Disks: v_y, w_x, w_z are +0 and their kicks add +0 * (+0 force): left out.
 #pragma omp simd
-  for (std::size_t k = b; k < e; ++k) {
-    const bool free = kind[k] == Free;
-    const double a = h * inv_m[k], bb = h * inv_i[k];
-    vx[k] = free ? vx[k] + a * fx[k] : vx[k];
-    vy[k] = free ? vy[k] + a * fy[k] : vy[k];
-    vz[k] = free ? vz[k] + a * fz[k] : vz[k];
-    wx[k] = free ? wx[k] + bb * tx[k] : wx[k];
-    wy[k] = free ? wy[k] + bb * ty[k] : wy[k];
-    wz[k] = free ? wz[k] + bb * tz[k] : wz[k];
+    for (std::size_t k = b; k < e; ++k) {
+      const bool free = kind[k] == Free;
+      const double a = h * inv_m[k], bb = h * inv_i[k];
+      vx[k] = free ? vx[k] + a * fx[k] : vx[k];
+      vz[k] = free ? vz[k] + a * fz[k] : vz[k];
+      wy[k] = free ? wy[k] + bb * ty[k] : wy[k];
+    }
+  } else {
+#pragma omp simd
+    for (std::size_t k = b; k < e; ++k) {
+      const bool free = kind[k] == Free;
+      const double a = h * inv_m[k], bb = h * inv_i[k];
+      vx[k] = free ? vx[k] + a * fx[k] : vx[k];
+      vy[k] = free ? vy[k] + a * fy[k] : vy[k];
+      vz[k] = free ? vz[k] + a * fz[k] : vz[k];
+      wx[k] = free ? wx[k] + bb * tx[k] : wx[k];
+      wy[k] = free ? wy[k] + bb * ty[k] : wy[k];
+      wz[k] = free ? wz[k] + bb * tz[k] : wz[k];
+    }
   }
   // While compacting, speeds are capped: particles settle and get pushed
   // without ever striking hard enough to overlap much (a deterministic
@@ -271,36 +295,67 @@ Simulation::DriftTerms Simulation::advance_walls_and_box() {
   return d;
 }
 
-double Simulation::drift_block(const DriftTerms& d, std::size_t b, std::size_t e) {
-  ParticleState& p = s_.particles;
-  const double dt = config_.dt;
-  const double wall_dx = d.wall_dx, wall_dz = d.wall_dz, wall_vx = d.wall_vx, wall_vz = d.wall_vz;
-  // Selects on the kind instead of branches (vectorised; the same values):
-  // free particles move with their velocity, top-wall particles with the
-  // wall, bottom-wall particles not at all.
-  const std::uint8_t* __restrict kind = p.kind.data();
-  double *__restrict x = p.x.data(), *__restrict y = p.y.data(), *__restrict z = p.z.data();
-  double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data(), *__restrict vz = p.vz.data();
-  const PairList& list = s_.pairs;
-  const bool measure = list.x0.size() == p.size();  // else the list is rebuilt anyway
-  const double *__restrict x0 = list.x0.data(), *__restrict y0 = list.y0.data(), *__restrict z0 = list.z0.data();
+namespace {
+
+struct DriftArrays {
+  const std::uint8_t* kind;
+  double *x, *y, *z, *vx, *vy, *vz;
+  const double *x0, *y0, *z0;
+};
+
+// Selects on the kind instead of branches (vectorised; the same values):
+// free particles move with their velocity, top-wall particles with the
+// wall, bottom-wall particles not at all. Planar (disks, y = v_y = +0 and
+// y0 = +0) leaves y out: y + dt (+0) is y, and dx^2 + (+0) is dx^2.
+template <bool Planar>
+double drift_loop(const DriftArrays& a, double dt, double wall_dx, double wall_dz, double wall_vx, double wall_vz,
+                  bool measure, std::size_t b, std::size_t e) {
+  const std::uint8_t* __restrict kind = a.kind;
+  double *__restrict x = a.x, *__restrict y = a.y, *__restrict z = a.z;
+  double *__restrict vx = a.vx, *__restrict vy = a.vy, *__restrict vz = a.vz;
+  const double *__restrict x0 = a.x0, *__restrict y0 = a.y0, *__restrict z0 = a.z0;
   double max_d2 = 0.0;
 #pragma omp simd reduction(max : max_d2)
   for (std::size_t k = b; k < e; ++k) {
     const bool free = kind[k] == Free, top = kind[k] == TopWall;
     const double xk = free ? x[k] + dt * vx[k] : (top ? x[k] + wall_dx : x[k]);
-    const double yk = free ? y[k] + dt * vy[k] : y[k];
     const double zk = free ? z[k] + dt * vz[k] : (top ? z[k] + wall_dz : z[k]);
     x[k] = xk;
-    y[k] = yk;
     z[k] = zk;
     vx[k] = top ? wall_vx : vx[k];
     vz[k] = top ? wall_vz : vz[k];
+    double yk = 0.0;
+    if constexpr (!Planar) {
+      yk = free ? y[k] + dt * vy[k] : y[k];
+      y[k] = yk;
+    }
     if (measure) {
-      const double dx = xk - x0[k], dy = yk - y0[k], dz = zk - z0[k];
-      max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
+      const double dx = xk - x0[k], dz = zk - z0[k];
+      double d2;
+      if constexpr (Planar) {
+        d2 = dx * dx + dz * dz;
+      } else {
+        const double dy = yk - y0[k];
+        d2 = dx * dx + dy * dy + dz * dz;
+      }
+      max_d2 = std::max(max_d2, d2);
     }
   }
+  return max_d2;
+}
+
+}  // namespace
+
+double Simulation::drift_block(const DriftTerms& d, std::size_t b, std::size_t e) {
+  ParticleState& p = s_.particles;
+  const PairList& list = s_.pairs;
+  const bool measure = list.x0.size() == p.size();  // else the list is rebuilt anyway
+  const DriftArrays a{p.kind.data(), p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(),
+                      p.vy.data(),   p.vz.data(), list.x0.data(), list.y0.data(), list.z0.data()};
+  const double max_d2 =
+      s_.box.dimension == 2
+          ? drift_loop<true>(a, config_.dt, d.wall_dx, d.wall_dz, d.wall_vx, d.wall_vz, measure, b, e)
+          : drift_loop<false>(a, config_.dt, d.wall_dx, d.wall_dz, d.wall_vx, d.wall_vz, measure, b, e);
   // Lees-Edwards compaction grows the particles to full size.
   if (config_.geometry == Geometry::LeesEdwards && s_.phase == Phase::Compaction) {
     for (std::size_t k = b; k < e; ++k) p.radius[k] = p.final_radius[k] * d.radius_scale;
@@ -463,7 +518,7 @@ void Simulation::forces_and_second_kick(const TeamMember& me, StepOutcome& out) 
   if (me.t == 0) out.contacts = cs;
   if (!cs.finite || !(cs.max_overlap <= config_.overlap_limit)) return;  // every thread alike
   const ParticleBlock pb = even_block(p.size(), me.t, me.nt);
-  gather_contact_forces(p, s_.pairs, pair_forces_, pb.begin, pb.end);
+  gather_contact_forces(p, s_.box, s_.pairs, pair_forces_, pb.begin, pb.end);
   if (has_wall_pass()) {
     // The wall sums read every wall particle's force, and the floor plate
     // adds to free particles' forces before their body force (as the serial

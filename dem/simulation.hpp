@@ -109,6 +109,7 @@ class Simulation {
 
   void initialise_forces();
   // The pieces of step(); the *_block ones act on particles [b, e) only.
+  void require_planar_invariant() const;
   void half_kick_block(std::size_t b, std::size_t e);
   DriftTerms advance_walls_and_box();
   double drift_block(const DriftTerms& d, std::size_t b, std::size_t e);  // largest squared displacement

@@ -19,6 +19,7 @@
 #include "common/errors.hpp"
 #include "common/hdf5_file.hpp"
 #include "dem/observables.hpp"
+#include "dem/planar_state.hpp"
 #include "dem_cli/tiny_case.hpp"
 #include "dem_test_support.hpp"
 
@@ -198,6 +199,42 @@ TEST(Checkpoint, AFormatOneFileStillLoads) {
   ASSERT_EQ(back.series.rows.size(), stored.series.rows.size());
   for (std::size_t r = 0; r < stored.series.rows.size(); ++r)
     expect_same_bits(stored.series.rows[r], back.series.rows[r], "series row");
+}
+
+// A 2D state must keep every y component at +0 (dem/planar_state.hpp: the
+// planar force loop leaves them out). A checkpoint that breaks it, even by a
+// -0, is refused, naming the dataset; one after 300 steps of a 2D run keeps it.
+TEST(Checkpoint, A2DStateWithANonzeroYComponentIsRefused) {
+  Stored stored = stored_state(false);
+  ASSERT_EQ(stored.state.box.dimension, 2);
+  ASSERT_EQ(planar_state_violation(stored.state.particles, stored.state.pairs), "");
+  ASSERT_GT(stored.state.pairs.size(), 0u);
+  Scratch scratch;
+  const std::string path = (scratch.dir / "planar.ckpt.h5").string();
+  auto refused_naming = [&](SimulationState s, const std::string& dataset) {
+    write_checkpoint(path, s, stored.series, 5, 3, "[system]\n");
+    try {
+      read_checkpoint(path);
+      ADD_FAILURE() << "accepted a 2D state with a nonzero " << dataset;
+    } catch (const gr::IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(dataset), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  };
+  SimulationState s = stored.state;
+  s.particles.vy[3] = 1e-9;
+  refused_naming(s, "particles/vy");
+  s = stored.state;
+  s.particles.wx[0] = -0.0;
+  refused_naming(s, "particles/wx");
+  s = stored.state;
+  s.pairs.xi_y.back() = 1e-300;
+  refused_naming(s, "pairs/xi_y");
+  // A history reversed with its pair is -0 in y: accepted.
+  s = stored.state;
+  s.pairs.xi_y.back() = -0.0;
+  write_checkpoint(path, s, stored.series, 5, 3, "[system]\n");
+  EXPECT_NO_THROW(read_checkpoint(path));
 }
 
 TEST(Checkpoint, PreviousNameInsertsPrevBeforeTheExtension) {

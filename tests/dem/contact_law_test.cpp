@@ -6,6 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#include "common/rng.hpp"
 
 namespace gr::dem {
 namespace {
@@ -123,6 +127,53 @@ TEST(TangentialHistory, HistoryAlongTheNormalIsDropped) {
   Vec3 xi{0.0, 0.0, 0.05};
   tangential_history_force(10, 0.5, 4.0, kZ, Vec3{0, 0, 0}, 0.01, xi);
   EXPECT_EQ(norm(xi), 0.0);
+}
+
+std::uint64_t bits(double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+// The planar law is the 3D law with every y component at +0, bit for bit
+// (the 2D force loop relies on it), and with xi_y = -0 value for value:
+// random contacts in the x-z plane that
+// stick and slide, with and without history, slip or friction, and with
+// exact zeros where signed zeros could differ.
+TEST(TangentialHistoryPlanar, EqualsThe3DLawWithYAtPlusZeroBitForBit) {
+  Rng rng(7, RngStream::TestData);
+  int sliding = 0, sticking = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double angle = 2 * 3.141592653589793 * rng.uniform();
+    double nx = std::cos(angle), nz = std::sin(angle);
+    if (trial % 7 == 0) nx = 0.0, nz = trial % 2 ? 1.0 : -1.0;   // axis-aligned normal: exact zeros
+    auto maybe_zero = [&](double v, int every) { return trial % every == 0 ? 0.0 : v; };
+    double xix = maybe_zero(rng.uniform(-0.02, 0.02), 5), xiz = maybe_zero(rng.uniform(-0.02, 0.02), 5);
+    if (trial % 11 == 0) xix = nx * 0.01, xiz = nz * 0.01;            // history along the normal: dropped
+    const double vtx = maybe_zero(rng.uniform(-1, 1), 3), vtz = maybe_zero(rng.uniform(-1, 1), 3);
+    const double fn = maybe_zero(rng.uniform(-5, 50), 13), mu_p = maybe_zero(0.4, 17);
+    const double k_t = 2857.0, dt = 1e-3;
+
+    Vec3 xi3{xix, 0.0, xiz};
+    const Vec3 ft3 = tangential_history_force(k_t, mu_p, fn, Vec3{nx, 0.0, nz}, Vec3{vtx, 0.0, vtz}, dt, xi3);
+    double px = xix, pz = xiz, ftx, ftz;
+    tangential_history_force_planar(k_t, mu_p, fn, nx, nz, vtx, vtz, dt, px, pz, ftx, ftz);
+    ASSERT_EQ(bits(px), bits(xi3.x)) << "trial " << trial;
+    ASSERT_EQ(bits(pz), bits(xi3.z)) << "trial " << trial;
+    ASSERT_EQ(bits(ftx), bits(ft3.x)) << "trial " << trial;
+    ASSERT_EQ(bits(ftz), bits(ft3.z)) << "trial " << trial;
+    ASSERT_EQ(bits(xi3.y), 0u) << "trial " << trial << ": the 3D history left the plane";
+    // A history reversed with its pair carries xi_y = -0: the same values
+    // (a zero result may come out with the other sign).
+    Vec3 xm{xix, -0.0, xiz};
+    const Vec3 fm = tangential_history_force(k_t, mu_p, fn, Vec3{nx, 0.0, nz}, Vec3{vtx, 0.0, vtz}, dt, xm);
+    ASSERT_TRUE(xm.x == px && xm.z == pz && fm.x == ftx && fm.z == ftz) << "trial " << trial;
+    ASSERT_EQ(xm.y, 0.0) << "trial " << trial;
+    const double f2 = ftx * ftx + ftz * ftz, cap = mu_p * std::fabs(fn);
+    (f2 > 0 && std::fabs(std::sqrt(f2) - cap) < 1e-12 * (1 + cap) ? sliding : sticking)++;
+  }
+  EXPECT_GT(sliding, 1000);   // both branches of the cone were exercised
+  EXPECT_GT(sticking, 1000);
 }
 
 }  // namespace
