@@ -69,7 +69,9 @@ DT_OVER_TC = 0.06
 
 # Paper's periodic box (docs/dem-model.md), and the reduced one.
 PAPER_BOX = {"3d": (20, 16), "2d": (160, None), "inclined_chute": (120, 40)}
-REDUCED_BOX = {"3d": (10, 8), "2d": (40, None), "inclined_chute": (20, 40)}
+# 2D: 80 d, half the paper's 160 d: measured on S3-16 (results/shortcuts/Lx/), the paper's
+# Theta at 80 d is 0.85-0.95 of the 160 d box's, at 40 d 0.2-1.0 (docs/speed-accuracy.md).
+REDUCED_BOX = {"3d": (10, 8), "2d": (80, None), "inclined_chute": (20, 40)}
 REDUCED_KAPPA = "1e4"
 REDUCED_MAX_OUTPUTS = 200
 PAPER_CHECKPOINT_OUTPUTS = 100         # checkpoint_every = 100 * delta_n
@@ -324,7 +326,10 @@ def reduced_case(row, table_name):
           "reduced_kappa)."]),
         (box_key, box, box0,
          ["a smaller periodic box, to fit a 2-core machine."]
-         + (["The flow is uniform in x (docs/dem-model.md)."] if kind == "inclined_chute" else [])),
+         + (["The flow is uniform in x (docs/dem-model.md)."] if kind == "inclined_chute" else [])
+         + (["Not shorter: at 40 d the paper's Theta falls to 0.2-0.9 of",
+             "the 160 d box's in slow regions, at 80 d 0.85-0.95",
+             "(S3-16, docs/speed-accuracy.md)."] if kind == "2d" else [])),
         ("n_particles", str(n), str(row.n),
          ["N times the area ratio %s, rounded:" % ratio_text,
           "the same height, so the same stress profile across the layer."]),

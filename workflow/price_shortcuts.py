@@ -180,8 +180,9 @@ def load_variant(out_dir, name):
     info = json.load(open(os.path.join(out_dir, name + ".json")))
     with h5py.File(os.path.join(out_dir, name + ".fields.h5"), "r") as f:
         g = ff.planar_group(f)
-        d = {k: np.asarray(g[k][:]) for k in ("z", "mu", "I", "Theta", "Theta_centre", "gamma_dot", "cut",
-                                              "mu_error", "I_error", "Theta_error")}
+        keys = ("z", "mu", "I", "Theta", "Theta_centre", "Theta_collective", "gamma_dot", "cut", "mu_error",
+                "I_error", "Theta_error")
+        d = {k: np.asarray(g[k][:]) for k in keys if k in g}
     return info, d
 
 
@@ -204,7 +205,17 @@ def plot(study, row, a):
         sys.exit("price_shortcuts: fewer than two finished variants in %s" % out_dir)
     variants = [load_variant(out_dir, n) for n in names]
     ref_info, ref = variants[-1]   # the reference: the largest value (the paper's, or nearest to it)
-    fig, ax = plt.subplots(2, 2, figsize=(10, 7.5))
+    # Three temperatures (docs/coarse-graining.md, "Theta definitions"): the
+    # paper's (about the plane mean), about the mean at each particle's own
+    # centre, and with the plane mean's own variance over snapshots added.
+    fig, axes = plt.subplots(2, 3, figsize=(14, 7.5))
+    panels = [(key, axis) for key, axis in (("mu", axes[0, 0]), ("Theta", axes[0, 1]), ("Theta_centre", axes[0, 2]),
+                                            ("I", axes[1, 0]), ("Theta_collective", axes[1, 1]))
+              if key in ref]
+    cost_axis = axes[1, 2]
+    for key, axis in (("Theta_centre", axes[0, 2]), ("Theta_collective", axes[1, 1])):
+        if key not in ref:   # a fields file written before that definition existed
+            axis.set_visible(False)
     rows = []
     for (info, d), name in zip(variants, names):
         # Matched planes: the same z (the same layer height in every variant), kept in both.
@@ -217,28 +228,29 @@ def plot(study, row, a):
         cost = info["cpu_seconds"] / strain if strain > 0 else float("nan")
         row_out = dict(value=info["value"], planes_kept=int(np.sum(d["cut"] == 0)), matched=int(len(k)),
                        cpu_seconds=info["cpu_seconds"], strain=strain, cpu_per_strain=cost)
-        for key, axis in (("mu", ax[0, 0]), ("Theta", ax[0, 1]), ("I", ax[1, 0])):
-            if len(k) == 0:
+        for key, axis in panels:
+            if len(k) == 0 or key not in d:
                 continue
             ratio = d[key][k] / ref[key][q]
             axis.plot(ref["I"][q], ratio, ".", ms=3, label="%s = %s" % (study, name))
             row_out[key + "_ratio_median"] = float(np.median(ratio))
             row_out[key + "_ratio_iqr"] = [float(np.percentile(ratio, 25)), float(np.percentile(ratio, 75))]
         rows.append(row_out)
-    for key, axis in (("mu", ax[0, 0]), ("Theta", ax[0, 1]), ("I", ax[1, 0])):
+    for key, axis in panels:
         axis.set_xscale("log")
         axis.axhline(1.0, color="k", lw=0.8)
         axis.set_xlabel("I (reference, %s = %s)" % (study, names[-1]))
         axis.set_ylabel("%s / %s at %s = %s" % (key, key, study, names[-1]))
-        axis.set_title("%s at matched planes" % key)
+        axis.set_title("%s at matched planes" % {"Theta": "Theta (the paper's)", "Theta_centre": "Theta (own-centre mean)",
+                                                 "Theta_collective": "Theta + collective part"}.get(key, key))
         axis.legend(fontsize=7)
     vals = [r["value"] for r in rows]
-    ax[1, 1].plot(vals, [r["cpu_per_strain"] for r in rows], "o-")
-    ax[1, 1].set_xscale("log")
-    ax[1, 1].set_yscale("log")
-    ax[1, 1].set_xlabel(study)
-    ax[1, 1].set_ylabel("CPU s per unit strain (1 core)")
-    ax[1, 1].set_title("cost")
+    cost_axis.plot(vals, [r["cpu_per_strain"] for r in rows], "o-")
+    cost_axis.set_xscale("log")
+    cost_axis.set_yscale("log")
+    cost_axis.set_xlabel(study)
+    cost_axis.set_ylabel("CPU s per unit strain (1 core)")
+    cost_axis.set_title("cost")
     fig.suptitle("%s: the %s shortcut (reduced case otherwise; %s)" % (row, study, ref_info["case"]))
     fig.tight_layout()
     png = os.path.join(out_dir, "%s-%s.png" % (row, study))

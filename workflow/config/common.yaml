@@ -15,6 +15,9 @@ threads: 1
 # (The compaction phase, dilute at first, costs less per particle-step: 65 and
 # 101 ns over the whole of those runs; the production figure is the one long
 # runs pay.) Re-measure on another machine and put its figures here, or in a preset.
+# 2026-12-21 (another host, the planar 2D force loop, machine otherwise idle):
+#   measure_speed.py cases/reduced/S3-16-2d-mup0.4-shear_gravity.ini --production-steps 20000
+#     (Lx = 80, N_total 10067) 1 thread: 83.5 ns production, 62.5 over the whole run
 ns_per_particle_step:
   2: 80
   3: 135
