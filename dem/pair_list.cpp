@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dem/thread_team.hpp"
+
 namespace gr::dem {
 namespace {
 
@@ -213,56 +215,87 @@ CellGrid filled_grid(ParticleState& s, const Box& box, double rc, bool resort) {
   return grid;
 }
 
-// CSR offsets by i: the candidates of every particle counted.
-void count_pairs(const CandidatePairs& candidates, std::size_t n, PairList& list) {
-  std::vector<std::uint32_t> count(n + 1, 0);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t c = 0;
-    candidates.visit(i, [&](std::uint32_t, std::int32_t, std::int32_t, std::int32_t) { ++c; });
-    count[i + 1] = c;
+// One candidate found by a thread, kept until the list's offsets are known.
+struct FoundPair {
+  std::uint32_t j;
+  std::int32_t img_x, img_y, img_z;
+};
+
+// The history of pair (id_i, id_j) in the old list, oriented from i to j
+// (zero if the pair is new).
+inline void carried_history(const HistoryById& history, std::int64_t id_i, std::int64_t id_j, double& hx,
+                            double& hy, double& hz) {
+  const std::int64_t lo = std::min(id_i, id_j), hi = std::max(id_i, id_j);
+  const double sign = (id_i == lo) ? 1.0 : -1.0;
+  for (std::uint32_t h = history.offset[lo]; h < history.offset[lo + 1]; ++h) {
+    if (history.partner[h] == hi) {
+      hx = sign * history.hx[h];
+      hy = sign * history.hy[h];
+      hz = sign * history.hz[h];
+      return;
+    }
   }
-  list.offset.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) list.offset[i + 1] = list.offset[i] + count[i + 1];
-  const std::size_t npairs = list.offset[n];
-  list.i.resize(npairs);
-  list.j.resize(npairs);
-  list.img_x.resize(npairs);
-  list.img_y.resize(npairs);
-  list.img_z.resize(npairs);
-  list.xi_x.assign(npairs, 0.0);
-  list.xi_y.assign(npairs, 0.0);
-  list.xi_z.assign(npairs, 0.0);
 }
 
-// Every pair written at its precomputed place, its tangential history carried
-// over from the old list by particle ids (oriented from i to j).
-void fill_pairs(const CandidatePairs& candidates, const HistoryById& history, PairList& list) {
+// The list in one pass over the candidates: each thread visits its own
+// block of particles (a function of N and the team size only) into a buffer
+// of its own, counting per particle; the CSR offsets follow from the counts;
+// then each thread copies its block's pairs to their places, every pair's
+// tangential history carried over from the old list by particle ids. The
+// pairs and their order are the ones a count-then-fill pass (which visited
+// every candidate twice) made.
+void build_pairs(const CandidatePairs& candidates, const HistoryById& history, PairList& list) {
   const ParticleState& s = candidates.s;
   const std::size_t n = s.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t at = list.offset[i];
-    const std::int64_t id_i = s.id[i];
-    candidates.visit(i, [&](std::uint32_t j, std::int32_t ix, std::int32_t iy, std::int32_t iz) {
-      list.i[at] = static_cast<std::uint32_t>(i);
-      list.j[at] = j;
-      list.img_x[at] = ix;
-      list.img_y[at] = iy;
-      list.img_z[at] = iz;
-      const std::int64_t id_j = s.id[j];
-      const std::int64_t lo = std::min(id_i, id_j), hi = std::max(id_i, id_j);
-      const double sign = (id_i == lo) ? 1.0 : -1.0;
-      for (std::uint32_t h = history.offset[lo]; h < history.offset[lo + 1]; ++h) {
-        if (history.partner[h] == hi) {
-          list.xi_x[at] = sign * history.hx[h];
-          list.xi_y[at] = sign * history.hy[h];
-          list.xi_z[at] = sign * history.hz[h];
-          break;
-        }
+  std::vector<std::uint32_t> count(n + 1, 0);
+  const std::size_t previous_pairs = list.size();
+  std::vector<std::vector<FoundPair>> found(max_team_size());
+#pragma omp parallel
+  {
+    const TeamMember me = this_team_member();
+    const ParticleBlock pb = even_block(n, me.t, me.nt);
+    std::vector<FoundPair>& mine = found[me.t];
+    mine.reserve(previous_pairs / me.nt + previous_pairs / (8 * me.nt) + 64);
+    for (std::size_t i = pb.begin; i < pb.end; ++i) {
+      const std::size_t before = mine.size();
+      candidates.visit(i, [&](std::uint32_t j, std::int32_t ix, std::int32_t iy, std::int32_t iz) {
+        mine.push_back(FoundPair{j, ix, iy, iz});
+      });
+      count[i + 1] = static_cast<std::uint32_t>(mine.size() - before);
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      list.offset.assign(n + 1, 0);
+      for (std::size_t i = 0; i < n; ++i) list.offset[i + 1] = list.offset[i] + count[i + 1];
+      const std::size_t npairs = list.offset[n];
+      list.i.resize(npairs);
+      list.j.resize(npairs);
+      list.img_x.resize(npairs);
+      list.img_y.resize(npairs);
+      list.img_z.resize(npairs);
+      list.xi_x.resize(npairs);
+      list.xi_y.resize(npairs);
+      list.xi_z.resize(npairs);
+    }  // the single's barrier: every thread sees the offsets
+    std::uint32_t at = list.offset[pb.begin];
+    std::size_t m = 0;
+    for (std::size_t i = pb.begin; i < pb.end; ++i) {
+      const std::int64_t id_i = s.id[i];
+      for (std::uint32_t c = 0; c < count[i + 1]; ++c, ++m, ++at) {
+        const FoundPair& f = mine[m];
+        list.i[at] = static_cast<std::uint32_t>(i);
+        list.j[at] = f.j;
+        list.img_x[at] = f.img_x;
+        list.img_y[at] = f.img_y;
+        list.img_z[at] = f.img_z;
+        double hx = 0.0, hy = 0.0, hz = 0.0;
+        carried_history(history, id_i, s.id[f.j], hx, hy, hz);
+        list.xi_x[at] = hx;
+        list.xi_y[at] = hy;
+        list.xi_z[at] = hz;
       }
-      ++at;
-    });
+    }
   }
 }
 
@@ -285,8 +318,7 @@ void rebuild_pair_list(ParticleState& s, Box& box, PairList& list, const Neighbo
   const double rc = 2.0 * ns.max_radius + ns.skin;
   const CellGrid grid = filled_grid(s, box, rc, resort);
   const CandidatePairs candidates{s, box, grid, rc, ns.skin};
-  count_pairs(candidates, s.size(), list);
-  fill_pairs(candidates, history, list);
+  build_pairs(candidates, history, list);
   transpose_for_gather(list, s.size());
   // Where the list was built: the rebuild criterion measures from here.
   list.x0 = s.x;
