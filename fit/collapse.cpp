@@ -130,9 +130,11 @@ std::vector<std::vector<double>> master_curve_starts() {
           {0.35, 0.05, 0.3, 0.8}, {0.2, 0.2, 1.0, 1.5}, {0.5, 0.5, 0.1, 0.1}};
 }
 
-CollapseResult analyse_collapse(const std::vector<RheologyPoint>& pts, const CollapseOptions& o) {
-  // Count the runs that actually have points: a run whose points were all cut
-  // does not make a collapse.
+namespace {
+
+// The runs that actually have points: a run whose points were all cut does
+// not make a collapse. Checks the input and returns their number.
+std::size_t checked_run_count(const std::vector<RheologyPoint>& pts) {
   std::vector<std::size_t> ids;
   for (const auto& q : pts) ids.push_back(q.run);
   std::sort(ids.begin(), ids.end());
@@ -142,52 +144,78 @@ CollapseResult analyse_collapse(const std::vector<RheologyPoint>& pts, const Col
   for (const auto& q : pts)
     if (!(q.I > 0 && q.mu > 0 && q.theta > 0) || !std::isfinite(q.I + q.mu + q.theta))
       throw InputError("collapse: every point needs finite I, mu, Theta > 0");
+  return runs;
+}
+
+// mu Theta^p against I over the p grid: the fit-free measure, and with_fit
+// the master curve's chi^2/dof too.
+CollapseProfile mu_rescaled_profile(const std::vector<RheologyPoint>& data, const std::vector<double>& grid,
+                                    const CollapseOptions& o, bool with_fit) {
+  CollapseProfile prof;
+  std::vector<double> I(data.size()), y(data.size());
+  for (std::size_t i = 0; i < data.size(); ++i) I[i] = data[i].I;
+  std::vector<double> previous;
+  for (double p : grid) {
+    for (std::size_t i = 0; i < data.size(); ++i) y[i] = data[i].mu * std::pow(data[i].theta, p);
+    prof.p.push_back(p);
+    if (with_fit) {
+      std::string failure;
+      const double c = chi2_at(data, p, o, &failure, nullptr, &previous);
+      if (c < 0) prof.failures.push_back("p = " + std::to_string(p) + ": " + failure);
+      prof.chi2_per_dof.push_back(c < 0 ? 1e300 : c);
+    }
+    prof.fit_free.push_back(bhattacharjee_seno(data, I, y));
+  }
+  return prof;
+}
+
+// The rejected alternative: mu against I Theta^q, fit-free measure only.
+CollapseProfile i_rescaled_profile(const std::vector<RheologyPoint>& data, const std::vector<double>& qgrid) {
+  CollapseProfile prof;
+  std::vector<double> x(data.size()), mu(data.size());
+  for (std::size_t i = 0; i < data.size(); ++i) mu[i] = data[i].mu;
+  for (double q : qgrid) {
+    for (std::size_t i = 0; i < data.size(); ++i) x[i] = data[i].I * std::pow(data[i].theta, q);
+    prof.p.push_back(q);
+    prof.fit_free.push_back(bhattacharjee_seno(data, x, mu));
+  }
+  return prof;
+}
+
+bool minimum_at_edge(const std::vector<double>& y) {
+  const auto k = static_cast<std::size_t>(std::min_element(y.begin(), y.end()) - y.begin());
+  return k == 0 || k + 1 == y.size();
+}
+
+// Bootstrap over whole runs: the spread of the minimising exponents.
+void bootstrap_errors(const std::vector<RheologyPoint>& pts, const std::vector<double>& grid,
+                      const std::vector<double>& qgrid, const CollapseOptions& o, CollapseResult& r) {
+  Rng rng(o.seed, RngStream::CollapseBootstrap);
+  std::vector<double> bp_fit, bp_free, bq_free;
+  for (std::size_t b = 0; b < o.bootstrap; ++b) {
+    const std::vector<RheologyPoint> sample = resample_runs(pts, rng);
+    const CollapseProfile prof = mu_rescaled_profile(sample, grid, o, b < o.bootstrap_fits);
+    bp_free.push_back(parabolic_minimum(grid, prof.fit_free));
+    if (!prof.chi2_per_dof.empty()) bp_fit.push_back(parabolic_minimum(grid, prof.chi2_per_dof));
+    bq_free.push_back(parabolic_minimum(qgrid, i_rescaled_profile(sample, qgrid).fit_free));
+  }
+  r.p_best_free_err = stddev(bp_free);
+  r.q_best_free_err = stddev(bq_free);
+  r.p_best_fit_err = bp_fit.empty() ? r.p_best_free_err : stddev(bp_fit);
+}
+
+}  // namespace
+
+CollapseResult analyse_collapse(const std::vector<RheologyPoint>& pts, const CollapseOptions& o) {
   CollapseResult r;
+  r.runs = checked_run_count(pts);
   r.points = pts.size();
-  r.runs = runs;
   const std::vector<double> grid = grid_of(o.p_min, o.p_max, o.p_step);
   const std::vector<double> qgrid = grid_of(o.q_min, o.q_max, o.p_step);
-
-  // mu Theta^p against I over the p grid: the fit-free measure, and with_fit
-  // the master curve's chi^2/dof too.
-  auto mu_profile = [&](const std::vector<RheologyPoint>& data, bool with_fit) {
-    CollapseProfile prof;
-    std::vector<double> I(data.size()), y(data.size());
-    for (std::size_t i = 0; i < data.size(); ++i) I[i] = data[i].I;
-    std::vector<double> previous;
-    for (double p : grid) {
-      for (std::size_t i = 0; i < data.size(); ++i) y[i] = data[i].mu * std::pow(data[i].theta, p);
-      prof.p.push_back(p);
-      if (with_fit) {
-        std::string failure;
-        const double c = chi2_at(data, p, o, &failure, nullptr, &previous);
-        if (c < 0) prof.failures.push_back("p = " + std::to_string(p) + ": " + failure);
-        prof.chi2_per_dof.push_back(c < 0 ? 1e300 : c);
-      }
-      prof.fit_free.push_back(bhattacharjee_seno(data, I, y));
-    }
-    return prof;
-  };
-  // The rejected alternative: mu against I Theta^q, fit-free measure only.
-  auto i_profile = [&](const std::vector<RheologyPoint>& data) {
-    CollapseProfile prof;
-    std::vector<double> x(data.size()), mu(data.size());
-    for (std::size_t i = 0; i < data.size(); ++i) mu[i] = data[i].mu;
-    for (double q : qgrid) {
-      for (std::size_t i = 0; i < data.size(); ++i) x[i] = data[i].I * std::pow(data[i].theta, q);
-      prof.p.push_back(q);
-      prof.fit_free.push_back(bhattacharjee_seno(data, x, mu));
-    }
-    return prof;
-  };
-  r.mu_rescaled = mu_profile(pts, true);
-  r.i_rescaled = i_profile(pts);
+  r.mu_rescaled = mu_rescaled_profile(pts, grid, o, true);
+  r.i_rescaled = i_rescaled_profile(pts, qgrid);
   r.p_best_fit = parabolic_minimum(grid, r.mu_rescaled.chi2_per_dof);
-  auto at_edge = [&](const std::vector<double>& y) {
-    const auto k = static_cast<std::size_t>(std::min_element(y.begin(), y.end()) - y.begin());
-    return k == 0 || k + 1 == y.size();
-  };
-  r.minimum_at_edge = at_edge(r.mu_rescaled.chi2_per_dof) || at_edge(r.mu_rescaled.fit_free);
+  r.minimum_at_edge = minimum_at_edge(r.mu_rescaled.chi2_per_dof) || minimum_at_edge(r.mu_rescaled.fit_free);
   r.p_best_free = parabolic_minimum(grid, r.mu_rescaled.fit_free);
   r.q_best_free = parabolic_minimum(qgrid, r.i_rescaled.fit_free);
   r.quality_mu_rescaled = *std::min_element(r.mu_rescaled.fit_free.begin(), r.mu_rescaled.fit_free.end());
@@ -196,20 +224,7 @@ CollapseResult analyse_collapse(const std::vector<RheologyPoint>& pts, const Col
   if (chi2_at(pts, r.p_best_fit, o, &failure, &r.master_curve) < 0)
     throw InputError("collapse: the master curve could not be fitted at p = " + std::to_string(r.p_best_fit) + ": " +
                      failure);
-
-  // Bootstrap over whole runs: the spread of the minimising exponents.
-  Rng rng(o.seed, RngStream::CollapseBootstrap);
-  std::vector<double> bp_fit, bp_free, bq_free;
-  for (std::size_t b = 0; b < o.bootstrap; ++b) {
-    const std::vector<RheologyPoint> sample = resample_runs(pts, rng);
-    const CollapseProfile prof = mu_profile(sample, b < o.bootstrap_fits);
-    bp_free.push_back(parabolic_minimum(grid, prof.fit_free));
-    if (!prof.chi2_per_dof.empty()) bp_fit.push_back(parabolic_minimum(grid, prof.chi2_per_dof));
-    bq_free.push_back(parabolic_minimum(qgrid, i_profile(sample).fit_free));
-  }
-  r.p_best_free_err = stddev(bp_free);
-  r.q_best_free_err = stddev(bq_free);
-  r.p_best_fit_err = bp_fit.empty() ? r.p_best_free_err : stddev(bp_fit);
+  bootstrap_errors(pts, grid, qgrid, o, r);
   return r;
 }
 

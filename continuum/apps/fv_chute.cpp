@@ -283,12 +283,9 @@ void write_sweep_csv(const std::string& path, const std::vector<SweepPoint>& poi
   partial.commit();
 }
 
-void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const ChuteSolution& s,
-                  const std::vector<double>& theta_cells, const SectionComparison* cmp, double elapsed_s,
-                  const std::vector<SweepPoint>* sweep) {
-  const ChuteGrid& g = a.problem.grid;
-  gr::h5::File f(gr::partial_name(a.output), gr::h5::Mode::Truncate);
-  const gr::h5::Location root = f.id();
+// The root's attributes: the program, the problem, the law and the units.
+void write_root_attributes(gr::h5::Location root, const Arguments& a, const gr::fit::Rheology& rheology,
+                           double elapsed_s) {
   gr::h5::write_attribute(root, "program", std::string("fv-chute"));
   gr::h5::mark_checksummed(root);  // every dataset carries checksum_fnv1a
   gr::h5::write_attribute(root, "version", std::string(gr::kGitDescribe));
@@ -317,13 +314,29 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
                                       "dimensional numeric attribute NAME has its unit in NAME_unit"));
   gr::h5::write_attribute(root, "solve_seconds", elapsed_s);
   gr::h5::write_attribute(root, "solve_seconds_unit", std::string("s (wall clock)"));
-  std::vector<double> y(g.ny), z(g.nz);
-  for (std::size_t j = 0; j < g.ny; ++j) y[j] = g.y(j);
+}
+
+std::vector<double> node_heights(const ChuteGrid& g) {
+  std::vector<double> z(g.nz);
   for (std::size_t k = 0; k < g.nz; ++k) z[k] = g.z(k);
+  return z;
+}
+
+// The node positions and the velocity on the nodes.
+void write_node_fields(gr::h5::Location root, const ChuteGrid& g, const ChuteSolution& s) {
+  std::vector<double> y(g.ny);
+  for (std::size_t j = 0; j < g.ny; ++j) y[j] = g.y(j);
+  const std::vector<double> z = node_heights(g);
   put(root, "y", y, {g.ny}, "d", "node positions across the chute, from the side wall y = 0 to y = W");
   put(root, "z", z, {g.nz}, "d", "node heights above the floor, from z = 0 to the free surface z = H");
   put(root, "velocity", s.v, {g.ny, g.nz}, "d t0-1",
       "downslope velocity v_x at node (y[j], z[k]); 0 on the no-slip walls y = 0, y = W and the floor z = 0");
+}
+
+// The fields at the cell centres: shear rate, viscosity, P, I, mu and the theta law's Theta.
+void write_cell_fields(gr::h5::Location root, const Arguments& a, const gr::fit::Rheology& rheology,
+                       const ChuteSolution& s, const std::vector<double>& theta_cells) {
+  const ChuteGrid& g = a.problem.grid;
   const std::size_t cy = g.cells_y(), cz = g.cells_z();
   std::vector<double> I(s.gamma_dot.size()), mu(s.gamma_dot.size());
   for (std::size_t c = 0; c < I.size(); ++c) {
@@ -341,26 +354,34 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
         a.theta_source == "--theta-constant" ? "Theta of the theta law: the uniform --theta-constant"
                              : "Theta of the theta law, from the DEM line fields of theta_file (cells without usable "
                                "DEM data take the nearest usable value of their column)");
-  if (!s.fluidity.empty()) {
-    put(root, "cells/fluidity", s.fluidity, {cy, cz}, "t0-1",
-        "granular fluidity g of the nonlocal model (gamma_dot = g mu, eta = P / g)");
-    put(root, "cells/g_loc", s.local_fluidity, {cy, cz}, "t0-1",
-        "local fluidity sqrt(P) (mu - mu_s) / (b mu) for mu > mu_s, else 0, at the solution's mu");
-    put(root, "cells/xi", s.cooperativity_length, {cy, cz}, "d",
-        "cooperativity length A d / sqrt(max(|mu - mu_s|, delta_mu)) at the solution's mu");
-    put(root, "history/fluidity_residual", s.fluidity_residual, {s.fluidity_residual.size()}, "1",
-        "relative residual of the fluidity equation at (v, g) after the iteration");
-    put(root, "history/fluidity_change", s.fluidity_change, {s.fluidity_change.size()}, "1",
-        "relative change ||g_new - g|| / ||g_new|| of the fluidity solve (before relaxation)");
-    gr::h5::write_attribute(root, "ngf_A", a.ngf.A);
-    gr::h5::write_attribute(root, "ngf_mu_s", a.ngf.mu_s);
-    gr::h5::write_attribute(root, "ngf_b", a.ngf.b);
-    gr::h5::write_attribute(root, "ngf_delta_mu", a.ngf.delta_mu);
-    gr::h5::write_attribute(root, "ngf_relaxation", a.ngf_solver.relaxation);
-    gr::h5::write_attribute(root, "ngf_boundary_conditions",
-                            std::string("dg/dn = 0 on every side: the planes y = 0, W by symmetry, the floor and the "
-                                        "free surface (docs/continuum.md)"));
-  }
+}
+
+// The nonlocal model's fluidity fields, its iteration history and its parameters.
+void write_nonlocal_fields(gr::h5::Location root, const Arguments& a, const ChuteSolution& s) {
+  const std::size_t cy = a.problem.grid.cells_y(), cz = a.problem.grid.cells_z();
+  put(root, "cells/fluidity", s.fluidity, {cy, cz}, "t0-1",
+      "granular fluidity g of the nonlocal model (gamma_dot = g mu, eta = P / g)");
+  put(root, "cells/g_loc", s.local_fluidity, {cy, cz}, "t0-1",
+      "local fluidity sqrt(P) (mu - mu_s) / (b mu) for mu > mu_s, else 0, at the solution's mu");
+  put(root, "cells/xi", s.cooperativity_length, {cy, cz}, "d",
+      "cooperativity length A d / sqrt(max(|mu - mu_s|, delta_mu)) at the solution's mu");
+  put(root, "history/fluidity_residual", s.fluidity_residual, {s.fluidity_residual.size()}, "1",
+      "relative residual of the fluidity equation at (v, g) after the iteration");
+  put(root, "history/fluidity_change", s.fluidity_change, {s.fluidity_change.size()}, "1",
+      "relative change ||g_new - g|| / ||g_new|| of the fluidity solve (before relaxation)");
+  gr::h5::write_attribute(root, "ngf_A", a.ngf.A);
+  gr::h5::write_attribute(root, "ngf_mu_s", a.ngf.mu_s);
+  gr::h5::write_attribute(root, "ngf_b", a.ngf.b);
+  gr::h5::write_attribute(root, "ngf_delta_mu", a.ngf.delta_mu);
+  gr::h5::write_attribute(root, "ngf_relaxation", a.ngf_solver.relaxation);
+  gr::h5::write_attribute(root, "ngf_boundary_conditions",
+                          std::string("dg/dn = 0 on every side: the planes y = 0, W by symmetry, the floor and the "
+                                      "free surface (docs/continuum.md)"));
+}
+
+
+// One entry per iteration of the solve on the output grid.
+void write_history(gr::h5::Location root, const Arguments& a, const ChuteSolution& s) {
   std::vector<double> residual, change, energy, step, evaluations;
   for (const auto& h : s.history) {
     residual.push_back(h.residual);
@@ -392,44 +413,69 @@ void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const C
       "Newton: the line-search step length along the Newton direction; Picard: the relaxation");
   put(root, "history/line_search_evaluations", evaluations, {evaluations.size()}, "1",
       "energy evaluations of the line search (0 for Picard)");
-  if (cmp) {
-    describe_group(root, "compare",
-                   "the DEM velocity of compare_file on this grid; attributes: dem_file, relative_l2 (relative L2 "
-                   "error of velocity against v_dem over the nodes with DEM data; NaN when there are none), "
-                   "nodes_compared, centre_y (the y of the centre-plane profiles, unit centre_y_unit)");
-    put(root, "compare/v_dem", cmp->v_dem, {g.ny, g.nz}, "d t0-1",
-        "DEM <v_x> at node (y[j], z[k]): mean of the four mirror images of the section in the DEM's two halves",
-        kNoDemNanMeans);
-    put(root, "compare/v_dem_error", cmp->v_dem_error, {g.ny, g.nz}, "d t0-1",
-        "standard error of v_dem (the images' block-jackknife errors combined as if independent)",
-        std::string(kNoDemNanMeans) + "; or no DEM error there");
-    gr::h5::Handle grp = gr::h5::open_group(root, "compare");
-    gr::h5::write_attribute(grp.id(), "relative_l2", cmp->relative_l2);
-    gr::h5::write_attribute(grp.id(), "nodes_compared", static_cast<long long>(cmp->nodes_compared));
-    gr::h5::write_attribute(grp.id(), "dem_file", a.compare_file);
-    // Centre plane y = W/2 (the node nearest to it).
-    const std::size_t jc = g.ny / 2;
-    std::vector<double> vm(g.nz), vd(g.nz), ve(g.nz);
-    for (std::size_t k = 0; k < g.nz; ++k) {
-      vm[k] = s.v[g.node(jc, k)];
-      vd[k] = cmp->v_dem[g.node(jc, k)];
-      ve[k] = cmp->v_dem_error[g.node(jc, k)];
-    }
-    put(root, "compare/centre_z", z, {g.nz}, "d", "node heights of the centre-plane profiles (= z)");
-    put(root, "compare/centre_v_model", vm, {g.nz}, "d t0-1", "velocity on the centre plane y = centre_y");
-    put(root, "compare/centre_v_dem", vd, {g.nz}, "d t0-1", "v_dem on the centre plane y = centre_y", kNoDemNanMeans);
-    put(root, "compare/centre_v_dem_error", ve, {g.nz}, "d t0-1", "v_dem_error on the centre plane y = centre_y",
-        std::string(kNoDemNanMeans) + "; or no DEM error there");
-    gr::h5::write_attribute(grp.id(), "centre_y", g.y(jc));
-    gr::h5::write_attribute(grp.id(), "centre_y_unit", std::string("d"));
+}
+
+// The DEM velocity on the grid, the error against it and the centre-plane profiles.
+void write_comparison(gr::h5::Location root, const Arguments& a, const ChuteSolution& s,
+                      const SectionComparison& cmp) {
+  const ChuteGrid& g = a.problem.grid;
+  const std::vector<double> z = node_heights(g);
+  describe_group(root, "compare",
+                 "the DEM velocity of compare_file on this grid; attributes: dem_file, relative_l2 (relative L2 "
+                 "error of velocity against v_dem over the nodes with DEM data; NaN when there are none), "
+                 "nodes_compared, centre_y (the y of the centre-plane profiles, unit centre_y_unit)");
+  put(root, "compare/v_dem", cmp.v_dem, {g.ny, g.nz}, "d t0-1",
+      "DEM <v_x> at node (y[j], z[k]): mean of the four mirror images of the section in the DEM's two halves",
+      kNoDemNanMeans);
+  put(root, "compare/v_dem_error", cmp.v_dem_error, {g.ny, g.nz}, "d t0-1",
+      "standard error of v_dem (the images' block-jackknife errors combined as if independent)",
+      std::string(kNoDemNanMeans) + "; or no DEM error there");
+  gr::h5::Handle grp = gr::h5::open_group(root, "compare");
+  gr::h5::write_attribute(grp.id(), "relative_l2", cmp.relative_l2);
+  gr::h5::write_attribute(grp.id(), "nodes_compared", static_cast<long long>(cmp.nodes_compared));
+  gr::h5::write_attribute(grp.id(), "dem_file", a.compare_file);
+  // Centre plane y = W/2 (the node nearest to it).
+  const std::size_t jc = g.ny / 2;
+  std::vector<double> vm(g.nz), vd(g.nz), ve(g.nz);
+  for (std::size_t k = 0; k < g.nz; ++k) {
+    vm[k] = s.v[g.node(jc, k)];
+    vd[k] = cmp.v_dem[g.node(jc, k)];
+    ve[k] = cmp.v_dem_error[g.node(jc, k)];
   }
-  if (sweep) write_sweep_group(root, g, *sweep, !a.no_warm_start);
+  put(root, "compare/centre_z", z, {g.nz}, "d", "node heights of the centre-plane profiles (= z)");
+  put(root, "compare/centre_v_model", vm, {g.nz}, "d t0-1", "velocity on the centre plane y = centre_y");
+  put(root, "compare/centre_v_dem", vd, {g.nz}, "d t0-1", "v_dem on the centre plane y = centre_y", kNoDemNanMeans);
+  put(root, "compare/centre_v_dem_error", ve, {g.nz}, "d t0-1", "v_dem_error on the centre plane y = centre_y",
+      std::string(kNoDemNanMeans) + "; or no DEM error there");
+  gr::h5::write_attribute(grp.id(), "centre_y", g.y(jc));
+  gr::h5::write_attribute(grp.id(), "centre_y_unit", std::string("d"));
+}
+
+
+void write_output(const Arguments& a, const gr::fit::Rheology& rheology, const ChuteSolution& s,
+                  const std::vector<double>& theta_cells, const SectionComparison* cmp, double elapsed_s,
+                  const std::vector<SweepPoint>* sweep) {
+  gr::h5::File f(gr::partial_name(a.output), gr::h5::Mode::Truncate);
+  const gr::h5::Location root = f.id();
+  write_root_attributes(root, a, rheology, elapsed_s);
+  write_node_fields(root, a.problem.grid, s);
+  write_cell_fields(root, a, rheology, s, theta_cells);
+  if (!s.fluidity.empty()) write_nonlocal_fields(root, a, s);
+  write_history(root, a, s);
+  if (cmp) write_comparison(root, a, s, *cmp);
+  if (sweep) write_sweep_group(root, a.problem.grid, *sweep, !a.no_warm_start);
   f.close();
 }
 
-int run(int argc, char** argv) {
-  CLI::App app{"fv-chute: steady chute flow under mu(I), mu(I, Theta), Newtonian or power-law rheology"};
-  Arguments a;
+// The options a later step asks about: whether they were given at all.
+struct GivenOptions {
+  CLI::Option* tan_theta = nullptr;
+  CLI::Option* H = nullptr;
+  CLI::Option* theta_constant = nullptr;
+};
+
+// The rheology and the nonlocal model's parameters.
+void add_model_options(CLI::App& app, Arguments& a) {
   app.add_option("--mu-model", a.model, "local | theta | nonlocal | newtonian | power-law")
       ->check(CLI::IsMember({"local", "theta", "nonlocal", "newtonian", "power-law"}));
   app.add_option("--ngf-A", a.ngf.A, "nonlocal: amplitude A of xi = A d / sqrt(|mu - mu_s|) (Henann & Kamrin 2013: 0.48; 0: the local limit)")
@@ -449,10 +495,14 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"newton", "picard"}));
   app.add_option("--rheology", a.rheology_file, "rheology.json from `fit` (default: --builtin)");
   app.add_option("--builtin", a.builtin, "the paper's published fit: 3d-mup0.4, 3d-mup0.1, 2d-mup0.4, 2d-mup0.1");
-  auto* tan_opt = app.add_option("--tan-theta", a.tan_theta_text,
-                                 "slope tan(theta) (default 0.5); with --theta-file or --compare it must be the DEM "
-                                 "run's. A list a,b,c or a range first:last:step is a sweep: each slope warm-started "
-                                 "from the one before, the flux and surface speed per slope in /sweep");
+}
+
+// The slope or sweep, the flow's geometry and the DEM files.
+void add_problem_options(CLI::App& app, Arguments& a, GivenOptions& given) {
+  given.tan_theta = app.add_option("--tan-theta", a.tan_theta_text,
+                                   "slope tan(theta) (default 0.5); with --theta-file or --compare it must be the DEM "
+                                   "run's. A list a,b,c or a range first:last:step is a sweep: each slope warm-started "
+                                   "from the one before, the flux and surface speed per slope in /sweep");
   app.add_flag("--no-warm-start", a.no_warm_start,
                "sweep: solve every slope from the usual cold start (to measure what the warm start saves)");
   app.add_option("--sweep-csv", a.sweep_csv, "sweep: also write the /sweep table as CSV to this file");
@@ -463,18 +513,22 @@ int run(int argc, char** argv) {
   app.add_option("--ny", a.ny, "velocity nodes across y (paper: 41)")->check(CLI::Range(3, 100000));
   app.add_option("--nz", a.nz, "velocity nodes across z (paper: 50)")->check(CLI::Range(2, 100000));
   app.add_option("--W", a.W, "width between the no-slip planes, d (paper: 20)")->check(gr::kFinite)->check(CLI::PositiveNumber);
-  auto* H_opt = app.add_option("--H", a.H, "depth, d (default: the DEM layer's mass-equivalent depth with --theta-file "
-                                           "or --compare, else 20 as in the paper)")
-                    ->check(gr::kFinite)->check(CLI::PositiveNumber);
+  given.H = app.add_option("--H", a.H, "depth, d (default: the DEM layer's mass-equivalent depth with --theta-file "
+                                       "or --compare, else 20 as in the paper)")
+                ->check(gr::kFinite)->check(CLI::PositiveNumber);
   app.add_option("--theta-file", a.theta_file, "theta model: DEM fields file (dem-run run file or cg output) with line "
                                               "fields (default: the installed tan 0.5 DEM chute's)");
-  auto* theta_constant_opt = app.add_option("--theta-constant", a.theta_constant, "theta model: a uniform Theta instead of the DEM field")
+  given.theta_constant = app.add_option("--theta-constant", a.theta_constant, "theta model: a uniform Theta instead of the DEM field")
       ->check(gr::kFinite)->check(CLI::NonNegativeNumber);
   app.add_option("--compare", a.compare_file, "DEM fields file: store its velocity on the grid, the relative L2 error and "
                                               "the centre-plane profiles");
   app.add_option("--eta", a.eta, "newtonian: viscosity")->check(gr::kFinite)->check(CLI::PositiveNumber);
   app.add_option("--K", a.K, "power-law: consistency")->check(gr::kFinite)->check(CLI::PositiveNumber);
   app.add_option("--n", a.n, "power-law: exponent")->check(gr::kFinite)->check(CLI::PositiveNumber);
+}
+
+// The iteration's stop rules and start, and the output file.
+void add_solver_options(CLI::App& app, Arguments& a) {
   app.add_option("--relaxation", a.solver.relaxation, "Picard relaxation")->check(gr::kFinite)->check(CLI::Range(0.01, 1.0));
   app.add_option("--tolerance", a.solver.tolerance, "relative velocity change that ends the iteration (with a relative residual below max(it, 1e-6))")
       ->check(gr::kFinite)->check(CLI::PositiveNumber);
@@ -489,8 +543,11 @@ int run(int argc, char** argv) {
                "start from the scaled Newtonian flow, not from the solution on a grid half as fine (used when the grid "
                "has at least 40 cells a side)");
   app.add_option("-o,--output", a.output, "output HDF5 file");
-  if (const auto code = gr::parse_command_line(app, "fv-chute", argc, argv)) return *code;
-  a.tan_theta_given = tan_opt->count() > 0;
+}
+
+// The slopes, and the options that only a sweep (or only one slope) takes.
+void read_slopes(Arguments& a, const GivenOptions& given) {
+  a.tan_theta_given = given.tan_theta->count() > 0;
   if (a.tan_theta_given) a.slopes = parse_slopes(a.tan_theta_text, "--tan-theta");
   a.problem.tan_theta = a.slopes.front();
   const bool sweep = a.slopes.size() > 1;
@@ -501,66 +558,74 @@ int run(int argc, char** argv) {
     throw gr::InputError("--compare", 0, "",
                          "compares one slope's flow with the DEM run's, not a sweep; run the DEM's slope alone "
                          "with --compare (give the sweep the DEM depth with --H)");
-  a.theta_constant_given = theta_constant_opt->count() > 0;
-  a.H_given = H_opt->count() > 0;
-  choose_theta_source(a);
-  {
-    // The grid must fit in memory: nodes, cells, the sparse matrix and its
-    // Cholesky factor (fill-in ~ 60 entries per node at these sizes, and
-    // grid sequencing's coarser copies) - refused before anything is allocated.
-    const double nodes = static_cast<double>(a.ny) * static_cast<double>(a.nz);
-    const double bytes = nodes * 2000.0;
-    const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
-    const double limit = pages > 0 && page > 0 ? 0.8 * static_cast<double>(pages) * static_cast<double>(page) : 64e9;
-    if (bytes > limit)
-      throw gr::InputError("--ny", 0, "",
-                           fmt::format("a {} x {} grid needs about {:.3g} GB of memory, above the limit {:.3g} GB (80% "
-                                       "of this machine's memory); use fewer nodes (--ny, --nz)",
-                                       a.ny, a.nz, bytes / 1e9, limit / 1e9));
-  }
-  // The DEM files, read and checked before anything is solved: a bad file fails fast.
-  std::shared_ptr<const DemLineFields> theta_dem;
+}
+
+// The grid must fit in memory: nodes, cells, the sparse matrix and its
+// Cholesky factor (fill-in ~ 60 entries per node at these sizes, and grid
+// sequencing's coarser copies) - refused before anything is allocated.
+void check_grid_memory(const Arguments& a) {
+  const double nodes = static_cast<double>(a.ny) * static_cast<double>(a.nz);
+  const double bytes = nodes * 2000.0;
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  const double limit = pages > 0 && page > 0 ? 0.8 * static_cast<double>(pages) * static_cast<double>(page) : 64e9;
+  if (bytes > limit)
+    throw gr::InputError("--ny", 0, "",
+                         fmt::format("a {} x {} grid needs about {:.3g} GB of memory, above the limit {:.3g} GB (80% "
+                                     "of this machine's memory); use fewer nodes (--ny, --nz)",
+                                     a.ny, a.nz, bytes / 1e9, limit / 1e9));
+}
+
+// The DEM files of the theta law and of --compare.
+struct DemInputs {
+  std::shared_ptr<const DemLineFields> theta;
+  std::optional<DemLineFields> compare;
+};
+
+// The DEM files, read and checked before anything is solved: a bad file fails fast.
+DemInputs read_dem_inputs(const Arguments& a) {
+  DemInputs in;
   if (a.model == "theta" && a.theta_source != "--theta-constant") {
-    theta_dem = std::make_shared<const DemLineFields>(read_dem_line_fields(a.theta_file));
-    check_width(a, *theta_dem);
-    check_slope(a, *theta_dem, "--theta-file");
+    in.theta = std::make_shared<const DemLineFields>(read_dem_line_fields(a.theta_file));
+    check_width(a, *in.theta);
+    check_slope(a, *in.theta, "--theta-file");
   }
-  std::optional<DemLineFields> dem;
   if (!a.compare_file.empty()) {
-    dem = read_dem_line_fields(a.compare_file);
-    check_width(a, *dem);
-    check_slope(a, *dem, "--compare");
+    in.compare = read_dem_line_fields(a.compare_file);
+    check_width(a, *in.compare);
+    check_slope(a, *in.compare, "--compare");
   }
-  choose_depth(a, theta_dem.get(), dem ? &*dem : nullptr);
+  return in;
+}
+
+// The grid, the method, and the nonlocal model's own iteration
+// (nonlocal_fluidity.hpp) under the shared stop options.
+void set_up_solver(Arguments& a) {
   a.problem.grid = ChuteGrid(a.ny, a.nz, a.W, a.H);
   a.solver.method = parse_method(a.method);
   if (a.model == "nonlocal") {
-    // The nonlocal model's own iteration (nonlocal_fluidity.hpp) under the shared stop options.
     a.method = "splitting";
     a.ngf_solver.tolerance = a.solver.tolerance;
     a.ngf_solver.residual_tolerance = a.solver.residual_tolerance;
     if (a.solver.max_iterations) a.ngf_solver.max_iterations = a.solver.max_iterations;
     a.ngf_solver.time_limit_seconds = a.solver.time_limit_seconds;
   }
-  const gr::fit::Rheology rheology =
-      a.rheology_file.empty() ? gr::fit::builtin_rheology(a.builtin) : gr::fit::load_rheology_json(a.rheology_file);
-  std::vector<double> theta_cells;
-  const LawFactory law = make_law(a, rheology, theta_dem, &theta_cells);
-  if (!a.theta_source.empty()) fmt::print("theta field: {}\n", theta_source_sentence(a));
-  fmt::print("depth: {}\n", a.H_source);
-  if (dem) {
-    // A comparison needs DEM velocities at some node and a nonzero DEM flow to measure against.
-    const SectionComparison probe = compare_with_dem(*dem, a.problem.grid, std::vector<double>(a.problem.grid.nodes(), 0.0));
-    if (probe.nodes_compared == 0 || !std::isfinite(probe.relative_l2))
-      throw gr::InputError(a.compare_file, 0, "--compare",
-                           fmt::format("no usable DEM velocity at any of the {} x {} grid nodes ({} nodes with data, "
-                                       "all of them zero or none): nothing to compare against",
-                                       a.ny, a.nz, probe.nodes_compared));
-  }
+}
 
-  // One slope: from the previous slope's flow (a warm sweep), else the usual
-  // start (grid sequencing, or the scaled Newtonian flow).
-  const SlopeSolver solve_one = [&](const ChuteProblem& problem, const ChuteSolution* previous) {
+// A comparison needs DEM velocities at some node and a nonzero DEM flow to measure against.
+void check_comparable(const Arguments& a, const DemLineFields& dem) {
+  const SectionComparison probe = compare_with_dem(dem, a.problem.grid, std::vector<double>(a.problem.grid.nodes(), 0.0));
+  if (probe.nodes_compared == 0 || !std::isfinite(probe.relative_l2))
+    throw gr::InputError(a.compare_file, 0, "--compare",
+                         fmt::format("no usable DEM velocity at any of the {} x {} grid nodes ({} nodes with data, "
+                                     "all of them zero or none): nothing to compare against",
+                                     a.ny, a.nz, probe.nodes_compared));
+}
+
+// One slope: from the previous slope's flow (a warm sweep), else the usual
+// start (grid sequencing, or the scaled Newtonian flow). Holds a and law by
+// reference: both outlive every solve.
+SlopeSolver make_slope_solver(const Arguments& a, const LawFactory& law) {
+  return [&a, &law](const ChuteProblem& problem, const ChuteSolution* previous) {
     try {
       if (a.model == "nonlocal") {
         NonlocalOptions o = a.ngf_solver;
@@ -580,47 +645,48 @@ int run(int argc, char** argv) {
       throw gr::NotConverged(std::string("the iteration left the law's range: ") + e.what());
     }
   };
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<SweepPoint> points;
-  ChuteSolution s;
-  if (sweep) {
-    points = solve_sweep(a.problem, a.slopes, solve_one, !a.no_warm_start);
-    for (const SweepPoint& p : points)
-      fmt::print("tan theta {:.6g}: {} in {} iterations (+{} on coarser grids), {:.4f} cpu s; flux {:.6g} d^3/t0, "
-                 "surface speed {:.6g} d/t0\n",
-                 p.tan_theta, p.solution.converged ? "converged" : "NOT converged", p.solution.history.size(),
-                 p.coarse_iterations, p.cpu_seconds, p.flux, p.surface_speed);
-    s = points.back().solution;
-    a.problem.tan_theta = points.back().tan_theta;  // the root fields are the last slope's
-  } else {
-    s = solve_one(a.problem, nullptr);
-  }
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The one slope, or the sweep (one line per slope; the root fields are then
+// the last slope's).
+ChuteSolution solve_slopes(Arguments& a, const SlopeSolver& solve_one, std::vector<SweepPoint>& points) {
+  if (a.slopes.size() == 1) return solve_one(a.problem, nullptr);
+  points = solve_sweep(a.problem, a.slopes, solve_one, !a.no_warm_start);
+  for (const SweepPoint& p : points)
+    fmt::print("tan theta {:.6g}: {} in {} iterations (+{} on coarser grids), {:.4f} cpu s; flux {:.6g} d^3/t0, "
+               "surface speed {:.6g} d/t0\n",
+               p.tan_theta, p.solution.converged ? "converged" : "NOT converged", p.solution.history.size(),
+               p.coarse_iterations, p.cpu_seconds, p.flux, p.surface_speed);
+  a.problem.tan_theta = points.back().tan_theta;
+  return points.back().solution;
+}
+
+// On stderr: the coarser grids, the iteration history and where the time went.
+void print_solve_report(const ChuteSolution& s, Method method) {
   for (const auto& l : s.coarse_levels)
     fmt::print(stderr, "grid sequencing: {} x {} nodes, {} iterations\n", l.ny, l.nz, l.iterations);
-  print_history(s, a.solver.method);
-  {
-    const SolveTiming& t = s.timing;
-    if (!s.fluidity.empty())
-      fmt::print(stderr, "cpu seconds: {:.4f} (the nonlocal splitting; not broken down by part)\n", t.total);
-    else
-      fmt::print(stderr,
-               "cpu seconds: {:.4f} ({:.4f} coarser grids; this grid: start {:.4f}, analysis {:.4f}, assembly {:.4f}, "
-               "factorisation {:.4f}, solves {:.4f}, gradients and line search {:.4f}, energy {:.4f})\n",
-               t.total + t.coarse, t.coarse, t.start, t.analysis, t.assembly, t.factorisation, t.solves, t.line_search,
-               t.energy);
-  }
+  print_history(s, method);
+  const SolveTiming& t = s.timing;
+  if (!s.fluidity.empty())
+    fmt::print(stderr, "cpu seconds: {:.4f} (the nonlocal splitting; not broken down by part)\n", t.total);
+  else
+    fmt::print(stderr,
+             "cpu seconds: {:.4f} ({:.4f} coarser grids; this grid: start {:.4f}, analysis {:.4f}, assembly {:.4f}, "
+             "factorisation {:.4f}, solves {:.4f}, gradients and line search {:.4f}, energy {:.4f})\n",
+             t.total + t.coarse, t.coarse, t.start, t.analysis, t.assembly, t.factorisation, t.solves, t.line_search,
+             t.energy);
+}
+
+void check_converged(const Arguments& a, const ChuteSolution& s) {
   if (!s.converged)
     throw gr::NotConverged(fmt::format("{} stopped after {} iterations at a relative change of {:.3e} (tolerance {:.1e}){}",
                                        a.method, s.history.size(), s.history.back().change, a.solver.tolerance,
-                                       sweep ? fmt::format(" at tan theta = {} of the sweep", a.problem.tan_theta)
-                                             : std::string()));
-  std::optional<SectionComparison> cmp;
-  if (dem) cmp = compare_with_dem(*dem, a.problem.grid, s.v);
-  gr::PartialFile partial(a.output);  // removes the .part unless committed
-  write_output(a, rheology, s, theta_cells, cmp ? &*cmp : nullptr, elapsed, sweep ? &points : nullptr);
-  partial.commit();
-  if (!a.sweep_csv.empty()) write_sweep_csv(a.sweep_csv, points, !a.no_warm_start);
+                                       a.slopes.size() > 1
+                                           ? fmt::format(" at tan theta = {} of the sweep", a.problem.tan_theta)
+                                           : std::string()));
+}
+
+void print_summary(const Arguments& a, const ChuteSolution& s, const SectionComparison* cmp, double elapsed) {
   double vmax = 0;
   for (double v : s.v) vmax = std::max(vmax, v);
   fmt::print("{} converged in {} iterations ({} factorisations, {:.3f} s); max velocity {:.6g}\n", a.method,
@@ -629,6 +695,48 @@ int run(int argc, char** argv) {
     fmt::print("against the DEM ({}): relative L2 error {:.4f} over {} nodes\n", a.compare_file, cmp->relative_l2,
                cmp->nodes_compared);
   fmt::print("output: {}\n", a.output);
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"fv-chute: steady chute flow under mu(I), mu(I, Theta), Newtonian or power-law rheology"};
+  Arguments a;
+  GivenOptions given;
+  add_model_options(app, a);
+  add_problem_options(app, a, given);
+  add_solver_options(app, a);
+  if (const auto code = gr::parse_command_line(app, "fv-chute", argc, argv)) return *code;
+  read_slopes(a, given);
+  a.theta_constant_given = given.theta_constant->count() > 0;
+  a.H_given = given.H->count() > 0;
+  choose_theta_source(a);
+  check_grid_memory(a);
+  const DemInputs dem = read_dem_inputs(a);
+  choose_depth(a, dem.theta.get(), dem.compare ? &*dem.compare : nullptr);
+  set_up_solver(a);
+  const gr::fit::Rheology rheology =
+      a.rheology_file.empty() ? gr::fit::builtin_rheology(a.builtin) : gr::fit::load_rheology_json(a.rheology_file);
+  std::vector<double> theta_cells;
+  const LawFactory law = make_law(a, rheology, dem.theta, &theta_cells);
+  if (!a.theta_source.empty()) fmt::print("theta field: {}\n", theta_source_sentence(a));
+  fmt::print("depth: {}\n", a.H_source);
+  if (dem.compare) check_comparable(a, *dem.compare);
+
+  const SlopeSolver solve_one = make_slope_solver(a, law);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<SweepPoint> points;
+  const ChuteSolution s = solve_slopes(a, solve_one, points);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  print_solve_report(s, a.solver.method);
+  check_converged(a, s);
+
+  std::optional<SectionComparison> cmp;
+  if (dem.compare) cmp = compare_with_dem(*dem.compare, a.problem.grid, s.v);
+  const bool sweep = a.slopes.size() > 1;
+  gr::PartialFile partial(a.output);  // removes the .part unless committed
+  write_output(a, rheology, s, theta_cells, cmp ? &*cmp : nullptr, elapsed, sweep ? &points : nullptr);
+  partial.commit();
+  if (!a.sweep_csv.empty()) write_sweep_csv(a.sweep_csv, points, !a.no_warm_start);
+  print_summary(a, s, cmp ? &*cmp : nullptr, elapsed);
   return 0;
 }
 

@@ -109,52 +109,61 @@ void write_csv(const std::string& path, const std::vector<double>& z, const gr::
   partial.commit();
 }
 
-int run(int argc, char** argv) {
-  CLI::App app{"fv-planar: predict a planar DEM flow's velocity profile from its coarse-grained stress and Theta "
-               "under mu Theta^p = f(I) and mu_loc(I)"};
+struct PlanarArguments {
   std::string input, rheology_file, builtin, output = "planar.h5", csv;
   double anchor_z = std::nan("");
-  app.add_option("FIELDS", input, "dem-run run file or cg fields file (/fields/planar)")->required();
-  auto* rh = app.add_option("--rheology", rheology_file, "rheology.json from `fit`");
-  app.add_option("--builtin", builtin,
-                 "the paper's published fit: 3d-mup0.4, 3d-mup0.1, 2d-mup0.4, 2d-mup0.1 (default: the run's dimension "
-                 "and mu_p)")
-      ->excludes(rh);
-  app.add_option("--anchor-z", anchor_z,
-                 "z of the plane where v_pred = v_dem (nearest plane; default: the lowest uncut plane)")
-      ->check(gr::kFinite);
-  app.add_option("-o,--output", output, "output HDF5 file");
-  app.add_option("--csv", csv, "also write a CSV, one row per plane");
-  if (const auto code = gr::parse_command_line(app, "fv-planar", argc, argv)) return *code;
+};
 
+// What fv-planar takes from the fields file: the run's dimension and mu_p,
+// its planar profiles and the version of the program that wrote it.
+struct PlanarSource {
+  int dimension = 0;
+  double mu_p = 0;
+  gr::cg::PlanarProfiles profiles;
+  std::string version;
+};
+
+const std::string kGroup = gr::cg::kPlanarGroup;
+
+PlanarSource read_source(const std::string& input) {
   gr::verify_seal(input, "fields file");  // before HDF5 parses a byte of it
   gr::h5::File in(input, gr::h5::Mode::ReadOnly);  // IoError (exit 4) when missing or not HDF5
   const gr::h5::Location root = in.id();
   gr::cg::check_fields_file(root);  // format, shapes, finite values (exit 4 when damaged)
   const gr::CaseInfo run_case = gr::cg::read_case_info(root);  // the run's dimension and mu_p
-  const int dimension = run_case.dimension;
-  const double mu_p = run_case.mu_p;
-  const std::string group = gr::cg::kPlanarGroup;
+  PlanarSource src;
+  src.dimension = run_case.dimension;
+  src.mu_p = run_case.mu_p;
   if (!gr::cg::has_planar_fields(root))
-    throw gr::InputError(input, 0, "", "no planar profiles (/" + group + "): fv-planar needs a planar flow");
+    throw gr::InputError(input, 0, "", "no planar profiles (/" + kGroup + "): fv-planar needs a planar flow");
   if (gr::h5::exists(root, "run")) {
     const gr::h5::Handle g = gr::h5::open_group(root, "run");
     if (gr::h5::has_attribute(g.id(), "finished") && gr::h5::read_integer_attribute(g.id(), "finished") == 0)
       fmt::print(stderr, "fv-planar: warning: {}: the run has not finished: its fields are partial averages\n", input);
   }
-  const gr::cg::PlanarProfiles prof = gr::cg::read_planar_profiles(root, group);
-  const std::string source_version = string_attr(root, {"version"});
+  src.profiles = gr::cg::read_planar_profiles(root, kGroup);
+  src.version = string_attr(root, {"version"});
   in.close();
+  return src;
+}
 
-  if (builtin.empty() && rheology_file.empty()) builtin = fmt::format("{}d-mup{:g}", dimension, mu_p);
-  const gr::fit::Rheology rheology =
-      rheology_file.empty() ? gr::fit::builtin_rheology(builtin) : gr::fit::load_rheology_json(rheology_file);
-  if (rheology.dimension != dimension)
-    throw gr::InputError(rheology_file.empty() ? "--builtin" : rheology_file, 0, rheology.name,
-                         fmt::format("a {}D rheology for a {}D run", rheology.dimension, dimension));
+// --rheology, --builtin, or the paper's fit of the run's dimension and mu_p.
+gr::fit::Rheology choose_rheology(PlanarArguments& a, const PlanarSource& src) {
+  if (a.builtin.empty() && a.rheology_file.empty()) a.builtin = fmt::format("{}d-mup{:g}", src.dimension, src.mu_p);
+  gr::fit::Rheology rheology =
+      a.rheology_file.empty() ? gr::fit::builtin_rheology(a.builtin) : gr::fit::load_rheology_json(a.rheology_file);
+  if (rheology.dimension != src.dimension)
+    throw gr::InputError(a.rheology_file.empty() ? "--builtin" : a.rheology_file, 0, rheology.name,
+                         fmt::format("a {}D rheology for a {}D run", rheology.dimension, src.dimension));
+  return rheology;
+}
 
+// The predictor's input, checked: profiles of one length, at least two
+// increasing planes, and at least one uncut plane to compare with.
+gc::PlanarInput planar_input(const std::string& input, const PlanarSource& src) {
+  const gr::cg::PlanarProfiles& prof = src.profiles;
   gc::PlanarInput pin;
-  pin.dimension = dimension;
+  pin.dimension = src.dimension;
   pin.z = prof.z;
   pin.P = prof.field("P").value;
   pin.sigma_xz = prof.field("sigma_xz").value;  // signed: its sign is that of d<v_x>/dz
@@ -163,36 +172,45 @@ int run(int argc, char** argv) {
   pin.cut = prof.cut;
   const std::size_t n = pin.z.size();
   for (const auto* v : {&pin.P, &pin.sigma_xz, &pin.theta, &pin.v_dem})
-    if (v->size() != n) throw gr::InputError(input, 0, group, "profiles of different lengths");
-  if (pin.cut.size() != n) throw gr::InputError(input, 0, group + "/cut", "length differs from z");
-  if (n < 2) throw gr::InputError(input, 0, group, "fewer than two planes");
+    if (v->size() != n) throw gr::InputError(input, 0, kGroup, "profiles of different lengths");
+  if (pin.cut.size() != n) throw gr::InputError(input, 0, kGroup + "/cut", "length differs from z");
+  if (n < 2) throw gr::InputError(input, 0, kGroup, "fewer than two planes");
   for (std::size_t k = 1; k < n; ++k)
-    if (!(pin.z[k] > pin.z[k - 1])) throw gr::InputError(input, 0, group + "/z", "plane positions do not increase");
+    if (!(pin.z[k] > pin.z[k - 1])) throw gr::InputError(input, 0, kGroup + "/z", "plane positions do not increase");
   std::size_t uncut = 0;
   for (auto c : pin.cut) uncut += c == 0 ? 1 : 0;
   if (uncut == 0)
-    throw gr::InputError(input, 0, group + "/cut",
+    throw gr::InputError(input, 0, kGroup + "/cut",
                          "every plane is cut (too short a run, or no trusted plane): nothing to compare the prediction "
                          "with");
+  return pin;
+}
+
+// --anchor-z: the plane nearest to it; else the predictor's default.
+gc::PlanarOptions planar_options(double anchor_z, const std::vector<double>& z) {
   gc::PlanarOptions opt;
   if (!std::isnan(anchor_z)) {
     std::size_t best = 0;
-    for (std::size_t k = 1; k < n; ++k)
-      if (std::fabs(pin.z[k] - anchor_z) < std::fabs(pin.z[best] - anchor_z)) best = k;
+    for (std::size_t k = 1; k < z.size(); ++k)
+      if (std::fabs(z[k] - anchor_z) < std::fabs(z[best] - anchor_z)) best = k;
     opt.anchor = best;
   }
-  const gc::PlanarPrediction pr = gc::predict_planar(pin, rheology, opt);
+  return opt;
+}
 
-  gr::PartialFile partial(output);  // removes the .part unless committed
+void write_prediction(const PlanarArguments& a, const PlanarSource& src, const gr::fit::Rheology& rheology,
+                      const gc::PlanarInput& pin, const gc::PlanarOptions& opt, const gc::PlanarPrediction& pr) {
+  const gr::cg::PlanarProfiles& prof = src.profiles;
+  gr::PartialFile partial(a.output);  // removes the .part unless committed
   {
     gr::h5::File f(partial.part(), gr::h5::Mode::Truncate);
     const gr::h5::Location out = f.id();
     gr::h5::write_attribute(out, "program", std::string("fv-planar"));
     gr::h5::mark_checksummed(out);  // every dataset carries checksum_fnv1a
     gr::h5::write_attribute(out, "version", std::string(gr::kGitDescribe));
-    gr::h5::write_attribute(out, "source", input);
-    gr::h5::write_attribute(out, "source_group", group);
-    gr::h5::write_attribute(out, "source_version", source_version);
+    gr::h5::write_attribute(out, "source", a.input);
+    gr::h5::write_attribute(out, "source_group", kGroup);
+    gr::h5::write_attribute(out, "source_version", src.version);
     gr::h5::write_attribute(out, "units",
                             std::string("simulation units: d = 1 (mean diameter), rho_s = 1, P0 = 1 (force/area in "
                                         "3D, force/length in 2D), t0 = d sqrt(rho_s/P0); every dataset has a `unit` "
@@ -201,7 +219,7 @@ int run(int argc, char** argv) {
     gr::h5::write_attribute(out, "description",
                             std::string("fv-planar: the velocity profile of a planar DEM flow predicted from its "
                                         "coarse-grained P, sigma_xz and Theta, one entry per plane z (docs/continuum.md)"));
-    gr::h5::write_attribute(out, "dimension", static_cast<long long>(dimension));
+    gr::h5::write_attribute(out, "dimension", static_cast<long long>(src.dimension));
     gr::h5::write_attribute(out, "rheology", rheology.name);
     gr::h5::write_attribute(out, "rheology_json", gr::fit::rheology_to_json(rheology));
     gr::h5::write_attribute(out, "anchor_index", static_cast<long long>(pr.anchor));
@@ -231,11 +249,14 @@ int run(int argc, char** argv) {
     f.close();
   }
   partial.commit();
-  if (!csv.empty()) write_csv(csv, pin.z, prof, pr);
+}
 
-  fmt::print("fv-planar: {} ({}), {}D, rheology {}\n", input, group, dimension, rheology.name);
-  fmt::print("{} planes, {} uncut (errors over these only); anchor v = v_dem at z = {:.4g} ({})\n", n, pr.uncut,
-             pin.z[pr.anchor], opt.anchor ? "--anchor-z" : "lowest uncut plane");
+// The table of both laws' errors on stdout, the warnings on stderr.
+void print_report(const PlanarArguments& a, const PlanarSource& src, const gr::fit::Rheology& rheology,
+                  const gc::PlanarInput& pin, const gc::PlanarOptions& opt, const gc::PlanarPrediction& pr) {
+  fmt::print("fv-planar: {} ({}), {}D, rheology {}\n", a.input, kGroup, src.dimension, rheology.name);
+  fmt::print("{} planes, {} uncut (errors over these only); anchor v = v_dem at z = {:.4g} ({})\n", pin.z.size(),
+             pr.uncut, pin.z[pr.anchor], opt.anchor ? "--anchor-z" : "lowest uncut plane");
   fmt::print("{:<20} {:>22} {:>15} {:>20}\n", "law", "rel. L2 error (uncut)", "no-flow planes",
              "above range (uncut)");
   auto row = [&](const char* name, const gc::LawPrediction& p) {
@@ -254,7 +275,34 @@ int run(int argc, char** argv) {
                  "fv-planar: warning: {} uncut planes lie above the {} law's range (no steady state there); their "
                  "shear rate was set to 0\n",
                  p->above_range_uncut, p == &pr.theta ? "theta" : "local");
-  fmt::print("output: {}{}\n", output, csv.empty() ? "" : "\ncsv: " + csv);
+  fmt::print("output: {}{}\n", a.output, a.csv.empty() ? "" : "\ncsv: " + a.csv);
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"fv-planar: predict a planar DEM flow's velocity profile from its coarse-grained stress and Theta "
+               "under mu Theta^p = f(I) and mu_loc(I)"};
+  PlanarArguments a;
+  app.add_option("FIELDS", a.input, "dem-run run file or cg fields file (/fields/planar)")->required();
+  auto* rh = app.add_option("--rheology", a.rheology_file, "rheology.json from `fit`");
+  app.add_option("--builtin", a.builtin,
+                 "the paper's published fit: 3d-mup0.4, 3d-mup0.1, 2d-mup0.4, 2d-mup0.1 (default: the run's dimension "
+                 "and mu_p)")
+      ->excludes(rh);
+  app.add_option("--anchor-z", a.anchor_z,
+                 "z of the plane where v_pred = v_dem (nearest plane; default: the lowest uncut plane)")
+      ->check(gr::kFinite);
+  app.add_option("-o,--output", a.output, "output HDF5 file");
+  app.add_option("--csv", a.csv, "also write a CSV, one row per plane");
+  if (const auto code = gr::parse_command_line(app, "fv-planar", argc, argv)) return *code;
+
+  const PlanarSource src = read_source(a.input);
+  const gr::fit::Rheology rheology = choose_rheology(a, src);
+  const gc::PlanarInput pin = planar_input(a.input, src);
+  const gc::PlanarOptions opt = planar_options(a.anchor_z, pin.z);
+  const gc::PlanarPrediction pr = gc::predict_planar(pin, rheology, opt);
+  write_prediction(a, src, rheology, pin, opt, pr);
+  if (!a.csv.empty()) write_csv(a.csv, pin.z, src.profiles, pr);
+  print_report(a, src, rheology, pin, opt, pr);
   return 0;
 }
 

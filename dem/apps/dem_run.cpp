@@ -74,8 +74,7 @@ int thread_limit() {
   return static_cast<int>(std::min<unsigned>(1024u, 4u * hw));
 }
 
-int run(int argc, char** argv) {
-  CLI::App app{"dem-run: deterministic spring-dashpot DEM for disks and spheres (granular-rheology)"};
+struct DemRunArguments {
   std::string case_path;
   std::string seed_text = "1";
   std::vector<std::string> overrides;
@@ -83,80 +82,111 @@ int run(int argc, char** argv) {
   bool restart = false, overwrite = false, quiet = false, print_params = false;
   std::string output;
   double log_interval = 10;
-  app.add_option("case", case_path, "case file (INI); every key is listed by --print-params");
-  app.add_option("--seed", seed_text,
+  std::int64_t max_steps = 0;
+};
+
+void add_options(CLI::App& app, DemRunArguments& a) {
+  app.add_option("case", a.case_path, "case file (INI); every key is listed by --print-params");
+  app.add_option("--seed", a.seed_text,
                  "random seed in [0, 2^63 - 1]: particle sizes, walls and insertion (default 1)");
-  app.add_option("--set", overrides,
+  app.add_option("--set", a.overrides,
                  "override a case key: --set section.key=value (repeatable; before or after the case file)")
       ->allow_extra_args(false);
-  app.add_option("--threads", threads,
+  app.add_option("--threads", a.threads,
                  "OpenMP threads, at most 4 x the hardware threads and 1024 (default: OMP_NUM_THREADS or all "
                  "cores); results do not depend on it");
-  std::int64_t max_steps = 0;
-  app.add_option("--max-steps", max_steps,
+  app.add_option("--max-steps", a.max_steps,
                  "stop after this many steps, leaving a checkpoint that --restart continues (0: run to the end)")
       ->check(CLI::NonNegativeNumber);
-  app.add_flag("--restart", restart, "continue from the run's last checkpoint (same case, seed and --set)");
-  app.add_flag("--overwrite", overwrite,
+  app.add_flag("--restart", a.restart, "continue from the run's last checkpoint (same case, seed and --set)");
+  app.add_flag("--overwrite", a.overwrite,
                "start a new run even if files of this output prefix exist (they are removed first); without it "
                "a new run refuses to replace them");
-  app.add_option("-o,--output", output,
+  app.add_option("-o,--output", a.output,
                  "output prefix; writes PREFIX.run.h5, PREFIX.dump.h5 (+.xdmf) and PREFIX.ckpt.h5 "
                  "(default: the case file's stem followed by .seedN, in the current directory)");
-  app.add_flag("-q,--quiet", quiet, "no progress line");
-  app.add_option("--log-interval", log_interval, "seconds between progress lines when stderr is not a terminal");
-  app.add_flag("--print-params", print_params, "print a case file documenting every key, then exit");
-  if (const auto code = gr::parse_command_line(app, "dem-run", argc, argv)) return *code;
-  const std::uint64_t seed = parse_seed(seed_text);
+  app.add_flag("-q,--quiet", a.quiet, "no progress line");
+  app.add_option("--log-interval", a.log_interval, "seconds between progress lines when stderr is not a terminal");
+  app.add_flag("--print-params", a.print_params, "print a case file documenting every key, then exit");
+}
+
+void check_threads(int threads) {
   if (threads < 0 || threads > thread_limit())
     throw gr::InputError("--threads", 0, "",
                          std::to_string(threads) + " is out of range [0, " + std::to_string(thread_limit()) +
                              "] (4 x the hardware threads, at most 1024; 0: the default)");
-  if (print_params) {
-    gr::ParamSet p(gr::dem::dem_param_specs());
-    fmt::print("# dem-run case file: every key, with its default, range, unit and meaning.\n{}",
-               p.documented_template());
-    return 0;
-  }
-  if (case_path.empty()) {
-    fmt::print(stderr, "dem-run: a case file is required (see --help)\n");
-    return gr::kExitBadInput;
-  }
+}
 
+void print_params_template() {
+  gr::ParamSet p(gr::dem::dem_param_specs());
+  fmt::print("# dem-run case file: every key, with its default, range, unit and meaning.\n{}",
+             p.documented_template());
+}
+
+// The case, the seed and the output prefix's files (the prefix defaults to
+// the case file's stem followed by .seedN).
+gr::dem::RunRequest make_request(DemRunArguments& a, std::uint64_t seed) {
   gr::dem::RunRequest req;
-  req.dem_case = gr::dem::load_case_file(case_path, overrides);
+  req.dem_case = gr::dem::load_case_file(a.case_path, a.overrides);
   req.seed = seed;
-  req.restart = restart;
-  req.max_steps = max_steps;
-  if (output.empty()) output = std::filesystem::path(case_path).stem().string() + ".seed" + std::to_string(seed);
-  req.paths = {output + ".run.h5", output + ".dump.h5", output + ".ckpt.h5"};
-  if (restart && overwrite) throw gr::InputError("--overwrite", 0, "", "cannot be combined with --restart");
-  // One run per prefix at a time; held until this function returns or the
-  // process ends.
-  const gr::PrefixLock lock(output + ".lock");
-  if (!restart) protect_prefix(req.paths, output, overwrite);
-  if (threads > 0) omp_set_num_threads(threads);
+  req.restart = a.restart;
+  req.max_steps = a.max_steps;
+  if (a.output.empty()) a.output = std::filesystem::path(a.case_path).stem().string() + ".seed" + std::to_string(seed);
+  req.paths = {a.output + ".run.h5", a.output + ".dump.h5", a.output + ".ckpt.h5"};
+  return req;
+}
 
-  gr::dem::ProgressLine line(isatty(STDERR_FILENO) != 0, log_interval);
-  if (!quiet) req.progress = [&](const gr::dem::Progress& p) { line.update(p); };
-  const auto& c = req.dem_case.config;
-  if (!quiet) {
-    fmt::print(stderr, "dem-run: {} ({}D {}, N = {}), seed {}, dt = {:.4g} t0 = {} tau_c, {} threads\n", case_path,
-               c.dimension, gr::dem::to_string(c.geometry), c.n_particles, seed, c.dt, c.dt_over_tc,
-               omp_get_max_threads());
-  }
-  gr::dem::InSituPlanar planar(c.cg_plane_spacing);
-  if (c.cg_planar) req.observers.push_back(&planar);
-  gr::dem::InSituLines lines(static_cast<std::size_t>(c.cg_lines_y), static_cast<std::size_t>(c.cg_lines_z));
-  if (c.cg_lines) req.observers.push_back(&lines);
-  const gr::dem::RunResult result = gr::dem::run_case(req);
-  line.finish();
+void print_banner(const DemRunArguments& a, const gr::dem::DemConfig& c, std::uint64_t seed) {
+  fmt::print(stderr, "dem-run: {} ({}D {}, N = {}), seed {}, dt = {:.4g} t0 = {} tau_c, {} threads\n", a.case_path,
+             c.dimension, gr::dem::to_string(c.geometry), c.n_particles, seed, c.dt, c.dt_over_tc,
+             omp_get_max_threads());
+}
+
+void print_result(const gr::dem::RunRequest& req, const gr::dem::RunResult& result) {
   if (result.resumed_from_checkpoint) fmt::print("resumed: from step {}\n", result.resumed_at_step);
   fmt::print("steps: {}\noutputs: {}\nrun file: {}\n", result.steps, result.outputs, req.paths.run_file);
   if (!result.finished) {
     fmt::print("stopped: after --max-steps; continue with --restart (checkpoint {})\n", req.paths.checkpoint_file);
   }
   fmt::print("fingerprint: {}\n", result.fingerprint);
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"dem-run: deterministic spring-dashpot DEM for disks and spheres (granular-rheology)"};
+  DemRunArguments a;
+  add_options(app, a);
+  if (const auto code = gr::parse_command_line(app, "dem-run", argc, argv)) return *code;
+  const std::uint64_t seed = parse_seed(a.seed_text);
+  check_threads(a.threads);
+  if (a.print_params) {
+    print_params_template();
+    return 0;
+  }
+  if (a.case_path.empty()) {
+    fmt::print(stderr, "dem-run: a case file is required (see --help)\n");
+    return gr::kExitBadInput;
+  }
+
+  gr::dem::RunRequest req = make_request(a, seed);
+  if (a.restart && a.overwrite) throw gr::InputError("--overwrite", 0, "", "cannot be combined with --restart");
+  // One run per prefix at a time; held until this function returns or the
+  // process ends.
+  const gr::PrefixLock lock(a.output + ".lock");
+  if (!a.restart) protect_prefix(req.paths, a.output, a.overwrite);
+  if (a.threads > 0) omp_set_num_threads(a.threads);
+
+  gr::dem::ProgressLine line(isatty(STDERR_FILENO) != 0, a.log_interval);
+  if (!a.quiet) req.progress = [&](const gr::dem::Progress& p) { line.update(p); };
+  const auto& c = req.dem_case.config;
+  if (!a.quiet) print_banner(a, c, seed);
+  // The in-situ coarse-graining: observers of every output step.
+  gr::dem::InSituPlanar planar(c.cg_plane_spacing);
+  if (c.cg_planar) req.observers.push_back(&planar);
+  gr::dem::InSituLines lines(static_cast<std::size_t>(c.cg_lines_y), static_cast<std::size_t>(c.cg_lines_z));
+  if (c.cg_lines) req.observers.push_back(&lines);
+  const gr::dem::RunResult result = gr::dem::run_case(req);
+  line.finish();
+  print_result(req, result);
   return 0;
 }
 
