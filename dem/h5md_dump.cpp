@@ -56,45 +56,36 @@ std::string components(int dim) { return dim == 3 ? "x y z" : "x z"; }
 // Stress components kept in 2D (the x-z plane): xx xz zx zz of the 3x3 tensor.
 constexpr int kStress2d[4] = {0, 2, 6, 8};
 
-}  // namespace
-
-H5mdDump::H5mdDump(const std::string& path, const SimulationState& s, bool restart, std::int64_t keep_frames,
-                   double lees_edwards_velocity)
-    : path_(path), n_(s.particles.size()), dimension_(s.box.dimension) {
-  const std::string part = partial_name(path);
-  const int D = dimension_;
-  if (restart) {
-    // A run killed after its dump was renamed into place (the last steps of a
-    // finished run: the run file, then the dump, then the xdmf) restarts from
-    // its checkpoint too: the finished dump becomes the live one again, and
-    // the frames after the checkpoint are dropped below like any others.
-    std::error_code ec;
-    if (!std::filesystem::exists(part, ec) && std::filesystem::exists(path, ec)) {
-      std::filesystem::rename(path, part, ec);
-      if (ec) throw IoError(path + ": cannot reopen as " + part + " to restart: " + ec.message());
-    }
-    h5::File f(part, h5::Mode::ReadWrite);
-    const h5::Location root = f.id();
-    const auto keep = static_cast<h5::Size>(keep_frames);
-    // Views of frames being dropped: they can only exist for rows that exist.
-    h5::Size written = h5::rows(root, kStep);
-    for (const char* e : kElements) written = std::max(written, h5::rows(root, kAll + e + "/value"));
-    for (h5::Size k = keep; k < written; ++k)
-      for (const char* e : kElements) h5::remove(root, view_path(e, static_cast<std::int64_t>(k)));
-    // step and time are one dataset each, linked into every element.
-    h5::set_rows(root, kStep, keep);
-    h5::set_rows(root, kTime, keep);
-    h5::set_rows(root, kEdges, keep);
-    for (const char* e : kElements) h5::set_rows(root, kAll + e + "/value", keep);
-    f.close();
-    frames_ = keep_frames;
-    return;
+// A restart continues the dump at the checkpoint's frame count: the frames
+// written after the checkpoint (and their views) are dropped.
+void truncate_to_frames(const std::string& path, const std::string& part, std::int64_t keep_frames) {
+  // A run killed after its dump was renamed into place (the last steps of a
+  // finished run: the run file, then the dump, then the xdmf) restarts from
+  // its checkpoint too: the finished dump becomes the live one again, and
+  // the frames after the checkpoint are dropped below like any others.
+  std::error_code ec;
+  if (!std::filesystem::exists(part, ec) && std::filesystem::exists(path, ec)) {
+    std::filesystem::rename(path, part, ec);
+    if (ec) throw IoError(path + ": cannot reopen as " + part + " to restart: " + ec.message());
   }
-
-  h5::File f(part, h5::Mode::Truncate);
+  h5::File f(part, h5::Mode::ReadWrite);
   const h5::Location root = f.id();
-  h5::write_attribute(root, "format", kDumpFormat);
-  h5::mark_checksummed(root);  // every dataset's checksum grows with its frames (append_rows)
+  const auto keep = static_cast<h5::Size>(keep_frames);
+  // Views of frames being dropped: they can only exist for rows that exist.
+  h5::Size written = h5::rows(root, kStep);
+  for (const char* e : kElements) written = std::max(written, h5::rows(root, kAll + e + "/value"));
+  for (h5::Size k = keep; k < written; ++k)
+    for (const char* e : kElements) h5::remove(root, view_path(e, static_cast<std::int64_t>(k)));
+  // step and time are one dataset each, linked into every element.
+  h5::set_rows(root, kStep, keep);
+  h5::set_rows(root, kTime, keep);
+  h5::set_rows(root, kEdges, keep);
+  for (const char* e : kElements) h5::set_rows(root, kAll + e + "/value", keep);
+  f.close();
+}
+
+// The H5MD metadata: version, author, creator, units module; the particle group.
+void write_h5md_header(h5::Location root) {
   {
     h5::Handle h = h5::ensure_group(root, "h5md");
     h5::write_attribute(h.id(), "version", std::vector<std::int32_t>{1, 1});
@@ -111,14 +102,16 @@ H5mdDump::H5mdDump(const std::string& path, const SimulationState& s, bool resta
     h5::Handle all = h5::ensure_group(root, "particles/all");
     h5::write_attribute(all.id(), "description", "every particle of the run, free and wall, in id order");
   }
+}
 
-  // One step and one time series for the file, linked into every element.
+// The time-dependent elements, empty: one step and one time series for the
+// file, linked into every element, and each element's extendible value.
+void create_frame_datasets(h5::Location root, h5::Size n, int D) {
   h5::create_extendible<std::int64_t>(root, kStep, {}, 64);
   describe(root, kStep, "1", "integration step of each frame (steps of all phases, compaction included)");
   h5::create_extendible<double>(root, kTime, {}, 64);
   describe(root, kTime, "t0",
            "physical time of each frame (time since the start of production; the run file's timeseries/time)");
-  const h5::Size n = n_;
   for (const char* e : kElements) {
     const std::string g = kAll + e;
     if (g != kAll + "position") {
@@ -139,34 +132,36 @@ H5mdDump::H5mdDump(const std::string& path, const SimulationState& s, bool resta
   const std::vector<std::string> stress_components =
       D == 3 ? std::vector<std::string>{"xx", "xy", "xz", "yx", "yy", "yz", "zx", "zy", "zz"}
              : std::vector<std::string>{"xx", "xz", "zx", "zz"};
-  {
-    std::string list;
-    for (const auto& c : stress_components) list += (list.empty() ? "" : " ") + c;
-    const std::string path = kAll + "contact_stress/value";
-    describe(root, path, "P0",
-             "per-particle contact stress sigma_i[a][b] = (1/V_i) sum_c f_c[a] l_c[b] (tension positive; V_i the "
-             "particle volume, area in 2D), flattened row-major: " + list);
-    h5::Handle d = h5::open_dataset(root, path);
-    h5::write_attribute(d.id(), "components", stress_components);
-  }
-  {
-    h5::Handle box = h5::ensure_group(root, "particles/all/box");
-    h5::write_int32_attribute(box.id(), "dimension", D);
-    const std::string z = s.box.periodic_z ? "periodic" : "none";
-    h5::write_fixed_ascii_attribute(box.id(), "boundary",
-                                    D == 3 ? std::vector<std::string>{"periodic", "periodic", z}
-                                           : std::vector<std::string>{"periodic", z});
-    h5::write_attribute(box.id(), "description", "cuboid box; edges stored as a diagonal matrix per frame");
-    h5::hard_link(root, kStep, "particles/all/box/edges/step");
-    h5::hard_link(root, kTime, "particles/all/box/edges/time");
-    h5::create_extendible<double>(root, kEdges, {static_cast<h5::Size>(D), static_cast<h5::Size>(D)}, 64);
-    describe(root, kEdges, "d",
-             "box edge vectors as the rows of a D x D (diagonal) matrix: Lx (, Ly), and along z Lz when z is "
-             "periodic (Lees-Edwards), else the top of the highest particle in that frame (the top wall's "
-             "height: the extent of the particles' container)");
-  }
+  std::string list;
+  for (const auto& c : stress_components) list += (list.empty() ? "" : " ") + c;
+  const std::string path = kAll + "contact_stress/value";
+  describe(root, path, "P0",
+           "per-particle contact stress sigma_i[a][b] = (1/V_i) sum_c f_c[a] l_c[b] (tension positive; V_i the "
+           "particle volume, area in 2D), flattened row-major: " + list);
+  h5::Handle d = h5::open_dataset(root, path);
+  h5::write_attribute(d.id(), "components", stress_components);
+}
 
-  const ParticleState& p = s.particles;
+// The box: its boundaries and its per-frame edges (empty).
+void create_box(h5::Location root, int D, bool periodic_z) {
+  h5::Handle box = h5::ensure_group(root, "particles/all/box");
+  h5::write_int32_attribute(box.id(), "dimension", D);
+  const std::string z = periodic_z ? "periodic" : "none";
+  h5::write_fixed_ascii_attribute(box.id(), "boundary",
+                                  D == 3 ? std::vector<std::string>{"periodic", "periodic", z}
+                                         : std::vector<std::string>{"periodic", z});
+  h5::write_attribute(box.id(), "description", "cuboid box; edges stored as a diagonal matrix per frame");
+  h5::hard_link(root, kStep, "particles/all/box/edges/step");
+  h5::hard_link(root, kTime, "particles/all/box/edges/time");
+  h5::create_extendible<double>(root, kEdges, {static_cast<h5::Size>(D), static_cast<h5::Size>(D)}, 64);
+  describe(root, kEdges, "d",
+           "box edge vectors as the rows of a D x D (diagonal) matrix: Lx (, Ly), and along z Lz when z is "
+           "periodic (Lees-Edwards), else the top of the highest particle in that frame (the top wall's "
+           "height: the extent of the particles' container)");
+}
+
+// What does not change over the frames: species, radius and id, in id order.
+void write_particle_constants(h5::Location root, const ParticleState& p, h5::Size n) {
   const std::vector<std::uint32_t> at = p.index_of_id();
   std::vector<double> radius(n);
   std::vector<std::int32_t> species(n);
@@ -187,16 +182,39 @@ H5mdDump::H5mdDump(const std::string& path, const SimulationState& s, bool resta
   describe(root, kAll + "radius", "d", "particle radius (its final radius, reached at the end of compaction)");
   h5::write_array(root, kAll + "id", ids, {n});
   describe(root, kAll + "id", "1", "particle identifier; equal to the index (particles are stored in id order)");
+}
 
+// The Lees-Edwards velocity, and the group of per-frame views for the sidecar.
+void write_parameters_and_views(h5::Location root, double lees_edwards_velocity) {
   h5::write_array(root, "parameters/lees_edwards_velocity", std::vector<double>{lees_edwards_velocity}, {});
   describe(root, "parameters/lees_edwards_velocity", "d t0-1",
            "x velocity of the periodic image above the box (Lees-Edwards: shear rate times Lz); 0 without");
-  {
-    h5::Handle x = h5::ensure_group(root, "xdmf");
-    h5::write_attribute(x.id(), "description",
-                        "per-frame virtual views <element>/%06d of particles/all/<element>/value (no copy), "
-                        "referenced by the .xdmf sidecar; not part of H5MD");
+  h5::Handle x = h5::ensure_group(root, "xdmf");
+  h5::write_attribute(x.id(), "description",
+                      "per-frame virtual views <element>/%06d of particles/all/<element>/value (no copy), "
+                      "referenced by the .xdmf sidecar; not part of H5MD");
+}
+
+}  // namespace
+
+H5mdDump::H5mdDump(const std::string& path, const SimulationState& s, bool restart, std::int64_t keep_frames,
+                   double lees_edwards_velocity)
+    : path_(path), n_(s.particles.size()), dimension_(s.box.dimension) {
+  const std::string part = partial_name(path);
+  if (restart) {
+    truncate_to_frames(path, part, keep_frames);
+    frames_ = keep_frames;
+    return;
   }
+  h5::File f(part, h5::Mode::Truncate);
+  const h5::Location root = f.id();
+  h5::write_attribute(root, "format", kDumpFormat);
+  h5::mark_checksummed(root);  // every dataset's checksum grows with its frames (append_rows)
+  write_h5md_header(root);
+  create_frame_datasets(root, n_, dimension_);
+  create_box(root, dimension_, s.box.periodic_z);
+  write_particle_constants(root, s.particles, n_);
+  write_parameters_and_views(root, lees_edwards_velocity);
   f.close();
 }
 

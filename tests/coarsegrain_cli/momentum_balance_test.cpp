@@ -95,6 +95,94 @@ double slope(const std::vector<double>& z, const std::vector<double>& y) {
   return num / den;
 }
 
+// The bulk: every cut flag clear except low shear (the slowly sheared
+// bottom of the shear cell, the plug in the middle of the chute: the balance
+// holds with or without shear), which includes "at least 3 d from each wall".
+std::vector<std::size_t> bulk_planes(const PlanarGroup& g) {
+  std::vector<std::size_t> bulk;
+  for (std::size_t k = 0; k < g.profiles.at("z").size(); ++k)
+    if ((g.cut[k] & ~gr::cg::kCutLowShear) == 0) bulk.push_back(k);
+  return bulk;
+}
+
+// Per steady snapshot: the slopes of the two sides of the momentum balance
+// over the bulk, of sigma_zz, and the top planes' estimate of P_wall; and the
+// sum of the sigma_zz profiles over the snapshots.
+struct SnapshotMeasures {
+  std::vector<double> mismatch, sigma_slope, weight_slope, top, zz_slope;
+  std::vector<double> szz_sum;
+};
+
+SnapshotMeasures measure_snapshots(const PlanarGroup& g, const std::vector<std::size_t>& bulk, std::size_t start,
+                                   double Gx, double Gz) {
+  const bool shear_balance = Gx != 0;  // chute: test the x balance; else the z balance
+  const auto& z = g.profiles.at("z");
+  const std::size_t nk = z.size(), nc = gr::cg::kPlanarComponents, ns = g.series_time.size();
+  const double h = z[1] - z[0];
+  auto at = [&](std::size_t t, std::size_t k, std::size_t comp) { return g.series_values[(t * nk + k) * nc + comp]; };
+  std::vector<double> zb;
+  for (std::size_t k : bulk) zb.push_back(z[k]);
+  SnapshotMeasures r;
+  r.szz_sum.assign(nk, 0.0);
+  const std::size_t top_planes = 4;  // the top 1 d of the bulk
+  for (std::size_t t = start; t < ns; ++t) {
+    std::vector<double> sig, Phi, szz;
+    double cumulative = 0;
+    for (std::size_t i = 0; i < bulk.size(); ++i) {
+      const std::size_t k = bulk[i];
+      if (i > 0) cumulative += 0.5 * h * (at(t, k - 1, gr::cg::kPhi) + at(t, k, gr::cg::kPhi));
+      Phi.push_back(cumulative);
+      szz.push_back(at(t, k, gr::cg::kSzz));
+      sig.push_back(shear_balance ? at(t, k, gr::cg::kSxz) : at(t, k, gr::cg::kSzz));
+    }
+    const double bs = slope(zb, sig);
+    const double bw = -(shear_balance ? Gx : Gz) * slope(zb, Phi);  // rho_s = 1
+    r.sigma_slope.push_back(bs);
+    r.weight_slope.push_back(bw);
+    r.mismatch.push_back(bs - bw);
+    r.zz_slope.push_back(slope(zb, szz));
+    // -sigma_zz(z) + G_z int_z^inf phi dz' over the top planes of the bulk:
+    // an estimate of P_wall per plane, averaged over the top 1 d.
+    double q = 0;
+    for (std::size_t i = bulk.size() - top_planes; i < bulk.size(); ++i) {
+      const std::size_t k0 = bulk[i];
+      double above = 0;
+      for (std::size_t k = k0; k + 1 < nk; ++k)
+        above += 0.5 * h * (at(t, k, gr::cg::kPhi) + at(t, k + 1, gr::cg::kPhi));
+      q += -at(t, k0, gr::cg::kSzz) + Gz * above;
+    }
+    r.top.push_back(q / static_cast<double>(top_planes));
+    for (std::size_t k = 0; k < nk; ++k) r.szz_sum[k] += at(t, k, gr::cg::kSzz);
+  }
+  return r;
+}
+
+// The stored profile is the time average of the steady snapshots (stresses
+// are plain means; 1e-12 relative is round-off of two summation orders).
+void expect_profile_is_the_average(const PlanarGroup& g, const std::vector<double>& szz_sum, std::size_t snapshots) {
+  const auto& szz_profile = g.profiles.at("sigma_zz");
+  double scale = 0;
+  for (double v : szz_profile) scale = std::max(scale, std::fabs(v));
+  for (std::size_t k = 0; k < szz_sum.size(); ++k)
+    EXPECT_NEAR(szz_sum[k] / static_cast<double>(snapshots), szz_profile[k], 1e-12 * scale) << k;
+}
+
+void print_and_record(const Flow& flow, const Measured& m, const PlanarGroup& g, std::size_t start, std::size_t ns) {
+  std::printf(
+      "[ %s ] bulk z in [%.2f, %.2f] (walls %.2f, %.2f), steady from snapshot %zu of %zu\n"
+      "  momentum balance: slope of sigma %.5f, of the body-force term %.5f: relative error %+.4f +- %.4f "
+      "(mean_with_error: +- %.4f)\n"
+      "  sigma_zz slope %.5f +- %.5f\n"
+      "  wall normal stress %.4f +- %.4f (P_wall %.4g); coarse-grained P at the top %.4f +- %.4f\n",
+      flow.name.c_str(), m.bulk_lo, m.bulk_hi, g.wall_bottom, g.wall_top, start, ns, m.slope_sigma,
+      m.slope_weight, m.rel_error, m.rel_se, m.rel_se_clamped, m.zz_slope, m.zz_slope_se, m.wall.mean,
+      m.wall.error, flow.P_wall, m.top.mean, m.top.error);
+  ::testing::Test::RecordProperty("relative_error", std::to_string(m.rel_error));
+  ::testing::Test::RecordProperty("relative_error_se", std::to_string(m.rel_se));
+  ::testing::Test::RecordProperty("wall_stress", std::to_string(m.wall.mean));
+  ::testing::Test::RecordProperty("coarse_grained_top_P", std::to_string(m.top.mean));
+}
+
 Measured run_and_measure(const Flow& flow) {
   ScratchDir dir("momentum-" + flow.name);
   // delta_n = 100 steps (0.13 t0), 1500 outputs (195 t0 of production after
@@ -112,19 +200,9 @@ Measured run_and_measure(const Flow& flow) {
   const double G = flow.G_over_G0 / 75.0;
   const double th = flow.theta_deg * std::numbers::pi / 180.0;
   const double Gx = G * std::sin(th), Gz = -G * std::cos(th);
-  const bool shear_balance = Gx != 0;  // chute: test the x balance; else the z balance
   const auto& z = g.profiles.at("z");
-  const std::size_t nk = z.size(), nc = gr::cg::kPlanarComponents, ns = g.series_time.size();
-  const double h = z[1] - z[0];
-  auto at = [&](std::size_t t, std::size_t k, std::size_t comp) { return g.series_values[(t * nk + k) * nc + comp]; };
-
-  // The bulk: every cut flag clear except low shear (the slowly sheared
-  // bottom of the shear cell, the plug in the middle of the chute: the
-  // balance holds with or without shear), which includes "at least 3 d from
-  // each wall".
-  std::vector<std::size_t> bulk;
-  for (std::size_t k = 0; k < nk; ++k)
-    if ((g.cut[k] & ~gr::cg::kCutLowShear) == 0) bulk.push_back(k);
+  const std::size_t ns = g.series_time.size();
+  const std::vector<std::size_t> bulk = bulk_planes(g);
   EXPECT_GE(bulk.size(), 40u) << "the bulk should span at least 10 d";
   if (bulk.size() < 2) return {};
   EXPECT_EQ(bulk.back() - bulk.front() + 1, bulk.size()) << "one contiguous bulk";
@@ -137,79 +215,26 @@ Measured run_and_measure(const Flow& flow) {
   // Enough of the run must be steady (the detection searches up to 3/4).
   EXPECT_LE(start, ns / 2) << "steady for less than half the run";
 
-  std::vector<double> zb;
-  for (std::size_t k : bulk) zb.push_back(z[k]);
-  std::vector<double> mismatch, sigma_slope, weight_slope, top, zz_slope;
-  std::vector<double> profile_check(nk, 0.0);
-  const std::size_t top_planes = 4;  // the top 1 d of the bulk
-  for (std::size_t t = start; t < ns; ++t) {
-    std::vector<double> sig, Phi, szz;
-    double cumulative = 0;
-    for (std::size_t i = 0; i < bulk.size(); ++i) {
-      const std::size_t k = bulk[i];
-      if (i > 0) cumulative += 0.5 * h * (at(t, k - 1, gr::cg::kPhi) + at(t, k, gr::cg::kPhi));
-      Phi.push_back(cumulative);
-      szz.push_back(at(t, k, gr::cg::kSzz));
-      sig.push_back(shear_balance ? at(t, k, gr::cg::kSxz) : at(t, k, gr::cg::kSzz));
-    }
-    const double bs = slope(zb, sig);
-    const double bw = -(shear_balance ? Gx : Gz) * slope(zb, Phi);  // rho_s = 1
-    sigma_slope.push_back(bs);
-    weight_slope.push_back(bw);
-    mismatch.push_back(bs - bw);
-    zz_slope.push_back(slope(zb, szz));
-    // -sigma_zz(z) + G_z int_z^inf phi dz' over the top planes of the bulk:
-    // an estimate of P_wall per plane, averaged over the top 1 d.
-    double q = 0;
-    for (std::size_t i = bulk.size() - top_planes; i < bulk.size(); ++i) {
-      const std::size_t k0 = bulk[i];
-      double above = 0;
-      for (std::size_t k = k0; k + 1 < nk; ++k)
-        above += 0.5 * h * (at(t, k, gr::cg::kPhi) + at(t, k + 1, gr::cg::kPhi));
-      q += -at(t, k0, gr::cg::kSzz) + Gz * above;
-    }
-    top.push_back(q / static_cast<double>(top_planes));
-    for (std::size_t k = 0; k < nk; ++k) profile_check[k] += at(t, k, gr::cg::kSzz);
-  }
-  // The stored profile is the time average of the steady snapshots (stresses
-  // are plain means; 1e-12 relative is round-off of two summation orders).
-  const auto& szz_profile = g.profiles.at("sigma_zz");
-  double scale = 0;
-  for (double v : szz_profile) scale = std::max(scale, std::fabs(v));
-  for (std::size_t k = 0; k < nk; ++k)
-    EXPECT_NEAR(profile_check[k] / static_cast<double>(ns - start), szz_profile[k], 1e-12 * scale) << k;
-
-  const MeanWithError mm = block_mean(mismatch);
-  const MeanWithError ms = block_mean(sigma_slope), mw = block_mean(weight_slope);
+  const SnapshotMeasures s = measure_snapshots(g, bulk, start, Gx, Gz);
+  expect_profile_is_the_average(g, s.szz_sum, ns - start);
+  const MeanWithError mm = block_mean(s.mismatch);
+  const MeanWithError ms = block_mean(s.sigma_slope), mw = block_mean(s.weight_slope);
   m.slope_sigma = ms.mean;
   m.slope_weight = mw.mean;
   m.rel_error = ms.mean / mw.mean - 1.0;
   m.rel_se = mm.error / std::fabs(mw.mean);
-  m.rel_se_clamped = mean_with_error(mismatch).error / std::fabs(mw.mean);
-  const MeanWithError zz = block_mean(zz_slope);
+  m.rel_se_clamped = mean_with_error(s.mismatch).error / std::fabs(mw.mean);
+  const MeanWithError zz = block_mean(s.zz_slope);
   m.zz_slope = zz.mean;
   m.zz_slope_se = zz.error;
-  m.top = mean_with_error(top);
+  m.top = mean_with_error(s.top);
 
   // The wall's own stress over the same steady outputs (the time series has
   // one row per output, as the snapshot series).
   const auto wall_series = read_timeseries(run_file, "wall_normal_stress");
   EXPECT_EQ(wall_series.size(), ns);
   m.wall = mean_with_error(std::vector<double>(wall_series.begin() + static_cast<long>(start), wall_series.end()));
-
-  std::printf(
-      "[ %s ] bulk z in [%.2f, %.2f] (walls %.2f, %.2f), steady from snapshot %zu of %zu\n"
-      "  momentum balance: slope of sigma %.5f, of the body-force term %.5f: relative error %+.4f +- %.4f "
-      "(mean_with_error: +- %.4f)\n"
-      "  sigma_zz slope %.5f +- %.5f\n"
-      "  wall normal stress %.4f +- %.4f (P_wall %.4g); coarse-grained P at the top %.4f +- %.4f\n",
-      flow.name.c_str(), m.bulk_lo, m.bulk_hi, g.wall_bottom, g.wall_top, start, ns, m.slope_sigma,
-      m.slope_weight, m.rel_error, m.rel_se, m.rel_se_clamped, m.zz_slope, m.zz_slope_se, m.wall.mean,
-      m.wall.error, flow.P_wall, m.top.mean, m.top.error);
-  ::testing::Test::RecordProperty("relative_error", std::to_string(m.rel_error));
-  ::testing::Test::RecordProperty("relative_error_se", std::to_string(m.rel_se));
-  ::testing::Test::RecordProperty("wall_stress", std::to_string(m.wall.mean));
-  ::testing::Test::RecordProperty("coarse_grained_top_P", std::to_string(m.top.mean));
+  print_and_record(flow, m, g, start, ns);
   return m;
 }
 

@@ -225,6 +225,64 @@ TEST_F(FieldsFileFuzz, AValueChangedUnderItsChecksumIsExit4NamingTheDataset) {
   }
 }
 
+const double kAbsurdValues[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity(), 1e308, -1e308, 1e117, -1.0, 0.0, 1e-300};
+
+// One attribute the readers rely on, set out of range; returns what was changed.
+template <class Pick>
+std::string damage_attribute(h5::File& f, const std::string& group, bool lines, bool has_series, Pick& pick) {
+  const auto which = pick(4);
+  if (which == 0) {
+    h5::write_attribute(f.id(), "format", static_cast<long long>(pick(2) ? 7 : -1));
+    return "format";
+  }
+  if (which == 1) {
+    const h5::Handle g = h5::open_group(f.id(), group.substr(0, group.size() - 1));
+    h5::write_attribute(g.id(), "start_snapshot", -5LL);
+    return group + "@start_snapshot";
+  }
+  if (which == 2 && has_series) {
+    const h5::Handle g = h5::open_group(f.id(), group + "series");
+    const char* name = lines ? (pick(2) ? "ny" : "nz") : (pick(2) ? "dimension" : "periodic_z");
+    h5::write_attribute(g.id(), name, pick(2) ? 1000000000LL : -3LL);
+    return group + "series@" + name;
+  }
+  const h5::Handle g = h5::open_group(f.id(), "case");
+  h5::write_attribute(g.id(), "dimension", 7LL);
+  return "case@dimension";
+}
+
+// Rewritten through the HDF5 layer (a valid checksum: the structural checks
+// must catch it): one absurd value (kind 3), a dataset one value short (kind
+// 4), or an attribute; then resealed. Returns what was changed.
+template <class Pick>
+std::string damage_through_hdf5(const fs::path& in, std::uint64_t kind, bool lines, bool has_series,
+                                const std::string& group, Pick& pick) {
+  const auto& names = lines ? std::vector<std::string>(std::begin(kLineFields), std::end(kLineFields))
+                            : std::vector<std::string>(std::begin(kPlanarFields), std::end(kPlanarFields));
+  std::string name = names[pick(names.size())];
+  if (!has_series && name.rfind("series/", 0) == 0) name = "mu";
+  const std::string dataset = group + name;
+  std::string what;
+  h5::File f(in.string(), h5::Mode::ReadWrite);
+  h5::Dims dims;
+  auto v = h5::read_array<double>(f.id(), dataset, &dims);
+  if (kind == 3 && !v.empty()) {  // one absurd value
+    v[pick(v.size())] = kAbsurdValues[pick(std::size(kAbsurdValues))];
+    h5::write_array_bitwise(f.id(), dataset, v, dims);
+    what = dataset + ": a value";
+  } else if (kind == 4 && !v.empty()) {  // a shorter dataset
+    v.resize(v.size() - 1);
+    h5::write_array(f.id(), dataset, v, {v.size()});
+    what = dataset + ": one value short";
+  } else {
+    what = damage_attribute(f, group, lines, has_series, pick);
+  }
+  f.close();
+  gr::seal_file(in.string());  // resealed: the checks behind the seal must catch it
+  return what;
+}
+
 TEST_F(FieldsFileFuzz, SeededMutationsNeverCrash) {
   const auto start = std::chrono::steady_clock::now();
   std::mt19937_64 rng(424242);
@@ -232,8 +290,6 @@ TEST_F(FieldsFileFuzz, SeededMutationsNeverCrash) {
   ScratchDir work("fields-fuzz-mut");
   int counts[256] = {};
   const int kMutations = 240;
-  const double kValues[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
-                            -std::numeric_limits<double>::infinity(), 1e308, -1e308, 1e117, -1.0, 0.0, 1e-300};
   for (int m = 0; m < kMutations; ++m) {
     const bool lines = m % 3 == 2;  // a third on the line fields
     const auto& inputs = lines ? line_inputs() : planar_inputs();
@@ -253,46 +309,9 @@ TEST_F(FieldsFileFuzz, SeededMutationsNeverCrash) {
       fs::copy_file(*dir_ / file, in, fs::copy_options::overwrite_existing);
       fs::resize_file(in, pick(fs::file_size(in)));
       what = "truncated";
-    } else {  // rewritten through the HDF5 layer (a valid checksum: the structural checks must catch it)
+    } else {
       fs::copy_file(*dir_ / file, in, fs::copy_options::overwrite_existing);
-      const auto& names = lines ? std::vector<std::string>(std::begin(kLineFields), std::end(kLineFields))
-                                : std::vector<std::string>(std::begin(kPlanarFields), std::end(kPlanarFields));
-      std::string name = names[pick(names.size())];
-      if (!has_series && name.rfind("series/", 0) == 0) name = "mu";
-      const std::string dataset = group + name;
-      h5::File f(in.string(), h5::Mode::ReadWrite);
-      h5::Dims dims;
-      auto v = h5::read_array<double>(f.id(), dataset, &dims);
-      if (kind == 3 && !v.empty()) {  // one absurd value
-        v[pick(v.size())] = kValues[pick(std::size(kValues))];
-        h5::write_array_bitwise(f.id(), dataset, v, dims);
-        what = dataset + ": a value";
-      } else if (kind == 4 && !v.empty()) {  // a shorter dataset
-        v.resize(v.size() - 1);
-        h5::write_array(f.id(), dataset, v, {v.size()});
-        what = dataset + ": one value short";
-      } else {  // an attribute
-        const auto which = pick(4);
-        if (which == 0) {
-          h5::write_attribute(f.id(), "format", static_cast<long long>(pick(2) ? 7 : -1));
-          what = "format";
-        } else if (which == 1) {
-          const h5::Handle g = h5::open_group(f.id(), group.substr(0, group.size() - 1));
-          h5::write_attribute(g.id(), "start_snapshot", -5LL);
-          what = group + "@start_snapshot";
-        } else if (which == 2 && has_series) {
-          const h5::Handle g = h5::open_group(f.id(), group + "series");
-          const char* name = lines ? (pick(2) ? "ny" : "nz") : (pick(2) ? "dimension" : "periodic_z");
-          h5::write_attribute(g.id(), name, pick(2) ? 1000000000LL : -3LL);
-          what = group + "series@" + name;
-        } else {
-          const h5::Handle g = h5::open_group(f.id(), "case");
-          h5::write_attribute(g.id(), "dimension", 7LL);
-          what = "case@dimension";
-        }
-      }
-      f.close();
-      gr::seal_file(in.string());  // resealed: the checks behind the seal must catch it
+      what = damage_through_hdf5(in, kind, lines, has_series, group, pick);
     }
     if (const char* keep = std::getenv("GR_FUZZ_KEEP"))  // debugging: keep every mutated file
       fs::copy_file(in, fs::path(keep) / ("mutation" + std::to_string(m) + ".h5"), fs::copy_options::overwrite_existing);
