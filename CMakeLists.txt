@@ -37,6 +37,8 @@ find_package(fmt REQUIRED)
 # Header-only (Debian's libcli11-dev); common/command_line.hpp includes it, so
 # without it nothing builds: say so at configure time.
 find_package(CLI11 REQUIRED CONFIG)
+# Header-only (Debian's libeigen3-dev): the coarse-graining's 3 x 3 tensor algebra.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # The version string stamped into every output file (docs/file-formats.md), taken
 # from git at every build, not only at configure time.

@@ -13,7 +13,8 @@ add_library(gr_coarsegrain
   line_fields.cpp
   imposed_shear.cpp
 )
-target_link_libraries(gr_coarsegrain PUBLIC gr_common PRIVATE PkgConfig::FFTW3)
+# Eigen is PUBLIC: contact_stress.hpp, a public header, is written with it.
+target_link_libraries(gr_coarsegrain PUBLIC gr_common Eigen3::Eigen PRIVATE PkgConfig::FFTW3)
 target_sources(gr_coarsegrain PRIVATE dump_reader.cpp)
 
 add_executable(cg apps/cg.cpp)
