@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "continuum/chute_flow.hpp"
+#include "continuum/relative_l2.hpp"
 
 namespace {
 
@@ -44,13 +45,7 @@ struct Grid {
 
 double error_against(const ChuteGrid& g, const std::vector<double>& v, const ChuteGrid& fine,
                      const std::vector<double>& vf) {
-  const std::vector<double> reference = interpolate_nodes(fine, vf, g);
-  double num = 0, den = 0;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    num += (v[i] - reference[i]) * (v[i] - reference[i]);
-    den += reference[i] * reference[i];
-  }
-  return std::sqrt(num / den);
+  return relative_l2_error(v, interpolate_nodes(fine, vf, g));
 }
 
 ViscosityLaw make_law(const std::string& name, const ChuteGrid& g) {

@@ -1,5 +1,7 @@
 #include "continuum/dem_section.hpp"
 
+#include "continuum/relative_l2.hpp"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -160,16 +162,6 @@ double mass_equivalent_depth(const DemLineFields& d, double phi, const std::stri
                                      : std::string("no finite packing fraction on the lines")) +
                          "; pass --H");
   return column / phi;
-}
-
-double relative_l2_error(const std::vector<double>& model, const std::vector<double>& ref) {
-  double num = 0, den = 0;
-  for (std::size_t i = 0; i < ref.size(); ++i) {
-    if (!std::isfinite(ref[i])) continue;
-    num += (model[i] - ref[i]) * (model[i] - ref[i]);
-    den += ref[i] * ref[i];
-  }
-  return den > 0 ? std::sqrt(num / den) : std::numeric_limits<double>::quiet_NaN();
 }
 
 SectionComparison compare_with_dem(const DemLineFields& d, const ChuteGrid& g, const std::vector<double>& v) {

@@ -67,6 +67,4 @@ SectionComparison compare_with_dem(const DemLineFields& dem, const ChuteGrid& gr
 // holds no finite phi.
 double mass_equivalent_depth(const DemLineFields& dem, double phi, const std::string& flag);
 
-double relative_l2_error(const std::vector<double>& model, const std::vector<double>& reference);
-
 }  // namespace gr::continuum

@@ -10,6 +10,7 @@
 
 #include "continuum/analytic_flows.hpp"
 #include "continuum/chute_flow.hpp"
+#include "continuum/relative_l2.hpp"
 
 namespace {
 
@@ -26,15 +27,6 @@ ChuteProblem wide_chute(double tan_theta) {
 
 double centre_velocity(const ChuteProblem& p, const ChuteSolution& s, std::size_t k) {
   return s.v[p.grid.node(p.grid.ny / 2, k)];
-}
-
-double relative_l2(const std::vector<double>& a, const std::vector<double>& b) {
-  double num = 0, den = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    num += (a[i] - b[i]) * (a[i] - b[i]);
-    den += b[i] * b[i];
-  }
-  return std::sqrt(num / den);
 }
 
 // The Bagnold inertial number: mu_loc(I*) = tan(theta).
@@ -157,8 +149,8 @@ TEST(ChuteFlow, PicardAndNewtonAgreeOnThePaperGrid) {
   // Picard's error after its stop is ~ change / (1 - contraction); with its
   // slow contraction here that is ~1e-7..1e-6.
   std::printf("[picard vs newton] relative L2 %.2e; iterations %zu (newton) %zu (picard)\n",
-              relative_l2(picard.v, newton.v), newton.history.size(), picard.history.size());
-  EXPECT_LT(relative_l2(picard.v, newton.v), 1e-5);
+              relative_l2_error(picard.v, newton.v), newton.history.size(), picard.history.size());
+  EXPECT_LT(relative_l2_error(picard.v, newton.v), 1e-5);
   EXPECT_LT(newton.history.size(), picard.history.size() / 10);
 }
 
@@ -206,8 +198,8 @@ TEST(ChuteFlow, LocalFlowDoesNotDependOnTheRegularisation) {
     const ChuteSolution s = solve_chute(p, local_law(r, reg), o);
     ASSERT_TRUE(s.converged);
     std::printf("[regularisation] I_high %g I_low %g creep %g: relative L2 change %.2e\n", reg.I_high, reg.I_low,
-                reg.creep, relative_l2(s.v, base.v));
-    EXPECT_LT(relative_l2(s.v, base.v), 1e-3)
+                reg.creep, relative_l2_error(s.v, base.v));
+    EXPECT_LT(relative_l2_error(s.v, base.v), 1e-3)
         << "I_high " << reg.I_high << " I_low " << reg.I_low << " creep " << reg.creep;
   }
 }
@@ -244,7 +236,7 @@ TEST(GridSequencing, SameFlowInFewerFineIterations) {
   EXPECT_EQ(seq.coarse_levels[0].ny, 21u);
   EXPECT_EQ(seq.coarse_levels[1].ny, 41u);
   EXPECT_LT(seq.history.size(), plain.history.size() / 2);  // measured: 16 against 39 at tolerance 1e-8
-  EXPECT_LT(relative_l2(seq.v, plain.v), 1e-7);
+  EXPECT_LT(relative_l2_error(seq.v, plain.v), 1e-7);
 }
 
 }  // namespace
@@ -271,7 +263,7 @@ TEST(ChuteFlow, PicardStopNeedsTheResidualAsWellAsTheChange) {
   const ChuteSolution change_only = solve_chute(p, local_law(r), o);
   ASSERT_TRUE(with_residual.converged);
   ASSERT_TRUE(change_only.converged);
-  const double e_with = relative_l2(with_residual.v, newton.v), e_only = relative_l2(change_only.v, newton.v);
+  const double e_with = relative_l2_error(with_residual.v, newton.v), e_only = relative_l2_error(change_only.v, newton.v);
   std::printf("[picard stop] change only: %zu iterations, error %.2e; with the residual: %zu iterations, error %.2e\n",
               change_only.history.size(), e_only, with_residual.history.size(), e_with);
   EXPECT_GT(with_residual.history.size(), change_only.history.size());

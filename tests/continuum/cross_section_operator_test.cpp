@@ -9,6 +9,7 @@
 
 #include "continuum/analytic_flows.hpp"
 #include "continuum/cross_section_operator.hpp"
+#include "continuum/relative_l2.hpp"
 
 namespace {
 
@@ -23,30 +24,27 @@ std::vector<double> solve_newtonian(const ChuteGrid& g, double eta, double f) {
   return op.to_nodes(solver.solve(op.rhs(f)));
 }
 
-double relative_l2_error(const ChuteGrid& g, const std::vector<double>& v, double f_over_eta) {
-  double num = 0, den = 0;
-  for (std::size_t j = 0; j < g.ny; ++j) {
-    for (std::size_t k = 0; k < g.nz; ++k) {
-      const double exact = gr::continuum::newtonian_chute(g.y(j), g.z(k), g.W, g.H, f_over_eta);
-      num += (v[g.node(j, k)] - exact) * (v[g.node(j, k)] - exact);
-      den += exact * exact;
-    }
-  }
-  return std::sqrt(num / den);
+// Against the duct series on the nodes.
+double error_against_series(const ChuteGrid& g, const std::vector<double>& v, double f_over_eta) {
+  std::vector<double> exact(g.nodes());
+  for (std::size_t j = 0; j < g.ny; ++j)
+    for (std::size_t k = 0; k < g.nz; ++k)
+      exact[g.node(j, k)] = gr::continuum::newtonian_chute(g.y(j), g.z(k), g.W, g.H, f_over_eta);
+  return gr::continuum::relative_l2_error(v, exact);
 }
 
 TEST(NewtonianChute, MatchesTheDuctSeriesOnThePapersGrid) {
   const ChuteGrid g(41, 50, 20.0, 20.0);
   const auto v = solve_newtonian(g, 2.0, 0.3);
   // Second order with h = 0.5 d and 0.41 d: an error of ~1e-3 is expected.
-  EXPECT_LT(relative_l2_error(g, v, 0.3 / 2.0), 2e-3);
+  EXPECT_LT(error_against_series(g, v, 0.3 / 2.0), 2e-3);
 }
 
 TEST(NewtonianChute, ObservedOrderOfAccuracyIsNearTwo) {
   std::vector<double> errors;
   for (std::size_t m : {1, 2, 4, 8}) {
     const ChuteGrid g(10 * m + 1, 12 * m + 1, 20.0, 20.0);
-    errors.push_back(relative_l2_error(g, solve_newtonian(g, 1.0, 1.0), 1.0));
+    errors.push_back(error_against_series(g, solve_newtonian(g, 1.0, 1.0), 1.0));
   }
   for (std::size_t i = 1; i < errors.size(); ++i) {
     const double order = std::log2(errors[i - 1] / errors[i]);

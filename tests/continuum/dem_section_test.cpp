@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "continuum/dem_section.hpp"
+#include "continuum/relative_l2.hpp"
 #include "common/errors.hpp"
 
 namespace {

@@ -8,6 +8,7 @@
 
 #include "common/file_seal.hpp"
 #include "common/hdf5_file.hpp"
+#include "continuum/relative_l2.hpp"
 #include "support/subprocess.hpp"
 
 namespace {
@@ -211,12 +212,7 @@ TEST(FvChuteCli, PicardAndNewtonGiveTheSameFlow) {
               0);
   gr::h5::File a((dir / "picard.h5").string(), gr::h5::Mode::ReadOnly), b((dir / "newton.h5").string(), gr::h5::Mode::ReadOnly);
   const auto va = gr::h5::read_array<double>(a.id(), "velocity"), vb = gr::h5::read_array<double>(b.id(), "velocity");
-  double num = 0, den = 0;
-  for (std::size_t i = 0; i < va.size(); ++i) {
-    num += (va[i] - vb[i]) * (va[i] - vb[i]);
-    den += vb[i] * vb[i];
-  }
-  EXPECT_LT(std::sqrt(num / den), 1e-7);
+  EXPECT_LT(gr::continuum::relative_l2_error(va, vb), 1e-7);
 }
 
 // The paper's claim on our own DEM (results/inclined-chute): with Theta from

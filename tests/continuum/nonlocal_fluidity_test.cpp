@@ -10,6 +10,7 @@
 
 #include "continuum/chute_flow.hpp"
 #include "continuum/nonlocal_fluidity.hpp"
+#include "continuum/relative_l2.hpp"
 #include "continuum/viscosity_laws.hpp"
 
 namespace {
@@ -23,15 +24,6 @@ gr::fit::Rheology linear_local_rheology(const NonlocalParameters& p) {
   r.name = "linear mu_s + b I";
   r.mu_loc = gr::fit::LocalRheology{p.mu_s, p.b, 1.0, 0.0, 0.0};
   return r;
-}
-
-double relative_l2(const std::vector<double>& a, const std::vector<double>& b) {
-  double d = 0, n = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    d += (a[i] - b[i]) * (a[i] - b[i]);
-    n += b[i] * b[i];
-  }
-  return std::sqrt(d / n);
 }
 
 double median(std::vector<double> x) {
@@ -72,7 +64,7 @@ TEST(NonlocalFluidity, SmallCooperativityLengthTendsToTheLocalLaw) {
     o.anderson_depth = 0;
     const ChuteSolution s = solve_nonlocal_chute(pr, p, o);
     ASSERT_TRUE(s.converged) << "A = " << A;
-    const double d = relative_l2(s.v, local.v);
+    const double d = relative_l2_error(s.v, local.v);
     std::printf("A = %.2f: relative L2 distance to the local law %.4f (%zu iterations)\n", A, d, s.history.size());
     EXPECT_LT(d, previous) << "A = " << A;
     EXPECT_LT(d, 0.45 * A) << "A = " << A;
@@ -180,7 +172,7 @@ TEST(NonlocalFluidity, WarmStartFromTheSolutionStopsAtOnce) {
   const ChuteSolution again = solve_nonlocal_chute(pr, NonlocalParameters{}, warm);
   ASSERT_TRUE(again.converged);
   EXPECT_LE(again.history.size(), 2u);
-  EXPECT_LT(relative_l2(again.v, cold.v), 1e-7);
+  EXPECT_LT(relative_l2_error(again.v, cold.v), 1e-7);
 }
 
 // A sweep from a slope at rest (g = 0) to one that flows: the zero start
@@ -197,7 +189,7 @@ TEST(NonlocalFluidity, StartAtRestFallsBackToThePlanarStart) {
   const ChuteSolution s = solve_nonlocal_chute(pr, NonlocalParameters{}, rest);
   ASSERT_TRUE(s.converged);
   EXPECT_EQ(s.history.size(), cold.history.size());
-  EXPECT_LT(relative_l2(s.v, cold.v), 1e-12);
+  EXPECT_LT(relative_l2_error(s.v, cold.v), 1e-12);
 }
 
 }  // namespace
