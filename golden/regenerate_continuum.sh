@@ -2,7 +2,7 @@
 # Regenerates the continuum golden files (docs/golden-files.md):
 # fv-chute and fv-planar solutions on golden inputs (the golden DEM runs and
 # fit fields). golden/continuum/manifest.json lists each command, the datasets
-# the regression test (tests/regression/continuum_golden_test.cpp) compares
+# the regression test (tests/cli/golden/continuum_golden_test.cpp) compares
 # and its tolerance. Regenerating is deliberate: commit with the reason.
 #   usage: golden/regenerate_continuum.sh [BUILD_DIR]   (default: build)
 set -euo pipefail

@@ -15,7 +15,7 @@ for run in "$runs"/*.run.h5; do
   "$build/coarsegrain/cg" "$run" --in-situ --no-series -o "$out/$name.fields.h5" >/dev/null
   rm -f "$out/$name.fields.csv"
 done
-# The fit options of the regression test (tests/regression/fit_golden_test.cpp).
+# The fit options of the regression test (tests/cli/golden/fit_golden_test.cpp).
 cd "$out"
 "$build/fit/fit" *.fields.h5 --family 2d-mup0.4 --p-step 0.01 --bootstrap 20 --bootstrap-fits 3 --seed 7 \
   -o rheology.json

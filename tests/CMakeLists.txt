@@ -1,5 +1,8 @@
-# One GoogleTest binary per module folder; every *.cpp in it is a test file
-# (one test file per source file it tests). ctest runs each TEST separately.
+# Unit tests in tests/<module>/ (one test file per source file it tests), the
+# tests of the programs through their command lines in tests/cli/<program
+# family>/, shared helpers in tests/support/. One GoogleTest binary per
+# folder; every *.cpp in it is a test file. ctest runs each TEST separately,
+# named Suite.Test whatever the binary.
 include(GoogleTest)
 
 function(gr_test_binary name folder)
@@ -28,17 +31,22 @@ endfunction()
 gr_test_binary(test_common common gr_common)
 # The dump tests read back through coarsegrain/dump_reader (and write with dem/h5md_dump).
 gr_test_binary(test_dem dem gr_dem gr_coarsegrain)
-gr_test_binary(test_dem_cli dem_cli gr_dem)
 # Seeded fuzz tests and the kill -9 soak: `ctest -L fuzz`.
 set(GR_TEST_LABELS fuzz)
 gr_test_binary(test_fuzz fuzz gr_dem gr_coarsegrain)
 unset(GR_TEST_LABELS)
 gr_test_binary(test_coarsegrain coarsegrain gr_coarsegrain gr_dem)
-gr_test_binary(test_coarsegrain_cli coarsegrain_cli gr_coarsegrain)
 find_package(nlohmann_json REQUIRED)
-gr_test_binary(test_regression regression gr_dem gr_coarsegrain nlohmann_json::nlohmann_json)
 gr_test_binary(test_fit fit gr_fit nlohmann_json::nlohmann_json)
 gr_test_binary(test_continuum continuum gr_continuum)
+
+# The programs through their command lines: dem-run; cg, theta-check and the
+# in-situ coarse-graining; fv-chute and fv-planar; the golden regression of
+# dem-run, fit, fv-chute and fv-planar.
+gr_test_binary(test_cli_dem_run cli/dem_run gr_dem)
+gr_test_binary(test_cli_coarsegrain cli/coarsegrain gr_coarsegrain)
+gr_test_binary(test_cli_continuum cli/continuum gr_continuum)
+gr_test_binary(test_cli_golden cli/golden gr_dem gr_coarsegrain nlohmann_json::nlohmann_json)
 
 # The case files must be exactly what the generator makes from the paper's table.
 add_test(NAME cases_match_generator

@@ -19,7 +19,7 @@
 #include "common/errors.hpp"
 #include "common/hdf5_file.hpp"
 #include "dem/observables.hpp"
-#include "dem_cli/tiny_case.hpp"
+#include "support/tiny_case.hpp"
 #include "dem_test_support.hpp"
 
 namespace {

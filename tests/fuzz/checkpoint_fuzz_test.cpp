@@ -18,7 +18,7 @@
 #include "common/hdf5_file.hpp"
 #include "dem/checkpoint.hpp"
 #include "support/subprocess.hpp"
-#include "dem_cli/tiny_case.hpp"
+#include "support/tiny_case.hpp"
 
 namespace {
 

@@ -30,7 +30,7 @@
 #include "common/case_info.hpp"
 #include "common/file_seal.hpp"
 #include "common/hdf5_file.hpp"
-#include "dem_cli/tiny_case.hpp"
+#include "support/tiny_case.hpp"
 #include "support/subprocess.hpp"
 
 namespace {

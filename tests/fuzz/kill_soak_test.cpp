@@ -21,7 +21,7 @@
 #include "coarsegrain/fields_file.hpp"
 #include "common/hdf5_file.hpp"
 #include "dem/observables.hpp"
-#include "dem_cli/tiny_case.hpp"
+#include "support/tiny_case.hpp"
 #include "support/subprocess.hpp"
 
 namespace {

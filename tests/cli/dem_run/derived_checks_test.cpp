@@ -10,7 +10,7 @@
 
 #include "common/hdf5_file.hpp"
 #include "support/subprocess.hpp"
-#include "tiny_case.hpp"
+#include "support/tiny_case.hpp"
 
 namespace {
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "support/subprocess.hpp"
-#include "tiny_case.hpp"
+#include "support/tiny_case.hpp"
 
 namespace {
 
