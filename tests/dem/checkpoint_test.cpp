@@ -20,7 +20,7 @@
 #include "common/hdf5_file.hpp"
 #include "dem/observables.hpp"
 #include "dem/planar_state.hpp"
-#include "dem_cli/tiny_case.hpp"
+#include "support/tiny_case.hpp"
 #include "dem_test_support.hpp"
 
 namespace {
