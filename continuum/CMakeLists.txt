@@ -4,6 +4,7 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 add_library(gr_continuum
   spd_solver.cpp
+  grid_ordering.cpp
   cross_section_operator.cpp
   viscosity_laws.cpp
   chute_energy.cpp
@@ -17,7 +18,7 @@ add_library(gr_continuum
   nonlocal_fluidity.cpp
 )
 target_include_directories(gr_continuum SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(gr_continuum PUBLIC gr_fit gr_coarsegrain gr_common PRIVATE ${CHOLMOD_LIBRARY} fmt::fmt)
+target_link_libraries(gr_continuum PUBLIC gr_fit gr_coarsegrain gr_common PRIVATE ${CHOLMOD_LIBRARY} fmt::fmt OpenMP::OpenMP_CXX)
 
 add_executable(fv-chute apps/fv_chute.cpp)
 target_link_libraries(fv-chute PRIVATE gr_continuum gr_fit fmt::fmt)

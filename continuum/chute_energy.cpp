@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "continuum/cross_section_operator.hpp"
+#include "continuum/grid_ordering.hpp"
 
 namespace gr::continuum {
 namespace {
@@ -48,6 +49,7 @@ ChuteEnergy::ChuteEnergy(const ChuteGrid& g, ViscosityLaw law, std::vector<doubl
       pattern_.col_start[c + 1] = static_cast<int>(pattern_.row_index.size());
     }
   }
+  if (pattern_.n >= kNestedDissectionMinUnknowns) pattern_.ordering = nested_dissection_order(g.ny - 2, g.nz - 1);
 }
 
 void ChuteEnergy::cell_form(const Cell& cell, const std::vector<double>& u, std::array<double, 4>& Mu,

@@ -1,5 +1,7 @@
 #include "continuum/cross_section_operator.hpp"
 
+#include "continuum/grid_ordering.hpp"
+
 namespace gr::continuum {
 
 CrossSectionOperator::CrossSectionOperator(const ChuteGrid& g) : grid_(g) {
@@ -14,6 +16,7 @@ CrossSectionOperator::CrossSectionOperator(const ChuteGrid& g) : grid_(g) {
       pattern_.col_start[c + 1] = static_cast<int>(pattern_.row_index.size());
     }
   }
+  if (pattern_.n >= kNestedDissectionMinUnknowns) pattern_.ordering = nested_dissection_order(g.ny - 2, g.nz - 1);
 }
 
 std::vector<double> CrossSectionOperator::matrix(const std::vector<double>& eta) const {

@@ -1,6 +1,7 @@
 #include "continuum/spd_solver.hpp"
 
 #include <cholmod.h>
+#include <omp.h>
 
 #include <cstring>
 #include <string>
@@ -39,7 +40,15 @@ SpdSolver::SpdSolver(const SparsePattern& p) : impl_(std::make_unique<Impl>()) {
   std::memcpy(m.A->i, p.row_index.data(), sizeof(int) * nnz);
   std::memset(m.A->x, 0, sizeof(double) * nnz);
   // The pattern is analysed once; only numeric factorisations follow.
-  m.L = cholmod_analyze(m.A, &m.common);
+  if (!p.ordering.empty()) {
+    if (p.ordering.size() != p.n) throw std::invalid_argument("SpdSolver: the ordering needs one entry per unknown");
+    m.common.nmethods = 1;
+    m.common.method[0].ordering = CHOLMOD_GIVEN;
+    m.common.postorder = 1;
+    m.L = cholmod_analyze_p(m.A, const_cast<int*>(p.ordering.data()), nullptr, 0, &m.common);
+  } else {
+    m.L = cholmod_analyze(m.A, &m.common);
+  }
   m.check("analyze");
 }
 
@@ -48,7 +57,18 @@ SpdSolver::~SpdSolver() = default;
 void SpdSolver::factorize(const std::vector<double>& values) {
   Impl& m = *impl_;
   std::memcpy(m.A->x, values.data(), sizeof(double) * values.size());
-  cholmod_factorize(m.A, m.L, &m.common);
+  {
+    // CHOLMOD's supernodal factorisation runs its clearing and scattering
+    // loops on a team of OpenMP threads; on our fronts the team's start-up
+    // and wake-ups cost more CPU than the loops save (400 x 500 nodes: 0.63
+    // against 0.37 s a factorisation, 0.9 against 0.6 under AMD), so its
+    // parallel regions run on the calling thread alone (no active levels);
+    // the caller's setting is restored.
+    const int levels = omp_get_max_active_levels();
+    omp_set_max_active_levels(0);
+    cholmod_factorize(m.A, m.L, &m.common);
+    omp_set_max_active_levels(levels);
+  }
   // CHOLMOD reports a failed pivot as a warning (status NOT_POSDEF) and marks
   // the factor as incomplete (minor < n): either means "not positive definite".
   if (m.common.status == CHOLMOD_NOT_POSDEF || m.L->minor < m.L->n)

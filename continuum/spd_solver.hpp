@@ -18,9 +18,13 @@ class NotPositiveDefinite : public std::runtime_error {
 
 // Lower triangle in compressed columns: column c has rows row_index[col_start[c]
 // .. col_start[c+1]) (sorted, diagonal first), values in the same order.
+// ordering: a fill-reducing elimination order (a permutation of 0..n-1,
+// grid_ordering.hpp) that the factorisation uses as given; empty: CHOLMOD
+// chooses (AMD).
 struct SparsePattern {
   std::size_t n = 0;
   std::vector<int> col_start, row_index;
+  std::vector<int> ordering;
 };
 
 class SpdSolver {
