@@ -19,6 +19,17 @@ struct SpdSolver::Impl {
     // LL^T, not LDL^T: a simplicial LDL^T factorises indefinite matrices
     // without complaint, LL^T fails on the first non-positive pivot.
     common.final_ll = 1;
+    // Coarser supernodes than CHOLMOD's defaults ({4, 16, 48} columns,
+    // {0.8, 0.1, 0.05} of explicit zeros): larger dense blocks for the BLAS,
+    // at a little more stored fill. Measured on the chute's 9-point Hessian
+    // under nested dissection: 400 x 500 nodes 0.37 -> 0.22 s a
+    // factorisation, 81 x 100 0.013 -> 0.007 s.
+    common.nrelax[0] = 16;
+    common.nrelax[1] = 64;
+    common.nrelax[2] = 128;
+    common.zrelax[0] = 0.8;
+    common.zrelax[1] = 0.2;
+    common.zrelax[2] = 0.1;
   }
   ~Impl() {
     if (L) cholmod_free_factor(&L, &common);
