@@ -50,6 +50,16 @@ ChuteEnergy::ChuteEnergy(const ChuteGrid& g, ViscosityLaw law, std::vector<doubl
     }
   }
   if (pattern_.n >= kNestedDissectionMinUnknowns) pattern_.ordering = nested_dissection_order(g.ny - 2, g.nz - 1);
+  cell_entries_.resize(cells_.size());
+  for (std::size_t c = 0; c < cells_.size(); ++c) {
+    const Cell& cell = cells_[c];
+    int i = 0;
+    for (int m = 0; m < 4; ++m)
+      for (int n = 0; n <= m; ++n, ++i) {
+        const long a = cell.unknown[m], b = cell.unknown[n];
+        cell_entries_[c][i] = a >= 0 && b >= 0 ? static_cast<int>(entry(std::max(a, b), std::min(a, b))) : -1;
+      }
+  }
 }
 
 void ChuteEnergy::cell_form(const Cell& cell, const std::vector<double>& u, std::array<double, 4>& Mu,
@@ -148,36 +158,47 @@ std::size_t ChuteEnergy::entry(long row, long col) const {
 }
 
 std::vector<double> ChuteEnergy::hessian(const std::vector<double>& u, double slope_floor) const {
+  return assemble_hessian(u, nullptr, slope_floor);
+}
+
+std::vector<double> ChuteEnergy::hessian(const std::vector<double>& u, const std::vector<double>& eta,
+                                         double slope_floor) const {
+  if (eta.size() != cells_.size()) throw std::invalid_argument("hessian needs one viscosity per cell");
+  return assemble_hessian(u, &eta, slope_floor);
+}
+
+std::vector<double> ChuteEnergy::assemble_hessian(const std::vector<double>& u, const std::vector<double>* eta_in,
+                                                  double slope_floor) const {
   const double area = grid_.hy() * grid_.hz();
   const double wy = 0.5 / (grid_.hy() * grid_.hy()), wz = 0.5 / (grid_.hz() * grid_.hz());
-  // The cell's edges and weights of M_c.
-  constexpr std::array<std::array<int, 2>, 4> edges = {{{0, 1}, {2, 3}, {0, 2}, {1, 3}}};
+  // The cell's edges and weights of M_c, and the positions (m, n) -> m (m + 1) / 2 + n
+  // of the edge's node pairs in the cell's entry table: (a, a), (b, b), (b, a).
+  constexpr std::array<std::array<int, 3>, 4> edge_entries = {{{0, 2, 1}, {5, 9, 8}, {0, 5, 3}, {2, 9, 7}}};
   const std::array<double, 4> weight = {wy, wy, wz, wz};
   std::vector<double> H(pattern_.row_index.size(), 0.0);
-  auto add = [&](long a, long b, double value) {
-    if (a < 0 || b < 0) return;
-    H[entry(std::max(a, b), std::min(a, b))] += value;
+  auto add = [&](int position, double value) {
+    if (position >= 0) H[static_cast<std::size_t>(position)] += value;
   };
   std::array<double, 4> Mu;
   double q;
   for (std::size_t c = 0; c < cells_.size(); ++c) {
     const Cell& cell = cells_[c];
+    const std::array<int, 10>& at = cell_entries_[c];
     cell_form(cell, u, Mu, q);
     const double gamma = std::sqrt(q);
-    const double eta = viscosity(c, gamma);
-    for (std::size_t e = 0; e < edges.size(); ++e) {
-      const long a = cell.unknown[edges[e][0]], b = cell.unknown[edges[e][1]];
+    const double eta = eta_in ? (*eta_in)[c] : viscosity(c, gamma);
+    for (std::size_t e = 0; e < edge_entries.size(); ++e) {
       const double t = area * eta * weight[e];
-      add(a, a, t);
-      add(b, b, t);
-      if (a >= 0 && b >= 0) add(a, b, -t);
+      add(at[edge_entries[e][0]], t);
+      add(at[edge_entries[e][1]], t);
+      add(at[edge_entries[e][2]], -t);
     }
     if (gamma <= floor_) continue;  // Newtonian continuation: no rank-one term
     const double slope = std::max(tau_slope(c, gamma), slope_floor * eta);
     const double kappa = area * (slope - eta) / q;
+    int i = 0;
     for (int m = 0; m < 4; ++m)
-      for (int n = 0; n <= m; ++n)
-        if (cell.unknown[m] >= 0 && cell.unknown[n] >= 0) add(cell.unknown[m], cell.unknown[n], kappa * Mu[m] * Mu[n]);
+      for (int n = 0; n <= m; ++n, ++i) add(at[i], kappa * Mu[m] * Mu[n]);
   }
   return H;
 }

@@ -47,6 +47,7 @@ struct LineSearchResult {
   double alpha;
   std::size_t evaluations;
   std::vector<double> gradient;  // grad E(u + alpha d): the next iteration's, not evaluated again
+  std::vector<double> eta;       // the viscosities there: the next Hessian's
 };
 
 // Minimises the convex phi(alpha) = E(u + alpha d) through its derivative
@@ -59,38 +60,40 @@ struct LineSearchResult {
 // would be cheaper but can raise the energy where tau is steep (the
 // regularised yield), which was measured. grad0 is grad E(u).
 LineSearchResult line_minimise(const ChuteEnergy& energy, const std::vector<double>& u, const std::vector<double>& d,
-                               double slope0, const std::vector<double>& grad0) {
+                               double slope0, const std::vector<double>& grad0, const std::vector<double>& eta0) {
   constexpr double c = 0.25;
   constexpr std::size_t max_evaluations = 60;
-  std::vector<double> g_eval, g_lo = grad0, g_hi;
+  std::vector<double> g_eval, g_lo = grad0, eta_eval, eta_lo = eta0;
   auto slope = [&](double alpha) {
-    g_eval = energy.gradient(axpy(u, alpha, d));
+    g_eval = energy.gradient(axpy(u, alpha, d), &eta_eval);
     return dot(g_eval, d);
   };
   auto accept = [&](double s) { return s <= 0 && s >= c * slope0; };
   std::size_t n = 0;
   double lo = 0, s_lo = slope0, hi = 1, s_hi = slope(hi);
   ++n;
-  if (accept(s_hi)) return {1.0, n, std::move(g_eval)};
+  if (accept(s_hi)) return {1.0, n, std::move(g_eval), std::move(eta_eval)};
   while (s_hi < 0 && n < max_evaluations) {  // still descending: expand
     lo = hi;
     s_lo = s_hi;
     g_lo = std::move(g_eval);
+    eta_lo = std::move(eta_eval);
     hi *= 2;
     s_hi = slope(hi);
     ++n;
-    if (accept(s_hi)) return {hi, n, std::move(g_eval)};
+    if (accept(s_hi)) return {hi, n, std::move(g_eval), std::move(eta_eval)};
   }
   int side = 0;
   while (n < max_evaluations) {
     const double a = (lo * s_hi - hi * s_lo) / (s_hi - s_lo);
     const double s = slope(a);
     ++n;
-    if (accept(s)) return {a, n, std::move(g_eval)};
+    if (accept(s)) return {a, n, std::move(g_eval), std::move(eta_eval)};
     if (s < 0) {
       lo = a;
       s_lo = s;
       g_lo = std::move(g_eval);
+      eta_lo = std::move(eta_eval);
       if (side == -1) s_hi *= 0.5;
       side = -1;
     } else {
@@ -100,7 +103,7 @@ LineSearchResult line_minimise(const ChuteEnergy& energy, const std::vector<doub
       side = 1;
     }
   }
-  return {lo, n, std::move(g_lo)};  // the best point known on the descending side
+  return {lo, n, std::move(g_lo), std::move(eta_lo)};  // the best point known on the descending side
 }
 
 }  // namespace
@@ -170,7 +173,9 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
   {
     // Scaled to the minimum of the energy along the start.
     const std::vector<double> zero(u.size(), 0.0);
-    const LineSearchResult start = line_minimise(energy, zero, u, -dot(b, u), energy.gradient(zero));
+    std::vector<double> eta_zero;
+    const std::vector<double> grad_zero = energy.gradient(zero, &eta_zero);
+    const LineSearchResult start = line_minimise(energy, zero, u, -dot(b, u), grad_zero, eta_zero);
     for (double& x : u) x *= start.alpha;
   }
   t.start = cpu_seconds() - start_began - t.analysis;
@@ -230,7 +235,8 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
     }
     // A short line-search step makes a small change far from the solution
     // (--tolerance 3e-3 once stopped 54% off that way): hence the residual.
-    std::vector<double> grad = energy.gradient(u);
+    std::vector<double> eta;  // the viscosities at u, from the gradient: the Hessian needs them too
+    std::vector<double> grad = energy.gradient(u, &eta);
     // Chord steps: near the solution the Hessian hardly changes, and on fine
     // grids its factorisation costs ~20 solves, so a kept factor pays as long
     // as it keeps cutting the residual fast (SolverOptions::reuse_factorisation).
@@ -241,7 +247,7 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
         std::vector<double> values;
         {
           CpuTimer timer(t.assembly);
-          values = energy.hessian(u);
+          values = energy.hessian(u, eta);
         }
         CpuTimer timer(t.factorisation);
         newton_solver->factorize(values);
@@ -261,12 +267,13 @@ ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const
       LineSearchResult ls{};
       {
         CpuTimer timer(t.line_search);
-        ls = line_minimise(energy, u, d, slope0, grad);
+        ls = line_minimise(energy, u, d, slope0, grad, eta);
         u = axpy(u, ls.alpha, d);
       }
       const double change = std::abs(ls.alpha) * norm(d) / std::max(norm(u), 1e-300);
       const double residual = norm(grad) / b_norm;
       grad = std::move(ls.gradient);  // at the new iterate, from the line search
+      eta = std::move(ls.eta);
       const double residual_new = norm(grad) / b_norm;
       const bool converged = change < o.tolerance && residual_new < residual_tolerance;
       const bool full_step = ls.alpha == 1.0;

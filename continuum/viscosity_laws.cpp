@@ -33,6 +33,9 @@ ViscosityLaw local_law(const fit::Rheology& r, const Regularisation& reg) {
   const double I_peak = peak_inertial_number(r);
   return [mu_loc, dimension, reg, lo, span, I_peak](std::size_t, double P, double gd) {
     const double I = std::min(inertial_number(gd, P, dimension), I_peak);
+    // Above the window the step is 1 and the creep term 0: mu_loc alone, the
+    // same number without the window's logarithm.
+    if (I >= reg.I_high) return mu_loc(I) * P / gd;
     const double x = std::clamp((std::log10(I) - lo) / span, 0.0, 1.0);
     const double step = x * x * (3.0 - 2.0 * x);
     // The creep term fades out as the step fades in, so mu = mu_loc exactly for
