@@ -41,10 +41,10 @@ def main():
             old = [r for r in before if r["law"] == law and r["method"].startswith("newton")
                    and ("sequencing" in r["method"]) == seq and float(r["error_vs_finest"]) > 1e-10]
             if old:
-                x = [float(r["seconds"]) for r in old]
+                x = [seconds(r) for r in old]  # CPU seconds where the old CSV has them, like the new rows
                 y = [float(r["error_vs_finest"]) for r in old]
                 ax.plot(x, y, "o" + ("-" if seq else "--"), color="0.6", mfc="white", alpha=0.8,
-                        label="before: newton" + (" + grid sequencing" if seq else "") + " (wall s, %s)" % a.before.split("/")[-1])
+                        label="before: newton" + (" + grid sequencing" if seq else "") + " (%s, %s)" % ("CPU s" if "cpu_seconds" in old[0] else "wall s", a.before.split("/")[-1]))
         for method in ("newton", "picard"):
             for seq in (False, True):
                 sel = [r for r in rows if r["law"] == law and r["method"].startswith(method)
