@@ -15,6 +15,6 @@ add_library(gr_dem
 )
 target_link_libraries(gr_dem PUBLIC gr_common OpenMP::OpenMP_CXX)
 
-add_executable(dem-run apps/dem_run.cpp apps/progress_line.cpp apps/insitu_planar.cpp)
+add_executable(dem-run apps/dem_run.cpp apps/progress_line.cpp apps/insitu_frame.cpp apps/insitu_planar.cpp apps/insitu_lines.cpp)
 target_link_libraries(dem-run PRIVATE gr_dem gr_coarsegrain fmt::fmt)
 target_link_libraries(dem-run PRIVATE CLI11::CLI11)

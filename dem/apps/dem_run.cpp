@@ -21,6 +21,7 @@
 #include "dem/checkpoint.hpp"
 #include "dem/case_config.hpp"
 #include "dem/run_driver.hpp"
+#include "insitu_lines.hpp"
 #include "insitu_planar.hpp"
 #include "progress_line.hpp"
 
