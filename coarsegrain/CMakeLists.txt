@@ -4,6 +4,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 add_library(gr_coarsegrain
   planar_series.cpp
+  snapshot_bins.cpp
   planar_profiles.cpp
   time_statistics.cpp
   fields_file.cpp

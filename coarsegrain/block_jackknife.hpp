@@ -20,13 +20,17 @@ struct JackknifeResult {
   std::vector<double> mean;                // the row mean itself
 };
 
-// values: [snapshot][stride]; the snapshots [first, last) are used, in
-// `blocks` contiguous blocks (at least 2).
+// values: [row][stride], a row a snapshot or the mean of a bin of snapshots;
+// the rows [first, last) are used, in `blocks` contiguous blocks (at least 2).
+// weights: the snapshots each row stands for (empty: one each); every mean is
+// over snapshots, sum w_r row_r / sum w_r.
 JackknifeResult block_jackknife(const std::vector<double>& values, std::size_t stride, std::size_t first,
-                                std::size_t last, std::size_t blocks, const DeriveFn& derive);
+                                std::size_t last, std::size_t blocks, const DeriveFn& derive,
+                                const std::vector<double>& weights = {});
 
-// Mean over [first, last) leaving out [skip_first, skip_last).
+// Weighted mean over [first, last) leaving out [skip_first, skip_last).
 std::vector<double> row_mean(const std::vector<double>& values, std::size_t stride, std::size_t first,
-                             std::size_t last, std::size_t skip_first = 0, std::size_t skip_last = 0);
+                             std::size_t last, std::size_t skip_first = 0, std::size_t skip_last = 0,
+                             const std::vector<double>& weights = {});
 
 }  // namespace gr::cg

@@ -72,6 +72,8 @@ ComponentDoc planar_component_doc(std::size_t c, int dimension) {
     return {"P0", std::string("instantaneous total stress ") + planar_component_name(c) +
                       " (tension positive, kinetic + symmetrised contact)"};
   if (c == kWallBottom) return {"d", "bottom wall surface (highest bottom-wall particle top), the same on every plane"};
+  if (c == kVxBinVariance)
+    return {"d+2 t0-2", "phi-weighted variance of the plane's instantaneous v_x over the bin's snapshots (0 for a bin of one)"};
   return {"d", "top wall surface (lowest top-wall particle bottom), the same on every plane"};
 }
 
@@ -101,7 +103,11 @@ void write_components(h5::Location sg, const std::vector<double>& values, std::s
   }
 }
 
-std::vector<double> read_components(h5::Location sg, std::size_t ncomp, const h5::Dims& dims, const std::function<const char*(std::size_t)>& name) {
+// A component absent from the file (optional(c), one added after the file
+// was written) reads as zeros.
+std::vector<double> read_components(h5::Location sg, std::size_t ncomp, const h5::Dims& dims,
+                                    const std::function<const char*(std::size_t)>& name,
+                                    const std::function<bool(std::size_t)>& optional = {}) {
   // The stored shape first: the buffer below is sized from `dims`, which a
   // damaged attribute could make absurd.
   if (h5::shape(sg, name(0)) != dims)
@@ -111,6 +117,7 @@ std::vector<double> read_components(h5::Location sg, std::size_t ncomp, const h5
   for (auto n : dims) rows *= static_cast<std::size_t>(n);
   std::vector<double> values(rows * ncomp);
   for (std::size_t c = 0; c < ncomp; ++c) {
+    if (optional && optional(c) && !h5::exists(sg, name(c))) continue;
     const std::vector<double> column = h5::read_array_shaped<double>(sg, name(c), dims);
     for (std::size_t r = 0; r < rows; ++r) values[r * ncomp + c] = column[r];
   }
@@ -176,6 +183,130 @@ double finite_attribute(h5::Handle& g, h5::Location loc, const std::string& grou
   const double v = h5::read_double_attribute(g.id(), name);
   if (!std::isfinite(v)) damaged_series(loc, group + "@" + name, "not finite");
   return v;
+}
+
+// A series' bins (snapshot_bins.hpp): one dataset per component [bin][points...]
+// of the bins' means, their snapshot counts, and the open bin's raw rows
+// (group `pending`, the same layout) that a checkpoint continues.
+void write_bins(h5::Location sg, const SnapshotBins& b, std::size_t ncomp, const h5::Dims& point_dims,
+                const std::function<const char*(std::size_t)>& name,
+                const std::function<ComponentDoc(std::size_t)>& doc) {
+  auto dims_for = [&](std::size_t rows) {
+    h5::Dims d{static_cast<h5::Size>(rows)};
+    d.insert(d.end(), point_dims.begin(), point_dims.end());
+    return d;
+  };
+  write_components(sg, b.means, ncomp, dims_for(b.bins()), name, doc);
+  h5::write_array(sg, "bin_count", b.counts, {b.bins()});
+  describe(sg, "bin_count", "1", "snapshots averaged in each bin (bin_length; the last bin of a run perhaps fewer)");
+  h5::write_attribute(sg, "bin_length", static_cast<long long>(b.bin_length));
+  if (b.pending_rows() > 0) {
+    const h5::Handle pg = h5::ensure_group(sg, "pending");
+    write_components(pg.id(), b.pending, ncomp, dims_for(b.pending_rows()), name, doc);
+  }
+}
+
+// Reads what write_bins wrote, checked against the snapshot count; a file
+// written before the bins (no bin_count) holds one bin per snapshot.
+SnapshotBins read_bins(h5::Location loc, h5::Location sg, const std::string& sg_path, std::size_t ncomp,
+                       const h5::Dims& point_dims, std::size_t snapshots,
+                       const std::function<const char*(std::size_t)>& name,
+                       const std::function<bool(std::size_t)>& optional) {
+  SnapshotBins b;
+  std::size_t points = 1;
+  for (auto n : point_dims) points *= static_cast<std::size_t>(n);
+  b.row_size = points * ncomp;
+  auto dims_for = [&](std::size_t rows) {
+    h5::Dims d{static_cast<h5::Size>(rows)};
+    d.insert(d.end(), point_dims.begin(), point_dims.end());
+    return d;
+  };
+  if (!h5::exists(sg, "bin_count")) {
+    b.counts.assign(snapshots, 1);
+  } else {
+    const long long length = h5::read_integer_attribute(sg, "bin_length");
+    if (length < 1 || length > 1000000000LL)
+      damaged_series(loc, sg_path + "@bin_length", std::to_string(length) + ", outside [1, 1e9]");
+    b.bin_length = static_cast<std::size_t>(length);
+    h5::Dims d;
+    b.counts = h5::read_array<std::uint32_t>(sg, "bin_count", &d);
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < b.counts.size(); ++i) {
+      const bool last = i + 1 == b.counts.size();
+      if (b.counts[i] < 1 || b.counts[i] > b.bin_length || (!last && b.counts[i] != b.bin_length))
+        damaged_series(loc, sg_path + "/bin_count", "bin " + std::to_string(i) + " holds " +
+                                                        std::to_string(b.counts[i]) + " snapshots");
+      total += b.counts[i];
+    }
+    if (h5::exists(sg, "pending")) {
+      const h5::Handle pg = h5::open_group(sg, "pending");
+      const h5::Dims pd = h5::shape(pg.id(), name(1));
+      if (pd.empty() || pd[0] < 1 || pd[0] >= b.bin_length || (!b.counts.empty() && b.counts.back() != b.bin_length))
+        damaged_series(loc, sg_path + "/pending", "not an open bin after full ones");
+      b.pending = read_components(pg.id(), ncomp, dims_for(pd[0]), name, optional);
+      total += pd[0];
+    }
+    if (total != snapshots)
+      damaged_series(loc, sg_path + "/bin_count", std::to_string(total) + " snapshots in the bins, " +
+                                                      std::to_string(snapshots) + " times");
+  }
+  b.means = read_components(sg, ncomp, dims_for(b.counts.size()), name, optional);
+  return b;
+}
+
+// The per-snapshot transient indicators: one dataset per indicator under
+// `indicators` (its name with underscores, its unit), [snapshot].
+struct IndicatorDoc {
+  const char* name;
+  const char* unit;
+};
+
+std::string dataset_name(const char* name) {
+  std::string n = name;
+  for (char& ch : n)
+    if (ch == ' ') ch = '_';
+  return n;
+}
+
+void write_indicators(h5::Location sg, const std::vector<double>& v, const std::vector<IndicatorDoc>& docs) {
+  const std::size_t n = docs.size(), ns = v.size() / n;
+  std::vector<double> column(ns);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t t = 0; t < ns; ++t) column[t] = v[t * n + i];
+    const std::string path = std::string("indicators/") + dataset_name(docs[i].name);
+    h5::write_array(sg, path, column, {ns});
+    describe(sg, path, docs[i].unit,
+             std::string("transient indicator at every snapshot: ") + docs[i].name + " (coarse-graining.md)");
+  }
+}
+
+// Reads them back; false when the series predates them.
+bool read_indicators(h5::Location loc, h5::Location sg, const std::string& sg_path, std::size_t snapshots,
+                     const std::vector<IndicatorDoc>& docs, std::vector<double>* out) {
+  if (!h5::exists(sg, "indicators")) return false;
+  const std::size_t n = docs.size();
+  out->assign(snapshots * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string path = std::string("indicators/") + dataset_name(docs[i].name);
+    const std::vector<double> column = h5::read_array_shaped<double>(sg, path, {snapshots});
+    require_finite(loc, sg_path + "/" + path, column);
+    for (std::size_t t = 0; t < snapshots; ++t) (*out)[t * n + i] = column[t];
+  }
+  return true;
+}
+
+const std::vector<IndicatorDoc>& planar_indicator_docs() {
+  static const std::vector<IndicatorDoc> d = {{planar_indicator_name(kSlopeIndicator), "t0-1"},
+                                              {planar_indicator_name(kShearStressIndicator), "P0"},
+                                              {planar_indicator_name(kTemperatureIndicator), "d+2 t0-2"},
+                                              {planar_indicator_name(kPackingIndicator), "1"}};
+  return d;
+}
+
+const std::vector<IndicatorDoc>& line_indicator_docs() {
+  static const std::vector<IndicatorDoc> d = {{line_indicator_name(kSpeedIndicator), "d t0-1"},
+                                              {line_indicator_name(kLinePackingIndicator), "1"}};
+  return d;
 }
 
 }  // namespace
@@ -251,8 +382,9 @@ void write_planar_group(h5::Location loc, const std::string& group, const Planar
 void write_planar_series(h5::Location loc, const std::string& group, const PlanarSeries& s) {
   h5::Handle sg = h5::ensure_group(loc, group + "/series");
   write_time(sg.id(), s.time);
-  write_components(sg.id(), s.values, kPlanarComponents, {s.snapshots(), s.grid.count}, planar_component_name,
-                   [&](std::size_t c) { return planar_component_doc(c, s.dimension); });
+  write_bins(sg.id(), s.bins, kPlanarComponents, {s.grid.count}, planar_component_name,
+             [&](std::size_t c) { return planar_component_doc(c, s.dimension); });
+  write_indicators(sg.id(), s.indicators, planar_indicator_docs());
   std::vector<std::string> names;
   for (std::size_t c = 0; c < kPlanarComponents; ++c) names.push_back(planar_component_name(c));
   h5::write_attribute(sg.id(), "components", names);
@@ -320,11 +452,19 @@ PlanarSeries read_planar_series(h5::Location loc, const std::string& group) {
                   " predates the centre temperature (no Txx_centre): it cannot be re-derived; its stored fields "
                   "are still readable, or rerun the case");
   const h5::Dims dims = h5::shape(sg.id(), planar_component_name(kPhi));
-  if (dims.size() != 2 || dims[0] != s.time.size() || dims[1] == 0)
-    damaged_series(loc, sg_path + "/phi", "shape does not match the " + std::to_string(s.time.size()) + " snapshot times");
+  if (dims.size() != 2 || dims[1] == 0) damaged_series(loc, sg_path + "/phi", "not a [bin][plane] array");
   s.grid.count = dims[1];
-  s.values = read_components(sg.id(), kPlanarComponents, dims, planar_component_name);
-  require_finite(loc, sg_path, s.values);
+  s.bins = read_bins(loc, sg.id(), sg_path, kPlanarComponents, {dims[1]}, s.time.size(), planar_component_name,
+                     [](std::size_t c) { return c == kVxBinVariance; });
+  require_finite(loc, sg_path, s.bins.means);
+  require_finite(loc, sg_path + "/pending", s.bins.pending);
+  if (!read_indicators(loc, sg.id(), sg_path, s.time.size(), planar_indicator_docs(), &s.indicators)) {
+    // Written before the bins: one bin per snapshot.
+    for (std::size_t t = 0; t < s.time.size(); ++t) {
+      const std::vector<double> ind = planar_indicators(s.grid, &s.bins.means[t * s.bins.row_size]);
+      s.indicators.insert(s.indicators.end(), ind.begin(), ind.end());
+    }
+  }
   return s;
 }
 
@@ -356,8 +496,8 @@ void write_line_group(h5::Location loc, const std::string& group, const LineFiel
 void write_line_series(h5::Location loc, const std::string& group, const LineSeries& s) {
   h5::Handle sg = h5::ensure_group(loc, group + "/series");
   write_time(sg.id(), s.time);
-  write_components(sg.id(), s.values, kLineComponents, {s.snapshots(), s.grid.ny, s.grid.nz}, line_component_name,
-                   line_component_doc);
+  write_bins(sg.id(), s.bins, kLineComponents, {s.grid.ny, s.grid.nz}, line_component_name, line_component_doc);
+  write_indicators(sg.id(), s.indicators, line_indicator_docs());
   std::vector<std::string> names;
   for (std::size_t c = 0; c < kLineComponents; ++c) names.push_back(line_component_name(c));
   h5::write_attribute(sg.id(), "components", names);
@@ -389,9 +529,17 @@ LineSeries read_line_series(h5::Location loc, const std::string& group) {
   s.floor = finite_attribute(sg, loc, sg_path, "floor");
   s.time = h5::read_array<double>(sg.id(), "time");
   require_times(loc, sg_path + "/time", s.time);
-  s.values = read_components(sg.id(), kLineComponents, {s.time.size(), s.grid.ny, s.grid.nz},
-                             line_component_name);
-  require_finite(loc, sg_path, s.values);
+  s.bins = read_bins(loc, sg.id(), sg_path, kLineComponents, {s.grid.ny, s.grid.nz}, s.time.size(),
+                     line_component_name, {});
+  require_finite(loc, sg_path, s.bins.means);
+  require_finite(loc, sg_path + "/pending", s.bins.pending);
+  if (!read_indicators(loc, sg.id(), sg_path, s.time.size(), line_indicator_docs(), &s.indicators)) {
+    // Written before the bins: one bin per snapshot.
+    for (std::size_t t = 0; t < s.time.size(); ++t) {
+      const std::vector<double> ind = line_indicators(s.grid, &s.bins.means[t * s.bins.row_size]);
+      s.indicators.insert(s.indicators.end(), ind.begin(), ind.end());
+    }
+  }
   return s;
 }
 

@@ -50,6 +50,8 @@ ImposedShearComparison compare_with_imposed_profile(const PlanarSeries& s,
                                                     double shear_rate, double mean_square_offset, std::size_t start,
                                                     std::size_t blocks) {
   const std::size_t ns = s.snapshots(), nk = s.grid.count;
+  if (s.bins.bin_length != 1 || s.bins.bins() != ns)
+    throw std::invalid_argument("compare_with_imposed_profile: needs every snapshot (a series of bin length 1)");
   if (txx_imposed.size() != ns) throw std::invalid_argument("compare_with_imposed_profile: one row per snapshot");
   if (ns < 2 || start + 2 > ns) throw std::invalid_argument("compare_with_imposed_profile: too few steady snapshots");
   const std::size_t stride = kBFixed + 2 * nk;

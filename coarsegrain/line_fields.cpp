@@ -30,10 +30,10 @@ const std::vector<std::array<const char*, 3>>& line_field_table() {
 
 // As for planes: time averages of v and T are phi-weighted, so that empty
 // snapshots of a line do not count as zero velocity.
-bool is_weighted(std::size_t c) { return (c >= kLVx && c <= kLVz) || (c >= kLTxx && c <= kLTyz); }
+bool is_weighted(std::size_t c) { return line_bin_rule().is_weighted(c); }
 
-std::vector<double> weighted_values(const LineSeries& s) {
-  std::vector<double> w = s.values;
+std::vector<double> weighted_values(const SnapshotBins& b) {
+  std::vector<double> w = b.means;
   for (std::size_t r = 0; r < w.size() / kLineComponents; ++r) {
     double* p = &w[r * kLineComponents];
     for (std::size_t c = 0; c < kLineComponents; ++c)
@@ -85,22 +85,25 @@ LineFields line_fields(const LineSeries& s, const ProfileOptions& o) {
   LineFields out;
   out.grid = s.grid;
   out.floor = s.floor;
-  // Transient indicators: mean |v_x| and mean phi over all lines.
-  std::vector<double> speed(ns, 0.0), phi(ns, 0.0);
+  // Transient indicators, on every snapshot; the average starts with the
+  // first bin that starts there or later.
+  std::vector<double> speed(ns), phi(ns);
   for (std::size_t t = 0; t < ns; ++t) {
-    for (std::size_t l = 0; l < nl; ++l) {
-      speed[t] += std::fabs(s.values[(t * nl + l) * nc + kLVx]);
-      phi[t] += s.values[(t * nl + l) * nc + kLPhi];
-    }
+    speed[t] = s.indicators[t * kLineIndicators + kSpeedIndicator];
+    phi[t] = s.indicators[t * kLineIndicators + kLinePackingIndicator];
   }
+  std::size_t start = 0;
   if (o.start == static_cast<std::size_t>(-1)) {
     const Equilibration a = detect_equilibration(speed), b = detect_equilibration(phi);
-    out.start = std::max(a.start, b.start);
-    out.start_indicator = a.start >= b.start ? "mean speed" : "mean packing fraction";
+    start = std::max(a.start, b.start);
+    out.start_indicator = line_indicator_name(a.start >= b.start ? kSpeedIndicator : kLinePackingIndicator);
   } else {
-    out.start = std::min(o.start, ns - 2);
+    start = std::min(o.start, ns - 2);
     out.start_indicator = "none (given)";
   }
+  const SnapshotBins bins = closed_bins(s.bins, line_bin_rule());
+  const BinSpan span = bins_from(bins, start);
+  out.start = span.first_snapshot;
   out.snapshots_used = ns - out.start;
   for (const auto* series : {&speed, &phi}) {
     const std::vector<double> tail(series->begin() + static_cast<long>(out.start), series->end());
@@ -110,8 +113,10 @@ LineFields line_fields(const LineSeries& s, const ProfileOptions& o) {
                        (s.time.back() - s.time.front()) / static_cast<double>(ns - 1);
   const std::size_t min_len = static_cast<std::size_t>(std::ceil(2.0 * out.inefficiency));
   out.blocks = std::clamp<std::size_t>(out.snapshots_used / std::max<std::size_t>(1, min_len), 2, o.max_blocks);
-  const JackknifeResult jk = block_jackknife(weighted_values(s), nl * nc, out.start, ns, out.blocks,
-                                             [&](const std::vector<double>& m) { return derive(m, s.grid); });
+  out.blocks = std::min(out.blocks, bins.bins() - span.first_bin);
+  const JackknifeResult jk = block_jackknife(weighted_values(bins), nl * nc, span.first_bin, bins.bins(), out.blocks,
+                                             [&](const std::vector<double>& m) { return derive(m, s.grid); },
+                                             bin_weights(bins));
   for (std::size_t f = 0; f < jk.value.size(); ++f) {
     Profile p;
     p.name = line_field_table()[f][0];

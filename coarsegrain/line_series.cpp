@@ -50,6 +50,32 @@ const char* line_component_name(std::size_t c) {
   return c < kLineComponents ? names[c] : "?";
 }
 
+const BinRule& line_bin_rule() {
+  static const BinRule rule = [] {
+    BinRule r;
+    r.components = kLineComponents;
+    r.phi = kLPhi;
+    for (std::size_t c = kLVx; c <= kLVz; ++c) r.weighted |= std::uint64_t{1} << c;
+    for (std::size_t c = kLTxx; c <= kLTyz; ++c) r.weighted |= std::uint64_t{1} << c;
+    return r;
+  }();
+  return rule;
+}
+
+const char* line_indicator_name(std::size_t i) {
+  static const char* const names[kLineIndicators] = {"mean speed", "mean packing fraction"};
+  return i < kLineIndicators ? names[i] : "?";
+}
+
+std::vector<double> line_indicators(const LineGrid& g, const double* row) {
+  std::vector<double> out(kLineIndicators, 0.0);
+  for (std::size_t l = 0; l < g.lines(); ++l) {
+    out[kSpeedIndicator] += std::fabs(row[l * kLineComponents + kLVx]);
+    out[kLinePackingIndicator] += row[l * kLineComponents + kLPhi];
+  }
+  return out;
+}
+
 LineGrid line_grid_for(const ParticleFrame& f, std::size_t ny, std::size_t nz) {
   if (f.dimension != 3) throw std::invalid_argument("line coarse-graining needs a 3D frame");
   if (ny < 2 || nz < 2) throw std::invalid_argument("line grid needs at least 2 x 2 lines");
@@ -74,9 +100,12 @@ LineGrid line_grid_for(const ParticleFrame& f, std::size_t ny, std::size_t nz) {
   return g;
 }
 
-LineSeries make_line_series(const ParticleFrame& f, std::size_t ny, std::size_t nz) {
+LineSeries make_line_series(const ParticleFrame& f, std::size_t ny, std::size_t nz, std::size_t bin_length) {
+  if (bin_length == 0) throw std::invalid_argument("bin length must be at least one snapshot");
   LineSeries s;
   s.grid = line_grid_for(f, ny, nz);
+  s.bins.row_size = s.grid.lines() * kLineComponents;
+  s.bins.bin_length = bin_length;
   s.Lx = f.Lx;
   s.floor = s.grid.z0;
   return s;
@@ -84,8 +113,10 @@ LineSeries make_line_series(const ParticleFrame& f, std::size_t ny, std::size_t 
 
 void add_line_snapshot(LineSeries& s, const ParticleFrame& f) {
   const std::vector<double> row = accumulate_snapshot(LineBins{s.grid, s.Lx}, f, kLineLayout);
+  const std::vector<double> ind = line_indicators(s.grid, row.data());
+  add_snapshot_row(s.bins, line_bin_rule(), row);
   s.time.push_back(f.time);
-  s.values.insert(s.values.end(), row.begin(), row.end());
+  s.indicators.insert(s.indicators.end(), ind.begin(), ind.end());
 }
 
 }  // namespace gr::cg

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "coarsegrain/particle_frame.hpp"
+#include "coarsegrain/snapshot_bins.hpp"
 
 namespace gr::cg {
 
@@ -34,16 +35,26 @@ enum LineComponent : std::size_t {
 
 const char* line_component_name(std::size_t c);
 
+// v and T phi-weighted over a bin's snapshots, the rest plain means.
+const BinRule& line_bin_rule();
+
+// Transient indicators per snapshot: the summed |v_x| and phi over all lines.
+enum LineIndicator : std::size_t { kSpeedIndicator = 0, kLinePackingIndicator, kLineIndicators };
+const char* line_indicator_name(std::size_t i);
+std::vector<double> line_indicators(const LineGrid& grid, const double* row);
+
 struct LineSeries {
   LineGrid grid;
   double Lx = 0;
   double floor = 0;                 // floor surface of the first snapshot
-  std::vector<double> time;
-  std::vector<double> values;       // [snapshot][j * nz + k][component]
+  std::vector<double> time;         // one per snapshot
+  std::vector<double> indicators;   // [snapshot][LineIndicator]
+  SnapshotBins bins;                // rows [j * nz + k][component] (snapshot_bins.hpp)
   std::size_t snapshots() const { return time.size(); }
 };
 
-LineSeries make_line_series(const ParticleFrame& frame, std::size_t ny, std::size_t nz);
+// bin_length: consecutive snapshots kept as one bin (1: every snapshot).
+LineSeries make_line_series(const ParticleFrame& frame, std::size_t ny, std::size_t nz, std::size_t bin_length = 1);
 // Adds one snapshot: phi, v, T (the paper's, about each line's own velocity)
 // and sigma (kinetic plus the symmetrised contact stress, per Lx) on every
 // line, by the accumulator the planes use (snapshot_accumulator.hpp). Only

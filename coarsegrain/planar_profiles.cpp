@@ -52,34 +52,39 @@ const std::vector<std::array<const char*, 3>>& field_table() {
 // as zero velocity: <v> = <phi v>/<phi>, <T> = <phi T>/<phi>. They also hold
 // one column more than the series, phi (v_x - s_k)^2, so that the variance
 // over snapshots of the plane velocity comes out of the same (jackknifed)
-// means. The shift s_k (the plane's plain mean velocity over all snapshots)
+// means. The shift s_k (the plane's mean bin velocity over all snapshots)
 // leaves the variance unchanged and keeps <(v - s)^2> - (<v> - s)^2 from
 // cancelling away its digits when the flow is fast and its fluctuations small.
+// The rows are bins of snapshots (snapshot_bins.hpp): a bin's phi (v - s)^2
+// summed over its snapshots is n phi_b (var_b + (v_b - s)^2), the within-bin
+// variance var_b plus the bin mean's own offset.
 constexpr std::size_t kPhiVx2 = kPlanarComponents;      // the extra column
 constexpr std::size_t kAveraged = kPlanarComponents + 1;  // columns of an averaged row
 
-bool is_weighted(std::size_t c) {
-  return (c >= kVx && c <= kVz) || (c >= kTxx && c <= kTxxCentre) || c == kPhiVx2;
-}
+bool is_weighted(std::size_t c) { return planar_bin_rule().is_weighted(c) || c == kPhiVx2; }
 
-std::vector<double> velocity_shift(const PlanarSeries& s) {
-  const std::size_t nk = s.grid.count, ns = s.snapshots();
+std::vector<double> velocity_shift(const PlanarSeries& s, const SnapshotBins& b) {
+  const std::size_t nk = s.grid.count, nb = b.bins();
   std::vector<double> shift(nk, 0.0);
-  for (std::size_t t = 0; t < ns; ++t)
-    for (std::size_t k = 0; k < nk; ++k) shift[k] += s.at(t, k, kVx);
-  for (double& v : shift) v /= static_cast<double>(std::max<std::size_t>(ns, 1));
+  std::size_t n = 0;
+  for (std::size_t t = 0; t < nb; ++t) {
+    const double w = static_cast<double>(b.counts[t]);
+    for (std::size_t k = 0; k < nk; ++k) shift[k] += w * b.means[(t * nk + k) * kPlanarComponents + kVx];
+    n += b.counts[t];
+  }
+  for (double& v : shift) v /= static_cast<double>(std::max<std::size_t>(n, 1));
   return shift;
 }
 
-std::vector<double> weighted_values(const PlanarSeries& s, const std::vector<double>& shift) {
-  const std::size_t rows = s.values.size() / kPlanarComponents, nk = s.grid.count;
+std::vector<double> weighted_values(const PlanarSeries& s, const SnapshotBins& b, const std::vector<double>& shift) {
+  const std::size_t rows = b.means.size() / kPlanarComponents, nk = s.grid.count;
   std::vector<double> w(rows * kAveraged);
   for (std::size_t r = 0; r < rows; ++r) {
-    const double* in = &s.values[r * kPlanarComponents];
+    const double* in = &b.means[r * kPlanarComponents];
     double* p = &w[r * kAveraged];
     for (std::size_t c = 0; c < kPlanarComponents; ++c) p[c] = in[c];
     const double dv = in[kVx] - shift[r % nk];
-    p[kPhiVx2] = dv * dv;
+    p[kPhiVx2] = in[kVxBinVariance] + dv * dv;
     for (std::size_t c = 0; c < kAveraged; ++c)
       if (is_weighted(c)) p[c] *= p[kPhi];
   }
@@ -124,36 +129,6 @@ Derived derive(const std::vector<double>& mean, const std::vector<double>& shift
   return d;
 }
 
-// Scalar indicators of the transient: the slope of the velocity profile
-// (first moment), and the plane-averaged shear stress, temperature and phi.
-std::vector<std::pair<std::string, std::vector<double>>> indicators(const PlanarSeries& s) {
-  const std::size_t nk = s.grid.count, ns = s.snapshots();
-  std::vector<std::pair<std::string, std::vector<double>>> out = {
-      {"velocity profile slope", std::vector<double>(ns)},
-      {"mean shear stress", std::vector<double>(ns)},
-      {"mean temperature", std::vector<double>(ns)},
-      {"mean packing fraction", std::vector<double>(ns)}};
-  double zbar = 0;
-  for (std::size_t k = 0; k < nk; ++k) zbar += s.grid.z(k);
-  zbar /= static_cast<double>(nk);
-  double zz = 0;
-  for (std::size_t k = 0; k < nk; ++k) zz += (s.grid.z(k) - zbar) * (s.grid.z(k) - zbar);
-  for (std::size_t t = 0; t < ns; ++t) {
-    double slope = 0, sxz = 0, txx = 0, phi = 0;
-    for (std::size_t k = 0; k < nk; ++k) {
-      slope += s.at(t, k, kVx) * (s.grid.z(k) - zbar);
-      sxz += s.at(t, k, kSxz);
-      txx += s.at(t, k, kTxx);
-      phi += s.at(t, k, kPhi);
-    }
-    out[0].second[t] = zz > 0 ? slope / zz : 0.0;
-    out[1].second[t] = sxz / static_cast<double>(nk);
-    out[2].second[t] = txx / static_cast<double>(nk);
-    out[3].second[t] = phi / static_cast<double>(nk);
-  }
-  return out;
-}
-
 }  // namespace
 
 const Profile& PlanarProfiles::field(const std::string& name) const {
@@ -169,41 +144,48 @@ PlanarProfiles planar_profiles(const PlanarSeries& s, const ProfileOptions& o) {
   out.z.resize(nk);
   for (std::size_t k = 0; k < nk; ++k) out.z[k] = s.grid.z(k);
 
-  // Transient: the latest start any indicator asks for.
-  const auto ind = indicators(s);
-  out.start = 0;
+  // Transient: the latest start any indicator asks for, on every snapshot;
+  // the average then starts with the first bin that starts there or later.
+  std::vector<std::vector<double>> ind(kPlanarIndicators, std::vector<double>(ns));
+  for (std::size_t t = 0; t < ns; ++t)
+    for (std::size_t i = 0; i < kPlanarIndicators; ++i) ind[i][t] = s.indicators[t * kPlanarIndicators + i];
+  std::size_t start = 0;
   out.start_indicator = "none (given)";
   if (o.start == static_cast<std::size_t>(-1)) {
-    out.start_indicator = ind[0].first;
-    for (const auto& [name, series] : ind) {
-      const Equilibration e = detect_equilibration(series);
+    out.start_indicator = planar_indicator_name(0);
+    for (std::size_t i = 0; i < kPlanarIndicators; ++i) {
+      const Equilibration e = detect_equilibration(ind[i]);
       out.steady_state_doubtful = out.steady_state_doubtful || e.at_limit;
-      if (e.start > out.start) {
-        out.start = e.start;
-        out.start_indicator = name;
+      if (e.start > start) {
+        start = e.start;
+        out.start_indicator = planar_indicator_name(i);
       }
     }
   } else {
-    out.start = std::min(o.start, ns - 2);
+    start = std::min(o.start, ns - 2);
   }
+  const SnapshotBins bins = closed_bins(s.bins, planar_bin_rule());
+  const BinSpan span = bins_from(bins, start);
+  out.start = span.first_snapshot;
   out.snapshots_used = ns - out.start;
-  for (const auto& [name, series] : ind) {
+  for (const auto& series : ind) {
     const std::vector<double> tail(series.begin() + static_cast<long>(out.start), series.end());
     out.inefficiency = std::max(out.inefficiency, statistical_inefficiency(tail));
   }
   out.averaging_time = s.time.back() - s.time[out.start] +
                        (ns > 1 ? (s.time.back() - s.time.front()) / static_cast<double>(ns - 1) : 0.0);
 
-  // Block jackknife: blocks at least two correlation times long.
+  // Block jackknife: blocks at least two correlation times long, of whole bins.
   const std::size_t used = out.snapshots_used;
   const std::size_t min_len = static_cast<std::size_t>(std::ceil(2.0 * out.inefficiency));
   out.blocks = std::clamp<std::size_t>(used / std::max<std::size_t>(1, min_len), 2, o.max_blocks);
-  out.blocks = std::min(out.blocks, used);
+  out.blocks = std::min(out.blocks, bins.bins() - span.first_bin);
 
-  const std::vector<double> shift = velocity_shift(s);
+  const std::vector<double> shift = velocity_shift(s, bins);
   const JackknifeResult jk = block_jackknife(
-      weighted_values(s, shift), nk * kAveraged, out.start, ns, out.blocks,
-      [&](const std::vector<double>& mean) { return derive(mean, shift, nk, s.grid.spacing, s.dimension).v; });
+      weighted_values(s, bins, shift), nk * kAveraged, span.first_bin, bins.bins(), out.blocks,
+      [&](const std::vector<double>& mean) { return derive(mean, shift, nk, s.grid.spacing, s.dimension).v; },
+      bin_weights(bins));
   const std::vector<double>& mean = jk.mean;
   for (std::size_t f = 0; f < jk.value.size(); ++f) {
     Profile p;

@@ -94,8 +94,51 @@ static_assert(kVz == kVx + 2 && kTyz == kTxx + 5 && kSyz == kSxx + 5, "the accum
 const char* planar_component_name(std::size_t c) {
   static const char* const names[kPlanarComponents] = {
       "weight", "phi", "vx", "vy", "vz", "Txx", "Tyy", "Tzz", "Txy", "Txz", "Tyz", "Txx_centre",
-      "Sxx", "Syy", "Szz", "Sxy", "Sxz", "Syz", "wall_bottom", "wall_top"};
+      "Sxx", "Syy", "Szz", "Sxy", "Sxz", "Syz", "wall_bottom", "wall_top", "vx_bin_variance"};
   return c < kPlanarComponents ? names[c] : "?";
+}
+
+const BinRule& planar_bin_rule() {
+  static const BinRule rule = [] {
+    BinRule r;
+    r.components = kPlanarComponents;
+    r.phi = kPhi;
+    for (std::size_t c = kVx; c <= kVz; ++c) r.weighted |= std::uint64_t{1} << c;
+    for (std::size_t c = kTxx; c <= kTxxCentre; ++c) r.weighted |= std::uint64_t{1} << c;
+    r.variance_of = kVx;
+    r.variance_into = kVxBinVariance;
+    return r;
+  }();
+  return rule;
+}
+
+const char* planar_indicator_name(std::size_t i) {
+  static const char* const names[kPlanarIndicators] = {"velocity profile slope", "mean shear stress",
+                                                       "mean temperature", "mean packing fraction"};
+  return i < kPlanarIndicators ? names[i] : "?";
+}
+
+std::vector<double> planar_indicators(const PlanarGrid& g, const double* row) {
+  const std::size_t nk = g.count, nc = kPlanarComponents;
+  double zbar = 0;
+  for (std::size_t k = 0; k < nk; ++k) zbar += g.z(k);
+  zbar /= static_cast<double>(nk);
+  double zz = 0;
+  for (std::size_t k = 0; k < nk; ++k) zz += (g.z(k) - zbar) * (g.z(k) - zbar);
+  double slope = 0, sxz = 0, txx = 0, phi = 0;
+  for (std::size_t k = 0; k < nk; ++k) {
+    const double* p = &row[k * nc];
+    slope += p[kVx] * (g.z(k) - zbar);
+    sxz += p[kSxz];
+    txx += p[kTxx];
+    phi += p[kPhi];
+  }
+  std::vector<double> out(kPlanarIndicators);
+  out[kSlopeIndicator] = zz > 0 ? slope / zz : 0.0;
+  out[kShearStressIndicator] = sxz / static_cast<double>(nk);
+  out[kTemperatureIndicator] = txx / static_cast<double>(nk);
+  out[kPackingIndicator] = phi / static_cast<double>(nk);
+  return out;
 }
 
 PlanarGrid planar_grid_for(const ParticleFrame& f, double spacing) {
@@ -121,9 +164,12 @@ PlanarGrid planar_grid_for(const ParticleFrame& f, double spacing) {
   return g;
 }
 
-PlanarSeries make_planar_series(const ParticleFrame& f, double spacing) {
+PlanarSeries make_planar_series(const ParticleFrame& f, double spacing, std::size_t bin_length) {
+  if (bin_length == 0) throw std::invalid_argument("bin length must be at least one snapshot");
   PlanarSeries s;
   s.grid = planar_grid_for(f, spacing);
+  s.bins.row_size = s.grid.count * kPlanarComponents;
+  s.bins.bin_length = bin_length;
   s.dimension = f.dimension;
   s.area = f.dimension == 3 ? f.Lx * f.Ly : f.Lx;
   s.periodic_z = f.periodic_z;
@@ -162,9 +208,16 @@ void add_planar_snapshot(PlanarSeries& s, const ParticleFrame& f) {
     p[kTxxCentre] = t_centre[k];
     p[kWallBottom] = wall_bottom;
     p[kWallTop] = wall_top;
+    p[kVxBinVariance] = 0;
   }
-  s.time.push_back(f.time);
-  s.values.insert(s.values.end(), row.begin(), row.end());
+  add_planar_row(s, f.time, row);
+}
+
+void add_planar_row(PlanarSeries& s, double time, const std::vector<double>& row) {
+  const std::vector<double> ind = planar_indicators(s.grid, row.data());
+  add_snapshot_row(s.bins, planar_bin_rule(), row);
+  s.time.push_back(time);
+  s.indicators.insert(s.indicators.end(), ind.begin(), ind.end());
 }
 
 std::vector<double> planar_txx_about(const PlanarSeries& s, const ParticleFrame& f,

@@ -1,13 +1,15 @@
 #pragma once
 // Planar coarse-graining (docs/coarse-graining.md; Kim & Kamrin, "When steady state is
 // reached"): at each snapshot, instantaneous fields on planes z_k from exact
-// particle cross-sections, kept as a series so that time averages, their
-// correlation-aware errors and the transient can be computed afterwards.
+// particle cross-sections, kept as a series (in bins of consecutive snapshots,
+// snapshot_bins.hpp) so that time averages, their correlation-aware errors and
+// the transient can be computed afterwards.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "coarsegrain/particle_frame.hpp"
+#include "coarsegrain/snapshot_bins.hpp"
 
 namespace gr::cg {
 
@@ -33,10 +35,24 @@ enum PlanarComponent : std::size_t {
   kTxxCentre,           // T_xx about the mean velocity at each particle's own centre (interpolated)
   kSxx, kSyy, kSzz, kSxy, kSxz, kSyz,  // symmetrised total stress (kinetic + contact), as on lines
   kWallBottom, kWallTop,  // wall surfaces of this snapshot (same value on every plane)
+  kVxBinVariance,       // phi-weighted variance of v_x over a bin's snapshots (0 for one snapshot)
   kPlanarComponents
 };
 
 const char* planar_component_name(std::size_t c);
+
+// How the components combine over a bin: v, T (both) phi-weighted, the rest
+// plain means, and the within-bin variance of v_x.
+const BinRule& planar_bin_rule();
+
+// Scalar indicators of the transient, one set per snapshot (planar_profiles
+// detects the start of the steady state on them): the slope of the velocity
+// profile (first moment), and the plane-averaged shear stress, temperature
+// and packing fraction.
+enum PlanarIndicator : std::size_t {
+  kSlopeIndicator = 0, kShearStressIndicator, kTemperatureIndicator, kPackingIndicator, kPlanarIndicators
+};
+const char* planar_indicator_name(std::size_t i);
 
 struct PlanarSeries {
   PlanarGrid grid;
@@ -44,15 +60,21 @@ struct PlanarSeries {
   double area = 0;                  // A = Lx Ly (3D) or Lx (2D)
   bool periodic_z = false;          // Lees-Edwards: planes cover [0, Lz) and see images
   std::vector<double> time;         // one per snapshot
-  std::vector<double> values;       // [snapshot][plane][component]
+  std::vector<double> indicators;   // [snapshot][PlanarIndicator]
+  SnapshotBins bins;                // rows [plane][component]; a bin's mean as planar_bin_rule() says
   std::size_t snapshots() const { return time.size(); }
-  double at(std::size_t s, std::size_t k, std::size_t c) const {
-    return values[(s * grid.count + k) * kPlanarComponents + c];
+  // Component c of plane k in closed bin b (with one snapshot per bin: snapshot b).
+  double at(std::size_t b, std::size_t k, std::size_t c) const {
+    return bins.means[(b * grid.count + k) * kPlanarComponents + c];
   }
 };
 
-// An empty series on the grid for this frame.
-PlanarSeries make_planar_series(const ParticleFrame& frame, double spacing);
+// An empty series on the grid for this frame, keeping bins of `bin_length`
+// consecutive snapshots (1: every snapshot).
+PlanarSeries make_planar_series(const ParticleFrame& frame, double spacing, std::size_t bin_length = 1);
+
+// The indicators of one snapshot row ([plane][component]) on this grid.
+std::vector<double> planar_indicators(const PlanarGrid& grid, const double* row);
 
 // Adds one snapshot. Only free particles (kind 0) contribute; the wall
 // surfaces are the highest bottom-wall particle top and the lowest top-wall
@@ -62,6 +84,10 @@ PlanarSeries make_planar_series(const ParticleFrame& frame, double spacing);
 // T_xx about the mean velocity at the particle's centre, interpolated
 // linearly between the planes that bracket it.
 void add_planar_snapshot(PlanarSeries& series, const ParticleFrame& frame);
+
+// Adds one snapshot given as its row ([plane][component], as add_planar_snapshot
+// computes it): its indicators, and the row to the bins.
+void add_planar_row(PlanarSeries& series, double time, const std::vector<double>& row);
 
 // T_xx on each plane of the series' grid about a reference x velocity given per
 // particle (evaluated at its centre, in the frame's own image): sum_i A_ki

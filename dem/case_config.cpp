@@ -2,9 +2,12 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numbers>
+#include <sstream>
 
 #include "common/errors.hpp"
 
@@ -277,6 +280,7 @@ std::int64_t read_run_and_outputs(ParamSet& p, DemConfig& c) {
   if (c.cg_lines && c.dimension != 3) p.fail("coarsegrain.lines", "line fields need a 3D case");
   c.cg_lines_y = p.integer("coarsegrain.lines_y");
   c.cg_lines_z = p.integer("coarsegrain.lines_z");
+  c.cg_series_bins = p.integer("coarsegrain.series_bins");
 
   return production_steps;
 }
@@ -474,6 +478,10 @@ std::vector<ParamSpec> dem_param_specs() {
              "in-situ two-dimensional fields on lines along x (auto: on for the inclined chute; 3D only)"),
       integer("coarsegrain", "lines_y", "50", 2, 100000, "number of line positions across y (paper: 50)"),
       integer("coarsegrain", "lines_z", "60", 2, 100000, "number of line positions across z (paper: 60)"),
+      integer("coarsegrain", "series_bins", "100", 2, 1e9,
+              "most rows the in-situ series keeps: outputs are averaged in bins of ceil(n_out / series_bins) "
+              "consecutive snapshots (n_out <= series_bins keeps every snapshot; docs/coarse-graining.md, "
+              "\"Snapshot bins\")"),
       // [output]
       integer("output", "dump_every", "0", 0, 9e15,
               "outputs between H5MD particle dumps (0: no dumps)"),
@@ -511,8 +519,40 @@ DemCase load_case(const IniDocument& doc, const std::vector<std::string>& overri
   out.source = doc.source;
   out.text = doc.text;
   out.effective = p.effective_text();
+  for (const auto& spec : p.specs())
+    if (!p.has(spec.full_name())) out.defaulted.push_back(spec.full_name());
   out.config = c;
   return out;
+}
+
+namespace {
+
+// "key = value" lines (ParamSet::effective_text) as a map.
+std::map<std::string, std::string> effective_values(const std::string& text) {
+  std::map<std::string, std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const auto eq = line.find(" = ");
+    if (eq == std::string::npos) continue;
+    out[line.substr(0, eq)] = line.substr(eq + 3);
+  }
+  return out;
+}
+
+}  // namespace
+
+bool same_effective_case(const std::string& earlier, const DemCase& now) {
+  if (earlier == now.effective) return true;
+  const auto then = effective_values(earlier), current = effective_values(now.effective);
+  for (const auto& [key, value] : then) {
+    const auto it = current.find(key);
+    if (it == current.end() || it->second != value) return false;
+  }
+  for (const auto& [key, value] : current) {
+    if (then.count(key)) continue;
+    if (std::find(now.defaulted.begin(), now.defaulted.end(), key) == now.defaulted.end()) return false;
+  }
+  return true;
 }
 
 DemCase load_case_file(const std::string& path, const std::vector<std::string>& overrides) {

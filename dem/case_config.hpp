@@ -68,6 +68,7 @@ struct DemConfig {
   double cg_plane_spacing = 0.25;   // d
   bool cg_lines = false;            // in-situ line (y, z) fields
   std::int64_t cg_lines_y = 50, cg_lines_z = 60;
+  std::int64_t cg_series_bins = 100; // most bins of consecutive snapshots the in-situ series keeps
   // [output]
   std::int64_t dump_every = 0;      // outputs between particle dumps (0: none)
 
@@ -94,8 +95,14 @@ struct DemCase {
   std::string source;      // file name
   std::string text;        // the case file verbatim
   std::string effective;   // every key with its effective value
+  std::vector<std::string> defaulted;  // the keys neither the file nor an override sets
   DemConfig config;
 };
+
+// True when a run whose effective case was `earlier` (a checkpoint's) is this
+// case: every key has the same value, except keys that `earlier` lacks (added
+// to dem-run since) and this case leaves at their defaults.
+bool same_effective_case(const std::string& earlier, const DemCase& now);
 
 // Parses, applies overrides ("section.key=value") and validates. Throws
 // InputError with FILE:LINE: key: message on any problem.

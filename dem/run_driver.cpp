@@ -118,7 +118,7 @@ RunStart resume_run(const RunRequest& r) {
   if (cp.seed != r.seed) {
     throw InputError(checkpoint_file, 0, "--seed", "checkpoint was made with seed " + std::to_string(cp.seed));
   }
-  if (cp.case_effective != r.dem_case.effective) {
+  if (!same_effective_case(cp.case_effective, r.dem_case)) {
     throw InputError(checkpoint_file, 0, "case", "checkpoint was made from a different case");
   }
   check_matches_case(cp, r.dem_case.config, r.paths.checkpoint_file);

@@ -43,7 +43,7 @@ gr_test_binary(test_continuum continuum gr_continuum)
 # The programs through their command lines: dem-run; cg, theta-check and the
 # in-situ coarse-graining; fv-chute and fv-planar; the golden regression of
 # dem-run, fit, fv-chute and fv-planar.
-gr_test_binary(test_cli_dem_run cli/dem_run gr_dem)
+gr_test_binary(test_cli_dem_run cli/dem_run gr_dem gr_coarsegrain)
 gr_test_binary(test_cli_coarsegrain cli/coarsegrain gr_coarsegrain)
 gr_test_binary(test_cli_continuum cli/continuum gr_continuum)
 gr_test_binary(test_cli_golden cli/golden gr_dem gr_coarsegrain nlohmann_json::nlohmann_json)

@@ -57,6 +57,7 @@ DEFAULTS = {
     "prepare.compaction_settle_time": "20", "prepare.compaction_speed": "1",
     "run.checkpoint_every": "0",
     "coarsegrain.plane_spacing": "0.25", "coarsegrain.lines_y": "50", "coarsegrain.lines_z": "60",
+    "coarsegrain.series_bins": "100",
 }
 
 
@@ -174,7 +175,12 @@ class Run:
         else:
             dense_height = self.n_free * mean_mass / (area * (0.6 if d == 3 else 0.8))
             self.n_bins = int(dense_height / number(v["coarsegrain.plane_spacing"])) + 16
-        series_mb = self.n_out * self.n_bins * preset.series_bytes_per_bin_output / 2 ** 20
+        # dem-run keeps at most coarsegrain.series_bins bins of outputs, plus the open bin's raw rows
+        # (docs/coarse-graining.md, "Snapshot bins").
+        max_bins = int(v["coarsegrain.series_bins"])
+        bin_length = -(-self.n_out // max_bins)
+        records = min(self.n_out, max_bins) + bin_length
+        series_mb = records * self.n_bins * preset.series_bytes_per_bin_output / 2 ** 20
         self.mem_mb = int(math.ceil(preset.mem_base_mb + self.n_total * preset.mem_kb_per_particle / 1024
                                     + 2 * series_mb))
 

@@ -181,9 +181,12 @@ int run(int argc, char** argv) {
   const auto& c = req.dem_case.config;
   if (!a.quiet) print_banner(a, c, seed);
   // The in-situ coarse-graining: observers of every output step.
-  gr::dem::InSituPlanar planar(c.cg_plane_spacing);
+  const std::size_t bin_length = gr::cg::bin_length_for(static_cast<std::size_t>(c.n_out),
+                                                        static_cast<std::size_t>(c.cg_series_bins));
+  gr::dem::InSituPlanar planar(c.cg_plane_spacing, bin_length);
   if (c.cg_planar) req.observers.push_back(&planar);
-  gr::dem::InSituLines lines(static_cast<std::size_t>(c.cg_lines_y), static_cast<std::size_t>(c.cg_lines_z));
+  gr::dem::InSituLines lines(static_cast<std::size_t>(c.cg_lines_y), static_cast<std::size_t>(c.cg_lines_z),
+                             bin_length);
   if (c.cg_lines) req.observers.push_back(&lines);
   const gr::dem::RunResult result = gr::dem::run_case(req);
   line.finish();

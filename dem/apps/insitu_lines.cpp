@@ -10,14 +10,14 @@ namespace gr::dem {
 void InSituLines::on_output(const OutputContext& ctx) {
   const cg::ParticleFrame f = frame_of(ctx.sim, ctx.contact_stress);
   if (!started_) {
-    series_ = cg::make_line_series(f, ny_, nz_);
+    series_ = cg::make_line_series(f, ny_, nz_, bin_length_);
     started_ = true;
   }
   cg::add_line_snapshot(series_, f);
 }
 
 void InSituLines::write_results(h5::Location run_file) const {
-  if (series_.snapshots() < 2) return;
+  if (series_.snapshots() < 2 || cg::closed_bins(series_.bins, cg::line_bin_rule()).bins() < 2) return;
   cg::write_line_group(run_file, cg::kLinesGroup, cg::line_fields(series_), series_, true);
 }
 

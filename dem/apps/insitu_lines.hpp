@@ -11,14 +11,15 @@ namespace gr::dem {
 // The inclined chute's (y, z) fields on lines along x, in situ.
 class InSituLines : public RunObserver {
  public:
-  InSituLines(std::size_t ny, std::size_t nz) : ny_(ny), nz_(nz) {}
+  // bin_length: consecutive outputs kept as one bin of the series (snapshot_bins.hpp).
+  InSituLines(std::size_t ny, std::size_t nz, std::size_t bin_length) : ny_(ny), nz_(nz), bin_length_(bin_length) {}
   void on_output(const OutputContext& ctx) override;
   void write_results(h5::Location run_file) const override;
   void save(h5::Location group) const override;
   void restore(h5::Location group) override;
 
  private:
-  std::size_t ny_, nz_;
+  std::size_t ny_, nz_, bin_length_;
   bool started_ = false;
   cg::LineSeries series_;
 };

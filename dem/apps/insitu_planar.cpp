@@ -10,14 +10,15 @@ namespace gr::dem {
 void InSituPlanar::on_output(const OutputContext& ctx) {
   const cg::ParticleFrame f = frame_of(ctx.sim, ctx.contact_stress);
   if (!started_) {
-    series_ = cg::make_planar_series(f, spacing_);
+    series_ = cg::make_planar_series(f, spacing_, bin_length_);
     started_ = true;
   }
   cg::add_planar_snapshot(series_, f);
 }
 
 void InSituPlanar::write_results(h5::Location run_file) const {
-  if (series_.snapshots() < 2) return;  // nothing to average yet
+  // Nothing to average yet.
+  if (series_.snapshots() < 2 || cg::closed_bins(series_.bins, cg::planar_bin_rule()).bins() < 2) return;
   const cg::PlanarProfiles profiles = cg::planar_profiles(series_);
   cg::write_planar_group(run_file, cg::kPlanarGroup, profiles, series_, true);
 }

@@ -10,7 +10,8 @@ namespace gr::dem {
 
 class InSituPlanar : public RunObserver {
  public:
-  explicit InSituPlanar(double plane_spacing) : spacing_(plane_spacing) {}
+  // bin_length: consecutive outputs kept as one bin of the series (snapshot_bins.hpp).
+  InSituPlanar(double plane_spacing, std::size_t bin_length) : spacing_(plane_spacing), bin_length_(bin_length) {}
   void on_output(const OutputContext& ctx) override;
   void write_results(h5::Location run_file) const override;
   void save(h5::Location group) const override;
@@ -19,6 +20,7 @@ class InSituPlanar : public RunObserver {
 
  private:
   double spacing_;
+  std::size_t bin_length_;
   bool started_ = false;
   cg::PlanarSeries series_;
 };

@@ -20,7 +20,7 @@ using namespace gr::cg;
 using gr::cg::testing::Particles;
 
 double at(const LineSeries& s, std::size_t snapshot, std::size_t line, std::size_t c) {
-  return s.values[(snapshot * s.grid.lines() + line) * kLineComponents + c];
+  return s.bins.means[(snapshot * s.grid.lines() + line) * kLineComponents + c];
 }
 
 LineSeries one_snapshot(const Particles& p, std::size_t ny, std::size_t nz, bool with_stress = true) {

@@ -16,20 +16,39 @@ namespace {
 
 using namespace gr::cg;
 
-PlanarSeries empty_series(int dimension, std::size_t planes, std::size_t snapshots) {
-  PlanarSeries s;
-  s.grid.z0 = 0;
-  s.grid.spacing = 0.25;
-  s.grid.count = planes;
-  s.dimension = dimension;
-  s.area = 10;
-  for (std::size_t t = 0; t < snapshots; ++t) s.time.push_back(static_cast<double>(t));  // dt = 1
-  s.values.assign(snapshots * planes * kPlanarComponents, 0.0);
-  return s;
+// A synthetic series written snapshot by snapshot: the grid, and the raw rows.
+struct Rows {
+  PlanarSeries meta;            // grid, dimension, area; no snapshots
+  std::size_t snapshots = 0;
+  std::vector<double> values;   // [snapshot][plane][component]
+};
+
+Rows empty_series(int dimension, std::size_t planes, std::size_t snapshots) {
+  Rows r;
+  r.meta.grid.z0 = 0;
+  r.meta.grid.spacing = 0.25;
+  r.meta.grid.count = planes;
+  r.meta.dimension = dimension;
+  r.meta.area = 10;
+  r.snapshots = snapshots;
+  r.values.assign(snapshots * planes * kPlanarComponents, 0.0);
+  return r;
 }
 
-double& value(PlanarSeries& s, std::size_t t, std::size_t k, std::size_t c) {
-  return s.values[(t * s.grid.count + k) * kPlanarComponents + c];
+double& value(Rows& r, std::size_t t, std::size_t k, std::size_t c) {
+  return r.values[(t * r.meta.grid.count + k) * kPlanarComponents + c];
+}
+
+// The series of these rows at dt = 1, in bins of `bin_length` snapshots.
+PlanarSeries series_of(const Rows& r, std::size_t bin_length = 1) {
+  PlanarSeries s = r.meta;
+  s.bins.row_size = s.grid.count * kPlanarComponents;
+  s.bins.bin_length = bin_length;
+  for (std::size_t t = 0; t < r.snapshots; ++t) {
+    const auto first = r.values.begin() + static_cast<long>(t * s.bins.row_size);
+    add_planar_row(s, static_cast<double>(t), std::vector<double>(first, first + static_cast<long>(s.bins.row_size)));
+  }
+  return s;
 }
 
 // 81 planes over z = 0..20, 8 identical snapshots (averaging time 8), walls
@@ -40,10 +59,10 @@ double& value(PlanarSeries& s, std::size_t t, std::size_t k, std::size_t c) {
 //     4), 0.2539 at z = 10 (2.03), 1/128 above (0.0625 < 1: low shear);
 //   sigma_zz = +1/2 (P < 0) on z in [12, 13], 0 at z = 14, -1 elsewhere.
 PlanarSeries flagged_series(int dimension) {
-  PlanarSeries s = empty_series(dimension, 81, 8);
+  Rows s = empty_series(dimension, 81, 8);
   for (std::size_t t = 0; t < 8; ++t) {
     for (std::size_t k = 0; k < 81; ++k) {
-      const double z = s.grid.z(k);
+      const double z = s.meta.grid.z(k);
       value(s, t, k, kWeight) = 1;
       value(s, t, k, kPhi) = (z >= 5 && z <= 6) ? 0.25 : 0.625;
       value(s, t, k, kVx) = z <= 10 ? 0.5 * z : 5 + (z - 10) / 128.0;
@@ -54,7 +73,7 @@ PlanarSeries flagged_series(int dimension) {
       value(s, t, k, kWallTop) = 19;
     }
   }
-  return s;
+  return series_of(s);
 }
 
 ProfileOptions all_snapshots() {
@@ -154,27 +173,32 @@ TEST(PlanarProfiles, JackknifeErrorsOfAConstantSeriesAreZero) {
 }
 
 TEST(PlanarProfiles, NeedsTwoSnapshots) {
-  EXPECT_THROW(planar_profiles(empty_series(2, 5, 1)), std::invalid_argument);
+  EXPECT_THROW(planar_profiles(series_of(empty_series(2, 5, 1))), std::invalid_argument);
 }
 
 // White noise around fixed profiles: phi = 0.6 + 0.01 e, sigma_zz = -1 + 0.05 e.
-PlanarSeries noisy_series(std::size_t snapshots, std::uint64_t seed) {
+Rows noisy_rows(std::size_t snapshots, std::uint64_t seed) {
   gr::Rng rng(seed, gr::RngStream::TestData);
   auto normal = [&]() {  // Box-Muller, one deviate per call
     const double u1 = 1.0 - rng.uniform(), u2 = rng.uniform();
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
   };
-  PlanarSeries s = empty_series(2, 5, snapshots);
+  Rows s = empty_series(2, 5, snapshots);
   for (std::size_t t = 0; t < snapshots; ++t) {
     for (std::size_t k = 0; k < 5; ++k) {
       value(s, t, k, kPhi) = 0.6 + 0.01 * normal();
       value(s, t, k, kSzz) = -1.0 + 0.05 * normal();
-      value(s, t, k, kVx) = s.grid.z(k) + 0.1 * normal();
+      value(s, t, k, kVx) = s.meta.grid.z(k) + 0.1 * normal();
       value(s, t, k, kWallTop) = 1;
+      value(s, t, k, kTxx) = 0.01 * (1.0 + 0.1 * normal());
+      value(s, t, k, kTxxCentre) = 0.008 * (1.0 + 0.1 * normal());
+      value(s, t, k, kSxz) = 0.3 + 0.05 * normal();
     }
   }
   return s;
 }
+
+PlanarSeries noisy_series(std::size_t snapshots, std::uint64_t seed) { return series_of(noisy_rows(snapshots, seed)); }
 
 TEST(PlanarProfiles, JackknifeErrorsShrinkAsOneOverRootNForWhiteNoise) {
   ProfileOptions o;
@@ -203,6 +227,50 @@ TEST(PlanarProfiles, JackknifeErrorsShrinkAsOneOverRootNForWhiteNoise) {
   }
   // 16 times the snapshots: a quarter of the error (two 7% estimates: 25%).
   EXPECT_NEAR(err_phi[0] / err_phi[1], 4.0, 1.0);
+}
+
+TEST(PlanarProfiles, BinsOfSnapshotsGiveTheSnapshotSeriesAverages) {
+  // 400 snapshots kept one by one, or in 40 bins of 10: the means are the
+  // same numbers (to round-off), the variance over snapshots of the plane
+  // velocity (a nonlinear statistic, carried by the within-bin variance)
+  // included; 20 jackknife blocks of 20 snapshots are the same blocks, so the
+  // errors agree too. Fails if a bin's velocity is a plain mean, if the bins'
+  // own scatter is dropped from vx_variance, or if the bins are not weighted
+  // by their snapshot counts.
+  const Rows rows = noisy_rows(400, 7);
+  ProfileOptions o;
+  o.start = 0;
+  const PlanarProfiles one = planar_profiles(series_of(rows, 1), o);
+  const PlanarProfiles ten = planar_profiles(series_of(rows, 10), o);
+  ASSERT_EQ(one.blocks, 20u);
+  ASSERT_EQ(ten.blocks, 20u);
+  for (const Profile& f : one.fields) {
+    const Profile& g = ten.field(f.name);
+    for (std::size_t k = 0; k < f.value.size(); ++k) {
+      const double scale = std::max(std::fabs(f.value[k]), 1e-12);
+      EXPECT_NEAR(g.value[k], f.value[k], 1e-12 * scale) << f.name << " plane " << k;
+      EXPECT_NEAR(g.error[k], f.error[k], 1e-9 * std::max(f.error[k], 1e-12)) << f.name << " error, plane " << k;
+    }
+  }
+  EXPECT_GT(one.field("vx_variance").value[2], 0.005);  // 0.1^2 = 0.01, phi-weighted
+  // 403 snapshots in bins of 10: the last, open bin of 3 counts with weight 3.
+  Rows longer = noisy_rows(403, 7);
+  const PlanarProfiles a = planar_profiles(series_of(longer, 1), o), b = planar_profiles(series_of(longer, 10), o);
+  EXPECT_EQ(b.snapshots_used, 403u);
+  EXPECT_NEAR(b.field("phi").value[1], a.field("phi").value[1], 1e-13);
+  EXPECT_NEAR(b.field("vx_variance").value[1], a.field("vx_variance").value[1], 1e-13);
+}
+
+TEST(PlanarProfiles, AStartInsideABinMovesToTheNextBin) {
+  const Rows rows = noisy_rows(100, 8);
+  ProfileOptions o;
+  o.start = 23;
+  EXPECT_EQ(planar_profiles(series_of(rows, 1), o).start, 23u);
+  const PlanarProfiles p = planar_profiles(series_of(rows, 10), o);
+  EXPECT_EQ(p.start, 30u);
+  EXPECT_EQ(p.snapshots_used, 70u);
+  o.start = 95;  // two bins are kept at least
+  EXPECT_EQ(planar_profiles(series_of(rows, 10), o).start, 80u);
 }
 
 }  // namespace

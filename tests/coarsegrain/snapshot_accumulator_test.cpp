@@ -69,7 +69,7 @@ TEST(SnapshotAccumulator, PlanesAndLinesAgreeWhereTheyMust) {
   for (std::size_t k = 0; k < lines.grid.nz; ++k) {
     const std::size_t kp = 3 + 2 * k;
     for (std::size_t j = 0; j < lines.grid.ny; ++j) {
-      const double* line = &lines.values[(j * lines.grid.nz + k) * kLineComponents];
+      const double* line = &lines.bins.means[(j * lines.grid.nz + k) * kLineComponents];
       if (kp >= planes.grid.count) {  // the lines' padding reaches further up
         EXPECT_EQ(line[kLWeight], 0.0);
         continue;

@@ -120,5 +120,26 @@ TEST(CaseConfig, DerivedQuantitiesAreCheckedNamingTheKey) {
   EXPECT_EQ(error_of(kShear3D), "");
 }
 
+// A checkpoint written before a key existed continues when the case leaves
+// that key at its default; any changed value, or the new key set by the
+// user, is another case.
+TEST(CaseConfig, ACheckpointWithoutANewKeyAtItsDefaultIsTheSameCase) {
+  const DemCase now = load_case(parse_ini_text(kShear3D, "case.ini"), {});
+  auto without = [](std::string text, const std::string& key) {
+    const auto at = text.find(key + " = ");
+    EXPECT_NE(at, std::string::npos) << key;
+    text.erase(at, text.find('\n', at) + 1 - at);
+    return text;
+  };
+  EXPECT_TRUE(same_effective_case(now.effective, now));
+  EXPECT_TRUE(same_effective_case(without(now.effective, "coarsegrain.series_bins"), now));
+  std::string changed = now.effective;
+  changed.replace(changed.find("run.n_out = 5"), 13, "run.n_out = 6");
+  EXPECT_FALSE(same_effective_case(changed, now));
+  const DemCase set = load_case(parse_ini_text(kShear3D, "case.ini"), {"coarsegrain.series_bins=100"});
+  EXPECT_FALSE(same_effective_case(without(set.effective, "coarsegrain.series_bins"), set));
+  EXPECT_FALSE(same_effective_case(without(now.effective, "run.n_out"), now));  // a required key
+}
+
 }  // namespace
 }  // namespace gr::dem

@@ -50,7 +50,8 @@ RunBytes read_run(const fs::path& dir, const std::string& prefix) {
     for (const auto& col : gr::dem::series_columns())
       b.series.push_back(h5::read_array<double>(f.id(), std::string("timeseries/") + col.name));
     const auto s = gr::cg::read_planar_series(f.id(), gr::cg::kPlanarGroup);
-    b.fields = s.values;
+    b.fields = s.bins.means;
+    b.fields.insert(b.fields.end(), s.bins.pending.begin(), s.bins.pending.end());
     b.fields_time = s.time;
   }
   h5::File d((dir / (prefix + ".dump.h5")).string(), h5::Mode::ReadOnly);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <fstream>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -73,7 +74,8 @@ inline PlanarGroup read_planar_group(const std::string& file, const std::string&
   g.cut = h5::read_array<std::uint8_t>(f.id(), group + "/cut");
   const gr::cg::PlanarSeries series = gr::cg::read_planar_series(f.id(), group);
   g.series_time = series.time;
-  g.series_values = series.values;
+  if (series.bins.bin_length != 1) throw std::runtime_error(file + ": the tests read every snapshot (bin length 1)");
+  g.series_values = series.bins.means;
   g.series_dims = {series.snapshots(), series.grid.count, gr::cg::kPlanarComponents};
   h5::Handle grp = h5::open_group(f.id(), group);
   g.start = h5::read_integer_attribute(grp.id(), "start_snapshot");

@@ -188,9 +188,11 @@ Measured run_and_measure(const Flow& flow) {
   // delta_n = 100 steps (0.13 t0), 1500 outputs (195 t0 of production after
   // the automatic compaction): ~16 s on one core per run. The imbalance
   // decorrelates within an output interval, so frequent outputs buy
-  // statistics at no extra stepping. No checkpoints (a 21 MB series each).
-  const std::string c = write_case(dir, flow.name + ".ini",
-                                   case_2d(flow.geometry, flow.load, 100, 1500, "checkpoint_every = 1000000000\n"));
+  // statistics at no extra stepping. No checkpoints (a 21 MB series each);
+  // every snapshot kept (no bins), since the balance is tested per snapshot.
+  const std::string c = write_case(
+      dir, flow.name + ".ini",
+      case_2d(flow.geometry, flow.load, 100, 1500, "checkpoint_every = 1000000000\n[coarsegrain]\nseries_bins = 1500\n"));
   const auto run = dem_run(dir, c, "r");
   EXPECT_EQ(run.exit_code, 0) << run.err;
   if (run.exit_code != 0) return {};

@@ -10,6 +10,7 @@
 #include <iterator>
 #include <thread>
 
+#include "coarsegrain/fields_file.hpp"
 #include "common/hdf5_file.hpp"
 #include "support/subprocess.hpp"
 
@@ -135,6 +136,44 @@ TEST(DemRunDeterminism, ChunkedRunWithMaxStepsMatchesStraightRun) {
   EXPECT_EQ(field(last.out, "resumed"), "from step 6003");
   EXPECT_EQ(field(last.out, "fingerprint"), field(straight.out, "fingerprint"));
   EXPECT_EQ(series(dir / "c.run.h5", "wall_shear_stress"), series(dir / "s.run.h5", "wall_shear_stress"));
+}
+
+// The in-situ series in bins of 4 outputs (n_out 10, series_bins 3): the
+// chunks end inside bins, so the checkpoints carry open bins; the restarted
+// run's bins, counts and fields are the straight run's, bit for bit.
+TEST(DemRunDeterminism, BinnedSeriesThroughChunkedRestartsMatchesStraightRun) {
+  ScratchDir dir("binned");
+  auto binned = [](std::vector<std::string> a) {
+    a.insert(a.end(), {"--set", "coarsegrain.series_bins=3"});
+    return a;
+  };
+  const auto straight = run_process(binned(short_2d("s", "1", "1")), dir.path());
+  ASSERT_EQ(straight.exit_code, 0) << straight.err;
+  auto chunk = binned(short_2d("c", "1", "1"));
+  chunk.insert(chunk.end(), {"--max-steps", "2001"});
+  ASSERT_EQ(run_process(chunk, dir.path()).exit_code, 0);
+  chunk.push_back("--restart");
+  for (int k = 0; k < 2; ++k) ASSERT_EQ(run_process(chunk, dir.path()).exit_code, 0);
+  auto rest = binned(short_2d("c", "1", "1"));
+  rest.push_back("--restart");
+  const auto last = run_process(rest, dir.path());
+  ASSERT_EQ(last.exit_code, 0) << last.err;
+  EXPECT_EQ(field(last.out, "fingerprint"), field(straight.out, "fingerprint"));
+  gr::h5::File a((dir / "c.run.h5").string(), gr::h5::Mode::ReadOnly);
+  gr::h5::File b((dir / "s.run.h5").string(), gr::h5::Mode::ReadOnly);
+  const auto sa = gr::cg::read_planar_series(a.id(), gr::cg::kPlanarGroup);
+  const auto sb = gr::cg::read_planar_series(b.id(), gr::cg::kPlanarGroup);
+  EXPECT_EQ(sb.bins.bin_length, 4u);
+  EXPECT_EQ(sb.bins.counts, (std::vector<std::uint32_t>{4, 4}));
+  EXPECT_EQ(sb.bins.pending_rows(), 2u);
+  EXPECT_EQ(sa.bins.counts, sb.bins.counts);
+  EXPECT_EQ(sa.bins.means, sb.bins.means);
+  EXPECT_EQ(sa.bins.pending, sb.bins.pending);
+  EXPECT_EQ(sa.indicators, sb.indicators);
+  for (const char* f : {"mu", "Theta", "vx_variance"})
+    EXPECT_EQ(gr::h5::read_array<double>(a.id(), std::string(gr::cg::kPlanarGroup) + "/" + f),
+              gr::h5::read_array<double>(b.id(), std::string(gr::cg::kPlanarGroup) + "/" + f))
+        << f;
 }
 
 TEST(DemRunDeterminism, SigkillThenRestartMatchesStraightRun) {

@@ -71,11 +71,15 @@ TEST_P(DemGoldenRun, RerunMatchesBitForBit) {
     ASSERT_TRUE(gr::h5::exists(fresh.id(), group)) << group;
     if (std::string(group) == gr::cg::kPlanarGroup) {
       const auto a = gr::cg::read_planar_series(fresh.id(), group), b = gr::cg::read_planar_series(golden.id(), group);
-      EXPECT_EQ(a.values, b.values) << group << "/series";
+      EXPECT_EQ(a.bins.means, b.bins.means) << group << "/series";
+      EXPECT_EQ(a.bins.counts, b.bins.counts) << group << "/series/bin_count";
+      EXPECT_EQ(a.bins.pending, b.bins.pending) << group << "/series/pending";
       EXPECT_EQ(a.time, b.time) << group << "/series/time";
     } else {
       const auto a = gr::cg::read_line_series(fresh.id(), group), b = gr::cg::read_line_series(golden.id(), group);
-      EXPECT_EQ(a.values, b.values) << group << "/series";
+      EXPECT_EQ(a.bins.means, b.bins.means) << group << "/series";
+      EXPECT_EQ(a.bins.counts, b.bins.counts) << group << "/series/bin_count";
+      EXPECT_EQ(a.bins.pending, b.bins.pending) << group << "/series/pending";
       EXPECT_EQ(a.time, b.time) << group << "/series/time";
     }
     for (const char* name : {"z", "phi", "vx", "Txx", "P", "tau", "gamma_dot", "mu", "I", "Theta", "mu_error",
