@@ -31,25 +31,41 @@ double physical_memory() {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-ParamSpec real(std::string section, std::string key, std::optional<std::string> def, std::string unit,
-               double lo, double hi, bool lo_open, bool hi_open, std::string doc) {
+// The values a numeric key accepts, in interval notation, so that a
+// declaration reads as its range: closed(0, 90) is [0, 90], open_closed(0, 1)
+// is (0, 1], above(0) is (0, inf), at_least(0) is [0, inf).
+struct Range {
+  double lo = -kInf, hi = kInf;
+  bool lo_open = false, hi_open = false;
+};
+constexpr Range any_real() { return {}; }
+constexpr Range at_least(double lo) { return {lo, kInf, false, false}; }
+constexpr Range above(double lo) { return {lo, kInf, true, false}; }
+constexpr Range closed(double lo, double hi) { return {lo, hi, false, false}; }
+constexpr Range open(double lo, double hi) { return {lo, hi, true, true}; }
+constexpr Range open_closed(double lo, double hi) { return {lo, hi, true, false}; }
+constexpr Range closed_open(double lo, double hi) { return {lo, hi, false, true}; }
+
+ParamSpec real(std::string section, std::string key, std::optional<std::string> def, std::string unit, Range range,
+               std::string doc) {
   ParamSpec s;
   s.section = std::move(section);
   s.key = std::move(key);
   s.type = ParamType::Real;
   s.default_value = std::move(def);
   s.unit = std::move(unit);
-  s.min = lo;
-  s.max = hi;
-  s.min_exclusive = lo_open;
-  s.max_exclusive = hi_open;
+  s.min = range.lo;
+  s.max = range.hi;
+  s.min_exclusive = range.lo_open;
+  s.max_exclusive = range.hi_open;
   s.doc = std::move(doc);
   return s;
 }
 
+// Integers take a closed range.
 ParamSpec integer(std::string section, std::string key, std::optional<std::string> def, double lo,
                   double hi, std::string doc) {
-  ParamSpec s = real(std::move(section), std::move(key), std::move(def), "", lo, hi, false, false, std::move(doc));
+  ParamSpec s = real(std::move(section), std::move(key), std::move(def), "", closed(lo, hi), std::move(doc));
   s.type = ParamType::Integer;
   return s;
 }
@@ -404,60 +420,60 @@ std::vector<ParamSpec> dem_param_specs() {
              "flow geometry (docs/dem-model.md; paper Fig. 1, Table S5; lees_edwards: wall-free homogeneous shear)"),
       integer("system", "n_particles", std::nullopt, 2, 5e7,
               "number of free particles; wall particles are not counted (the paper's N)"),
-      real("system", "Lx", "0", "d", 0, kInf, false, false,
+      real("system", "Lx", "0", "d", at_least(0),
            "periodic length in x; 0 picks the paper's (20 in 3D, 160 in 2D, 120 for the inclined chute)"),
-      real("system", "Ly", "0", "d", 0, kInf, false, false,
+      real("system", "Ly", "0", "d", at_least(0),
            "periodic length in y (3D only); 0 picks the paper's (16, or 40 for the inclined chute)"),
-      real("system", "polydispersity", "0.2", "", 0, 1, false, true,
+      real("system", "polydispersity", "0.2", "", closed_open(0, 1),
            "w: diameters uniform in [(1-w)d, (1+w)d] (paper: 0.2)"),
-      real("system", "packing_fraction", "0.6", "", 0, 1, true, true,
+      real("system", "packing_fraction", "0.6", "", open(0, 1),
            "lees_edwards only: solid fraction that sets the box height Lz"),
       // [contact]
-      real("contact", "kappa", "3.2e6", "P0 d (3D), P0 (2D)", 0, kInf, true, false,
+      real("contact", "kappa", "3.2e6", "P0 d (3D), P0 (2D)", above(0),
            "normal stiffness kn/(P0 d) in 3D, kn/P0 in 2D (paper: 1/3.1e-7 = 3.2e6)"),
-      real("contact", "restitution", "0.24", "", 0, 1, true, false,
+      real("contact", "restitution", "0.24", "", open_closed(0, 1),
            "normal coefficient of restitution e of two particles of the characteristic mass"),
-      real("contact", "mu_p", std::nullopt, "", 0, kInf, false, false, "particle surface (Coulomb) friction"),
-      real("contact", "kt_over_kn", "0.2857142857142857", "", 0, kInf, true, false,
+      real("contact", "mu_p", std::nullopt, "", at_least(0), "particle surface (Coulomb) friction"),
+      real("contact", "kt_over_kn", "0.2857142857142857", "", above(0),
            "tangential over normal stiffness (paper: 2/7)"),
       choice("contact", "damping", "characteristic", {"characteristic", "constant_restitution", "lammps"},
              "normal dashpot of a pair: characteristic = one coefficient from the characteristic mass "
              "(paper; e varies with the pair's sizes); constant_restitution = scaled by sqrt(2 m_eff/m) "
              "so every pair has e; lammps = m_eff gamma_n with one rate gamma_n, as LAMMPS "
              "gran/hooke/history (e varies). All give e to a pair of characteristic-mass particles"),
-      real("contact", "dt_over_tc", "0.06", "", 0, 0.5, true, false,
+      real("contact", "dt_over_tc", "0.06", "", open_closed(0, 0.5),
            "time step as a fraction of the binary collision time tau_c (paper: 0.06)"),
-      real("contact", "overlap_limit", "0.05", "d", 0, 1, true, false,
+      real("contact", "overlap_limit", "0.05", "d", open_closed(0, 1),
            "an overlap above this stops the run as unstable (exit code 3)"),
       // [load]
-      real("load", "P_wall_over_P0", "0", "P0", 0, kInf, false, false,
+      real("load", "P_wall_over_P0", "0", "P0", at_least(0),
            "normal stress the top wall holds (geometries with walls)"),
-      real("load", "V_wall_over_V0", "0", "V0", -kInf, kInf, false, false,
+      real("load", "V_wall_over_V0", "0", "V0", any_real(),
            "top-wall velocity in x (V0 = 8.8 sqrt(P0/rho_s) in 3D, 4.8 in 2D)"),
-      real("load", "V_wall_ramp_time", "10", "t0", 0, kInf, false, false,
+      real("load", "V_wall_ramp_time", "10", "t0", at_least(0),
            "the top wall's x velocity rises linearly from 0 to V_wall over this time at the start of "
            "production (a sudden start hits the first layer hard enough to fail the overlap limit "
            "with soft particles); the transient is discarded by the coarse-graining"),
-      real("load", "G_over_G0", "0", "G0", 0, kInf, false, false,
+      real("load", "G_over_G0", "0", "G0", at_least(0),
            "body-force strength G (G0 = P0/(50 rho_s d) in 3D, P0/(75 rho_s d) in 2D)"),
-      real("load", "theta_deg", "0", "degree", 0, 90, false, false,
+      real("load", "theta_deg", "0", "degree", closed(0, 90),
            "chute: gravity G(sin(theta) x - cos(theta) z); 90 is the vertical chute"),
-      real("load", "tan_theta", "0", "", 0, kInf, false, false, "inclined_chute: slope tan(theta)"),
-      real("load", "shear_rate", "0", "1/t0", -kInf, kInf, false, false,
+      real("load", "tan_theta", "0", "", at_least(0), "inclined_chute: slope tan(theta)"),
+      real("load", "shear_rate", "0", "1/t0", any_real(),
            "lees_edwards: imposed shear rate dv_x/dz"),
-      real("load", "top_wall_mass_factor", "1", "", 0, kInf, true, false,
+      real("load", "top_wall_mass_factor", "1", "", above(0),
            "feedback mass of the top wall, in units of the summed mass of its particles"),
-      real("load", "top_wall_damping", "0", "1/t0", 0, kInf, false, false,
+      real("load", "top_wall_damping", "0", "1/t0", at_least(0),
            "damping rate c/M of the top-wall feedback M dVz/dt = Fz - P_wall A - c Vz"),
       // [prepare]
-      real("prepare", "insertion_packing", "0.25", "", 0, 0.5, true, false,
+      real("prepare", "insertion_packing", "0.25", "", open_closed(0, 0.5),
            "solid fraction of the random sequential insertion (below its jamming limit)"),
-      real("prepare", "compaction_time", "0", "t0", 0, kInf, false, false,
+      real("prepare", "compaction_time", "0", "t0", at_least(0),
            "duration of compaction under the case's load before production; 0 picks it from the "
            "insertion gap: gap / compaction_speed + compaction_settle_time; 40 t0 for lees_edwards"),
-      real("prepare", "compaction_settle_time", "20", "t0", 0, kInf, false, false,
+      real("prepare", "compaction_settle_time", "20", "t0", at_least(0),
            "with compaction_time = 0: time added after the estimated travel to let the packing settle"),
-      real("prepare", "compaction_speed", "1", "sqrt(P0/rho_s)", 0, kInf, true, false,
+      real("prepare", "compaction_speed", "1", "sqrt(P0/rho_s)", above(0),
            "cap on the speed of every particle and of the top wall during compaction, so that "
            "settling and pushing never hit hard enough to overlap much"),
       // [run]
@@ -466,13 +482,13 @@ std::vector<ParamSpec> dem_param_specs() {
       integer("run", "checkpoint_every", "0", 0, 9e15,
               "steps between checkpoints (counted from step 0, compaction included); 0 picks the multiple of "
               "delta_n nearest below 1/20 of the estimated run length (at least delta_n)"),
-      real("run", "skin", "0.2", "d", 0, 2, true, false, "Verlet-list skin"),
+      real("run", "skin", "0.2", "d", open_closed(0, 2), "Verlet-list skin"),
       integer("run", "sort_every", "20", 0, 1e9,
               "neighbour rebuilds between spatial re-sorts of the particle arrays (0: never)"),
       // [coarsegrain]
       choice("coarsegrain", "planar", "auto", {"auto", "on", "off"},
              "in-situ planar coarse-graining at every output (auto: on for every planar geometry)"),
-      real("coarsegrain", "plane_spacing", "0.25", "d", 0, 0.5, true, false,
+      real("coarsegrain", "plane_spacing", "0.25", "d", open_closed(0, 0.5),
            "spacing of the coarse-graining planes z_k (docs/coarse-graining.md: at most 0.5 d)"),
       choice("coarsegrain", "lines", "auto", {"auto", "on", "off"},
              "in-situ two-dimensional fields on lines along x (auto: on for the inclined chute; 3D only)"),
