@@ -1,4 +1,4 @@
-// Speed and accuracy of the chute solvers (issue 5, docs/speed-accuracy.md): solve
+// Speed and accuracy of the chute solvers (docs/speed-accuracy.md): solve
 // time, iterations and factorisations of Picard and Newton on grids from the
 // paper's 41 x 50 nodes to 400 x 500, for the local mu(I) law and the
 // mu(I, Theta) law (a Theta rising with height, like the DEM's), and the

@@ -243,7 +243,7 @@ TEST(GridSequencing, SameFlowInFewerFineIterations) {
 
 namespace {
 
-// Issue 14 item 6: Picard's stop includes the residual. On the paper's local
+// Picard's stop includes the residual. On the paper's local
 // case its contraction is slow (successive changes shrink by ~0.998), so a
 // change of 1e-8 leaves an error hundreds of times larger; requiring also a
 // residual below 1e-6 at the new iterate brings it closer to Newton's answer.

@@ -159,7 +159,7 @@ TEST(HeadOnCollision, TheoryMatchesTheCaseConstants) {
 TEST(HeadOnCollision, ReproducesTheoryWithinOnePercentAtSmallTimeStep) {
   test::OmpThreads one(1);
   // dt/tau_c = 0.06/32: the worst phase is 0.36% off in e and 0.11% in the
-  // duration (table above), so 1% (the requirement) has a margin of
+  // duration (table above), so a 1% tolerance has a margin of
   // about 3 over the discretisation error. Eight phases cover the sawtooth.
   for (int dim : {3, 2}) {
     const DemConfig c = test::periodic_config(dim);

@@ -61,7 +61,7 @@ TEST(FvChuteCli, BadOptionIsBadInput) {
   EXPECT_FALSE(std::filesystem::exists(dir / "c.h5"));
 }
 
-// Issue 14 item 1: `fv-chute --mu-model theta` alone runs on the default Theta
+// `fv-chute --mu-model theta` alone runs on the default Theta
 // field, the committed tan 0.5 DEM line fields copied into the build tree
 // beside the program, and says so; it is the same flow as naming that file.
 TEST(FvChuteCli, ThetaModelWithNoOtherOptionRunsOnTheDefaultDemField) {
@@ -243,7 +243,7 @@ TEST(FvChuteCli, ThetaLawPredictsTheDemChuteAndTheLocalLawDoesNot) {
   EXPECT_GT(local20, 1.5 * local);
 }
 
-// Issue 14 item 5: with a DEM file and no --H, H is the DEM layer's
+// With a DEM file and no --H, H is the DEM layer's
 // mass-equivalent depth (its integral of phi over z over the continuum's phi,
 // recomputed here from the file); --H overrides; without a DEM file it is 20 d.
 // The output says which.
@@ -288,7 +288,7 @@ TEST(FvChuteCli, DepthComesFromTheDemUnlessGiven) {
 
 }  // namespace
 
-// Issue 13 D: no input ends in exit 1. Non-finite numbers, a grid too large
+// No input ends in exit 1. Non-finite numbers, a grid too large
 // for memory, a fields file without usable Theta and a comparison without
 // usable DEM nodes are bad input (exit 2), naming the option or the file.
 TEST(FvChuteCli, NonFiniteNumbersAreBadInput) {

@@ -98,7 +98,7 @@ TEST(FvPlanarCli, BadRheologyOrInputIsBadInput) {
 
 }  // namespace
 
-// Issue 13 D: non-finite numbers on the command lines of fv-planar, fit and cg
+// Non-finite numbers on the command lines of fv-planar, fit and cg
 // are bad input (exit 2), not an internal error.
 TEST(ContinuumCli, NonFiniteOptionsOfFvPlanarFitAndCgAreBadInput) {
   gr::testing::ScratchDir dir("nonfinite");
