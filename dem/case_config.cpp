@@ -96,7 +96,7 @@ Geometry parse_geometry(const std::string& g) {
 // Returns the estimated number of steps of the whole run.
 // What the derived checks share: the particle region a case implies.
 struct RegionEstimate {
-  bool three_d, walls, le;
+  bool three_d, two_walls, le;  // two_walls: a bottom and a top wall
   double max_r, mean_volume, n, area, height;
 };
 
@@ -110,7 +110,7 @@ RegionEstimate region_estimate(const DemConfig& c) {
   e.mean_volume = e.three_d ? pi / 6.0 * (1 + w * w) : pi / 4.0 * (1 + w * w / 3.0);
   e.n = static_cast<double>(c.n_particles);
   e.area = e.three_d ? c.Lx * c.Ly : c.Lx;
-  e.walls = c.has_walls();
+  e.two_walls = c.has_top_wall();
   e.le = c.geometry == Geometry::LeesEdwards;
   // Height of the particle region: the insertion layer (walls) or the periodic box.
   e.height = e.n * e.mean_volume / (e.area * (e.le ? c.packing_fraction : c.insertion_packing));
@@ -151,7 +151,7 @@ double checked_total_steps(const ParamSet& p, const DemConfig& c, const RegionEs
 // Memory: particles (walls included) with their pair lists, and the cell
 // grids of the insertion and of the pair list over the particle region.
 void check_memory(const ParamSet& p, const DemConfig& c, const RegionEstimate& e) {
-  const bool three_d = e.three_d, walls = e.walls, le = e.le;
+  const bool three_d = e.three_d, walls = e.two_walls, le = e.le;
   const double max_r = e.max_r, n = e.n, area = e.area, height = e.height;
   const double rc = 2 * max_r + c.skin;
   const double wall_particles = walls ? 2 * std::ceil(3.0 * area) : 0.0;
@@ -193,7 +193,7 @@ void check_wall_feedback(const ParamSet& p, const DemConfig& c) {
 // otherwise the top wall is placed onto the particles and the first step
 // explodes, which is not a time-step problem.
 void check_insertion_layer(const ParamSet& p, const DemConfig& c, const RegionEstimate& e) {
-  const bool three_d = e.three_d, walls = e.walls;
+  const bool three_d = e.three_d, walls = e.two_walls;
   const double max_r = e.max_r, area = e.area, height = e.height, mean_volume = e.mean_volume;
   if (walls && height < 2 * max_r)
     p.fail("system.n_particles",
@@ -305,7 +305,7 @@ std::int64_t read_run_and_outputs(ParamSet& p, DemConfig& c) {
 // would silently ignore, is an error rather than a surprise.
 void check_geometry_keys(ParamSet& p, const DemConfig& c) {
   const Geometry g = c.geometry;
-  const bool walls = c.has_walls();
+  const bool walls = c.has_top_wall();
   if (walls && !(c.P_wall > 0)) p.fail("load.P_wall_over_P0", "must be > 0 for " + to_string(g));
   if (!walls && p.has("load.P_wall_over_P0") && c.P_wall != 0)
     p.fail("load.P_wall_over_P0", to_string(g) + " has no top wall");

@@ -80,10 +80,11 @@ struct DemConfig {
   double dt = 0;                    // time step
   double V0 = 0, G0 = 0;            // paper's derived units in simulation units
 
-  bool has_walls() const {
+  // Every geometry but Lees-Edwards has a bottom wall (the inclined chute's
+  // floor); every one but the inclined chute and Lees-Edwards also a top wall.
+  bool has_top_wall() const {
     return geometry != Geometry::LeesEdwards && geometry != Geometry::InclinedChute;
   }
-  bool has_top_wall() const { return has_walls(); }
   bool has_bottom_wall() const { return geometry != Geometry::LeesEdwards; }
 };
 
