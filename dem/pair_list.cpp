@@ -328,21 +328,30 @@ void rebuild_pair_list(ParticleState& s, Box& box, PairList& list, const Neighbo
   ++list.builds;
 }
 
-bool pair_list_needs_rebuild(const ParticleState& s, const Box& box, const PairList& list, double skin) {
+double affine_slope(const Box& box, const PairList& list) {
+  return box.periodic_z ? (box.le_shift - list.le_shift0) / box.Lz : 0.0;
+}
+
+double affine_centre(const Box& box) { return box.periodic_z ? 0.5 * box.Lz : 0.0; }
+
+bool pair_list_needs_rebuild(const ParticleState& s, const Box& box, const PairList& list,
+                             const NeighbourSettings& ns) {
   if (list.x0.size() != s.size()) return true;
+  const double a = affine_slope(box, list), zc = affine_centre(box);
   double max_d2 = 0.0;
   const std::size_t n = s.size();
 #pragma omp parallel for schedule(static) reduction(max : max_d2)
   for (std::size_t k = 0; k < n; ++k) {
-    const double dx = s.x[k] - list.x0[k], dy = s.y[k] - list.y0[k], dz = s.z[k] - list.z0[k];
+    const double dx = (s.x[k] - list.x0[k]) - a * (list.z0[k] - zc), dy = s.y[k] - list.y0[k];
+    const double dz = s.z[k] - list.z0[k];
     max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
   }
-  return displacement_needs_rebuild(max_d2, box, list, skin);
+  return displacement_needs_rebuild(max_d2, box, list, ns);
 }
 
-bool displacement_needs_rebuild(double max_d2, const Box& box, const PairList& list, double skin) {
-  const double shift_change = box.periodic_z ? std::fabs(box.le_shift - list.le_shift0) : 0.0;
-  return 2.0 * std::sqrt(max_d2) + shift_change > skin;
+bool displacement_needs_rebuild(double max_d2, const Box& box, const PairList& list, const NeighbourSettings& ns) {
+  const double d = std::sqrt(max_d2), a = std::fabs(affine_slope(box, list));
+  return 2.0 * d + a * (2.0 * ns.max_radius + 2.0 * d) > ns.skin;
 }
 
 }  // namespace gr::dem

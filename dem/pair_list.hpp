@@ -46,11 +46,26 @@ struct NeighbourSettings {
 void rebuild_pair_list(ParticleState& s, Box& box, PairList& list, const NeighbourSettings& ns,
                        bool resort);
 
-// True when some pair may have come within contact range since the last
-// build: 2 * (largest displacement) + |change of the LE shift| > skin.
-bool pair_list_needs_rebuild(const ParticleState& s, const Box& box, const PairList& list, double skin);
-// The same criterion from the largest squared displacement since the build
-// (for callers that measure it in a loop of their own).
-bool displacement_needs_rebuild(double max_d2, const Box& box, const PairList& list, double skin);
+// The rebuild criterion. Displacements since the build are measured from the
+// affine shear of a Lees-Edwards box (D = x - x0 - a (z0 - Lz/2) e_x, a the
+// change of the image shift since the build over Lz; a = 0 in every other
+// box), because the pair separations follow that flow: for any pair and
+// image, the change of separation is D_j - D_i + a (z0_j + i_z Lz - z0_i) e_x.
+// (A common offset of all D changes no separation; the one chosen, the flow
+// at mid-height, is the box's own: dem-run starts it with v_x = 0 there.) A pair that was
+// farther apart than r_i + r_j + skin at the build and touches now had
+// |z0_j + i_z Lz - z0_i| <= 2 r_max + 2 max|D|, so no such pair exists while
+//   2 max|D| + |a| (2 r_max + 2 max|D|) <= skin.
+// Without the shear (a = 0) this is the usual 2 max|D| <= skin. With it the
+// skin is not spent on the mean flow (the image shift alone moves by Lz per
+// unit strain), so a sheared box rebuilds when its particles have moved
+// relative to the flow, not when the flow has carried them.
+double affine_slope(const Box& box, const PairList& list);
+double affine_centre(const Box& box);  // Lz/2 in a Lees-Edwards box, else 0
+bool pair_list_needs_rebuild(const ParticleState& s, const Box& box, const PairList& list,
+                             const NeighbourSettings& ns);
+// The same criterion from the largest squared displacement max|D|^2 since the
+// build (for callers that measure it in a loop of their own).
+bool displacement_needs_rebuild(double max_d2, const Box& box, const PairList& list, const NeighbourSettings& ns);
 
 }  // namespace gr::dem

@@ -309,7 +309,7 @@ struct DriftArrays {
 // y0 = +0) leaves y out: y + dt (+0) is y, and dx^2 + (+0) is dx^2.
 template <bool Planar>
 double drift_loop(const DriftArrays& a, double dt, double wall_dx, double wall_dz, double wall_vx, double wall_vz,
-                  bool measure, std::size_t b, std::size_t e) {
+                  bool measure, double affine, double affine_centre, std::size_t b, std::size_t e) {
   const std::uint8_t* __restrict kind = a.kind;
   double *__restrict x = a.x, *__restrict y = a.y, *__restrict z = a.z;
   double *__restrict vx = a.vx, *__restrict vy = a.vy, *__restrict vz = a.vz;
@@ -330,7 +330,9 @@ double drift_loop(const DriftArrays& a, double dt, double wall_dx, double wall_d
       y[k] = yk;
     }
     if (measure) {
-      const double dx = xk - x0[k], dz = zk - z0[k];
+      // From the affine shear (pair_list.hpp, the rebuild criterion); affine
+      // = 0 outside Lees-Edwards leaves dx^2 the plain displacement's.
+      const double dx = (xk - x0[k]) - affine * (z0[k] - affine_centre), dz = zk - z0[k];
       double d2;
       if constexpr (Planar) {
         d2 = dx * dx + dz * dz;
@@ -352,10 +354,11 @@ double Simulation::drift_block(const DriftTerms& d, std::size_t b, std::size_t e
   const bool measure = list.x0.size() == p.size();  // else the list is rebuilt anyway
   const DriftArrays a{p.kind.data(), p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(),
                       p.vy.data(),   p.vz.data(), list.x0.data(), list.y0.data(), list.z0.data()};
+  const double affine = affine_slope(s_.box, list), centre = affine_centre(s_.box);
   const double max_d2 =
       s_.box.dimension == 2
-          ? drift_loop<true>(a, config_.dt, d.wall_dx, d.wall_dz, d.wall_vx, d.wall_vz, measure, b, e)
-          : drift_loop<false>(a, config_.dt, d.wall_dx, d.wall_dz, d.wall_vx, d.wall_vz, measure, b, e);
+          ? drift_loop<true>(a, config_.dt, d.wall_dx, d.wall_dz, d.wall_vx, d.wall_vz, measure, affine, centre, b, e)
+          : drift_loop<false>(a, config_.dt, d.wall_dx, d.wall_dz, d.wall_vx, d.wall_vz, measure, affine, centre, b, e);
   // Lees-Edwards compaction grows the particles to full size.
   if (config_.geometry == Geometry::LeesEdwards && s_.phase == Phase::Compaction) {
     for (std::size_t k = b; k < e; ++k) p.radius[k] = p.final_radius[k] * d.radius_scale;
@@ -568,7 +571,7 @@ void Simulation::step() {
 #pragma omp barrier
     double max_d2 = 0.0;
     for (std::size_t u = 0; u < me.nt; ++u) max_d2 = std::max(max_d2, max_displacement2_[u]);
-    const bool stale = list_stale || displacement_needs_rebuild(max_d2, s_.box, s_.pairs, config_.skin);
+    const bool stale = list_stale || displacement_needs_rebuild(max_d2, s_.box, s_.pairs, neighbour_);
     if (me.t == 0) rebuild = stale;
     if (!stale) forces_and_second_kick(me, out);
   }

@@ -210,23 +210,76 @@ TEST(PairListWrap, LeesEdwardsImageRule) {
 }
 
 TEST(PairListRebuild, Criterion) {
-  // Rebuild when 2 * (largest displacement) + |change of LE shift| > skin.
+  // Rebuild when 2 max|D| + |a| (2 r_max + 2 max|D|) > skin, D the displacement
+  // from the affine shear a z0 e_x, a the change of the image shift over Lz.
   Box box = test::periodic_box(3, 6.0);
   box.le_shift = 1.0;
   ParticleState s = random_state(3, box, 50, 8, 0, box.Lz);
   PairList list;
-  EXPECT_TRUE(pair_list_needs_rebuild(s, box, list, 0.2));  // never built
-  rebuild_pair_list(s, box, list, settings(), false);
-  EXPECT_FALSE(pair_list_needs_rebuild(s, box, list, 0.2));
+  const NeighbourSettings ns = settings();  // skin 0.2, r_max 0.6
+  EXPECT_TRUE(pair_list_needs_rebuild(s, box, list, ns));  // never built
+  rebuild_pair_list(s, box, list, ns, false);
+  EXPECT_FALSE(pair_list_needs_rebuild(s, box, list, ns));
   s.x[7] += 0.09;
-  EXPECT_FALSE(pair_list_needs_rebuild(s, box, list, 0.2));
+  EXPECT_FALSE(pair_list_needs_rebuild(s, box, list, ns));
   s.x[7] += 0.02;
-  EXPECT_TRUE(pair_list_needs_rebuild(s, box, list, 0.2));
+  EXPECT_TRUE(pair_list_needs_rebuild(s, box, list, ns));
   s.x[7] -= 0.11;
-  box.le_shift += 0.19;
-  EXPECT_FALSE(pair_list_needs_rebuild(s, box, list, 0.2));
-  box.le_shift += 0.02;
-  EXPECT_TRUE(pair_list_needs_rebuild(s, box, list, 0.2));
+  // The shear flow itself, every particle carried by a (z0 - Lz/2) and the
+  // image shift by a Lz, spends only a (2 r_max) of the skin: at a = 0.16 the
+  // particles have moved up to 0.48 d and the shift 0.96 d, and the list
+  // still holds every pair that can touch.
+  const std::vector<double> x_built = s.x;
+  auto shear = [&](double a) {
+    for (std::size_t k = 0; k < s.size(); ++k) s.x[k] = x_built[k] + a * (list.z0[k] - 0.5 * box.Lz);
+    box.le_shift = list.le_shift0 + a * box.Lz;
+  };
+  shear(0.16);
+  EXPECT_FALSE(pair_list_needs_rebuild(s, box, list, ns));
+  shear(-0.16);
+  EXPECT_FALSE(pair_list_needs_rebuild(s, box, list, ns));
+  shear(0.17);
+  EXPECT_TRUE(pair_list_needs_rebuild(s, box, list, ns));
+  // A shift the particles do not follow is a displacement like any other:
+  // D = -a (z0 - Lz/2), here up to 0.15 d.
+  shear(0.0);
+  box.le_shift += 0.3;
+  EXPECT_TRUE(pair_list_needs_rebuild(s, box, list, ns));
+}
+
+// The criterion is safe: in random sheared and jiggled states of a
+// Lees-Edwards box, whenever it says the list still serves, every pair and
+// image that touches (brute force) is in the list. Fails (checked) for the
+// criterion without the a (2 r_max + 2 max|D|) term.
+TEST(PairListRebuild, WhileTheCriterionHoldsNoTouchingPairIsMissing) {
+  Rng rng(77, RngStream::TestData);
+  int kept = 0, trials = 0;
+  for (int dim : {3, 2}) {
+    for (int trial = 0; trial < 60; ++trial, ++trials) {
+      Box box = test::periodic_box(dim, 6.0);
+      box.le_shift = rng.uniform(0, box.Lx);
+      ParticleState s = random_state(dim, box, dim == 3 ? 160 : 40, 100 + trial, 0, box.Lz);
+      PairList list;
+      const NeighbourSettings ns = settings();
+      rebuild_pair_list(s, box, list, ns, false);
+      const double a = rng.uniform(-0.4, 0.4), m = rng.uniform(0.0, 0.02);
+      for (std::size_t k = 0; k < s.size(); ++k) {
+        s.x[k] = list.x0[k] + a * (list.z0[k] - 0.5 * box.Lz) + m * rng.uniform(-1, 1);
+        if (dim == 3) s.y[k] = list.y0[k] + m * rng.uniform(-1, 1);
+        s.z[k] = list.z0[k] + m * rng.uniform(-1, 1);
+      }
+      box.le_shift = list.le_shift0 + a * box.Lz;
+      if (pair_list_needs_rebuild(s, box, list, ns)) continue;
+      ++kept;
+      const std::vector<Entry> touching = brute_force(s, box, 0.0), listed = entries(list);
+      std::vector<Entry> missing;
+      std::set_difference(touching.begin(), touching.end(), listed.begin(), listed.end(),
+                          std::back_inserter(missing));
+      EXPECT_TRUE(missing.empty()) << "dim " << dim << " trial " << trial << ": a = " << a << ", m = " << m << ", "
+                                   << missing.size() << " touching pairs not in the list";
+    }
+  }
+  EXPECT_GT(kept, trials / 5) << "too few states kept the list: the test would test nothing";
 }
 
 // ---------------------------------------------------------------------------
