@@ -1,41 +1,19 @@
 #include "continuum/chute_flow.hpp"
 
-#include <memory>
-#include <time.h>
-
-#include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
+#include <string>
 
 #include "continuum/chute_energy.hpp"
 #include "continuum/cross_section_operator.hpp"
+#include "continuum/solve_clock.hpp"
 #include "continuum/spd_solver.hpp"
 #include "continuum/vector_norms.hpp"
 
 namespace gr::continuum {
 namespace {
-
-double cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-// Adds the CPU time of its scope to a counter.
-class CpuTimer {
- public:
-  explicit CpuTimer(double& sum) : sum_(sum), start_(cpu_seconds()) {}
-  ~CpuTimer() { sum_ += cpu_seconds() - start_; }
-  CpuTimer(const CpuTimer&) = delete;
-  CpuTimer& operator=(const CpuTimer&) = delete;
-
- private:
-  double& sum_;
-  double start_;
-};
-
-
 
 std::vector<double> axpy(const std::vector<double>& u, double alpha, const std::vector<double>& d) {
   std::vector<double> w(u.size());
@@ -106,6 +84,259 @@ LineSearchResult line_minimise(const ChuteEnergy& energy, const std::vector<doub
   return {lo, n, std::move(g_lo), std::move(eta_lo)};  // the best point known on the descending side
 }
 
+// What the Picard and Newton iterations share: the discrete problem, the stop
+// rules, and the solution whose history and timing they fill in.
+class ChuteIteration {
+ public:
+  ChuteIteration(const ChuteEnergy& e, const SolverOptions& o, ChuteSolution& s)
+      : energy(e),
+        options(o),
+        timing(s.timing),
+        max_iterations(o.max_iterations ? o.max_iterations : (o.method == Method::Newton ? 200 : 5000)),
+        residual_tolerance(std::max(o.tolerance, o.residual_tolerance)),
+        solution_(s),
+        b_norm_(norm(e.load())),
+        energy_every_(o.energy_every ? o.energy_every : 50),
+        time_limit_(o.time_limit_seconds) {}
+
+  // ||grad E|| / ||b||: the residual of the history and of the stop.
+  double relative_residual(const std::vector<double>& grad) const { return norm(grad) / b_norm_; }
+
+  // Records iteration it, which ended at u; true when the iteration stops
+  // there (converged, out of iterations or out of time).
+  bool record(std::size_t it, double residual, double change, const std::vector<double>& u, double step,
+              std::size_t line_search_evaluations, bool converged) {
+    const bool last = converged || it == max_iterations || time_limit_.exceeded();
+    solution_.history.push_back({it, residual, change, energy_due(it, last) ? timed_energy(u) : kNotRecorded,
+                                 step, line_search_evaluations});
+    if (converged) solution_.converged = true;
+    return last;
+  }
+
+  void count_factorizations(const SpdSolver& solver) { solution_.factorizations = solver.numeric_factorizations(); }
+
+  const ChuteEnergy& energy;
+  const SolverOptions& options;
+  SolveTiming& timing;
+  const std::size_t max_iterations;
+  // The stop needs a small step and a small residual at the new iterate.
+  const double residual_tolerance;
+
+ private:
+  static constexpr double kNotRecorded = std::numeric_limits<double>::quiet_NaN();
+  // The energy's quadrature costs more than an iteration: only every
+  // energy_every iterations, and at the last.
+  bool energy_due(std::size_t it, bool last) const {
+    return options.record_energy && (it % energy_every_ == 0 || last);
+  }
+  double timed_energy(const std::vector<double>& u) const {
+    CpuTimer timer(timing.energy);
+    return energy.energy(u);
+  }
+
+  ChuteSolution& solution_;
+  const double b_norm_;
+  const std::size_t energy_every_;
+  const WallClockLimit time_limit_;
+};
+
+// A solver with the pattern analysed. Timed apart: the analysis is paid once
+// per solve, the factorisations once per iteration.
+std::unique_ptr<SpdSolver> analysed_solver(const SparsePattern& pattern, double& analysis_seconds) {
+  CpuTimer timer(analysis_seconds);
+  return std::make_unique<SpdSolver>(pattern);
+}
+
+// The 5-point operator's solver, analysed on first use: the Newtonian start
+// and Picard share one analysis, and Newton from a given start needs none.
+class PicardSolverOnDemand {
+ public:
+  PicardSolverOnDemand(const CrossSectionOperator& op, double& analysis_seconds)
+      : op_(op), analysis_seconds_(analysis_seconds) {}
+  SpdSolver& get() {
+    if (!solver_) solver_ = analysed_solver(op_.pattern(), analysis_seconds_);
+    return *solver_;
+  }
+
+ private:
+  const CrossSectionOperator& op_;
+  double& analysis_seconds_;
+  std::unique_ptr<SpdSolver> solver_;
+};
+
+// The unknowns of a node velocity field: the wall and floor nodes are not
+// unknowns (v = 0 there), so a given start's values there are dropped.
+std::vector<double> unknowns_of(const ChuteGrid& g, const std::vector<double>& v) {
+  if (v.size() != g.nodes()) throw std::invalid_argument("initial_v needs one value per node");
+  std::vector<double> u(g.unknowns(), 0.0);
+  for (std::size_t j = 1; j + 1 < g.ny; ++j)
+    for (std::size_t k = 1; k < g.nz; ++k) u[g.unknown(j, k)] = v[g.node(j, k)];
+  return u;
+}
+
+// u scaled to the minimum of the energy along it.
+void scale_to_energy_minimum(const ChuteEnergy& energy, std::vector<double>& u) {
+  const std::vector<double> zero(u.size(), 0.0);
+  std::vector<double> eta_zero;
+  const std::vector<double> grad_zero = energy.gradient(zero, &eta_zero);
+  const LineSearchResult start = line_minimise(energy, zero, u, -dot(energy.load(), u), grad_zero, eta_zero);
+  for (double& x : u) x *= start.alpha;
+}
+
+// The given velocities (grid sequencing, a warm sweep: no Newtonian solve
+// needed) or the Newtonian flow of unit viscosity, scaled to the minimum of
+// the energy along it: a good start whatever the law's viscosity scale.
+std::vector<double> starting_velocity(const ChuteIteration& ci, const CrossSectionOperator& op,
+                                      PicardSolverOnDemand& picard) {
+  const double began = cpu_seconds();
+  const SolverOptions& o = ci.options;
+  const ChuteGrid& g = op.grid();
+  std::vector<double> u;
+  if (!o.initial_v.empty()) {
+    u = unknowns_of(g, o.initial_v);
+  } else {
+    SpdSolver& solver = picard.get();
+    solver.factorize(op.matrix(std::vector<double>(g.cells(), 1.0)));
+    u = solver.solve(ci.energy.load());
+  }
+  scale_to_energy_minimum(ci.energy, u);
+  ci.timing.start = cpu_seconds() - began - ci.timing.analysis;
+  return u;
+}
+
+// Picard's target: the 5-point system's solution with the viscosities frozen
+// at eta (the energy's gradient is that system's residual, so its fixed
+// point is Newton's minimiser).
+std::vector<double> solve_frozen_viscosity(const CrossSectionOperator& op, SpdSolver& solver,
+                                           const std::vector<double>& eta, const std::vector<double>& b,
+                                           SolveTiming& t) {
+  std::vector<double> values;
+  {
+    CpuTimer timer(t.assembly);
+    values = op.matrix(eta);
+  }
+  {
+    CpuTimer timer(t.factorisation);
+    solver.factorize(values);
+  }
+  CpuTimer timer(t.solves);
+  return solver.solve(b);
+}
+
+// u moved by the relaxed step relaxation (u_new - u). Returns the change the
+// stop measures, that of the full step: ||u_new - u|| / ||u_new||.
+double relax_towards(std::vector<double>& u, const std::vector<double>& u_new, double relaxation) {
+  std::vector<double> du(u.size());
+  for (std::size_t i = 0; i < u.size(); ++i) du[i] = u_new[i] - u[i];
+  const double change = norm(du) / std::max(norm(u_new), 1e-300);
+  for (std::size_t i = 0; i < u.size(); ++i) u[i] += relaxation * du[i];
+  return change;
+}
+
+// Picard (chute_flow.hpp) from u: u ends at the last iterate.
+void iterate_picard(ChuteIteration& ci, const CrossSectionOperator& op, SpdSolver& solver, std::vector<double>& u) {
+  const SolverOptions& o = ci.options;
+  std::vector<double> eta;
+  std::vector<double> grad = ci.energy.gradient(u, &eta);
+  for (std::size_t it = 1; it <= ci.max_iterations; ++it) {
+    const std::vector<double> u_new = solve_frozen_viscosity(op, solver, eta, ci.energy.load(), ci.timing);
+    const double change = relax_towards(u, u_new, o.relaxation);
+    const double residual = ci.relative_residual(grad);
+    {
+      CpuTimer timer(ci.timing.line_search);
+      grad = ci.energy.gradient(u, &eta);  // at the new iterate: the stop's residual and the next matrix
+    }
+    const bool converged = change < o.tolerance && ci.relative_residual(grad) < ci.residual_tolerance;
+    if (ci.record(it, residual, change, u, o.relaxation, 0, converged)) break;
+  }
+  ci.count_factorizations(solver);
+}
+
+// The Hessian at u (eta: the viscosities there), factorised.
+void factorise_hessian(const ChuteEnergy& energy, SpdSolver& solver, const std::vector<double>& u,
+                       const std::vector<double>& eta, SolveTiming& t) {
+  std::vector<double> values;
+  {
+    CpuTimer timer(t.assembly);
+    values = energy.hessian(u, eta);
+  }
+  CpuTimer timer(t.factorisation);
+  solver.factorize(values);
+}
+
+// The Newton direction -H^-1 grad, H as last factorised (a chord step when
+// the factor was kept).
+std::vector<double> newton_direction(const SpdSolver& solver, const std::vector<double>& grad, SolveTiming& t) {
+  std::vector<double> d;
+  {
+    CpuTimer timer(t.solves);
+    d = solver.solve(grad);
+  }
+  for (double& x : d) x = -x;
+  return d;
+}
+
+// Whether the next step may reuse the factor: only while the steps are full
+// (near the solution, where the Hessian hardly changes); a fresh factor need
+// only have lowered the residual, a kept one must cut it by the contraction,
+// else its slower steps cost more than a factorisation.
+bool keep_factor(double alpha, bool fresh, double residual, double residual_new, double contraction) {
+  const bool full_step = alpha == 1.0;
+  return full_step && (fresh ? residual_new < residual : residual_new < contraction * residual);
+}
+
+// Newton with line search (chute_flow.hpp) from u: u ends at the last iterate.
+void iterate_newton(ChuteIteration& ci, std::vector<double>& u) {
+  const SolverOptions& o = ci.options;
+  SolveTiming& t = ci.timing;
+  const std::unique_ptr<SpdSolver> solver = analysed_solver(ci.energy.hessian_pattern(), t.analysis);
+  // Chord steps: near the solution the Hessian hardly changes, and on fine
+  // grids its factorisation costs ~20 solves, so a kept factor pays as long
+  // as it keeps cutting the residual fast (SolverOptions::reuse_factorisation).
+  const bool chord_steps = o.reuse_factorisation && ci.energy.unknowns() >= o.reuse_min_unknowns;
+  std::vector<double> eta;  // the viscosities at u, from the gradient: the Hessian needs them too
+  std::vector<double> grad = ci.energy.gradient(u, &eta);
+  bool refactorise = true;
+  for (std::size_t it = 1; it <= ci.max_iterations; ++it) {
+    const bool fresh = refactorise || !chord_steps;
+    if (fresh) factorise_hessian(ci.energy, *solver, u, eta, t);
+    const std::vector<double> d = newton_direction(*solver, grad, t);
+    const double slope0 = dot(grad, d);
+    if (!(slope0 < 0)) {  // the gradient vanished to round-off: nothing left to do
+      ci.record(it, ci.relative_residual(grad), 0.0, u, 0.0, 0, true);
+      break;
+    }
+    LineSearchResult ls{};
+    {
+      CpuTimer timer(t.line_search);
+      ls = line_minimise(ci.energy, u, d, slope0, grad, eta);
+      u = axpy(u, ls.alpha, d);
+    }
+    // A short line-search step makes a small change far from the solution
+    // (--tolerance 3e-3 once stopped 54% off that way): hence the residual.
+    const double change = std::abs(ls.alpha) * norm(d) / std::max(norm(u), 1e-300);
+    const double residual = ci.relative_residual(grad);
+    grad = std::move(ls.gradient);  // at the new iterate, from the line search
+    eta = std::move(ls.eta);
+    const double residual_new = ci.relative_residual(grad);
+    const bool converged = change < o.tolerance && residual_new < ci.residual_tolerance;
+    refactorise = !keep_factor(ls.alpha, fresh, residual, residual_new, o.reuse_contraction);
+    if (ci.record(it, residual, change, u, ls.alpha, ls.evaluations, converged)) break;
+  }
+  ci.count_factorizations(*solver);
+}
+
+// The solution's node velocities and cell shear rates and viscosities at u;
+// a non-finite velocity is an error, not a result.
+void pack_solution(const ChuteEnergy& energy, const CrossSectionOperator& op, const std::vector<double>& u,
+                   ChuteSolution& s) {
+  s.v = op.to_nodes(u);
+  s.gamma_dot = energy.shear_rates(u);
+  s.eta.resize(op.grid().cells());
+  for (std::size_t c = 0; c < op.grid().cells(); ++c) s.eta[c] = energy.viscosity(c, s.gamma_dot[c]);
+  require_finite_velocity(s.v, "the chute solver");
+}
+
 }  // namespace
 
 Method parse_method(const std::string& name) {
@@ -130,173 +361,26 @@ double body_force(const ChuteProblem& pr) {
   const double cos_t = 1.0 / std::sqrt(1.0 + pr.tan_theta * pr.tan_theta);
   return pr.phi * pr.G * pr.tan_theta * cos_t;
 }
+void require_finite_velocity(const std::vector<double>& v, const char* solver) {
+  for (double x : v)
+    if (!std::isfinite(x)) throw std::runtime_error(std::string(solver) + " produced a non-finite velocity");
+}
 
 ChuteSolution solve_chute(const ChuteProblem& pr, const ViscosityLaw& law, const SolverOptions& o) {
-  const ChuteGrid& g = pr.grid;
   ChuteSolution s;
-  SolveTiming& t = s.timing;
   const double cpu_started = cpu_seconds();
   s.pressure = cell_pressure(pr);
-  const ChuteEnergy energy(g, law, s.pressure, body_force(pr), o.gamma_dot_floor);
-  const std::vector<double>& b = energy.load();
-  const double b_norm = norm(b);
-  const std::size_t max_iterations = o.max_iterations ? o.max_iterations : (o.method == Method::Newton ? 200 : 5000);
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const auto started = std::chrono::steady_clock::now();
-  auto out_of_time = [&] {
-    return o.time_limit_seconds > 0 &&
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > o.time_limit_seconds;
-  };
-
-  // Start from the given velocities or from the Newtonian flow of unit
-  // viscosity, scaled to the minimum of the energy along it (a good start
-  // whatever the law's viscosity scale).
-  const double start_began = cpu_seconds();
-  CrossSectionOperator op(g);
-  std::unique_ptr<SpdSolver> picard_solver;  // Picard's, and the Newtonian start's
-  auto make_picard_solver = [&] {
-    if (picard_solver) return;
-    CpuTimer timer(t.analysis);
-    picard_solver = std::make_unique<SpdSolver>(op.pattern());
-  };
-  std::vector<double> u;
-  if (!o.initial_v.empty()) {  // a given start (grid sequencing): no Newtonian solve needed
-    if (o.initial_v.size() != g.nodes()) throw std::invalid_argument("initial_v needs one value per node");
-    u.assign(g.unknowns(), 0.0);
-    for (std::size_t j = 1; j + 1 < g.ny; ++j)
-      for (std::size_t k = 1; k < g.nz; ++k) u[g.unknown(j, k)] = o.initial_v[g.node(j, k)];
-  } else {
-    make_picard_solver();
-    picard_solver->factorize(op.matrix(std::vector<double>(g.cells(), 1.0)));
-    u = picard_solver->solve(b);
-  }
-  {
-    // Scaled to the minimum of the energy along the start.
-    const std::vector<double> zero(u.size(), 0.0);
-    std::vector<double> eta_zero;
-    const std::vector<double> grad_zero = energy.gradient(zero, &eta_zero);
-    const LineSearchResult start = line_minimise(energy, zero, u, -dot(b, u), grad_zero, eta_zero);
-    for (double& x : u) x *= start.alpha;
-  }
-  t.start = cpu_seconds() - start_began - t.analysis;
-  auto timed_energy = [&](const std::vector<double>& x) {
-    CpuTimer timer(t.energy);
-    return energy.energy(x);
-  };
-
-  const std::size_t energy_every = o.energy_every ? o.energy_every : 50;
-  auto energy_due = [&](std::size_t it, bool last) { return o.record_energy && (it % energy_every == 0 || last); };
-  // The stop needs a small step and a small residual at the new iterate.
-  const double residual_tolerance = std::max(o.tolerance, o.residual_tolerance);
-
-  if (o.method == Method::Picard) {
-    make_picard_solver();
-    std::vector<double> eta;
-    std::vector<double> grad = energy.gradient(u, &eta);
-    for (std::size_t it = 1; it <= max_iterations; ++it) {
-      std::vector<double> values;
-      {
-        CpuTimer timer(t.assembly);
-        values = op.matrix(eta);
-      }
-      {
-        CpuTimer timer(t.factorisation);
-        picard_solver->factorize(values);
-      }
-      std::vector<double> u_new;
-      {
-        CpuTimer timer(t.solves);
-        u_new = picard_solver->solve(b);
-      }
-      std::vector<double> du(u.size());
-      for (std::size_t i = 0; i < u.size(); ++i) du[i] = u_new[i] - u[i];
-      const double change = norm(du) / std::max(norm(u_new), 1e-300);
-      for (std::size_t i = 0; i < u.size(); ++i) u[i] += o.relaxation * du[i];
-      const double residual = norm(grad) / b_norm;
-      {
-        CpuTimer timer(t.line_search);
-        grad = energy.gradient(u, &eta);  // at the new iterate: the stop's residual and the next matrix
-      }
-      const bool converged = change < o.tolerance && norm(grad) / b_norm < residual_tolerance;
-      const bool last = converged || it == max_iterations || out_of_time();
-      s.history.push_back({it, residual, change, energy_due(it, last) ? timed_energy(u) : nan, o.relaxation, 0});
-      if (converged) {
-        s.converged = true;
-        break;
-      }
-      if (last) break;
-    }
-    s.factorizations = picard_solver->numeric_factorizations();
-  } else {
-    std::unique_ptr<SpdSolver> newton_solver;
-    {
-      CpuTimer timer(t.analysis);
-      newton_solver = std::make_unique<SpdSolver>(energy.hessian_pattern());
-    }
-    // A short line-search step makes a small change far from the solution
-    // (--tolerance 3e-3 once stopped 54% off that way): hence the residual.
-    std::vector<double> eta;  // the viscosities at u, from the gradient: the Hessian needs them too
-    std::vector<double> grad = energy.gradient(u, &eta);
-    // Chord steps: near the solution the Hessian hardly changes, and on fine
-    // grids its factorisation costs ~20 solves, so a kept factor pays as long
-    // as it keeps cutting the residual fast (SolverOptions::reuse_factorisation).
-    bool refactorise = true;
-    for (std::size_t it = 1; it <= max_iterations; ++it) {
-      const bool fresh = refactorise || !o.reuse_factorisation || g.unknowns() < o.reuse_min_unknowns;
-      if (fresh) {
-        std::vector<double> values;
-        {
-          CpuTimer timer(t.assembly);
-          values = energy.hessian(u, eta);
-        }
-        CpuTimer timer(t.factorisation);
-        newton_solver->factorize(values);
-      }
-      std::vector<double> d;
-      {
-        CpuTimer timer(t.solves);
-        d = newton_solver->solve(grad);
-      }
-      for (double& x : d) x = -x;
-      const double slope0 = dot(grad, d);
-      if (!(slope0 < 0)) {  // the gradient vanished to round-off: nothing left to do
-        s.history.push_back({it, norm(grad) / b_norm, 0.0, energy_due(it, true) ? timed_energy(u) : nan, 0.0, 0});
-        s.converged = true;
-        break;
-      }
-      LineSearchResult ls{};
-      {
-        CpuTimer timer(t.line_search);
-        ls = line_minimise(energy, u, d, slope0, grad, eta);
-        u = axpy(u, ls.alpha, d);
-      }
-      const double change = std::abs(ls.alpha) * norm(d) / std::max(norm(u), 1e-300);
-      const double residual = norm(grad) / b_norm;
-      grad = std::move(ls.gradient);  // at the new iterate, from the line search
-      eta = std::move(ls.eta);
-      const double residual_new = norm(grad) / b_norm;
-      const bool converged = change < o.tolerance && residual_new < residual_tolerance;
-      const bool full_step = ls.alpha == 1.0;
-      refactorise = !(full_step && (fresh ? residual_new < residual : residual_new < o.reuse_contraction * residual));
-      const bool last = converged || it == max_iterations || out_of_time();
-      s.history.push_back({it, residual, change, energy_due(it, last) ? timed_energy(u) : nan, ls.alpha,
-                           ls.evaluations});
-      if (converged) {
-        s.converged = true;
-        break;
-      }
-      if (last) break;
-    }
-    s.factorizations = newton_solver->numeric_factorizations();
-  }
-
-  s.v = op.to_nodes(u);
-  s.gamma_dot = energy.shear_rates(u);
-  s.eta.resize(g.cells());
-  for (std::size_t c = 0; c < g.cells(); ++c) s.eta[c] = energy.viscosity(c, s.gamma_dot[c]);
-  for (double x : s.v)
-    if (!std::isfinite(x)) throw std::runtime_error("the chute solver produced a non-finite velocity");
-  t.total = cpu_seconds() - cpu_started;
+  const ChuteEnergy energy(pr.grid, law, s.pressure, body_force(pr), o.gamma_dot_floor);
+  ChuteIteration ci(energy, o, s);
+  const CrossSectionOperator op(pr.grid);
+  PicardSolverOnDemand picard(op, s.timing.analysis);
+  std::vector<double> u = starting_velocity(ci, op, picard);
+  if (o.method == Method::Picard)
+    iterate_picard(ci, op, picard.get(), u);
+  else
+    iterate_newton(ci, u);
+  pack_solution(energy, op, u, s);
+  s.timing.total = cpu_seconds() - cpu_started;
   return s;
 }
 

@@ -125,5 +125,8 @@ std::vector<double> interpolate_nodes(const ChuteGrid& from, const std::vector<d
 std::vector<double> cell_pressure(const ChuteProblem& problem);
 // rho_s phi G sin(theta).
 double body_force(const ChuteProblem& problem);
+// Throws std::runtime_error ("<solver> produced a non-finite velocity") unless
+// every velocity is finite: a solver's last check before it returns.
+void require_finite_velocity(const std::vector<double>& v, const char* solver);
 
 }  // namespace gr::continuum

@@ -1,8 +1,8 @@
 #include "continuum/chute_sweep.hpp"
 
-#include <time.h>
-
 #include <stdexcept>
+
+#include "continuum/solve_clock.hpp"
 
 namespace gr::continuum {
 
@@ -21,14 +21,6 @@ double surface_speed(const ChuteGrid& g, const std::vector<double>& v) {
   if (v.size() != g.nodes()) throw std::invalid_argument("surface_speed needs one velocity per node");
   return v[g.node(g.ny / 2, g.nz - 1)];
 }
-
-namespace {
-double cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-}  // namespace
 
 std::vector<SweepPoint> solve_sweep(const ChuteProblem& problem, const std::vector<double>& slopes,
                                     const SlopeSolver& solve, bool warm_start) {

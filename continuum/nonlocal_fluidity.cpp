@@ -1,9 +1,6 @@
 #include "continuum/nonlocal_fluidity.hpp"
 
-#include <time.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -12,6 +9,7 @@
 #include "continuum/chute_energy.hpp"
 #include "continuum/cross_section_operator.hpp"
 #include "continuum/fluidity_operator.hpp"
+#include "continuum/solve_clock.hpp"
 #include "continuum/spd_solver.hpp"
 #include "continuum/vector_norms.hpp"
 
@@ -39,20 +37,17 @@ double cooperativity_length(double mu, const NonlocalParameters& p) {
 
 namespace {
 
-double cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+// The largest entry, or 0 when none is above 0.
+double max_or_zero(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, x);
+  return m;
 }
-
-
 
 // The fluidity the momentum balance sees: g, floored at floor max(g) so that
 // eta = P / g stays finite where g has decayed (far below mu_s).
 std::vector<double> floored(const std::vector<double>& g, double floor) {
-  double gmax = 0;
-  for (double x : g) gmax = std::max(gmax, x);
-  const double lo = std::max(floor * gmax, std::numeric_limits<double>::min());
+  const double lo = std::max(floor * max_or_zero(g), std::numeric_limits<double>::min());
   std::vector<double> out(g.size());
   for (std::size_t i = 0; i < g.size(); ++i) out[i] = std::max(g[i], lo);
   return out;
@@ -109,11 +104,6 @@ class AndersonMixer {
   }
 
  private:
-  static double dot(const std::vector<double>& a, const std::vector<double>& b) {
-    double s = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
-    return s;
-  }
   // Gaussian elimination with partial pivoting; false when singular.
   static bool solve_small(std::vector<double> M, std::vector<double> r, std::size_t k, std::vector<double>& x) {
     for (std::size_t c = 0; c < k; ++c) {
@@ -145,41 +135,130 @@ class AndersonMixer {
   std::vector<std::vector<double>> dG_, dF_;
 };
 
-}  // namespace
+// A u for a symmetric A stored as its lower triangle (pattern order).
+std::vector<double> symmetric_product(const SparsePattern& pat, const std::vector<double>& values,
+                                      const std::vector<double>& u) {
+  std::vector<double> r(u.size(), 0.0);
+  for (std::size_t col = 0; col < pat.n; ++col)
+    for (int e = pat.col_start[col]; e < pat.col_start[col + 1]; ++e) {
+      const std::size_t row = static_cast<std::size_t>(pat.row_index[e]);
+      r[row] += values[e] * u[col];
+      if (row != col) r[col] += values[e] * u[row];
+    }
+  return r;
+}
 
-ChuteSolution solve_nonlocal_chute(const ChuteProblem& pr, const NonlocalParameters& np, const NonlocalOptions& o) {
-  check_parameters(np);
-  const ChuteGrid& g = pr.grid;
-  const std::size_t nc = g.cells();
-  ChuteSolution s;
-  const double cpu_started = cpu_seconds();
-  s.pressure = cell_pressure(pr);
-  const std::vector<double>& P = s.pressure;
-  const CrossSectionOperator vop(g);
-  const FluidityOperator gop(g);
-  const std::vector<double> b = vop.rhs(body_force(pr));
-  const double b_norm = norm(b);
-  // The cell shear rate is the energy's (the one place it is defined); the
-  // law given to it is never evaluated here.
-  const ChuteEnergy shear(g, newtonian_law(1.0), P, body_force(pr), 1e-10);
-  SpdSolver vsolver(vop.pattern()), gsolver(gop.pattern());
+// The splitting's two linear problems on one grid (v at fixed g, g at fixed
+// v, each on its own analysed CHOLMOD pattern) and the residuals of the
+// coupled pair.
+class NonlocalSplitting {
+ public:
+  NonlocalSplitting(const ChuteProblem& pr, const std::vector<double>& P, const NonlocalParameters& np,
+                    double fluidity_floor)
+      : grid_(pr.grid),
+        P_(P),
+        np_(np),
+        floor_(fluidity_floor),
+        local_limit_(np.A == 0),
+        vop_(grid_),
+        gop_(grid_),
+        b_(vop_.rhs(body_force(pr))),
+        b_norm_(norm(b_)),
+        shear_(grid_, newtonian_law(1.0), P, body_force(pr), 1e-10),
+        vsolver_(vop_.pattern()),
+        gsolver_(gop_.pattern()) {}
 
-  // With xi -> 0 (A = 0) the fluidity is g_loc itself: no equation to solve.
-  const bool local_limit = np.A == 0;
-  auto fluidity_system = [&](const std::vector<double>& mu, std::vector<double>& c, std::vector<double>& rhs,
-                             std::vector<double>& gl) {
-    c.resize(nc);
-    gl.resize(nc);
+  // The velocity unknowns of the momentum balance with eta = P / g.
+  std::vector<double> solve_velocity(const std::vector<double>& gv) {
+    vsolver_.factorize(vop_.matrix(viscosities(gv)));
+    return vsolver_.solve(b_);
+  }
+  // The fluidity equation's solution for the friction of (u, g).
+  std::vector<double> solve_fluidity(const std::vector<double>& u, const std::vector<double>& gv) {
+    const FluiditySystem fs = fluidity_system(friction(u, gv));
+    if (local_limit_) return fs.g_loc;
+    gsolver_.factorize(gop_.matrix(fs.c));
+    return gsolver_.solve(fs.rhs);
+  }
+  // mu = gamma_dot / g per cell.
+  std::vector<double> friction(const std::vector<double>& u, const std::vector<double>& gv) const {
+    const std::vector<double> ge = floored(gv, floor_);
+    const std::vector<double> gamma = shear_.shear_rates(u);
+    std::vector<double> mu(grid_.cells());
+    for (std::size_t i = 0; i < grid_.cells(); ++i) mu[i] = gamma[i] / ge[i];
+    return mu;
+  }
+  // Relative residuals of both equations at (u, g).
+  double momentum_residual(const std::vector<double>& u, const std::vector<double>& gv) const {
+    std::vector<double> r = symmetric_product(vop_.pattern(), vop_.matrix(viscosities(gv)), u);
+    for (std::size_t i = 0; i < r.size(); ++i) r[i] -= b_[i];
+    return norm(r) / b_norm_;
+  }
+  double fluidity_residual(const std::vector<double>& u, const std::vector<double>& gv) const {
+    const std::size_t nc = grid_.cells();
+    const FluiditySystem fs = fluidity_system(friction(u, gv));
+    std::vector<double> r = local_limit_ ? std::vector<double>(nc) : gop_.apply(fs.c, gv);
+    if (local_limit_)
+      for (std::size_t i = 0; i < nc; ++i) r[i] = (gv[i] - fs.g_loc[i]) * grid_.hy() * grid_.hz();
+    const double scale = std::max(norm(fs.rhs), norm(gop_.load(gv)) * (local_limit_ ? 1.0 : 0.0));
+    for (std::size_t i = 0; i < nc; ++i) r[i] -= fs.rhs[i];
+    return scale > 0 ? norm(r) / scale : norm(r);
+  }
+
+  // The cell shear rates and node velocities of the unknowns u.
+  std::vector<double> shear_rates(const std::vector<double>& u) const { return shear_.shear_rates(u); }
+  std::vector<double> to_nodes(const std::vector<double>& u) const { return vop_.to_nodes(u); }
+  std::size_t factorizations() const { return vsolver_.numeric_factorizations() + gsolver_.numeric_factorizations(); }
+
+ private:
+  // The fluidity equation c (g - g_loc) = div grad g for the friction mu, its
+  // load integrated over the cells; with xi -> 0 (A = 0) the fluidity is
+  // g_loc itself and c = 1.
+  struct FluiditySystem {
+    std::vector<double> c, rhs, g_loc;
+  };
+  FluiditySystem fluidity_system(const std::vector<double>& mu) const {
+    const std::size_t nc = grid_.cells();
+    FluiditySystem fs;
+    fs.c.resize(nc);
+    fs.g_loc.resize(nc);
     std::vector<double> source(nc);
     for (std::size_t i = 0; i < nc; ++i) {
-      gl[i] = local_fluidity(mu[i], P[i], np);
-      c[i] = local_limit ? 1.0 : inverse_xi_squared(mu[i], np);
-      source[i] = c[i] * gl[i];
+      fs.g_loc[i] = local_fluidity(mu[i], P_[i], np_);
+      fs.c[i] = local_limit_ ? 1.0 : inverse_xi_squared(mu[i], np_);
+      source[i] = fs.c[i] * fs.g_loc[i];
     }
-    rhs = gop.load(source);
-  };
+    fs.rhs = gop_.load(source);
+    return fs;
+  }
+  // eta = P / g, g floored.
+  std::vector<double> viscosities(const std::vector<double>& gv) const {
+    const std::vector<double> ge = floored(gv, floor_);
+    std::vector<double> eta(grid_.cells());
+    for (std::size_t i = 0; i < grid_.cells(); ++i) eta[i] = P_[i] / ge[i];
+    return eta;
+  }
 
-  std::vector<double> gf = o.initial_g;
+  const ChuteGrid& grid_;
+  const std::vector<double>& P_;
+  const NonlocalParameters& np_;
+  const double floor_;
+  const bool local_limit_;
+  const CrossSectionOperator vop_;
+  const FluidityOperator gop_;
+  const std::vector<double> b_;
+  const double b_norm_;
+  // The cell shear rate is the energy's (the one place it is defined); the
+  // law given to it is never evaluated here.
+  const ChuteEnergy shear_;
+  SpdSolver vsolver_, gsolver_;
+};
+
+// The given fluidity, or the planar chute's where none is given or the given
+// one is at rest.
+std::vector<double> starting_fluidity(const ChuteProblem& pr, const std::vector<double>& P,
+                                      const NonlocalParameters& np, std::vector<double> gf) {
+  const std::size_t nc = pr.grid.cells();
   // A start at rest (g = 0, e.g. the previous slope of a sweep below mu_s)
   // carries no shape to start from: the planar start instead.
   if (!gf.empty() && !(*std::max_element(gf.begin(), gf.end()) > 0)) gf.clear();
@@ -191,128 +270,123 @@ ChuteSolution solve_nonlocal_chute(const ChuteProblem& pr, const NonlocalParamet
     for (std::size_t i = 0; i < nc; ++i) gf[i] = local_fluidity(mu0, P[i], np);
   }
   if (gf.size() != nc) throw std::invalid_argument("initial_g needs one value per cell");
+  return gf;
+}
 
-  auto solve_velocity = [&](const std::vector<double>& gv) {
-    const std::vector<double> ge = floored(gv, o.fluidity_floor);
-    std::vector<double> eta(nc);
-    for (std::size_t i = 0; i < nc; ++i) eta[i] = P[i] / ge[i];
-    vsolver.factorize(vop.matrix(eta));
-    return vsolver.solve(b);
-  };
-  auto friction = [&](const std::vector<double>& u, const std::vector<double>& gv) {
-    const std::vector<double> ge = floored(gv, o.fluidity_floor);
-    const std::vector<double> gamma = shear.shear_rates(u);
-    std::vector<double> mu(nc);
-    for (std::size_t i = 0; i < nc; ++i) mu[i] = gamma[i] / ge[i];
-    return mu;
-  };
-  // Relative residuals of both equations at (u, g).
-  auto momentum_residual = [&](const std::vector<double>& u, const std::vector<double>& gv) {
-    const std::vector<double> ge = floored(gv, o.fluidity_floor);
-    std::vector<double> eta(nc);
-    for (std::size_t i = 0; i < nc; ++i) eta[i] = P[i] / ge[i];
-    const std::vector<double> values = vop.matrix(eta);
-    // A u from the lower triangle (pattern order), minus b.
-    const SparsePattern& pat = vop.pattern();
-    std::vector<double> r(u.size(), 0.0);
-    for (std::size_t col = 0; col < pat.n; ++col)
-      for (int e = pat.col_start[col]; e < pat.col_start[col + 1]; ++e) {
-        const std::size_t row = static_cast<std::size_t>(pat.row_index[e]);
-        r[row] += values[e] * u[col];
-        if (row != col) r[col] += values[e] * u[row];
-      }
-    for (std::size_t i = 0; i < r.size(); ++i) r[i] -= b[i];
-    return norm(r) / b_norm;
-  };
-  auto fluidity_residual = [&](const std::vector<double>& u, const std::vector<double>& gv) {
-    std::vector<double> c, rhs, gl;
-    fluidity_system(friction(u, gv), c, rhs, gl);
-    std::vector<double> r = local_limit ? std::vector<double>(nc) : gop.apply(c, gv);
-    if (local_limit)
-      for (std::size_t i = 0; i < nc; ++i) r[i] = (gv[i] - gl[i]) * g.hy() * g.hz();
-    const double scale = std::max(norm(rhs), norm(gop.load(gv)) * (local_limit ? 1.0 : 0.0));
-    for (std::size_t i = 0; i < nc; ++i) r[i] -= rhs[i];
-    return scale > 0 ? norm(r) / scale : norm(r);
-  };
-
-  const auto started = std::chrono::steady_clock::now();
-  auto out_of_time = [&] {
-    return o.time_limit_seconds > 0 &&
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > o.time_limit_seconds;
-  };
-  const double residual_tolerance = std::max(o.tolerance, o.residual_tolerance);
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> u = solve_velocity(gf), u_prev;
-  // Near mu_s the iterates can settle into an oscillation at the default
-  // relaxation; when 100 iterations have not halved the change of g, the
-  // relaxation is halved (down to 1/64 of the given one) and Anderson mixing
-  // given up for plain relaxation (its extrapolation, clipped at g = 0, is
-  // what oscillates near rest).
-  double relaxation = o.relaxation;
-  auto mixer = std::make_unique<AndersonMixer>(o.anderson_depth, relaxation);
-  constexpr std::size_t kWindow = 100;
-  for (std::size_t it = 1; it <= o.max_iterations; ++it) {
-    const double residual = momentum_residual(u, gf);
-    std::vector<double> c, rhs, gl;
-    fluidity_system(friction(u, gf), c, rhs, gl);
-    std::vector<double> g_new;
-    if (local_limit) {
-      g_new = gl;
-    } else {
-      gsolver.factorize(gop.matrix(c));
-      g_new = gsolver.solve(rhs);
+// The relaxation of the fluidity update. Near mu_s the iterates can settle
+// into an oscillation at the default relaxation; when 100 iterations have not
+// halved the change of g, the relaxation is halved (down to 1/64 of the given
+// one) and Anderson mixing given up for plain relaxation (its extrapolation,
+// clipped at g = 0, is what oscillates near rest).
+class FluidityRelaxation {
+ public:
+  explicit FluidityRelaxation(const NonlocalOptions& o)
+      : given_(o.relaxation), relaxation_(o.relaxation),
+        mixer_(std::make_unique<AndersonMixer>(o.anderson_depth, relaxation_)) {}
+  double value() const { return relaxation_; }
+  // The next fluidity from g and the fluidity equation's solution for it.
+  std::vector<double> next(const std::vector<double>& g, const std::vector<double>& g_new) {
+    return mixer_->next(g, g_new);
+  }
+  // After iteration it, whose change of g was g_change; changes: every
+  // iteration's so far.
+  void back_off_if_stalled(std::size_t it, double g_change, const std::vector<double>& changes) {
+    if (it % kWindow == 0 && relaxation_ > given_ / 64 && g_change > 0.5 * changes[it - kWindow]) {
+      relaxation_ *= 0.5;
+      mixer_ = std::make_unique<AndersonMixer>(0, relaxation_);  // plain relaxation from here on
     }
-    double gmax = 0;
-    for (double x : g_new) gmax = std::max(gmax, x);
-    if (!(gmax > 0)) {
+  }
+
+ private:
+  static constexpr std::size_t kWindow = 100;
+  double given_, relaxation_;
+  std::unique_ptr<AndersonMixer> mixer_;
+};
+
+// One iteration's entries in the history.
+void record_iteration(ChuteSolution& s, std::size_t it, double residual, double v_change, double relaxation,
+                      double fluidity_residual, double g_change) {
+  s.history.push_back({it, residual, v_change, std::numeric_limits<double>::quiet_NaN(), relaxation, 0});
+  s.fluidity_residual.push_back(fluidity_residual);
+  s.fluidity_change.push_back(g_change);
+}
+
+// The unknowns: velocities u and fluidity g.
+struct SplittingIterate {
+  std::vector<double> u, g;
+};
+
+// Alternates the fluidity update and the velocity solve from x.g until
+// converged, at rest, out of iterations or out of time.
+void iterate_splitting(NonlocalSplitting& split, const NonlocalOptions& o, SplittingIterate& x, ChuteSolution& s) {
+  const WallClockLimit time_limit(o.time_limit_seconds);
+  const double residual_tolerance = std::max(o.tolerance, o.residual_tolerance);
+  x.u = split.solve_velocity(x.g);
+  FluidityRelaxation relaxation(o);
+  for (std::size_t it = 1; it <= o.max_iterations; ++it) {
+    const double residual = split.momentum_residual(x.u, x.g);
+    const std::vector<double> g_new = split.solve_fluidity(x.u, x.g);
+    if (!(max_or_zero(g_new) > 0)) {
       // No cell above mu_s feeds the fluidity: g decays to 0 and the layer is at rest.
-      gf.assign(nc, 0.0);
-      u.assign(u.size(), 0.0);
-      s.history.push_back({it, residual, 0.0, nan, o.relaxation, 0});
-      s.fluidity_residual.push_back(0.0);
-      s.fluidity_change.push_back(1.0);
+      x.g.assign(x.g.size(), 0.0);
+      x.u.assign(x.u.size(), 0.0);
+      record_iteration(s, it, residual, 0.0, o.relaxation, 0.0, 1.0);
       s.converged = true;
       break;
     }
-    const double g_change = norm_difference(g_new, gf) / norm(g_new);
-    gf = mixer->next(gf, g_new);
-    u_prev = std::move(u);
-    u = solve_velocity(gf);
-    const double v_change = norm_difference(u, u_prev) / std::max(norm(u), 1e-300);
-    const double r_g = fluidity_residual(u, gf);
-    s.history.push_back({it, residual, v_change, nan, relaxation, 0});
-    s.fluidity_residual.push_back(r_g);
-    s.fluidity_change.push_back(g_change);
-    if (it % kWindow == 0 && relaxation > o.relaxation / 64 &&
-        g_change > 0.5 * s.fluidity_change[it - kWindow]) {
-      relaxation *= 0.5;
-      mixer = std::make_unique<AndersonMixer>(0, relaxation);  // plain relaxation from here on
-    }
+    const double g_change = norm_difference(g_new, x.g) / norm(g_new);
+    x.g = relaxation.next(x.g, g_new);
+    const std::vector<double> u_prev = std::move(x.u);
+    x.u = split.solve_velocity(x.g);
+    const double v_change = norm_difference(x.u, u_prev) / std::max(norm(x.u), 1e-300);
+    const double r_g = split.fluidity_residual(x.u, x.g);
+    record_iteration(s, it, residual, v_change, relaxation.value(), r_g, g_change);
+    relaxation.back_off_if_stalled(it, g_change, s.fluidity_change);
     // u was just solved with this g, so the momentum residual is its solve's
     // round-off; the fluidity residual measures the coupling.
-    const bool converged = g_change < o.tolerance && v_change < o.tolerance && r_g < residual_tolerance;
-    if (converged) {
+    if (g_change < o.tolerance && v_change < o.tolerance && r_g < residual_tolerance) {
       s.converged = true;
       break;
     }
-    if (out_of_time()) break;
+    if (time_limit.exceeded()) break;
   }
-  s.factorizations = vsolver.numeric_factorizations() + gsolver.numeric_factorizations();
-  s.v = vop.to_nodes(u);
-  s.gamma_dot = shear.shear_rates(u);
-  const std::vector<double> ge = floored(gf, o.fluidity_floor);
-  const std::vector<double> mu = friction(u, gf);
+}
+
+// The solution's fields at x: v, gamma_dot, eta = P / g (infinite at rest),
+// g, and g_loc and xi of the friction there.
+void pack_nonlocal_solution(const NonlocalSplitting& split, const NonlocalParameters& np, double fluidity_floor,
+                            const SplittingIterate& x, ChuteSolution& s) {
+  const std::vector<double>& P = s.pressure;
+  const std::size_t nc = P.size();
+  s.v = split.to_nodes(x.u);
+  s.gamma_dot = split.shear_rates(x.u);
+  const std::vector<double> ge = floored(x.g, fluidity_floor);
+  const std::vector<double> mu = split.friction(x.u, x.g);
   s.eta.resize(nc);
   s.local_fluidity.resize(nc);
   s.cooperativity_length.resize(nc);
   for (std::size_t i = 0; i < nc; ++i) {
-    s.eta[i] = gf[i] > 0 ? P[i] / ge[i] : std::numeric_limits<double>::infinity();
+    s.eta[i] = x.g[i] > 0 ? P[i] / ge[i] : std::numeric_limits<double>::infinity();
     s.local_fluidity[i] = local_fluidity(mu[i], P[i], np);
     s.cooperativity_length[i] = cooperativity_length(mu[i], np);
   }
-  s.fluidity = gf;
-  for (double x : s.v)
-    if (!std::isfinite(x)) throw std::runtime_error("the nonlocal chute solver produced a non-finite velocity");
+  s.fluidity = x.g;
+  require_finite_velocity(s.v, "the nonlocal chute solver");
+}
+
+}  // namespace
+
+ChuteSolution solve_nonlocal_chute(const ChuteProblem& pr, const NonlocalParameters& np, const NonlocalOptions& o) {
+  check_parameters(np);
+  ChuteSolution s;
+  const double cpu_started = cpu_seconds();
+  s.pressure = cell_pressure(pr);
+  NonlocalSplitting split(pr, s.pressure, np, o.fluidity_floor);
+  SplittingIterate x;
+  x.g = starting_fluidity(pr, s.pressure, np, o.initial_g);
+  iterate_splitting(split, o, x, s);
+  s.factorizations = split.factorizations();
+  pack_nonlocal_solution(split, np, o.fluidity_floor, x, s);
   s.timing.total = cpu_seconds() - cpu_started;
   return s;
 }
