@@ -465,7 +465,13 @@ Simulation::BodyForceTerms Simulation::body_force_terms() const {
     default:
       break;
   }
-  b.concave = c.geometry == Geometry::Concave;
+  // The outward concave force waits for production: on the dilute insertion
+  // layer it outweighs the wall. Its stress at a wall, rho_s phi G (H/2)^2 / 2
+  // (2D), grows with the layer's height H squared: for the paper's S3-25 (H =
+  // 123 d dense) it is 13 P0 against P_wall = 16 P0 when dense, 43 P0 at the
+  // insertion packing, so the wall was pushed out at the compaction speed cap
+  // for the whole compaction and the layer then flew apart (docs/dem-model.md).
+  b.concave = c.geometry == Geometry::Concave && !compaction;
   b.concave_z0 = 0.5 * (s_.bottom_surface + s_.top_wall.z + s_.top_wall.surface_offset);
   b.split = c.geometry == Geometry::InclinedChute && !compaction;
   b.Ly = s_.box.Ly;

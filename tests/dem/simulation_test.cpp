@@ -337,6 +337,38 @@ TEST(SimulationTopWall, TimeAveragedWallStressEqualsPWall) {
 }
 
 // ---------------------------------------------------------------------------
+// Concave flow: the outward force m G (z - z0) is held by the walls only when
+// the layer is dense. Here (800 disks, Lx = 40, P_wall = 16 P0, G = 15 G0 =
+// 0.2) its stress at a wall, rho_s phi G (H/2)^2 / 2, is about 8 P0 on the
+// dense layer (H ~ 20 d) but 26 P0 on the insertion layer (phi 0.25, H ~ 64
+// d): applied while compacting, it pushed the wall out at the speed cap for
+// the whole compaction and never let the layer pack (the reduced S3-25 run
+// reached phi = 0.15 and then flew apart). Compaction under the wall alone
+// packs the layer; production then holds it.
+TEST(SimulationConcave, TheLayerPacksUnderTheWallAndStaysPackedUnderTheOutwardForce) {
+  test::OmpThreads one(1);
+  const DemConfig c = test::config_from_text(
+      "[system]\ndimension = 2\ngeometry = concave\nn_particles = 800\nLx = 40\n"
+      "[contact]\nkappa = 1e4\nmu_p = 0.4\n"
+      "[load]\nP_wall_over_P0 = 16\nV_wall_over_V0 = 0.2\nG_over_G0 = 15\n"
+      "[run]\ndelta_n = 100\nn_out = 150\n");
+  Simulation sim(c, 1);
+  auto packing = [&]() {
+    const SimulationState& s = sim.state();
+    const double H = s.top_wall.z + s.top_wall.surface_offset - s.bottom_surface;
+    double area = 0;
+    for (std::size_t k = 0; k < s.particles.size(); ++k)
+      if (s.particles.kind[k] == Free) area += 3.141592653589793 * s.particles.radius[k] * s.particles.radius[k];
+    return area / (c.Lx * H);
+  };
+  run_compaction(sim);
+  const double packed = packing();
+  EXPECT_GT(packed, 0.7) << "the layer did not pack";
+  while (!sim.done()) sim.step();  // 20 t0 of production under the outward force
+  EXPECT_GT(packing(), 0.9 * packed) << "the walls gave way";
+}
+
+// ---------------------------------------------------------------------------
 // Determinism: same case and seed -> bitwise the same state for any number of
 // threads (docs/dem-model.md). The runs cross the compaction -> production
 // switch, neighbour rebuilds and re-sorts.
