@@ -197,9 +197,10 @@ class NonlocalSplitting {
   double fluidity_residual(const std::vector<double>& u, const std::vector<double>& gv) const {
     const std::size_t nc = grid_.cells();
     const FluiditySystem fs = fluidity_system(friction(u, gv));
-    std::vector<double> r = local_limit_ ? std::vector<double>(nc) : gop_.apply(fs.c, gv);
-    if (local_limit_)
-      for (std::size_t i = 0; i < nc; ++i) r[i] = (gv[i] - fs.g_loc[i]) * grid_.hy() * grid_.hz();
+    // The local limit's equation is g = g_loc, integrated over the cells as
+    // the load is (load(g) - load(g_loc)); subtracting g_loc here as well
+    // counted it twice and left a residual near 1 however g settled.
+    std::vector<double> r = local_limit_ ? gop_.load(gv) : gop_.apply(fs.c, gv);
     const double scale = std::max(norm(fs.rhs), norm(gop_.load(gv)) * (local_limit_ ? 1.0 : 0.0));
     for (std::size_t i = 0; i < nc; ++i) r[i] -= fs.rhs[i];
     return scale > 0 ? norm(r) / scale : norm(r);

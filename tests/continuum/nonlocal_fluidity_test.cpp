@@ -72,6 +72,33 @@ TEST(NonlocalFluidity, SmallCooperativityLengthTendsToTheLocalLaw) {
   }
 }
 
+// A = 0 is the local limit itself (the fluidity is g_loc, docs/continuum.md):
+// the splitting approaches the local law's flow and its fluidity residual
+// falls. Measured on 41 x 50, relaxation 0.1: after 2000 iterations 0.2% from
+// the local solution, residual 0.003, still falling slowly (the splitting is
+// then a Picard iteration of the local law, which contracts slowly; it does
+// not reach the 1e-6 stop within 5000). Fails if the residual counts g_loc
+// twice: it then stays near 1 however g settles.
+TEST(NonlocalFluidity, ZeroCooperativityApproachesTheLocalLaw) {
+  ChuteProblem pr;
+  pr.grid = ChuteGrid(41, 50, 20, 20);
+  NonlocalParameters p;
+  const ChuteSolution local = solve_chute(pr, local_law(linear_local_rheology(p)), SolverOptions{});
+  ASSERT_TRUE(local.converged);
+  p.A = 0;
+  NonlocalOptions o;
+  o.relaxation = 0.1;
+  o.anderson_depth = 0;
+  o.max_iterations = 2000;
+  const ChuteSolution s = solve_nonlocal_chute(pr, p, o);
+  ASSERT_FALSE(s.fluidity_residual.empty());
+  const double d = relative_l2_error(s.v, local.v);
+  std::printf("A = 0: %zu iterations, fluidity residual %.3g, distance to the local law %.3g\n", s.history.size(),
+              s.fluidity_residual.back(), d);
+  EXPECT_LT(s.fluidity_residual.back(), 0.01);
+  EXPECT_LT(d, 0.01);
+}
+
 // tan 0.40, just above mu_s = 0.3819, in a chute twice as wide as deep: the
 // flow is confined to the upper centre, and much of the section is below
 // mu_s. There NGF creeps (fluidity spreads from the flowing zone over xi)
