@@ -12,8 +12,6 @@
 // A solve is cut off at the time limit (default 300 s of wall clock per grid;
 // Picard's may be set apart, default the same) and reported as not
 // converged, with the velocity change it had reached.
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -26,18 +24,14 @@
 
 #include "continuum/chute_flow.hpp"
 #include "continuum/relative_l2.hpp"
+#include "continuum/solve_clock.hpp"
 
 namespace {
 
 using namespace gr::continuum;
 
-// Process CPU seconds (user + system): the machine is shared, so wall time
-// measures the load as much as the solver.
-double cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
+// CPU seconds (continuum/solve_clock.hpp): the machine is shared, so wall
+// time measures the load as much as the solver.
 
 struct Grid {
   std::size_t ny, nz;
