@@ -103,7 +103,10 @@ TEST(FvChuteSweep, ThreeSlopesMatchThreeSeparateRuns) {
     // Both stop at a relative change of 1e-8 and a relative residual of 1e-6.
     EXPECT_LT(std::sqrt(diff / ref), 1e-6) << "tan " << slopes[i];
     EXPECT_NEAR(flux[i], gr::continuum::section_flux(grid, vo), 1e-6 * flux[i]);
-    if (i + 1 == slopes.size()) EXPECT_EQ(gr::h5::read_array<double>(f.id(), "velocity"), std::vector<double>(v.begin() + 2 * vo.size(), v.end()));
+    if (i + 1 == slopes.size()) {
+      EXPECT_EQ(gr::h5::read_array<double>(f.id(), "velocity"),
+                std::vector<double>(v.begin() + 2 * vo.size(), v.end()));
+    }
   }
   const std::string csv = gr::testing::slurp(dir / "s.csv");
   EXPECT_EQ(csv.rfind("tan_theta,flux,surface_speed,", 0), 0u) << csv;
