@@ -185,24 +185,26 @@ double finite_attribute(h5::Handle& g, h5::Location loc, const std::string& grou
   return v;
 }
 
+// The shape (rows, points...) of `rows` rows of a series.
+h5::Dims rows_of(std::size_t rows, const h5::Dims& point_dims) {
+  h5::Dims d{static_cast<h5::Size>(rows)};
+  d.insert(d.end(), point_dims.begin(), point_dims.end());
+  return d;
+}
+
 // A series' bins (snapshot_bins.hpp): one dataset per component [bin][points...]
 // of the bins' means, their snapshot counts, and the open bin's raw rows
 // (group `pending`, the same layout) that a checkpoint continues.
 void write_bins(h5::Location sg, const SnapshotBins& b, std::size_t ncomp, const h5::Dims& point_dims,
                 const std::function<const char*(std::size_t)>& name,
                 const std::function<ComponentDoc(std::size_t)>& doc) {
-  auto dims_for = [&](std::size_t rows) {
-    h5::Dims d{static_cast<h5::Size>(rows)};
-    d.insert(d.end(), point_dims.begin(), point_dims.end());
-    return d;
-  };
-  write_components(sg, b.means, ncomp, dims_for(b.bins()), name, doc);
+  write_components(sg, b.means, ncomp, rows_of(b.bins(), point_dims), name, doc);
   h5::write_array(sg, "bin_count", b.counts, {b.bins()});
   describe(sg, "bin_count", "1", "snapshots averaged in each bin (bin_length; the last bin of a run perhaps fewer)");
   h5::write_attribute(sg, "bin_length", static_cast<long long>(b.bin_length));
   if (b.pending_rows() > 0) {
     const h5::Handle pg = h5::ensure_group(sg, "pending");
-    write_components(pg.id(), b.pending, ncomp, dims_for(b.pending_rows()), name, doc);
+    write_components(pg.id(), b.pending, ncomp, rows_of(b.pending_rows(), point_dims), name, doc);
   }
 }
 
@@ -216,11 +218,6 @@ SnapshotBins read_bins(h5::Location loc, h5::Location sg, const std::string& sg_
   std::size_t points = 1;
   for (auto n : point_dims) points *= static_cast<std::size_t>(n);
   b.row_size = points * ncomp;
-  auto dims_for = [&](std::size_t rows) {
-    h5::Dims d{static_cast<h5::Size>(rows)};
-    d.insert(d.end(), point_dims.begin(), point_dims.end());
-    return d;
-  };
   if (!h5::exists(sg, "bin_count")) {
     b.counts.assign(snapshots, 1);
   } else {
@@ -243,14 +240,14 @@ SnapshotBins read_bins(h5::Location loc, h5::Location sg, const std::string& sg_
       const h5::Dims pd = h5::shape(pg.id(), name(1));
       if (pd.empty() || pd[0] < 1 || pd[0] >= b.bin_length || (!b.counts.empty() && b.counts.back() != b.bin_length))
         damaged_series(loc, sg_path + "/pending", "not an open bin after full ones");
-      b.pending = read_components(pg.id(), ncomp, dims_for(pd[0]), name, optional);
+      b.pending = read_components(pg.id(), ncomp, rows_of(pd[0], point_dims), name, optional);
       total += pd[0];
     }
     if (total != snapshots)
       damaged_series(loc, sg_path + "/bin_count", std::to_string(total) + " snapshots in the bins, " +
                                                       std::to_string(snapshots) + " times");
   }
-  b.means = read_components(sg, ncomp, dims_for(b.counts.size()), name, optional);
+  b.means = read_components(sg, ncomp, rows_of(b.counts.size(), point_dims), name, optional);
   return b;
 }
 

@@ -45,6 +45,10 @@ void add_snapshot_row(SnapshotBins& bins, const BinRule& rule, const std::vector
 
 // The bins the averages use: the closed ones, and the open one closed early.
 SnapshotBins closed_bins(const SnapshotBins& bins, const BinRule& rule);
+// How many bins closed_bins would give, without closing (or copying) anything.
+inline std::size_t closed_bin_count(const SnapshotBins& bins) {
+  return bins.bins() + (bins.pending.empty() ? 0 : 1);
+}
 
 // The part of a (closed) series an average starting at snapshot `start`
 // uses: from the first bin that begins there or later, keeping at least two

@@ -17,7 +17,7 @@ void InSituLines::on_output(const OutputContext& ctx) {
 }
 
 void InSituLines::write_results(h5::Location run_file) const {
-  if (series_.snapshots() < 2 || cg::closed_bins(series_.bins, cg::line_bin_rule()).bins() < 2) return;
+  if (series_.snapshots() < 2 || cg::closed_bin_count(series_.bins) < 2) return;
   cg::write_line_group(run_file, cg::kLinesGroup, cg::line_fields(series_), series_, true);
 }
 

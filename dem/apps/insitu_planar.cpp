@@ -18,7 +18,7 @@ void InSituPlanar::on_output(const OutputContext& ctx) {
 
 void InSituPlanar::write_results(h5::Location run_file) const {
   // Nothing to average yet.
-  if (series_.snapshots() < 2 || cg::closed_bins(series_.bins, cg::planar_bin_rule()).bins() < 2) return;
+  if (series_.snapshots() < 2 || cg::closed_bin_count(series_.bins) < 2) return;
   const cg::PlanarProfiles profiles = cg::planar_profiles(series_);
   cg::write_planar_group(run_file, cg::kPlanarGroup, profiles, series_, true);
 }
