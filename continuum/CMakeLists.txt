@@ -9,6 +9,7 @@ add_library(gr_continuum
   viscosity_laws.cpp
   chute_energy.cpp
   chute_flow.cpp
+  mirror_fold.cpp
   dem_section.cpp
   planar_predictor.cpp
   default_theta_field.cpp

@@ -3,11 +3,13 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "continuum/chute_energy.hpp"
 #include "continuum/cross_section_operator.hpp"
+#include "continuum/mirror_fold.hpp"
 #include "continuum/solve_clock.hpp"
 #include "continuum/spd_solver.hpp"
 #include "continuum/vector_norms.hpp"
@@ -114,6 +116,7 @@ class ChuteIteration {
   }
 
   void count_factorizations(const SpdSolver& solver) { solution_.factorizations = solver.numeric_factorizations(); }
+  void mark_mirror_folded(bool folded) { solution_.mirror_folded = folded; }
 
   const ChuteEnergy& energy;
   const SolverOptions& options;
@@ -252,25 +255,28 @@ void iterate_picard(ChuteIteration& ci, const CrossSectionOperator& op, SpdSolve
   ci.count_factorizations(solver);
 }
 
-// The Hessian at u (eta: the viscosities there), factorised.
+// The Hessian at u (eta: the viscosities there), factorised; folded onto
+// the half section when the solve uses the mirror symmetry (mirror_fold.hpp).
 void factorise_hessian(const ChuteEnergy& energy, SpdSolver& solver, const std::vector<double>& u,
-                       const std::vector<double>& eta, SolveTiming& t) {
+                       const std::vector<double>& eta, const MirrorFold* fold, SolveTiming& t) {
   std::vector<double> values;
   {
     CpuTimer timer(t.assembly);
     values = energy.hessian(u, eta);
+    if (fold) values = fold->fold_matrix(values);
   }
   CpuTimer timer(t.factorisation);
   solver.factorize(values);
 }
 
 // The Newton direction -H^-1 grad, H as last factorised (a chord step when
-// the factor was kept).
-std::vector<double> newton_direction(const SpdSolver& solver, const std::vector<double>& grad, SolveTiming& t) {
+// the factor was kept); through the half section when folded.
+std::vector<double> newton_direction(const SpdSolver& solver, const std::vector<double>& grad, const MirrorFold* fold,
+                                     SolveTiming& t) {
   std::vector<double> d;
   {
     CpuTimer timer(t.solves);
-    d = solver.solve(grad);
+    d = fold ? fold->unfold_vector(solver.solve(fold->fold_vector(grad))) : solver.solve(grad);
   }
   for (double& x : d) x = -x;
   return d;
@@ -289,7 +295,17 @@ bool keep_factor(double alpha, bool fresh, double residual, double residual_new,
 void iterate_newton(ChuteIteration& ci, std::vector<double>& u) {
   const SolverOptions& o = ci.options;
   SolveTiming& t = ci.timing;
-  const std::unique_ptr<SpdSolver> solver = analysed_solver(ci.energy.hessian_pattern(), t.analysis);
+  // The mirror symmetry halves the linear algebra (mirror_fold.hpp) when the
+  // law has it; the iterates then start, and stay, exactly symmetric.
+  std::optional<MirrorFold> mirror;
+  if (o.mirror_symmetry && mirror_symmetric_law(ci.energy)) {
+    mirror.emplace(ci.energy.grid(), ci.energy.hessian_pattern());
+    mirror->symmetrise(u);
+  }
+  const MirrorFold* fold = mirror ? &*mirror : nullptr;
+  ci.mark_mirror_folded(fold != nullptr);
+  const std::unique_ptr<SpdSolver> solver =
+      analysed_solver(fold ? fold->half_pattern() : ci.energy.hessian_pattern(), t.analysis);
   // Chord steps: near the solution the Hessian hardly changes, and on fine
   // grids its factorisation costs ~20 solves, so a kept factor pays as long
   // as it keeps cutting the residual fast (SolverOptions::reuse_factorisation).
@@ -299,8 +315,8 @@ void iterate_newton(ChuteIteration& ci, std::vector<double>& u) {
   bool refactorise = true;
   for (std::size_t it = 1; it <= ci.max_iterations; ++it) {
     const bool fresh = refactorise || !chord_steps;
-    if (fresh) factorise_hessian(ci.energy, *solver, u, eta, t);
-    const std::vector<double> d = newton_direction(*solver, grad, t);
+    if (fresh) factorise_hessian(ci.energy, *solver, u, eta, fold, t);
+    const std::vector<double> d = newton_direction(*solver, grad, fold, t);
     const double slope0 = dot(grad, d);
     if (!(slope0 < 0)) {  // the gradient vanished to round-off: nothing left to do
       ci.record(it, ci.relative_residual(grad), 0.0, u, 0.0, 0, true);

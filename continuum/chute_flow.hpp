@@ -55,6 +55,10 @@ struct SolverOptions {
   double reuse_contraction = 0.5;
   std::size_t reuse_min_unknowns = 20000;
   double gamma_dot_floor = 1e-10;   // below it the law continues as Newtonian (eta finite at rest)
+  // Newton: when the law is the same at mirror cells (y -> W - y), solve each
+  // step on the half section (mirror_fold.hpp; the same flow, about a third of
+  // the factorisation's cost). false: always the whole section.
+  bool mirror_symmetry = true;
   bool record_energy = true;        // false: never (the history's energy is all NaN)
   // Record the energy every energy_every iterations and at the last; 0: 50.
   // The energy's quadrature costs ~50 law evaluations per cell, more than a
@@ -93,6 +97,7 @@ struct ChuteSolution {
   std::vector<IterationRecord> history;
   bool converged = false;
   std::size_t factorizations = 0;
+  bool mirror_folded = false;  // Newton's steps were solved on the half section (SolverOptions::mirror_symmetry)
   // Grid sequencing: the coarser solves that made the start (nodes ny x nz,
   // iterations), coarsest first.
   struct Level {

@@ -542,6 +542,9 @@ void add_solver_options(CLI::App& app, Arguments& a) {
   app.add_flag("--no-sequencing", a.no_sequencing,
                "start from the scaled Newtonian flow, not from the solution on a grid half as fine (used when the grid "
                "has at least 40 cells a side)");
+  app.add_flag("!--no-mirror-symmetry", a.solver.mirror_symmetry,
+               "Newton: always factorise the whole section (by default a law that is the same at y and W - y is "
+               "solved on the half section, the same flow at about a third of the cost)");
   app.add_option("-o,--output", a.output, "output HDF5 file");
 }
 
@@ -666,6 +669,7 @@ void print_solve_report(const ChuteSolution& s, Method method) {
   for (const auto& l : s.coarse_levels)
     fmt::print(stderr, "grid sequencing: {} x {} nodes, {} iterations\n", l.ny, l.nz, l.iterations);
   print_history(s, method);
+  if (s.mirror_folded) fmt::print(stderr, "mirror symmetry: Newton's steps solved on the half section y <= W/2\n");
   const SolveTiming& t = s.timing;
   if (!s.fluidity.empty())
     fmt::print(stderr, "cpu seconds: {:.4f} (the nonlocal splitting; not broken down by part)\n", t.total);
