@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 
 std::vector<double> row_mean(const std::vector<double>& values, std::size_t stride, std::size_t first,
                              std::size_t last, std::size_t skip_first, std::size_t skip_last,
@@ -57,4 +57,4 @@ JackknifeResult block_jackknife(const std::vector<double>& values, std::size_t s
   return r;
 }
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

@@ -8,7 +8,7 @@
 #include <functional>
 #include <vector>
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 
 // derive(mean) returns the derived quantities, [field][point], from the
 // per-snapshot row mean (length `stride`).
@@ -33,4 +33,4 @@ std::vector<double> row_mean(const std::vector<double>& values, std::size_t stri
                              std::size_t last, std::size_t skip_first = 0, std::size_t skip_last = 0,
                              const std::vector<double>& weights = {});
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

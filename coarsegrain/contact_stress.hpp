@@ -10,7 +10,7 @@
 #include <array>
 #include <cstddef>
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 
 // Components of a symmetric tensor, in this order everywhere.
 enum SymmetricComponent : std::size_t { kSymXX = 0, kSymYY, kSymZZ, kSymXY, kSymXZ, kSymYZ, kSymComponents };
@@ -26,4 +26,4 @@ inline std::array<double, kSymComponents> symmetric_part(const double* sigma) {
   return {sym(0, 0), sym(1, 1), sym(2, 2), sym(0, 1), sym(0, 2), sym(1, 2)};
 }
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

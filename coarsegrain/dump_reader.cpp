@@ -6,7 +6,7 @@
 #include "common/case_info.hpp"
 #include "common/errors.hpp"
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 namespace {
 
 const std::string kAll = "particles/all/";
@@ -161,4 +161,4 @@ const ParticleFrame& DumpReader::frame(std::size_t k) {
   return frame_;
 }
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

@@ -11,7 +11,7 @@
 #include "coarsegrain/particle_frame.hpp"
 #include "common/hdf5_file.hpp"
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 
 class DumpReader {
  public:
@@ -32,4 +32,4 @@ class DumpReader {
   std::vector<std::uint8_t> kind_;
 };
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

@@ -10,7 +10,7 @@
 
 #include "coarsegrain/fields_file.hpp"
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 namespace {
 
 // The fields every planar / line group holds, each with NAME_error beside it.
@@ -147,4 +147,4 @@ void check_fields_file(h5::Location file) {
   if (h5::exists(file, kLinesGroup)) check_lines(file);
 }
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

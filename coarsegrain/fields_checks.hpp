@@ -7,10 +7,10 @@
 // file: DATASET: what" (exit 4): the file was altered, not mistyped.
 #include "common/hdf5_file.hpp"
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 
 // The root of an open fields file: checks the format and both field groups
 // (whichever are present). Call it once, before reading the fields.
 void check_fields_file(h5::Location file);
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

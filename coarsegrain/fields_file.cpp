@@ -10,7 +10,7 @@
 #include "common/errors.hpp"
 #include "common/hdf5_file.hpp"
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 namespace {
 
 void describe(h5::Location loc, const std::string& path, const std::string& unit, const std::string& description) {
@@ -596,4 +596,4 @@ std::string planar_summary(const PlanarProfiles& p) {
   return o.str();
 }
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

@@ -17,7 +17,7 @@
 #include "coarsegrain/planar_profiles.hpp"
 #include "coarsegrain/planar_series.hpp"
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 
 // Where the fields live, in a run file and in a cg output alike.
 inline constexpr const char* kPlanarGroup = "fields/planar";
@@ -64,4 +64,4 @@ void write_planar_csv(const std::string& path, const PlanarProfiles& profiles);
 // A short human-readable table of the kept points.
 std::string planar_summary(const PlanarProfiles& profiles);
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

@@ -7,7 +7,7 @@
 
 #include "coarsegrain/block_jackknife.hpp"
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 
 std::vector<double> imposed_profile_velocity(const ParticleFrame& f, double shear_rate) {
   double mass = 0, momentum = 0;
@@ -101,4 +101,4 @@ ImposedShearComparison compare_with_imposed_profile(const PlanarSeries& s,
   return out;
 }
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

@@ -12,7 +12,7 @@
 #include "coarsegrain/particle_frame.hpp"
 #include "coarsegrain/planar_series.hpp"
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 
 // The imposed profile at each particle's centre, gamma_dot z_i + c, with c the
 // mass-weighted mean of v_x - gamma_dot z over the free particles (a constant
@@ -54,4 +54,4 @@ ImposedShearComparison compare_with_imposed_profile(const PlanarSeries& series,
 // of a particle's planes from its centre (r^2/4 in 2D, r^2/5 in 3D).
 double mean_square_plane_offset(const ParticleFrame& frame);
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

@@ -8,7 +8,7 @@
 #include "coarsegrain/block_jackknife.hpp"
 #include "coarsegrain/time_statistics.hpp"
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 namespace {
 
 const std::vector<std::array<const char*, 3>>& line_field_table() {
@@ -142,4 +142,4 @@ LineFields line_fields(const LineSeries& s, const ProfileOptions& o) {
   return out;
 }
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

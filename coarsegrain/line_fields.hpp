@@ -12,7 +12,7 @@
 #include "coarsegrain/line_series.hpp"
 #include "coarsegrain/planar_profiles.hpp"
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 
 struct LineFields {
   LineGrid grid;
@@ -26,4 +26,4 @@ struct LineFields {
 
 LineFields line_fields(const LineSeries& series, const ProfileOptions& options = {});
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

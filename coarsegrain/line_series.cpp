@@ -7,7 +7,7 @@
 #include "coarsegrain/snapshot_accumulator.hpp"
 #include "coarsegrain/weights.hpp"
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 namespace {
 
 // The lines as bins of the snapshot accumulator: the lines that pass through
@@ -119,4 +119,4 @@ void add_line_snapshot(LineSeries& s, const ParticleFrame& f) {
   s.indicators.insert(s.indicators.end(), ind.begin(), ind.end());
 }
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

@@ -9,7 +9,7 @@
 #include "coarsegrain/particle_frame.hpp"
 #include "coarsegrain/snapshot_bins.hpp"
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 
 struct LineGrid {
   std::size_t ny = 50, nz = 60;
@@ -61,4 +61,4 @@ LineSeries make_line_series(const ParticleFrame& frame, std::size_t ny, std::siz
 // free particles contribute.
 void add_line_snapshot(LineSeries& series, const ParticleFrame& frame);
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 
 // The kinds of ParticleFrame::kind: the numbers of dem's ParticleKind and of
 // the dump's /particles/all/species (docs/file-formats.md).
@@ -31,4 +31,4 @@ struct ParticleFrame {
   double time = 0;
 };
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

@@ -9,7 +9,7 @@
 #include "coarsegrain/block_jackknife.hpp"
 #include "coarsegrain/time_statistics.hpp"
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 namespace {
 
 // The derived profiles, computed from per-plane means of the components.
@@ -216,4 +216,4 @@ PlanarProfiles planar_profiles(const PlanarSeries& s, const ProfileOptions& o) {
   return out;
 }
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

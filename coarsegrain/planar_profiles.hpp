@@ -12,7 +12,7 @@
 
 #include "coarsegrain/planar_series.hpp"
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 
 // Cut flags (bits), after the paper: a point is kept only where none is set.
 enum CutFlag : std::uint8_t {
@@ -53,4 +53,4 @@ struct PlanarProfiles {
 
 PlanarProfiles planar_profiles(const PlanarSeries& series, const ProfileOptions& options = {});
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

@@ -7,7 +7,7 @@
 #include "coarsegrain/snapshot_accumulator.hpp"
 #include "coarsegrain/weights.hpp"
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 namespace {
 
 // The snapshot's mean x velocity at height z, linear between the centres of
@@ -225,4 +225,4 @@ std::vector<double> planar_txx_about(const PlanarSeries& s, const ParticleFrame&
   return txx_about(PlaneBins{s}, f, reference_vx);
 }
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

@@ -11,7 +11,7 @@
 #include "coarsegrain/particle_frame.hpp"
 #include "coarsegrain/snapshot_bins.hpp"
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 
 struct PlanarGrid {
   double z0 = 0;          // height of plane 0
@@ -98,4 +98,4 @@ void add_planar_row(PlanarSeries& series, double time, const std::vector<double>
 std::vector<double> planar_txx_about(const PlanarSeries& series, const ParticleFrame& frame,
                                      const std::vector<double>& reference_vx);
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

@@ -21,7 +21,7 @@
 #include "coarsegrain/contact_stress.hpp"
 #include "coarsegrain/particle_frame.hpp"
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 
 // Where the accumulated components sit in a bin's slice of a row: weight,
 // phi, three velocity components, the six of T and the six of sigma (in the
@@ -116,4 +116,4 @@ std::vector<double> txx_about(const Geometry& g, const ParticleFrame& f, const s
   return sum;
 }
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 namespace {
 
 // The bin of `n` raw rows: plain means, phi-weighted means, and the
@@ -95,4 +95,4 @@ std::vector<double> bin_weights(const SnapshotBins& b) {
   return std::vector<double>(b.counts.begin(), b.counts.end());
 }
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

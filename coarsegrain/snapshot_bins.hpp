@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 
 // How the components of one point combine over the snapshots of a bin.
 struct BinRule {
@@ -62,4 +62,4 @@ BinSpan bins_from(const SnapshotBins& closed, std::size_t start);
 // The snapshot counts as weights of the bins' means (block_jackknife.hpp).
 std::vector<double> bin_weights(const SnapshotBins& closed);
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

@@ -8,7 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 namespace {
 
 // RAII for FFTW buffers and plans.
@@ -114,4 +114,4 @@ Equilibration detect_equilibration(const std::vector<double>& series, std::size_
   return best;
 }
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

@@ -11,7 +11,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 
 // Normalised autocorrelation rho(t), t = 0..n-1 (rho(0) = 1; all zeros when
 // the series is constant).
@@ -40,4 +40,4 @@ struct Equilibration {
 // settled: the run is too short (Equilibration::at_limit).
 Equilibration detect_equilibration(const std::vector<double>& series, std::size_t stride = 0);
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

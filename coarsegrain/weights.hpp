@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace gr::cg {
+namespace gr::coarsegrain {
 
 // Area of the disk cut from a sphere of radius r by a plane at distance dz
 // from its centre: pi (r^2 - dz^2), zero outside.
@@ -33,4 +33,4 @@ inline double line_overlap_length(double r, double dy, double dz) {
   return h2 > 0.0 ? 2.0 * std::sqrt(h2) : 0.0;
 }
 
-}  // namespace gr::cg
+}  // namespace gr::coarsegrain

@@ -4,7 +4,7 @@
 // for what readers need, in simulation units (docs/units.md,
 // docs/file-formats.md "Run file"). dem-run writes it once from the parsed
 // DemConfig (dem/run_series.cpp); cg copies it verbatim; the one reader is
-// gr::cg::read_case_info (coarsegrain/fields_file.hpp). Nobody re-parses the
+// gr::coarsegrain::read_case_info (coarsegrain/fields_file.hpp). Nobody re-parses the
 // case text.
 #include <cstdint>
 #include <optional>

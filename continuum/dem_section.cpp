@@ -15,7 +15,7 @@
 namespace gr::continuum {
 namespace {
 
-constexpr std::uint8_t kDilute = cg::kCutDilute, kNoPressure = cg::kCutNoPressure;
+constexpr std::uint8_t kDilute = coarsegrain::kCutDilute, kNoPressure = coarsegrain::kCutNoPressure;
 
 // Bilinear interpolation on the line grid, periodic in y, over usable lines
 // only (weights renormalised); nullopt outside the z range or without usable
@@ -52,12 +52,12 @@ DemLineFields read_dem_line_fields(const std::string& path) {
   d.path = path;
   verify_seal(path, "fields file");  // before HDF5 parses a byte of it
   h5::File file(path, h5::Mode::ReadOnly);
-  if (!cg::has_line_fields(file.id()))
-    throw IoError(path + ": no inclined-chute line fields (/" + std::string(cg::kLinesGroup) +
+  if (!coarsegrain::has_line_fields(file.id()))
+    throw IoError(path + ": no inclined-chute line fields (/" + std::string(coarsegrain::kLinesGroup) +
                   " with Theta); run dem-run on an inclined_chute case, or cg --lines");
-  d.group = cg::kLinesGroup;
-  cg::check_fields_file(file.id());  // format, shapes, finite values (checksums: on every read)
-  d.run_case = cg::read_case_info(file.id());
+  d.group = coarsegrain::kLinesGroup;
+  coarsegrain::check_fields_file(file.id());  // format, shapes, finite values (checksums: on every read)
+  d.run_case = coarsegrain::read_case_info(file.id());
   const std::string g = d.group + "/";
   d.y = h5::read_array<double>(file.id(), g + "y");
   d.z = h5::read_array<double>(file.id(), g + "z");

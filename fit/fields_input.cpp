@@ -34,8 +34,8 @@ void read_fields_file(const std::string& path, FieldsInput& into) {
   const h5::Location root = f.id();
   RunInfo run;
   run.source = path;
-  const CaseInfo info = cg::read_case_info(root);
-  cg::check_fields_file(root);  // format, shapes, finite values (checksums: on every read)
+  const CaseInfo info = coarsegrain::read_case_info(root);
+  coarsegrain::check_fields_file(root);  // format, shapes, finite values (checksums: on every read)
   run.geometry = info.geometry;
   run.dimension = info.dimension;
   run.mu_p = info.mu_p;
@@ -55,7 +55,7 @@ void read_fields_file(const std::string& path, FieldsInput& into) {
     throw InputError("--theta", 0, theta, "not a Theta dataset (Theta, Theta_centre or Theta_collective)");
   int groups = 0;
   const std::size_t id = into.runs.size();
-  for (const std::string g : {cg::kPlanarGroup, cg::kLinesGroup}) {
+  for (const std::string g : {coarsegrain::kPlanarGroup, coarsegrain::kLinesGroup}) {
     if (!h5::exists(root, g + "/I")) continue;
     ++groups;
     if (!h5::exists(root, g + "/" + theta))
@@ -80,7 +80,10 @@ void read_fields_file(const std::string& path, FieldsInput& into) {
     }
     if (kept == 0) into.skipped.push_back(path + ":" + g + ": every point is cut");
   }
-  if (groups == 0) throw InputError(path, 0, "", std::string("no coarse-grained fields (") + cg::kPlanarGroup + " or " + cg::kLinesGroup + ")");
+  if (groups == 0)
+    throw InputError(path, 0, "",
+                     std::string("no coarse-grained fields (") + coarsegrain::kPlanarGroup + " or " +
+                         coarsegrain::kLinesGroup + ")");
   into.runs.push_back(run);
 }
 

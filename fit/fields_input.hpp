@@ -2,7 +2,7 @@
 // Reads the kept points (cut == 0) of coarse-grained fields files for the
 // fits: dem-run run files and cg fields files (one layout: /fields/planar,
 // /fields/lines), with the run's dimension, geometry and mu_p from /case
-// (gr::cg::read_case_info).
+// (gr::coarsegrain::read_case_info).
 #include <string>
 #include <vector>
 

@@ -57,7 +57,7 @@ void write_provenance(const std::string& input, gr::h5::Location out) {
     gr::h5::File in(run_file, gr::h5::Mode::ReadOnly);
     gr::h5::check_format(in.id(), "run file", gr::kFieldsFormat);
     if (gr::h5::exists(in.id(), gr::kCaseGroup)) {
-      gr::cg::copy_case_group(in.id(), out);
+      gr::coarsegrain::copy_case_group(in.id(), out);
       return;
     }
   }
@@ -67,30 +67,30 @@ void write_provenance(const std::string& input, gr::h5::Location out) {
 
 // The inclined chute's (y, z) fields: written to group /fields/lines of the output.
 int run_lines(const std::string& input, const std::string& output, std::size_t ny, std::size_t nz, bool in_situ,
-              const gr::cg::ProfileOptions& options, bool with_series) {
-  gr::cg::LineSeries series;
+              const gr::coarsegrain::ProfileOptions& options, bool with_series) {
+  gr::coarsegrain::LineSeries series;
   if (in_situ) {
     gr::verify_seal(input, "fields file");
     gr::h5::File f(input, gr::h5::Mode::ReadOnly);
-    gr::cg::check_fields_file(f.id());
-    series = gr::cg::read_line_series(f.id(), gr::cg::kLinesGroup);
+    gr::coarsegrain::check_fields_file(f.id());
+    series = gr::coarsegrain::read_line_series(f.id(), gr::coarsegrain::kLinesGroup);
   } else {
     const std::string dump = dump_path_for(input);
     if (!fs::exists(dump)) throw gr::InputError(dump, 0, "input", "no particle dump (output.dump_every > 0), or use --in-situ");
-    gr::cg::DumpReader reader(dump);
+    gr::coarsegrain::DumpReader reader(dump);
     if (reader.frames() < 2) throw gr::InputError(dump, 0, "input", "fewer than two frames to average");
     for (std::size_t k = 0; k < reader.frames(); ++k) {
-      const gr::cg::ParticleFrame& frame = reader.frame(k);
-      if (k == 0) series = gr::cg::make_line_series(frame, ny, nz);
-      gr::cg::add_line_snapshot(series, frame);
+      const gr::coarsegrain::ParticleFrame& frame = reader.frame(k);
+      if (k == 0) series = gr::coarsegrain::make_line_series(frame, ny, nz);
+      gr::coarsegrain::add_line_snapshot(series, frame);
     }
   }
-  const gr::cg::LineFields fields = gr::cg::line_fields(series, options);
+  const gr::coarsegrain::LineFields fields = gr::coarsegrain::line_fields(series, options);
   gr::PartialFile partial(output);  // removes the .part unless committed
   {
     gr::h5::File out(partial.part(), gr::h5::Mode::Truncate, gr::kSealBytes);
     write_provenance(input, out.id());
-    gr::cg::write_line_group(out.id(), gr::cg::kLinesGroup, fields, series, with_series);
+    gr::coarsegrain::write_line_group(out.id(), gr::coarsegrain::kLinesGroup, fields, series, with_series);
     out.close();
   }
   gr::seal_file(partial.part());  // readers verify it before HDF5 parses the file
@@ -120,53 +120,55 @@ int run(int argc, char** argv) {
   app.add_flag("--no-series", no_series, "leave the snapshot series out of the output (small files; --summary then cannot re-derive)");
   app.add_option("--summary", summary, "print a short table of a fields file, then exit");
   if (const auto code = gr::parse_command_line(app, "cg", argc, argv)) return *code;
-  gr::cg::ProfileOptions options;
+  gr::coarsegrain::ProfileOptions options;
   if (start >= 0) options.start = static_cast<std::size_t>(start);
   if (!summary.empty()) {
     if (!fs::exists(summary)) throw gr::InputError(summary, 0, "--summary", "no such file");
     gr::verify_seal(summary, "fields file");
     gr::h5::File f(summary, gr::h5::Mode::ReadOnly);
-    gr::cg::check_fields_file(f.id());
-    if (!gr::cg::has_planar_fields(f.id()))
-      throw gr::InputError(summary, 0, "--summary", std::string("no planar profiles (") + gr::cg::kPlanarGroup + ") in this file");
-    fmt::print("{}", gr::cg::planar_summary(gr::cg::read_planar_profiles(f.id(), gr::cg::kPlanarGroup)));
+    gr::coarsegrain::check_fields_file(f.id());
+    if (!gr::coarsegrain::has_planar_fields(f.id()))
+      throw gr::InputError(summary, 0, "--summary",
+                           std::string("no planar profiles (") + gr::coarsegrain::kPlanarGroup + ") in this file");
+    fmt::print("{}", gr::coarsegrain::planar_summary(
+                         gr::coarsegrain::read_planar_profiles(f.id(), gr::coarsegrain::kPlanarGroup)));
     return 0;
   }
   if (input.empty() || output.empty()) throw gr::InputError("cg", 0, "", "needs an input and -o fields.h5 (see --help)");
   if (!fs::exists(input)) throw gr::InputError(input, 0, "input", "no such file");
 
   if (!lines.empty()) return run_lines(input, output, lines[0], lines[1], in_situ, options, !no_series);
-  gr::cg::PlanarSeries series;
+  gr::coarsegrain::PlanarSeries series;
   if (in_situ) {
     gr::verify_seal(input, "fields file");
     gr::h5::File f(input, gr::h5::Mode::ReadOnly);
-    gr::cg::check_fields_file(f.id());
-    series = gr::cg::read_planar_series(f.id(), gr::cg::kPlanarGroup);
+    gr::coarsegrain::check_fields_file(f.id());
+    series = gr::coarsegrain::read_planar_series(f.id(), gr::coarsegrain::kPlanarGroup);
   } else {
     const std::string dump = dump_path_for(input);
     if (!fs::exists(dump))
       throw gr::InputError(dump, 0, "input", "no particle dump: run dem-run with output.dump_every > 0, or use --in-situ");
-    gr::cg::DumpReader reader(dump);
+    gr::coarsegrain::DumpReader reader(dump);
     if (reader.frames() < 2) throw gr::InputError(dump, 0, "input", "fewer than two frames to average");
     for (std::size_t k = 0; k < reader.frames(); ++k) {
-      const gr::cg::ParticleFrame& frame = reader.frame(k);
-      if (k == 0) series = gr::cg::make_planar_series(frame, spacing);
-      gr::cg::add_planar_snapshot(series, frame);
+      const gr::coarsegrain::ParticleFrame& frame = reader.frame(k);
+      if (k == 0) series = gr::coarsegrain::make_planar_series(frame, spacing);
+      gr::coarsegrain::add_planar_snapshot(series, frame);
     }
   }
-  const gr::cg::PlanarProfiles profiles = gr::cg::planar_profiles(series, options);
+  const gr::coarsegrain::PlanarProfiles profiles = gr::coarsegrain::planar_profiles(series, options);
   gr::PartialFile partial(output);  // removes the .part unless committed
   {
     gr::h5::File out(partial.part(), gr::h5::Mode::Truncate, gr::kSealBytes);
     write_provenance(input, out.id());
-    gr::cg::write_planar_group(out.id(), gr::cg::kPlanarGroup, profiles, series, !no_series);
+    gr::coarsegrain::write_planar_group(out.id(), gr::coarsegrain::kPlanarGroup, profiles, series, !no_series);
     out.close();
   }
   gr::seal_file(partial.part());  // readers verify it before HDF5 parses the file
   partial.commit();
   const std::string csv = fs::path(output).replace_extension(".csv").string();
-  gr::cg::write_planar_csv(csv, profiles);
-  fmt::print("{}fields: {}\ncsv: {}\n", gr::cg::planar_summary(profiles), output, csv);
+  gr::coarsegrain::write_planar_csv(csv, profiles);
+  fmt::print("{}fields: {}\ncsv: {}\n", gr::coarsegrain::planar_summary(profiles), output, csv);
   return 0;
 }
 

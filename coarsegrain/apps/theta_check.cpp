@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 
 // One CSV row per run: a header line, a units line (docs/file-formats.md), the values.
 void write_csv(const std::string& path, const std::string& source, double Lx,
-               const gr::cg::ImposedShearComparison& c) {
+               const gr::coarsegrain::ImposedShearComparison& c) {
   gr::PartialFile partial(path);
   {
     std::ofstream o(partial.part());
@@ -58,7 +58,7 @@ int run(int argc, char** argv) {
   gr::CaseInfo info;
   {
     gr::h5::File f(input, gr::h5::Mode::ReadOnly);
-    info = gr::cg::read_case_info(f.id());
+    info = gr::coarsegrain::read_case_info(f.id());
   }
   if (info.geometry != "lees_edwards" || !info.shear_rate)
     throw gr::InputError(input, 0, "input", "not a lees_edwards run (geometry " + info.geometry + "): no imposed profile");
@@ -68,24 +68,26 @@ int run(int argc, char** argv) {
   const std::string dump = input.substr(0, input.size() - suffix.size()) + ".dump.h5";
   if (!fs::exists(dump)) throw gr::InputError(dump, 0, "input", "no particle dump (output.dump_every > 0)");
 
-  gr::cg::DumpReader reader(dump);
+  gr::coarsegrain::DumpReader reader(dump);
   if (reader.frames() < 4) throw gr::InputError(dump, 0, "input", "fewer than four frames");
-  gr::cg::PlanarSeries series;
+  gr::coarsegrain::PlanarSeries series;
   std::vector<std::vector<double>> imposed;
   double offset = 0;
   for (std::size_t k = 0; k < reader.frames(); ++k) {
-    const gr::cg::ParticleFrame& frame = reader.frame(k);
+    const gr::coarsegrain::ParticleFrame& frame = reader.frame(k);
     if (k == 0) {
-      series = gr::cg::make_planar_series(frame, spacing);
-      offset = gr::cg::mean_square_plane_offset(frame);
+      series = gr::coarsegrain::make_planar_series(frame, spacing);
+      offset = gr::coarsegrain::mean_square_plane_offset(frame);
     }
-    gr::cg::add_planar_snapshot(series, frame);
-    imposed.push_back(gr::cg::planar_txx_about(series, frame, gr::cg::imposed_profile_velocity(frame, *info.shear_rate)));
+    gr::coarsegrain::add_planar_snapshot(series, frame);
+    imposed.push_back(gr::coarsegrain::planar_txx_about(
+        series, frame, gr::coarsegrain::imposed_profile_velocity(frame, *info.shear_rate)));
   }
   // The steady part and the blocks as the fields use them.
-  const gr::cg::PlanarProfiles profiles = gr::cg::planar_profiles(series);
-  const gr::cg::ImposedShearComparison c =
-      gr::cg::compare_with_imposed_profile(series, imposed, *info.shear_rate, offset, profiles.start, profiles.blocks);
+  const gr::coarsegrain::PlanarProfiles profiles = gr::coarsegrain::planar_profiles(series);
+  const gr::coarsegrain::ImposedShearComparison c =
+      gr::coarsegrain::compare_with_imposed_profile(series, imposed, *info.shear_rate, offset, profiles.start,
+                                                    profiles.blocks);
   fmt::print("shear rate {:.4g}, strain {:.3g} over {} snapshots ({} blocks), phi {:.4f}, I {:.4g}, mu {:.4f}\n",
              c.shear_rate, c.strain, c.snapshots_used, c.blocks, c.phi.value, c.I.value, c.mu.value);
   fmt::print("Theta_imposed    {:.5g} +- {:.2g}   (fluctuation about the imposed profile)\n", c.theta_imposed.value,

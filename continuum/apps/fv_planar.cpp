@@ -75,7 +75,7 @@ void write_law(gr::h5::Location root, const std::string& tag, const std::string&
 }
 
 // One row per plane: a header of column names, then a `#` line of their units.
-void write_csv(const std::string& path, const std::vector<double>& z, const gr::cg::PlanarProfiles& prof,
+void write_csv(const std::string& path, const std::vector<double>& z, const gr::coarsegrain::PlanarProfiles& prof,
                const gc::PlanarPrediction& pr) {
   gr::PartialFile partial(path);  // removes the .part unless committed
   {
@@ -119,29 +119,29 @@ struct PlanarArguments {
 struct PlanarSource {
   int dimension = 0;
   double mu_p = 0;
-  gr::cg::PlanarProfiles profiles;
+  gr::coarsegrain::PlanarProfiles profiles;
   std::string version;
 };
 
-const std::string kGroup = gr::cg::kPlanarGroup;
+const std::string kGroup = gr::coarsegrain::kPlanarGroup;
 
 PlanarSource read_source(const std::string& input) {
   gr::verify_seal(input, "fields file");  // before HDF5 parses a byte of it
   gr::h5::File in(input, gr::h5::Mode::ReadOnly);  // IoError (exit 4) when missing or not HDF5
   const gr::h5::Location root = in.id();
-  gr::cg::check_fields_file(root);  // format, shapes, finite values (exit 4 when damaged)
-  const gr::CaseInfo run_case = gr::cg::read_case_info(root);  // the run's dimension and mu_p
+  gr::coarsegrain::check_fields_file(root);  // format, shapes, finite values (exit 4 when damaged)
+  const gr::CaseInfo run_case = gr::coarsegrain::read_case_info(root);  // the run's dimension and mu_p
   PlanarSource src;
   src.dimension = run_case.dimension;
   src.mu_p = run_case.mu_p;
-  if (!gr::cg::has_planar_fields(root))
+  if (!gr::coarsegrain::has_planar_fields(root))
     throw gr::InputError(input, 0, "", "no planar profiles (/" + kGroup + "): fv-planar needs a planar flow");
   if (gr::h5::exists(root, "run")) {
     const gr::h5::Handle g = gr::h5::open_group(root, "run");
     if (gr::h5::has_attribute(g.id(), "finished") && gr::h5::read_integer_attribute(g.id(), "finished") == 0)
       fmt::print(stderr, "fv-planar: warning: {}: the run has not finished: its fields are partial averages\n", input);
   }
-  src.profiles = gr::cg::read_planar_profiles(root, kGroup);
+  src.profiles = gr::coarsegrain::read_planar_profiles(root, kGroup);
   src.version = string_attr(root, {"version"});
   in.close();
   return src;
@@ -161,7 +161,7 @@ gr::fit::Rheology choose_rheology(PlanarArguments& a, const PlanarSource& src) {
 // The predictor's input, checked: profiles of one length, at least two
 // increasing planes, and at least one uncut plane to compare with.
 gc::PlanarInput planar_input(const std::string& input, const PlanarSource& src) {
-  const gr::cg::PlanarProfiles& prof = src.profiles;
+  const gr::coarsegrain::PlanarProfiles& prof = src.profiles;
   gc::PlanarInput pin;
   pin.dimension = src.dimension;
   pin.z = prof.z;
@@ -200,7 +200,7 @@ gc::PlanarOptions planar_options(double anchor_z, const std::vector<double>& z) 
 
 void write_prediction(const PlanarArguments& a, const PlanarSource& src, const gr::fit::Rheology& rheology,
                       const gc::PlanarInput& pin, const gc::PlanarOptions& opt, const gc::PlanarPrediction& pr) {
-  const gr::cg::PlanarProfiles& prof = src.profiles;
+  const gr::coarsegrain::PlanarProfiles& prof = src.profiles;
   gr::PartialFile partial(a.output);  // removes the .part unless committed
   {
     gr::h5::File f(partial.part(), gr::h5::Mode::Truncate);

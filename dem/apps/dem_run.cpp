@@ -181,7 +181,7 @@ int run(int argc, char** argv) {
   const auto& c = req.dem_case.config;
   if (!a.quiet) print_banner(a, c, seed);
   // The in-situ coarse-graining: observers of every output step.
-  const std::size_t bin_length = gr::cg::bin_length_for(static_cast<std::size_t>(c.n_out),
+  const std::size_t bin_length = gr::coarsegrain::bin_length_for(static_cast<std::size_t>(c.n_out),
                                                         static_cast<std::size_t>(c.cg_series_bins));
   gr::dem::InSituPlanar planar(c.cg_plane_spacing, bin_length);
   if (c.cg_planar) req.observers.push_back(&planar);

@@ -3,14 +3,15 @@
 namespace gr::dem {
 
 constexpr int as_int(std::uint8_t kind) { return kind; }
-static_assert(as_int(cg::kFreeParticle) == as_int(Free) && as_int(cg::kBottomWallParticle) == as_int(BottomWall) &&
-                  as_int(cg::kTopWallParticle) == as_int(TopWall),
+static_assert(as_int(coarsegrain::kFreeParticle) == as_int(Free) &&
+                  as_int(coarsegrain::kBottomWallParticle) == as_int(BottomWall) &&
+                  as_int(coarsegrain::kTopWallParticle) == as_int(TopWall),
               "a frame's kinds are the state's");
 
-cg::ParticleFrame frame_of(const Simulation& sim, const std::vector<double>& contact_stress) {
+coarsegrain::ParticleFrame frame_of(const Simulation& sim, const std::vector<double>& contact_stress) {
   const SimulationState& s = sim.state();
   const ParticleState& p = s.particles;
-  cg::ParticleFrame f;
+  coarsegrain::ParticleFrame f;
   f.dimension = s.box.dimension;
   f.Lx = s.box.Lx;
   f.Ly = s.box.Ly;

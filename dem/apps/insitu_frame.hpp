@@ -9,6 +9,6 @@
 namespace gr::dem {
 
 // A frame view of the simulation's current state (memory order).
-cg::ParticleFrame frame_of(const Simulation& sim, const std::vector<double>& contact_stress);
+coarsegrain::ParticleFrame frame_of(const Simulation& sim, const std::vector<double>& contact_stress);
 
 }  // namespace gr::dem

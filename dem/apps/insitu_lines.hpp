@@ -21,7 +21,7 @@ class InSituLines : public RunObserver {
  private:
   std::size_t ny_, nz_, bin_length_;
   bool started_ = false;
-  cg::LineSeries series_;
+  coarsegrain::LineSeries series_;
 };
 
 }  // namespace gr::dem

@@ -8,29 +8,29 @@
 namespace gr::dem {
 
 void InSituPlanar::on_output(const OutputContext& ctx) {
-  const cg::ParticleFrame f = frame_of(ctx.sim, ctx.contact_stress);
+  const coarsegrain::ParticleFrame f = frame_of(ctx.sim, ctx.contact_stress);
   if (!started_) {
-    series_ = cg::make_planar_series(f, spacing_, bin_length_);
+    series_ = coarsegrain::make_planar_series(f, spacing_, bin_length_);
     started_ = true;
   }
-  cg::add_planar_snapshot(series_, f);
+  coarsegrain::add_planar_snapshot(series_, f);
 }
 
 void InSituPlanar::write_results(h5::Location run_file) const {
   // Nothing to average yet.
-  if (series_.snapshots() < 2 || cg::closed_bin_count(series_.bins) < 2) return;
-  const cg::PlanarProfiles profiles = cg::planar_profiles(series_);
-  cg::write_planar_group(run_file, cg::kPlanarGroup, profiles, series_, true);
+  if (series_.snapshots() < 2 || coarsegrain::closed_bin_count(series_.bins) < 2) return;
+  const coarsegrain::PlanarProfiles profiles = coarsegrain::planar_profiles(series_);
+  coarsegrain::write_planar_group(run_file, coarsegrain::kPlanarGroup, profiles, series_, true);
 }
 
 void InSituPlanar::save(h5::Location group) const {
   h5::write_attribute(group, "started", static_cast<long long>(started_ ? 1 : 0));
-  if (started_) cg::write_planar_series(group, "planar", series_);
+  if (started_) coarsegrain::write_planar_series(group, "planar", series_);
 }
 
 void InSituPlanar::restore(h5::Location group) {
   started_ = h5::read_integer_attribute(group, "started") != 0;
-  if (started_) series_ = cg::read_planar_series(group, "planar");
+  if (started_) series_ = coarsegrain::read_planar_series(group, "planar");
 }
 
 }  // namespace gr::dem

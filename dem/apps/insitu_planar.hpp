@@ -16,13 +16,13 @@ class InSituPlanar : public RunObserver {
   void write_results(h5::Location run_file) const override;
   void save(h5::Location group) const override;
   void restore(h5::Location group) override;
-  const cg::PlanarSeries& series() const { return series_; }
+  const coarsegrain::PlanarSeries& series() const { return series_; }
 
  private:
   double spacing_;
   std::size_t bin_length_;
   bool started_ = false;
-  cg::PlanarSeries series_;
+  coarsegrain::PlanarSeries series_;
 };
 
 }  // namespace gr::dem

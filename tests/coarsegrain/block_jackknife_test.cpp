@@ -11,9 +11,9 @@
 
 namespace {
 
-using gr::cg::block_jackknife;
-using gr::cg::DeriveFn;
-using gr::cg::row_mean;
+using gr::coarsegrain::block_jackknife;
+using gr::coarsegrain::DeriveFn;
+using gr::coarsegrain::row_mean;
 
 // The mean itself, as one field of `stride` points.
 const DeriveFn kIdentity = [](const std::vector<double>& m) { return std::vector<std::vector<double>>{m}; };

@@ -24,7 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace h5 = gr::h5;
-using gr::cg::DumpReader;
+using gr::coarsegrain::DumpReader;
 
 class DumpReaderDamage : public ::testing::Test {
  protected:

@@ -7,7 +7,7 @@
 
 #include "coarsegrain/particle_frame.hpp"
 
-namespace gr::cg::testing {
+namespace gr::coarsegrain::testing {
 
 struct Particles {
   int dimension = 3;
@@ -51,4 +51,4 @@ struct Particles {
   }
 };
 
-}  // namespace gr::cg::testing
+}  // namespace gr::coarsegrain::testing

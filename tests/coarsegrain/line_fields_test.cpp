@@ -12,8 +12,8 @@
 
 namespace {
 
-using namespace gr::cg;
-using gr::cg::testing::Particles;
+using namespace gr::coarsegrain;
+using gr::coarsegrain::testing::Particles;
 
 // Spheres of radius 1/2 in columns at (x, y) = (i + 1/2, j + 1/2), layers at
 // z = m/2 (m = 0 .. 12), each with contact stress -1 (an isotropic pressure

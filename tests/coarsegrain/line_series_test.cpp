@@ -16,8 +16,8 @@
 
 namespace {
 
-using namespace gr::cg;
-using gr::cg::testing::Particles;
+using namespace gr::coarsegrain;
+using gr::coarsegrain::testing::Particles;
 
 double at(const LineSeries& s, std::size_t snapshot, std::size_t line, std::size_t c) {
   return s.bins.means[(snapshot * s.grid.lines() + line) * kLineComponents + c];

@@ -14,7 +14,7 @@
 
 namespace {
 
-using namespace gr::cg;
+using namespace gr::coarsegrain;
 
 // A synthetic series written snapshot by snapshot: the grid, and the raw rows.
 struct Rows {

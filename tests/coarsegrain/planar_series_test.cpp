@@ -21,8 +21,8 @@
 
 namespace {
 
-using namespace gr::cg;
-using gr::cg::testing::Particles;
+using namespace gr::coarsegrain;
+using gr::coarsegrain::testing::Particles;
 
 constexpr double kPi = std::numbers::pi;
 

@@ -20,8 +20,8 @@
 
 namespace {
 
-using namespace gr::cg;
-using gr::cg::testing::Particles;
+using namespace gr::coarsegrain;
+using gr::coarsegrain::testing::Particles;
 
 // Spheres of radius 1/2 in columns at (x, y) = (i + 1/2, j + 1/2) and layers
 // z = m/2. The values of a particle depend on (i, m) only, the same for

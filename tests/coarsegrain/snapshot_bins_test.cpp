@@ -15,7 +15,7 @@
 
 namespace {
 
-using namespace gr::cg;
+using namespace gr::coarsegrain;
 namespace fs = std::filesystem;
 
 // One point of three components: weight-like (plain), phi, v (weighted), and

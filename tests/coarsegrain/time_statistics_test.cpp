@@ -15,7 +15,7 @@
 
 namespace {
 
-using namespace gr::cg;
+using namespace gr::coarsegrain;
 
 // Standard normal deviates by Box-Muller from the project's generator (fixed
 // seed: every run of the test sees the same numbers).

@@ -11,10 +11,10 @@
 
 namespace {
 
-using gr::cg::disk_chord;
-using gr::cg::line_overlap_length;
-using gr::cg::plane_weight;
-using gr::cg::sphere_slice_area;
+using gr::coarsegrain::disk_chord;
+using gr::coarsegrain::line_overlap_length;
+using gr::coarsegrain::plane_weight;
+using gr::coarsegrain::sphere_slice_area;
 
 constexpr double kPi = std::numbers::pi;
 

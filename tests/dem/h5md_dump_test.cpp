@@ -29,14 +29,14 @@ struct Scratch {
 };
 
 void expect_frames_match(const std::string& path, const DumpFixture& d) {
-  gr::cg::DumpReader reader(path);
+  gr::coarsegrain::DumpReader reader(path);
   ASSERT_EQ(reader.frames(), d.states.size());
   for (std::size_t f = 0; f < d.states.size(); ++f) {
     SCOPED_TRACE("frame " + std::to_string(f));
     const gr::dem::SimulationState& s = d.states[f];
     const gr::dem::ParticleState& p = s.particles;
     const int dim = s.box.dimension;
-    const gr::cg::ParticleFrame& fr = reader.frame(f);
+    const gr::coarsegrain::ParticleFrame& fr = reader.frame(f);
     ASSERT_EQ(fr.n, p.size());
     EXPECT_EQ(fr.dimension, dim);
     EXPECT_EQ(fr.time, d.times[f]);

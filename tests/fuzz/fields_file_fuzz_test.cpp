@@ -93,7 +93,7 @@ void restamp_planar(const fs::path& from, const fs::path& to) {
         h5::write_attribute(go.id(), a, h5::read_double_attribute(gi.id(), a));
       h5::write_attribute(go.id(), "start_indicator", h5::read_string_attribute(gi.id(), "start_indicator"));
     }
-    gr::write_case_group(out.id(), gr::cg::read_case_info(in.id()));
+    gr::write_case_group(out.id(), gr::coarsegrain::read_case_info(in.id()));
     h5::write_attribute(out.id(), "program", std::string("cg"));
     h5::write_attribute(out.id(), "format", 2LL);
     h5::mark_checksummed(out.id());

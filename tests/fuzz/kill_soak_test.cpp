@@ -49,7 +49,7 @@ RunBytes read_run(const fs::path& dir, const std::string& prefix) {
     h5::File f((dir / (prefix + ".run.h5")).string(), h5::Mode::ReadOnly);
     for (const auto& col : gr::dem::series_columns())
       b.series.push_back(h5::read_array<double>(f.id(), std::string("timeseries/") + col.name));
-    const auto s = gr::cg::read_planar_series(f.id(), gr::cg::kPlanarGroup);
+    const auto s = gr::coarsegrain::read_planar_series(f.id(), gr::coarsegrain::kPlanarGroup);
     b.fields = s.bins.means;
     b.fields.insert(b.fields.end(), s.bins.pending.begin(), s.bins.pending.end());
     b.fields_time = s.time;

@@ -47,14 +47,14 @@ void expect_same_fields(const PlanarGroup& in_situ, const PlanarGroup& offline, 
   // in id order, so they differ by round-off: 1e-12 of each component's
   // largest magnitude (a component that is zero to round-off, such as v_y in
   // 2D, is compared on that scale, not relative to itself).
-  const std::size_t nc = gr::cg::kPlanarComponents;
+  const std::size_t nc = gr::coarsegrain::kPlanarComponents;
   for (std::size_t c = 0; c < nc; ++c) {
     double scale = 0, worst = 0;
     for (std::size_t r = c; r < in_situ.series_values.size(); r += nc) {
       scale = std::max({scale, std::fabs(in_situ.series_values[r]), std::fabs(offline.series_values[r])});
       worst = std::max(worst, std::fabs(in_situ.series_values[r] - offline.series_values[r]));
     }
-    EXPECT_LE(worst, 1e-12 * scale) << gr::cg::planar_component_name(c);
+    EXPECT_LE(worst, 1e-12 * scale) << gr::coarsegrain::planar_component_name(c);
   }
   // The same steady part, cut flags and, to round-off, profiles and errors.
   EXPECT_EQ(in_situ.start, offline.start);
@@ -93,7 +93,8 @@ TEST(CgCli, OfflineFieldsFromDumpsEqualTheInSituFieldsAndSummarise) {
     // /case is the run file's, copied verbatim.
     gr::h5::File run_file((dir / "r.run.h5").string(), gr::h5::Mode::ReadOnly);
     gr::h5::File fields_file((dir / "fields.h5").string(), gr::h5::Mode::ReadOnly);
-    const gr::CaseInfo a = gr::cg::read_case_info(run_file.id()), b = gr::cg::read_case_info(fields_file.id());
+    const gr::CaseInfo a = gr::coarsegrain::read_case_info(run_file.id());
+    const gr::CaseInfo b = gr::coarsegrain::read_case_info(fields_file.id());
     EXPECT_EQ(a.text, b.text);
     EXPECT_EQ(a.effective, b.effective);
     EXPECT_EQ(a.seed, b.seed);

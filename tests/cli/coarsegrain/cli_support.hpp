@@ -51,7 +51,7 @@ struct PlanarGroup {
   std::map<std::string, std::vector<double>> profiles;  // z, phi, ..., *_error
   std::vector<std::uint8_t> cut;
   std::vector<double> series_time, series_values;
-  std::vector<h5::Size> series_dims;  // [snapshot][plane][component], as gr::cg::PlanarSeries holds them
+  std::vector<h5::Size> series_dims;  // [snapshot][plane][component], as gr::coarsegrain::PlanarSeries holds them
   long long start = -1, snapshots_used = -1;
   double averaging_time = 0, wall_bottom = 0, wall_top = 0;
 };
@@ -72,11 +72,11 @@ inline PlanarGroup read_planar_group(const std::string& file, const std::string&
     g.profiles[name + "_error"] = h5::read_array<double>(f.id(), group + "/" + name + "_error");
   }
   g.cut = h5::read_array<std::uint8_t>(f.id(), group + "/cut");
-  const gr::cg::PlanarSeries series = gr::cg::read_planar_series(f.id(), group);
+  const gr::coarsegrain::PlanarSeries series = gr::coarsegrain::read_planar_series(f.id(), group);
   g.series_time = series.time;
   if (series.bins.bin_length != 1) throw std::runtime_error(file + ": the tests read every snapshot (bin length 1)");
   g.series_values = series.bins.means;
-  g.series_dims = {series.snapshots(), series.grid.count, gr::cg::kPlanarComponents};
+  g.series_dims = {series.snapshots(), series.grid.count, gr::coarsegrain::kPlanarComponents};
   h5::Handle grp = h5::open_group(f.id(), group);
   g.start = h5::read_integer_attribute(grp.id(), "start_snapshot");
   g.snapshots_used = h5::read_integer_attribute(grp.id(), "snapshots_used");

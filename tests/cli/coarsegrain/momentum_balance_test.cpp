@@ -44,8 +44,8 @@ namespace {
 
 using namespace gr::testing;
 using namespace gr::testing::cg;
-using gr::cg::mean_with_error;
-using gr::cg::MeanWithError;
+using gr::coarsegrain::mean_with_error;
+using gr::coarsegrain::MeanWithError;
 
 struct Flow {
   std::string name, geometry, load;
@@ -101,7 +101,7 @@ double slope(const std::vector<double>& z, const std::vector<double>& y) {
 std::vector<std::size_t> bulk_planes(const PlanarGroup& g) {
   std::vector<std::size_t> bulk;
   for (std::size_t k = 0; k < g.profiles.at("z").size(); ++k)
-    if ((g.cut[k] & ~gr::cg::kCutLowShear) == 0) bulk.push_back(k);
+    if ((g.cut[k] & ~gr::coarsegrain::kCutLowShear) == 0) bulk.push_back(k);
   return bulk;
 }
 
@@ -117,7 +117,7 @@ SnapshotMeasures measure_snapshots(const PlanarGroup& g, const std::vector<std::
                                    double Gx, double Gz) {
   const bool shear_balance = Gx != 0;  // chute: test the x balance; else the z balance
   const auto& z = g.profiles.at("z");
-  const std::size_t nk = z.size(), nc = gr::cg::kPlanarComponents, ns = g.series_time.size();
+  const std::size_t nk = z.size(), nc = gr::coarsegrain::kPlanarComponents, ns = g.series_time.size();
   const double h = z[1] - z[0];
   auto at = [&](std::size_t t, std::size_t k, std::size_t comp) { return g.series_values[(t * nk + k) * nc + comp]; };
   std::vector<double> zb;
@@ -130,10 +130,10 @@ SnapshotMeasures measure_snapshots(const PlanarGroup& g, const std::vector<std::
     double cumulative = 0;
     for (std::size_t i = 0; i < bulk.size(); ++i) {
       const std::size_t k = bulk[i];
-      if (i > 0) cumulative += 0.5 * h * (at(t, k - 1, gr::cg::kPhi) + at(t, k, gr::cg::kPhi));
+      if (i > 0) cumulative += 0.5 * h * (at(t, k - 1, gr::coarsegrain::kPhi) + at(t, k, gr::coarsegrain::kPhi));
       Phi.push_back(cumulative);
-      szz.push_back(at(t, k, gr::cg::kSzz));
-      sig.push_back(shear_balance ? at(t, k, gr::cg::kSxz) : at(t, k, gr::cg::kSzz));
+      szz.push_back(at(t, k, gr::coarsegrain::kSzz));
+      sig.push_back(shear_balance ? at(t, k, gr::coarsegrain::kSxz) : at(t, k, gr::coarsegrain::kSzz));
     }
     const double bs = slope(zb, sig);
     const double bw = -(shear_balance ? Gx : Gz) * slope(zb, Phi);  // rho_s = 1
@@ -148,11 +148,11 @@ SnapshotMeasures measure_snapshots(const PlanarGroup& g, const std::vector<std::
       const std::size_t k0 = bulk[i];
       double above = 0;
       for (std::size_t k = k0; k + 1 < nk; ++k)
-        above += 0.5 * h * (at(t, k, gr::cg::kPhi) + at(t, k + 1, gr::cg::kPhi));
-      q += -at(t, k0, gr::cg::kSzz) + Gz * above;
+        above += 0.5 * h * (at(t, k, gr::coarsegrain::kPhi) + at(t, k + 1, gr::coarsegrain::kPhi));
+      q += -at(t, k0, gr::coarsegrain::kSzz) + Gz * above;
     }
     r.top.push_back(q / static_cast<double>(top_planes));
-    for (std::size_t k = 0; k < nk; ++k) r.szz_sum[k] += at(t, k, gr::cg::kSzz);
+    for (std::size_t k = 0; k < nk; ++k) r.szz_sum[k] += at(t, k, gr::coarsegrain::kSzz);
   }
   return r;
 }

@@ -161,8 +161,8 @@ TEST(DemRunDeterminism, BinnedSeriesThroughChunkedRestartsMatchesStraightRun) {
   EXPECT_EQ(field(last.out, "fingerprint"), field(straight.out, "fingerprint"));
   gr::h5::File a((dir / "c.run.h5").string(), gr::h5::Mode::ReadOnly);
   gr::h5::File b((dir / "s.run.h5").string(), gr::h5::Mode::ReadOnly);
-  const auto sa = gr::cg::read_planar_series(a.id(), gr::cg::kPlanarGroup);
-  const auto sb = gr::cg::read_planar_series(b.id(), gr::cg::kPlanarGroup);
+  const auto sa = gr::coarsegrain::read_planar_series(a.id(), gr::coarsegrain::kPlanarGroup);
+  const auto sb = gr::coarsegrain::read_planar_series(b.id(), gr::coarsegrain::kPlanarGroup);
   EXPECT_EQ(sb.bins.bin_length, 4u);
   EXPECT_EQ(sb.bins.counts, (std::vector<std::uint32_t>{4, 4}));
   EXPECT_EQ(sb.bins.pending_rows(), 2u);
@@ -171,8 +171,8 @@ TEST(DemRunDeterminism, BinnedSeriesThroughChunkedRestartsMatchesStraightRun) {
   EXPECT_EQ(sa.bins.pending, sb.bins.pending);
   EXPECT_EQ(sa.indicators, sb.indicators);
   for (const char* f : {"mu", "Theta", "vx_variance"})
-    EXPECT_EQ(gr::h5::read_array<double>(a.id(), std::string(gr::cg::kPlanarGroup) + "/" + f),
-              gr::h5::read_array<double>(b.id(), std::string(gr::cg::kPlanarGroup) + "/" + f))
+    EXPECT_EQ(gr::h5::read_array<double>(a.id(), std::string(gr::coarsegrain::kPlanarGroup) + "/" + f),
+              gr::h5::read_array<double>(b.id(), std::string(gr::coarsegrain::kPlanarGroup) + "/" + f))
         << f;
 }
 

@@ -66,17 +66,19 @@ TEST_P(DemGoldenRun, RerunMatchesBitForBit) {
   }
   // The in-situ coarse-grained fields: bitwise too, every dataset.
   int compared = 0;
-  for (const char* group : {gr::cg::kPlanarGroup, gr::cg::kLinesGroup}) {
+  for (const char* group : {gr::coarsegrain::kPlanarGroup, gr::coarsegrain::kLinesGroup}) {
     if (!gr::h5::exists(golden.id(), group)) continue;
     ASSERT_TRUE(gr::h5::exists(fresh.id(), group)) << group;
-    if (std::string(group) == gr::cg::kPlanarGroup) {
-      const auto a = gr::cg::read_planar_series(fresh.id(), group), b = gr::cg::read_planar_series(golden.id(), group);
+    if (std::string(group) == gr::coarsegrain::kPlanarGroup) {
+      const auto a = gr::coarsegrain::read_planar_series(fresh.id(), group);
+      const auto b = gr::coarsegrain::read_planar_series(golden.id(), group);
       EXPECT_EQ(a.bins.means, b.bins.means) << group << "/series";
       EXPECT_EQ(a.bins.counts, b.bins.counts) << group << "/series/bin_count";
       EXPECT_EQ(a.bins.pending, b.bins.pending) << group << "/series/pending";
       EXPECT_EQ(a.time, b.time) << group << "/series/time";
     } else {
-      const auto a = gr::cg::read_line_series(fresh.id(), group), b = gr::cg::read_line_series(golden.id(), group);
+      const auto a = gr::coarsegrain::read_line_series(fresh.id(), group);
+      const auto b = gr::coarsegrain::read_line_series(golden.id(), group);
       EXPECT_EQ(a.bins.means, b.bins.means) << group << "/series";
       EXPECT_EQ(a.bins.counts, b.bins.counts) << group << "/series/bin_count";
       EXPECT_EQ(a.bins.pending, b.bins.pending) << group << "/series/pending";
@@ -94,7 +96,7 @@ TEST_P(DemGoldenRun, RerunMatchesBitForBit) {
   }
   EXPECT_GT(compared, 0) << "golden run without in-situ fields";
   // The case (/case): the same typed values as the golden run's.
-  const gr::CaseInfo a = gr::cg::read_case_info(fresh.id()), b = gr::cg::read_case_info(golden.id());
+  const gr::CaseInfo a = gr::coarsegrain::read_case_info(fresh.id()), b = gr::coarsegrain::read_case_info(golden.id());
   EXPECT_EQ(a.effective, b.effective);
   EXPECT_EQ(a.seed, b.seed);
   EXPECT_EQ(a.mu_p, b.mu_p);
