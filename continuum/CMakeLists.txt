@@ -1,5 +1,7 @@
 # continuum: the finite-volume chute solver (depends on common and fit, for the
-# Rheology type). CHOLMOD from Debian's libsuitesparse-dev (no CMake config).
+# Rheology type). CHOLMOD from Debian's libsuitesparse-dev (no CMake config),
+# called through Eigen's CholmodSupport; Eigen is PUBLIC: spd_solver.hpp, a
+# public header, holds the matrices as Eigen::SparseMatrix.
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 add_library(gr_continuum
@@ -18,7 +20,8 @@ add_library(gr_continuum
   nonlocal_fluidity.cpp
 )
 target_include_directories(gr_continuum SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(gr_continuum PUBLIC gr_fit gr_coarsegrain gr_common PRIVATE ${CHOLMOD_LIBRARY} fmt::fmt OpenMP::OpenMP_CXX)
+target_link_libraries(gr_continuum PUBLIC gr_fit gr_coarsegrain gr_common Eigen3::Eigen
+                                   PRIVATE ${CHOLMOD_LIBRARY} fmt::fmt OpenMP::OpenMP_CXX)
 
 add_executable(fv-chute apps/fv_chute.cpp)
 target_link_libraries(fv-chute PRIVATE gr_continuum gr_fit fmt::fmt)

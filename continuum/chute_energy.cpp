@@ -32,24 +32,20 @@ ChuteEnergy::ChuteEnergy(const ChuteGrid& g, ViscosityLaw law, std::vector<doubl
       cells_[g.cell(j, k)].unknown = {unknown_or_wall(j, k), unknown_or_wall(j + 1, k), unknown_or_wall(j, k + 1),
                                       unknown_or_wall(j + 1, k + 1)};
   b_ = CrossSectionOperator(g).rhs(body_force);
-  // Lower-triangle 9-point pattern, rows sorted within each column.
-  pattern_.n = g.unknowns();
-  pattern_.col_start.assign(pattern_.n + 1, 0);
-  for (std::size_t j = 1; j + 1 < g.ny; ++j) {
-    for (std::size_t k = 1; k < g.nz; ++k) {
-      const std::size_t c = g.unknown(j, k);
-      auto add = [&](std::size_t jj, std::size_t kk) {
-        if (g.is_unknown(jj, kk) && kk < g.nz) pattern_.row_index.push_back(static_cast<int>(g.unknown(jj, kk)));
-      };
-      add(j, k);
-      add(j, k + 1);
-      add(j + 1, k - 1);
-      add(j + 1, k);
-      add(j + 1, k + 1);
-      pattern_.col_start[c + 1] = static_cast<int>(pattern_.row_index.size());
-    }
-  }
-  if (pattern_.n >= kNestedDissectionMinUnknowns) pattern_.ordering = nested_dissection_order(g.ny - 2, g.nz - 1);
+  // The 9-point pattern's lower triangle: the node pairs of every cell.
+  std::vector<Eigen::Triplet<double, int>> pairs;
+  pairs.reserve(10 * cells_.size());
+  for (const Cell& cell : cells_)
+    for (int m = 0; m < 4; ++m)
+      for (int n = 0; n <= m; ++n) {
+        const long a = cell.unknown[m], b = cell.unknown[n];
+        if (a >= 0 && b >= 0) pairs.emplace_back(static_cast<int>(std::max(a, b)), static_cast<int>(std::min(a, b)), 0.0);
+      }
+  const auto nu = static_cast<Eigen::Index>(g.unknowns());
+  pattern_.lower.resize(nu, nu);
+  pattern_.lower.setFromTriplets(pairs.begin(), pairs.end());
+  if (g.unknowns() >= kNestedDissectionMinUnknowns) pattern_.ordering = nested_dissection_order(g.ny - 2, g.nz - 1);
+  // Every pair is in the pattern, so coeffRef finds it (inserts nothing).
   cell_entries_.resize(cells_.size());
   for (std::size_t c = 0; c < cells_.size(); ++c) {
     const Cell& cell = cells_[c];
@@ -57,7 +53,10 @@ ChuteEnergy::ChuteEnergy(const ChuteGrid& g, ViscosityLaw law, std::vector<doubl
     for (int m = 0; m < 4; ++m)
       for (int n = 0; n <= m; ++n, ++i) {
         const long a = cell.unknown[m], b = cell.unknown[n];
-        cell_entries_[c][i] = a >= 0 && b >= 0 ? static_cast<int>(entry(std::max(a, b), std::min(a, b))) : -1;
+        cell_entries_[c][i] =
+            a >= 0 && b >= 0
+                ? static_cast<int>(&pattern_.lower.coeffRef(std::max(a, b), std::min(a, b)) - pattern_.lower.valuePtr())
+                : -1;
       }
   }
 }
@@ -151,33 +150,28 @@ std::vector<double> ChuteEnergy::gradient(const std::vector<double>& u, std::vec
   return g;
 }
 
-std::size_t ChuteEnergy::entry(long row, long col) const {
-  for (int e = pattern_.col_start[static_cast<std::size_t>(col)]; e < pattern_.col_start[static_cast<std::size_t>(col) + 1]; ++e)
-    if (pattern_.row_index[static_cast<std::size_t>(e)] == row) return static_cast<std::size_t>(e);
-  throw std::logic_error("Hessian entry outside the 9-point pattern");
-}
-
-std::vector<double> ChuteEnergy::hessian(const std::vector<double>& u, double slope_floor) const {
+SpdMatrix ChuteEnergy::hessian(const std::vector<double>& u, double slope_floor) const {
   return assemble_hessian(u, nullptr, slope_floor);
 }
 
-std::vector<double> ChuteEnergy::hessian(const std::vector<double>& u, const std::vector<double>& eta,
-                                         double slope_floor) const {
+SpdMatrix ChuteEnergy::hessian(const std::vector<double>& u, const std::vector<double>& eta,
+                               double slope_floor) const {
   if (eta.size() != cells_.size()) throw std::invalid_argument("hessian needs one viscosity per cell");
   return assemble_hessian(u, &eta, slope_floor);
 }
 
-std::vector<double> ChuteEnergy::assemble_hessian(const std::vector<double>& u, const std::vector<double>* eta_in,
-                                                  double slope_floor) const {
+SpdMatrix ChuteEnergy::assemble_hessian(const std::vector<double>& u, const std::vector<double>* eta_in,
+                                        double slope_floor) const {
   const double area = grid_.hy() * grid_.hz();
   const double wy = 0.5 / (grid_.hy() * grid_.hy()), wz = 0.5 / (grid_.hz() * grid_.hz());
   // The cell's edges and weights of M_c, and the positions (m, n) -> m (m + 1) / 2 + n
   // of the edge's node pairs in the cell's entry table: (a, a), (b, b), (b, a).
   constexpr std::array<std::array<int, 3>, 4> edge_entries = {{{0, 2, 1}, {5, 9, 8}, {0, 5, 3}, {2, 9, 7}}};
   const std::array<double, 4> weight = {wy, wy, wz, wz};
-  std::vector<double> H(pattern_.row_index.size(), 0.0);
+  SpdMatrix H = pattern_.lower;  // zeros on the pattern
+  double* values = H.valuePtr();
   auto add = [&](int position, double value) {
-    if (position >= 0) H[static_cast<std::size_t>(position)] += value;
+    if (position >= 0) values[position] += value;
   };
   std::array<double, 4> Mu;
   double q;

@@ -55,11 +55,10 @@ class ChuteEnergy {
   // The Hessian at u, on hessian_pattern(); tau' is floored at slope_floor eta
   // so the matrix stays positive definite where the law is flat.
   const SparsePattern& hessian_pattern() const { return pattern_; }
-  std::vector<double> hessian(const std::vector<double>& u, double slope_floor = 1e-8) const;
+  SpdMatrix hessian(const std::vector<double>& u, double slope_floor = 1e-8) const;
   // The same, given the viscosities at u (gradient()'s eta at the same u):
   // the law is then evaluated only for tau'.
-  std::vector<double> hessian(const std::vector<double>& u, const std::vector<double>& eta,
-                              double slope_floor = 1e-8) const;
+  SpdMatrix hessian(const std::vector<double>& u, const std::vector<double>& eta, double slope_floor = 1e-8) const;
 
  private:
   struct Cell {
@@ -67,9 +66,7 @@ class ChuteEnergy {
   };
   // (M_c u) on the cell's four nodes and gamma_c^2 = u.M_c u.
   void cell_form(const Cell& cell, const std::vector<double>& u, std::array<double, 4>& Mu, double& q) const;
-  std::size_t entry(long row, long col) const;  // position of (row, col), row >= col, in pattern_
-  std::vector<double> assemble_hessian(const std::vector<double>& u, const std::vector<double>* eta,
-                                       double slope_floor) const;
+  SpdMatrix assemble_hessian(const std::vector<double>& u, const std::vector<double>* eta, double slope_floor) const;
 
   ChuteGrid grid_;
   ViscosityLaw law_;
@@ -77,9 +74,10 @@ class ChuteEnergy {
   double floor_;
   std::vector<Cell> cells_;
   SparsePattern pattern_;
-  // Per cell, the pattern positions of its node pairs (m, n), n <= m, in the
-  // order m = 0..3, n = 0..m (-1 where a node is on a wall or the floor):
-  // looked up once instead of searched at every assembly.
+  // Per cell, the positions in pattern_.lower's values of its node pairs
+  // (m, n), n <= m, in the order m = 0..3, n = 0..m (-1 where a node is on a
+  // wall or the floor): looked up once, so that each assembly adds the cells'
+  // terms straight into the fixed pattern.
   std::vector<std::array<int, 10>> cell_entries_;
 };
 

@@ -210,14 +210,14 @@ std::vector<double> starting_velocity(const ChuteIteration& ci, const CrossSecti
 std::vector<double> solve_frozen_viscosity(const CrossSectionOperator& op, SpdSolver& solver,
                                            const std::vector<double>& eta, const std::vector<double>& b,
                                            SolveTiming& t) {
-  std::vector<double> values;
+  SpdMatrix A;
   {
     CpuTimer timer(t.assembly);
-    values = op.matrix(eta);
+    A = op.matrix(eta);
   }
   {
     CpuTimer timer(t.factorisation);
-    solver.factorize(values);
+    solver.factorize(A);
   }
   CpuTimer timer(t.solves);
   return solver.solve(b);
@@ -255,13 +255,13 @@ void iterate_picard(ChuteIteration& ci, const CrossSectionOperator& op, SpdSolve
 // The Hessian at u (eta: the viscosities there), factorised.
 void factorise_hessian(const ChuteEnergy& energy, SpdSolver& solver, const std::vector<double>& u,
                        const std::vector<double>& eta, SolveTiming& t) {
-  std::vector<double> values;
+  SpdMatrix H;
   {
     CpuTimer timer(t.assembly);
-    values = energy.hessian(u, eta);
+    H = energy.hessian(u, eta);
   }
   CpuTimer timer(t.factorisation);
-  solver.factorize(values);
+  solver.factorize(H);
 }
 
 // The Newton direction -H^-1 grad, H as last factorised (a chord step when

@@ -5,25 +5,28 @@
 namespace gr::continuum {
 
 CrossSectionOperator::CrossSectionOperator(const ChuteGrid& g) : grid_(g) {
-  pattern_.n = g.unknowns();
-  pattern_.col_start.assign(pattern_.n + 1, 0);
+  // The lower triangle: each unknown with itself, its north and east neighbours.
+  std::vector<Eigen::Triplet<double, int>> entries;
+  entries.reserve(3 * g.unknowns());
   for (std::size_t j = 1; j + 1 < g.ny; ++j) {
     for (std::size_t k = 1; k < g.nz; ++k) {
-      const std::size_t c = g.unknown(j, k);
-      pattern_.row_index.push_back(static_cast<int>(c));                       // diagonal
-      if (k + 1 < g.nz) pattern_.row_index.push_back(static_cast<int>(c + 1));  // north neighbour
-      if (j + 2 < g.ny) pattern_.row_index.push_back(static_cast<int>(g.unknown(j + 1, k)));  // east
-      pattern_.col_start[c + 1] = static_cast<int>(pattern_.row_index.size());
+      const int c = static_cast<int>(g.unknown(j, k));
+      entries.emplace_back(c, c, 0.0);
+      if (k + 1 < g.nz) entries.emplace_back(c + 1, c, 0.0);
+      if (j + 2 < g.ny) entries.emplace_back(static_cast<int>(g.unknown(j + 1, k)), c, 0.0);
     }
   }
-  if (pattern_.n >= kNestedDissectionMinUnknowns) pattern_.ordering = nested_dissection_order(g.ny - 2, g.nz - 1);
+  const auto n = static_cast<Eigen::Index>(g.unknowns());
+  pattern_.lower.resize(n, n);
+  pattern_.lower.setFromTriplets(entries.begin(), entries.end());
+  if (g.unknowns() >= kNestedDissectionMinUnknowns) pattern_.ordering = nested_dissection_order(g.ny - 2, g.nz - 1);
 }
 
-std::vector<double> CrossSectionOperator::matrix(const std::vector<double>& eta) const {
+SpdMatrix CrossSectionOperator::matrix(const std::vector<double>& eta) const {
   const ChuteGrid& g = grid_;
   const double hy = g.hy(), hz = g.hz();
-  std::vector<double> values;
-  values.reserve(pattern_.row_index.size());
+  // Each entry written once into the fixed pattern (coeffRef finds it).
+  SpdMatrix A = pattern_.lower;
   auto cell_eta = [&](std::size_t j, std::size_t k) { return eta[g.cell(j, k)]; };
   for (std::size_t j = 1; j + 1 < g.ny; ++j) {
     for (std::size_t k = 1; k < g.nz; ++k) {
@@ -34,12 +37,13 @@ std::vector<double> CrossSectionOperator::matrix(const std::vector<double>& eta)
       const double tw = (0.5 * hz * cell_eta(j - 1, k - 1) + 0.5 * hz * up_w) / hy;
       const double ts = (0.5 * hy * cell_eta(j - 1, k - 1) + 0.5 * hy * cell_eta(j, k - 1)) / hz;
       const double tn = top ? 0.0 : (0.5 * hy * cell_eta(j - 1, k) + 0.5 * hy * cell_eta(j, k)) / hz;
-      values.push_back(te + tw + ts + tn);
-      if (!top) values.push_back(-tn);
-      if (j + 2 < g.ny) values.push_back(-te);
+      const int c = static_cast<int>(g.unknown(j, k));
+      A.coeffRef(c, c) = te + tw + ts + tn;
+      if (!top) A.coeffRef(c + 1, c) = -tn;
+      if (j + 2 < g.ny) A.coeffRef(static_cast<int>(g.unknown(j + 1, k)), c) = -te;
     }
   }
-  return values;
+  return A;
 }
 
 std::vector<double> CrossSectionOperator::rhs(double f) const {

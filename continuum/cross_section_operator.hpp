@@ -20,8 +20,8 @@ class CrossSectionOperator {
   explicit CrossSectionOperator(const ChuteGrid& grid);
   const ChuteGrid& grid() const { return grid_; }
   const SparsePattern& pattern() const { return pattern_; }
-  // Matrix values (pattern order) for the cell viscosities eta[cell(j, k)].
-  std::vector<double> matrix(const std::vector<double>& eta) const;
+  // The matrix (lower triangle, on pattern()) for the cell viscosities eta[cell(j, k)].
+  SpdMatrix matrix(const std::vector<double>& eta) const;
   // Right-hand side for a uniform body force per volume f.
   std::vector<double> rhs(double f) const;
   // The node field (walls 0) of an unknown vector.

@@ -6,35 +6,39 @@ namespace gr::continuum {
 
 FluidityOperator::FluidityOperator(const ChuteGrid& g) : grid_(g) {
   const std::size_t cy = g.cells_y(), cz = g.cells_z();
-  pattern_.n = g.cells();
-  pattern_.col_start.assign(pattern_.n + 1, 0);
+  // The lower triangle: each cell with itself, the cell above and the one beside.
+  std::vector<Eigen::Triplet<double, int>> entries;
+  entries.reserve(3 * g.cells());
   for (std::size_t j = 0; j < cy; ++j)
     for (std::size_t k = 0; k < cz; ++k) {
-      const std::size_t c = g.cell(j, k);
-      pattern_.row_index.push_back(static_cast<int>(c));                             // diagonal
-      if (k + 1 < cz) pattern_.row_index.push_back(static_cast<int>(g.cell(j, k + 1)));  // above
-      if (j + 1 < cy) pattern_.row_index.push_back(static_cast<int>(g.cell(j + 1, k)));  // beside
-      pattern_.col_start[c + 1] = static_cast<int>(pattern_.row_index.size());
+      const int c = static_cast<int>(g.cell(j, k));
+      entries.emplace_back(c, c, 0.0);
+      if (k + 1 < cz) entries.emplace_back(static_cast<int>(g.cell(j, k + 1)), c, 0.0);
+      if (j + 1 < cy) entries.emplace_back(static_cast<int>(g.cell(j + 1, k)), c, 0.0);
     }
+  const auto n = static_cast<Eigen::Index>(g.cells());
+  pattern_.lower.resize(n, n);
+  pattern_.lower.setFromTriplets(entries.begin(), entries.end());
 }
 
-std::vector<double> FluidityOperator::matrix(const std::vector<double>& c) const {
+SpdMatrix FluidityOperator::matrix(const std::vector<double>& c) const {
   const ChuteGrid& g = grid_;
   if (c.size() != g.cells()) throw std::invalid_argument("FluidityOperator::matrix needs one c per cell");
   const std::size_t cy = g.cells_y(), cz = g.cells_z();
   const double ty = g.hz() / g.hy(), tz = g.hy() / g.hz(), area = g.hy() * g.hz();
-  std::vector<double> values;
-  values.reserve(pattern_.row_index.size());
+  // Each entry written once into the fixed pattern (coeffRef finds it).
+  SpdMatrix A = pattern_.lower;
   for (std::size_t j = 0; j < cy; ++j)
     for (std::size_t k = 0; k < cz; ++k) {
+      const int i = static_cast<int>(g.cell(j, k));
       // No flux through the section's sides: a boundary face adds nothing.
       const double diag = c[g.cell(j, k)] * area + (j > 0 ? ty : 0) + (j + 1 < cy ? ty : 0) + (k > 0 ? tz : 0) +
                           (k + 1 < cz ? tz : 0);
-      values.push_back(diag);
-      if (k + 1 < cz) values.push_back(-tz);
-      if (j + 1 < cy) values.push_back(-ty);
+      A.coeffRef(i, i) = diag;
+      if (k + 1 < cz) A.coeffRef(static_cast<int>(g.cell(j, k + 1)), i) = -tz;
+      if (j + 1 < cy) A.coeffRef(static_cast<int>(g.cell(j + 1, k)), i) = -ty;
     }
-  return values;
+  return A;
 }
 
 std::vector<double> FluidityOperator::apply(const std::vector<double>& c, const std::vector<double>& gv) const {

@@ -20,8 +20,8 @@ class FluidityOperator {
   explicit FluidityOperator(const ChuteGrid& grid);
   const ChuteGrid& grid() const { return grid_; }
   const SparsePattern& pattern() const { return pattern_; }
-  // Matrix values (pattern order) for the reaction coefficients c[cell(j, k)].
-  std::vector<double> matrix(const std::vector<double>& c) const;
+  // The matrix (lower triangle, on pattern()) for the reaction coefficients c[cell(j, k)].
+  SpdMatrix matrix(const std::vector<double>& c) const;
   // (-div grad + c) g integrated over each cell: the matrix times g.
   std::vector<double> apply(const std::vector<double>& c, const std::vector<double>& g) const;
   // A source per unit area s[cell] integrated over each cell (cell area times s).

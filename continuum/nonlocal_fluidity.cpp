@@ -135,16 +135,12 @@ class AndersonMixer {
   std::vector<std::vector<double>> dG_, dF_;
 };
 
-// A u for a symmetric A stored as its lower triangle (pattern order).
-std::vector<double> symmetric_product(const SparsePattern& pat, const std::vector<double>& values,
-                                      const std::vector<double>& u) {
-  std::vector<double> r(u.size(), 0.0);
-  for (std::size_t col = 0; col < pat.n; ++col)
-    for (int e = pat.col_start[col]; e < pat.col_start[col + 1]; ++e) {
-      const std::size_t row = static_cast<std::size_t>(pat.row_index[e]);
-      r[row] += values[e] * u[col];
-      if (row != col) r[col] += values[e] * u[row];
-    }
+// A u for a symmetric A stored as its lower triangle.
+std::vector<double> symmetric_product(const SpdMatrix& A, const std::vector<double>& u) {
+  std::vector<double> r(u.size());
+  const auto n = static_cast<Eigen::Index>(u.size());
+  Eigen::Map<Eigen::VectorXd>(r.data(), n) =
+      A.selfadjointView<Eigen::Lower>() * Eigen::Map<const Eigen::VectorXd>(u.data(), n);
   return r;
 }
 
@@ -190,7 +186,7 @@ class NonlocalSplitting {
   }
   // Relative residuals of both equations at (u, g).
   double momentum_residual(const std::vector<double>& u, const std::vector<double>& gv) const {
-    std::vector<double> r = symmetric_product(vop_.pattern(), vop_.matrix(viscosities(gv)), u);
+    std::vector<double> r = symmetric_product(vop_.matrix(viscosities(gv)), u);
     for (std::size_t i = 0; i < r.size(); ++i) r[i] -= b_[i];
     return norm(r) / b_norm_;
   }

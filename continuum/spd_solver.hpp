@@ -1,9 +1,11 @@
 #pragma once
-// A symmetric positive definite sparse solver on CHOLMOD (SuiteSparse): the
-// sparsity pattern is analysed once (fill-reducing ordering, symbolic
-// factorisation); each new set of values is factorised numerically and
-// solved. CHOLMOD's status codes become exceptions; a matrix that is not
-// positive definite is reported, never solved silently.
+// A symmetric positive definite sparse solver: CHOLMOD (SuiteSparse) through
+// Eigen's CholmodSupport. The sparsity pattern is analysed once (fill-reducing
+// ordering, symbolic factorisation); each new set of values on that pattern is
+// factorised numerically and solved. CHOLMOD's status codes become
+// exceptions; a matrix that is not positive definite is reported, never
+// solved silently.
+#include <Eigen/SparseCore>
 #include <cstddef>
 #include <memory>
 #include <stdexcept>
@@ -16,14 +18,16 @@ class NotPositiveDefinite : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Lower triangle in compressed columns: column c has rows row_index[col_start[c]
-// .. col_start[c+1]) (sorted, diagonal first), values in the same order.
-// ordering: a fill-reducing elimination order (a permutation of 0..n-1,
-// grid_ordering.hpp) that the factorisation uses as given; empty: CHOLMOD
-// chooses (AMD).
+// A symmetric matrix stored as its lower triangle, compressed columns (row
+// indices sorted within each column, so the diagonal comes first).
+using SpdMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+// The structure the solver analyses: the lower triangle's pattern (its values
+// unused) and a fill-reducing elimination order (a permutation of 0..n-1,
+// grid_ordering.hpp: position i holds the index eliminated i-th) that the
+// factorisation uses as given; empty: CHOLMOD chooses (AMD).
 struct SparsePattern {
-  std::size_t n = 0;
-  std::vector<int> col_start, row_index;
+  SpdMatrix lower;
   std::vector<int> ordering;
 };
 
@@ -33,8 +37,8 @@ class SpdSolver {
   ~SpdSolver();
   SpdSolver(const SpdSolver&) = delete;
   SpdSolver& operator=(const SpdSolver&) = delete;
-  // Numeric factorisation of the values (same order as the pattern).
-  void factorize(const std::vector<double>& values);
+  // Numeric factorisation of A, whose pattern must be the analysed one.
+  void factorize(const SpdMatrix& A);
   std::vector<double> solve(const std::vector<double>& rhs) const;
   std::size_t numeric_factorizations() const { return numeric_; }
 

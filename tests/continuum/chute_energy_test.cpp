@@ -49,15 +49,9 @@ TEST(ChuteEnergy, GradientIsTheFiniteVolumeResidual) {
   std::vector<double> eta;
   const std::vector<double> g = s.energy.gradient(s.u, &eta);
   CrossSectionOperator op(s.problem.grid);
-  const std::vector<double> A = op.matrix(eta);
-  const auto& pat = op.pattern();
-  std::vector<double> Au(s.u.size(), 0.0);
-  for (std::size_t col = 0; col < pat.n; ++col)
-    for (int e = pat.col_start[col]; e < pat.col_start[col + 1]; ++e) {
-      const auto r = static_cast<std::size_t>(pat.row_index[e]);
-      Au[r] += A[e] * s.u[col];
-      if (r != col) Au[col] += A[e] * s.u[r];
-    }
+  const SpdMatrix A = op.matrix(eta);
+  const auto n = static_cast<Eigen::Index>(s.u.size());
+  const Eigen::VectorXd Au = A.selfadjointView<Eigen::Lower>() * Eigen::Map<const Eigen::VectorXd>(s.u.data(), n);
   const std::vector<double> b = op.rhs(body_force(s.problem));
   for (std::size_t i = 0; i < s.u.size(); ++i) EXPECT_NEAR(g[i], Au[i] - b[i], 1e-12 * (std::fabs(Au[i]) + 1));
 }
@@ -65,18 +59,17 @@ TEST(ChuteEnergy, GradientIsTheFiniteVolumeResidual) {
 TEST(ChuteEnergy, HessianIsTheDerivativeOfTheGradient) {
   for (const ViscosityLaw& law : {granular(), power_law(0.8, 0.5)}) {
     const EnergyCase s = make(law);
-    const std::vector<double> H = s.energy.hessian(s.u, 0.0);
-    const auto& pat = s.energy.hessian_pattern();
+    const SpdMatrix H = s.energy.hessian(s.u, 0.0);
     for (std::size_t col : {0ul, 6ul, 11ul, 17ul}) {
       const double h = 1e-6;
       std::vector<double> up = s.u, down = s.u;
       up[col] += h;
       down[col] -= h;
       const std::vector<double> gu = s.energy.gradient(up), gd = s.energy.gradient(down);
-      for (int e = pat.col_start[col]; e < pat.col_start[col + 1]; ++e) {
-        const auto row = static_cast<std::size_t>(pat.row_index[e]);
+      for (SpdMatrix::InnerIterator e(H, static_cast<Eigen::Index>(col)); e; ++e) {
+        const auto row = static_cast<std::size_t>(e.row());
         const double fd = (gu[row] - gd[row]) / (2 * h);
-        EXPECT_NEAR(H[e], fd, 1e-4 * (std::fabs(H[e]) + 1e-2)) << "(" << row << ", " << col << ")";
+        EXPECT_NEAR(e.value(), fd, 1e-4 * (std::fabs(e.value()) + 1e-2)) << "(" << row << ", " << col << ")";
       }
     }
   }

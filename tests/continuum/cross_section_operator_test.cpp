@@ -15,6 +15,7 @@ namespace {
 
 using gr::continuum::ChuteGrid;
 using gr::continuum::CrossSectionOperator;
+using gr::continuum::SpdMatrix;
 using gr::continuum::SpdSolver;
 
 std::vector<double> solve_newtonian(const ChuteGrid& g, double eta, double f) {
@@ -59,16 +60,15 @@ TEST(CrossSectionOperator, MatrixIsSymmetricPositiveDefiniteForVariableViscosity
   CrossSectionOperator op(g);
   std::vector<double> eta(g.cells());
   for (std::size_t c = 0; c < eta.size(); ++c) eta[c] = 0.1 + std::fmod(0.37 * static_cast<double>(c), 3.0);
-  const auto values = op.matrix(eta);
-  const auto& p = op.pattern();
+  const SpdMatrix lower = op.matrix(eta);
   // Dense copy of the lower triangle, mirrored.
-  const std::size_t n = p.n;
+  const auto n = static_cast<std::size_t>(lower.rows());
   std::vector<double> A(n * n, 0.0);
-  for (std::size_t c = 0; c < n; ++c)
-    for (int e = p.col_start[c]; e < p.col_start[c + 1]; ++e) {
-      const auto r = static_cast<std::size_t>(p.row_index[e]);
-      ASSERT_GE(r, c) << "only the lower triangle is stored";
-      A[r * n + c] = A[c * n + r] = values[static_cast<std::size_t>(e)];
+  for (Eigen::Index c = 0; c < lower.outerSize(); ++c)
+    for (SpdMatrix::InnerIterator e(lower, c); e; ++e) {
+      const auto r = static_cast<std::size_t>(e.row()), col = static_cast<std::size_t>(c);
+      ASSERT_GE(r, col) << "only the lower triangle is stored";
+      A[r * n + col] = A[col * n + r] = e.value();
     }
   // Diagonally dominant with positive diagonal, and x^T A x > 0 for a few x.
   for (std::size_t r = 0; r < n; ++r) {
@@ -77,8 +77,8 @@ TEST(CrossSectionOperator, MatrixIsSymmetricPositiveDefiniteForVariableViscosity
       if (c != r) off += std::fabs(A[r * n + c]);
     EXPECT_GE(A[r * n + r], off - 1e-12);
   }
-  SpdSolver solver(p);
-  EXPECT_NO_THROW(solver.factorize(values));
+  SpdSolver solver(op.pattern());
+  EXPECT_NO_THROW(solver.factorize(lower));
 }
 
 TEST(CrossSectionOperator, WallShearForceBalancesTheWeight) {
@@ -105,6 +105,32 @@ TEST(CrossSectionOperator, WallShearForceBalancesTheWeight) {
   EXPECT_NEAR(wall, source, 1e-9 * source);
   // The unknowns' dual cells cover (W - hy) x (H - hz/2).
   EXPECT_NEAR(source, 1.0 * (g.W - hy) * (g.H - 0.5 * hz), 1e-9 * source);
+}
+
+TEST(SpdSolver, RefusesAnOrderingThatIsNotAPermutation) {
+  const ChuteGrid g(5, 4, 1.0, 1.0);
+  CrossSectionOperator op(g);
+  gr::continuum::SparsePattern p = op.pattern();
+  p.ordering.assign(g.unknowns(), 0);
+  EXPECT_THROW(SpdSolver{p}, std::invalid_argument);
+  p.ordering.pop_back();
+  EXPECT_THROW(SpdSolver{p}, std::invalid_argument);
+}
+
+TEST(SpdSolver, AGivenOrderingSolvesAsCholmodsOwn) {
+  // The order handed to CHOLMOD as the matrix permuted into it: the same
+  // solution as AMD's to round-off, the unknowns in their own numbering.
+  const ChuteGrid g(9, 7, 4.0, 3.0);
+  CrossSectionOperator op(g);
+  std::vector<double> eta(g.cells());
+  for (std::size_t c = 0; c < eta.size(); ++c) eta[c] = 0.2 + std::fmod(0.61 * static_cast<double>(c), 2.0);
+  gr::continuum::SparsePattern reversed = op.pattern();
+  for (std::size_t i = 0; i < g.unknowns(); ++i) reversed.ordering.push_back(static_cast<int>(g.unknowns() - 1 - i));
+  SpdSolver given(reversed), own(op.pattern());
+  given.factorize(op.matrix(eta));
+  own.factorize(op.matrix(eta));
+  const std::vector<double> x = given.solve(op.rhs(1.0)), y = own.solve(op.rhs(1.0));
+  for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(x[i], y[i], 1e-12 * std::fabs(y[i]) + 1e-15) << i;
 }
 
 TEST(SpdSolver, ReportsAMatrixThatIsNotPositiveDefinite) {

@@ -61,16 +61,10 @@ TEST(FluidityOperator, MatrixIsTheOperatorAndConstantsCarryNoFlux) {
     c[i] = 0.1 + 0.05 * static_cast<double>(i % 7);
     x[i] = std::sin(0.7 * static_cast<double>(i)) + 0.3;
   }
-  // Matrix (lower triangle, pattern order) times x against apply().
-  const auto values = op.matrix(c);
-  const auto& p = op.pattern();
-  std::vector<double> Ax(g.cells(), 0.0);
-  for (std::size_t col = 0; col < p.n; ++col)
-    for (int e = p.col_start[col]; e < p.col_start[col + 1]; ++e) {
-      const auto row = static_cast<std::size_t>(p.row_index[e]);
-      Ax[row] += values[e] * x[col];
-      if (row != col) Ax[col] += values[e] * x[row];
-    }
+  // Matrix (lower triangle) times x against apply().
+  const auto n = static_cast<Eigen::Index>(g.cells());
+  const Eigen::VectorXd Ax =
+      op.matrix(c).selfadjointView<Eigen::Lower>() * Eigen::Map<const Eigen::VectorXd>(x.data(), n);
   const auto applied = op.apply(c, x);
   for (std::size_t i = 0; i < g.cells(); ++i) EXPECT_NEAR(Ax[i], applied[i], 1e-12);
   // With c = 0 a constant field has no flux anywhere: zero flux through the sides.

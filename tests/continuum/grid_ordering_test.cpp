@@ -48,7 +48,7 @@ TEST(GridOrdering, SolvesTheHessianSystemAsTheDefaultOrdering) {
   ASSERT_EQ(energy.hessian_pattern().ordering.size(), energy.unknowns());
   std::vector<double> u(energy.unknowns());
   for (std::size_t i = 0; i < u.size(); ++i) u[i] = 0.1 + 0.01 * std::sin(0.37 * static_cast<double>(i));
-  const std::vector<double> H = energy.hessian(u);
+  const SpdMatrix H = energy.hessian(u);
   SparsePattern plain = energy.hessian_pattern();
   plain.ordering.clear();
   SpdSolver nested(energy.hessian_pattern()), amd(plain);
