@@ -10,40 +10,41 @@ namespace gr::continuum {
 
 MirrorFold::MirrorFold(const ChuteGrid& g, const SparsePattern& full)
     : rows_(g.ny - 2), cols_(g.nz - 1), half_rows_((g.ny - 1) / 2) {
-  if (full.n != rows_ * cols_) throw std::invalid_argument("MirrorFold: the pattern is not the grid's");
-  half_.n = half_rows_ * cols_;
-  // The folded entries, column by column (lower triangle: row >= column).
-  std::vector<std::vector<int>> rows_of(half_.n);
+  const SpdMatrix& L = full.lower;
+  const auto n = static_cast<std::size_t>(L.rows());
+  if (n != rows_ * cols_ || !L.isCompressed()) throw std::invalid_argument("MirrorFold: the pattern is not the grid's");
+  const std::size_t nh = half_rows_ * cols_;
+  const int* outer = L.outerIndexPtr();
+  const int* inner = L.innerIndexPtr();
+  // The folded entries (lower triangle: row >= column); the sum of duplicates
+  // is irrelevant, only the pattern is kept.
   auto folded = [&](std::size_t r, std::size_t c) {
     const std::size_t a = half_of(r), b = half_of(c);
-    return std::pair<std::size_t, std::size_t>{std::max(a, b), std::min(a, b)};
+    return std::pair<int, int>{static_cast<int>(std::max(a, b)), static_cast<int>(std::min(a, b))};
   };
-  for (std::size_t c = 0; c < full.n; ++c)
-    for (int e = full.col_start[c]; e < full.col_start[c + 1]; ++e) {
-      const auto [row, col] = folded(static_cast<std::size_t>(full.row_index[e]), c);
-      rows_of[col].push_back(static_cast<int>(row));
+  std::vector<Eigen::Triplet<double, int>> entries;
+  entries.reserve(static_cast<std::size_t>(L.nonZeros()));
+  for (std::size_t c = 0; c < n; ++c)
+    for (int e = outer[c]; e < outer[c + 1]; ++e) {
+      const auto [row, col] = folded(static_cast<std::size_t>(inner[e]), c);
+      entries.emplace_back(row, col, 0.0);
     }
-  half_.col_start.assign(half_.n + 1, 0);
-  for (std::size_t c = 0; c < half_.n; ++c) {
-    auto& r = rows_of[c];
-    std::sort(r.begin(), r.end());
-    r.erase(std::unique(r.begin(), r.end()), r.end());
-    half_.row_index.insert(half_.row_index.end(), r.begin(), r.end());  // sorted: the diagonal first
-    half_.col_start[c + 1] = static_cast<int>(half_.row_index.size());
-  }
-  entry_of_.resize(full.row_index.size());
-  weight_.resize(full.row_index.size());
-  for (std::size_t c = 0; c < full.n; ++c)
-    for (int e = full.col_start[c]; e < full.col_start[c + 1]; ++e) {
-      const auto r = static_cast<std::size_t>(full.row_index[e]);
+  half_.lower = SpdMatrix(static_cast<int>(nh), static_cast<int>(nh));
+  half_.lower.setFromTriplets(entries.begin(), entries.end());
+  half_.lower.makeCompressed();  // rows sorted within each column: the diagonal first
+  const int* h_outer = half_.lower.outerIndexPtr();
+  const int* h_inner = half_.lower.innerIndexPtr();
+  entry_of_.resize(static_cast<std::size_t>(L.nonZeros()));
+  weight_.resize(entry_of_.size());
+  for (std::size_t c = 0; c < n; ++c)
+    for (int e = outer[c]; e < outer[c + 1]; ++e) {
+      const auto r = static_cast<std::size_t>(inner[e]);
       const auto [row, col] = folded(r, c);
-      const auto begin = half_.row_index.begin() + half_.col_start[col];
-      const auto end = half_.row_index.begin() + half_.col_start[col + 1];
-      entry_of_[e] = static_cast<int>(std::lower_bound(begin, end, static_cast<int>(row)) - half_.row_index.begin());
-      weight_[e] = (r != c && row == col) ? 2.0 : 1.0;
+      const int* pos = std::lower_bound(h_inner + h_outer[col], h_inner + h_outer[col + 1], row);
+      entry_of_[static_cast<std::size_t>(e)] = static_cast<int>(pos - h_inner);
+      weight_[static_cast<std::size_t>(e)] = (r != c && row == col) ? 2.0 : 1.0;
     }
-  if (!full.ordering.empty() && half_.n >= kNestedDissectionMinUnknowns)
-    half_.ordering = nested_dissection_order(half_rows_, cols_);
+  if (!full.ordering.empty() && nh >= kNestedDissectionMinUnknowns) half_.ordering = nested_dissection_order(half_rows_, cols_);
 }
 
 std::size_t MirrorFold::mirror(std::size_t i) const {
@@ -56,15 +57,19 @@ std::size_t MirrorFold::half_of(std::size_t i) const {
   return std::min(r, rows_ - 1 - r) * cols_ + c;
 }
 
-std::vector<double> MirrorFold::fold_matrix(const std::vector<double>& full_values) const {
-  if (full_values.size() != entry_of_.size()) throw std::invalid_argument("MirrorFold: values of another pattern");
-  std::vector<double> h(half_.row_index.size(), 0.0);
-  for (std::size_t e = 0; e < entry_of_.size(); ++e) h[static_cast<std::size_t>(entry_of_[e])] += weight_[e] * full_values[e];
+SpdMatrix MirrorFold::fold_matrix(const SpdMatrix& full) const {
+  if (static_cast<std::size_t>(full.nonZeros()) != entry_of_.size())
+    throw std::invalid_argument("MirrorFold: a matrix of another pattern");
+  SpdMatrix h = half_.lower;
+  double* out = h.valuePtr();
+  std::fill(out, out + h.nonZeros(), 0.0);
+  const double* in = full.valuePtr();
+  for (std::size_t e = 0; e < entry_of_.size(); ++e) out[entry_of_[e]] += weight_[e] * in[e];
   return h;
 }
 
 std::vector<double> MirrorFold::fold_vector(const std::vector<double>& g) const {
-  std::vector<double> h(half_.n, 0.0);
+  std::vector<double> h(half_unknowns(), 0.0);
   for (std::size_t i = 0; i < g.size(); ++i) h[half_of(i)] += g[i];
   return h;
 }

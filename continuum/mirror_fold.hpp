@@ -33,10 +33,10 @@ class MirrorFold {
   // The pattern of P^T H P (lower triangle, with a nested-dissection order on
   // the half grid where the full pattern has one).
   const SparsePattern& half_pattern() const { return half_; }
-  std::size_t half_unknowns() const { return half_.n; }
+  std::size_t half_unknowns() const { return static_cast<std::size_t>(half_.lower.rows()); }
 
-  // P^T H P from H's values on the full pattern.
-  std::vector<double> fold_matrix(const std::vector<double>& full_values) const;
+  // P^T H P from H on the full pattern (its lower triangle).
+  SpdMatrix fold_matrix(const SpdMatrix& full) const;
   // P^T g.
   std::vector<double> fold_vector(const std::vector<double>& g) const;
   // P d_h.

@@ -18,13 +18,14 @@ namespace {
 using namespace gr::continuum;
 using Dense = std::vector<std::vector<double>>;
 
-// The full symmetric matrix of lower-triangle values on a pattern.
-Dense dense_of(const SparsePattern& p, const std::vector<double>& values) {
-  Dense A(p.n, std::vector<double>(p.n, 0.0));
-  for (std::size_t c = 0; c < p.n; ++c)
-    for (int e = p.col_start[c]; e < p.col_start[c + 1]; ++e) {
-      const auto r = static_cast<std::size_t>(p.row_index[e]);
-      A[r][c] = A[c][r] = values[static_cast<std::size_t>(e)];
+// The full symmetric matrix of a lower triangle.
+Dense dense_of(const SpdMatrix& L) {
+  const auto n = static_cast<std::size_t>(L.rows());
+  Dense A(n, std::vector<double>(n, 0.0));
+  for (Eigen::Index c = 0; c < L.outerSize(); ++c)
+    for (SpdMatrix::InnerIterator e(L, c); e; ++e) {
+      const auto r = static_cast<std::size_t>(e.row()), cc = static_cast<std::size_t>(c);
+      A[r][cc] = A[cc][r] = e.value();
     }
   return A;
 }
@@ -57,12 +58,12 @@ TEST(MirrorFold, FoldedMatrixAndVectorsAreTheDenseProducts) {
     const std::size_t n = energy.unknowns();
     // Any values on the pattern: P^T H P is an identity of the linear algebra,
     // whether or not H is mirror-symmetric.
-    std::vector<double> h(energy.hessian_pattern().row_index.size());
-    for (std::size_t e = 0; e < h.size(); ++e) h[e] = 1.0 + 0.37 * std::sin(1.3 * static_cast<double>(e));
+    SpdMatrix h = energy.hessian_pattern().lower;
+    for (Eigen::Index e = 0; e < h.nonZeros(); ++e) h.valuePtr()[e] = 1.0 + 0.37 * std::sin(1.3 * static_cast<double>(e));
     const MirrorFold fold(p.grid, energy.hessian_pattern());
     EXPECT_EQ(fold.half_unknowns(), ((ny - 1) / 2) * (p.grid.nz - 1));
-    const Dense H = dense_of(energy.hessian_pattern(), h);
-    const Dense Hh = dense_of(fold.half_pattern(), fold.fold_matrix(h));
+    const Dense H = dense_of(h);
+    const Dense Hh = dense_of(fold.fold_matrix(h));
     const Dense P = fold_matrix_P(fold, n);
     const std::size_t m = fold.half_unknowns();
     for (std::size_t a = 0; a < m; ++a)
