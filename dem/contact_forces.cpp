@@ -259,7 +259,7 @@ ParticleBlock particle_block(const PairList& list, std::size_t nparticles, std::
 }
 
 void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, const ContactParams& law, double dt,
-                            PairForces& out, std::size_t t, std::size_t nt) {
+                            PairForces& out, std::size_t t, std::size_t nt, SpinBarrier& barrier) {
   const std::size_t npairs = list.size();
   const BoxTerms g{box.Lx, box.Ly, box.Lz, box.le_shift, box.le_velocity()};
   const Arrays a = arrays_of(s, list);
@@ -274,7 +274,7 @@ void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, co
   const bool planar = box.dimension == 2;
   out.block_contacts[t + 1] = planar ? contact_test_pass<true>(a, g, touching, k0, k1)
                                      : contact_test_pass<false>(a, g, touching, k0, k1);
-#pragma omp barrier
+  barrier.wait(nt);
   std::uint32_t c_begin = 0, total = 0;  // every thread sums the block counts itself: no second barrier
   for (std::size_t u = 0; u < nt; ++u) {
     if (u == t) c_begin = total;
@@ -394,11 +394,12 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
                                       const ContactParams& law, double dt, PairForces& out) {
   out.prepare(list.size(), s.size(), static_cast<std::size_t>(max_team_size()));
   ContactSummary cs;
+  SpinBarrier barrier;
 #pragma omp parallel
   {
     const TeamMember me = this_team_member();
-    contact_forces_in_team(s, box, list, law, dt, out, me.t, me.nt);
-#pragma omp barrier
+    contact_forces_in_team(s, box, list, law, dt, out, me.t, me.nt, barrier);
+    barrier.wait(me.nt);
     const ParticleBlock pb = even_block(s.size(), me.t, me.nt);
     gather_contact_forces(s, box, list, out, pb.begin, pb.end);
 #pragma omp single nowait

@@ -64,11 +64,11 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
 // parallel region (docs/dem-model.md, "Threads"). Every thread of the team
 // calls, after out.prepare(...) for this list:
 //   contact_forces_in_team     passes 1 and 2 on thread t's block (one barrier inside);
-//   #pragma omp barrier
+//   a barrier of the team
 //   team_contact_summary       the same answer on every thread;
 //   gather_contact_forces      pass 3 on any split of the particles.
 void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, const ContactParams& law, double dt,
-                            PairForces& out, std::size_t t, std::size_t nt);
+                            PairForces& out, std::size_t t, std::size_t nt, SpinBarrier& barrier);
 ContactSummary team_contact_summary(const PairForces& out, std::size_t nt);
 void gather_contact_forces(ParticleState& s, const Box& box, const PairList& list, const PairForces& out,
                            std::size_t p0, std::size_t p1);

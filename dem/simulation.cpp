@@ -521,8 +521,8 @@ void Simulation::advance_phase() {
 
 void Simulation::forces_and_second_kick(const TeamMember& me, StepOutcome& out) {
   ParticleState& p = s_.particles;
-  contact_forces_in_team(p, s_.box, s_.pairs, law_, config_.dt, pair_forces_, me.t, me.nt);
-#pragma omp barrier
+  contact_forces_in_team(p, s_.box, s_.pairs, law_, config_.dt, pair_forces_, me.t, me.nt, barrier_);
+  barrier_.wait(me.nt);
   const ContactSummary cs = team_contact_summary(pair_forces_, me.nt);
   if (me.t == 0) out.contacts = cs;
   if (!cs.finite || !(cs.max_overlap <= config_.overlap_limit)) return;  // every thread alike
@@ -532,7 +532,7 @@ void Simulation::forces_and_second_kick(const TeamMember& me, StepOutcome& out) 
     // The wall sums read every wall particle's force, and the floor plate
     // adds to free particles' forces before their body force (as the serial
     // order always was): one thread, between two barriers.
-#pragma omp barrier
+    barrier_.wait(me.nt);
     if (me.t == 0) {
       try {
         wall_pass();
@@ -541,7 +541,7 @@ void Simulation::forces_and_second_kick(const TeamMember& me, StepOutcome& out) 
         out.wall_error = e.what();
       }
     }
-#pragma omp barrier
+    barrier_.wait(me.nt);
     if (!out.wall_error.empty()) return;
   } else if (me.t == 0) {
     top_wall_feedback_kick();
@@ -574,7 +574,7 @@ void Simulation::step() {
     const ParticleBlock pb = even_block(n, me.t, me.nt);
     half_kick_block(pb.begin, pb.end);
     max_displacement2_[me.t] = drift_block(drift, pb.begin, pb.end);
-#pragma omp barrier
+    barrier_.wait(me.nt);
     double max_d2 = 0.0;
     for (std::size_t u = 0; u < me.nt; ++u) max_d2 = std::max(max_d2, max_displacement2_[u]);
     const bool stale = list_stale || displacement_needs_rebuild(max_d2, s_.box, s_.pairs, neighbour_);

@@ -131,6 +131,7 @@ class Simulation {
   SimulationState s_;
   PairForces pair_forces_;
   std::vector<double> max_displacement2_;  // per thread of the last step
+  SpinBarrier barrier_;                     // the step's team barriers (thread_team.hpp)
   double last_max_overlap_ = 0;
 };
 

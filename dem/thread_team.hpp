@@ -5,6 +5,7 @@
 // work with them in one parallel region give each item to the same thread
 // every time, and need no barrier between them when they touch only their
 // own items.
+#include <atomic>
 #include <cstddef>
 
 #ifdef _OPENMP
@@ -43,5 +44,51 @@ struct ParticleBlock {
 inline ParticleBlock even_block(std::size_t n, std::size_t t, std::size_t nt) {
   return ParticleBlock{n * t / nt, n * (t + 1) / nt};
 }
+
+// A barrier for the team of one parallel region that spins for a while
+// before it sleeps. A time step at N = 2000 is ~70-140 us of work with about
+// five barriers; an OpenMP barrier under OMP_WAIT_POLICY=passive (what the
+// test scripts and the SLURM profile set) sleeps in the kernel at once, and a
+// futex wake-up on a virtual machine costs tens of microseconds, so the
+// barriers cost more than the halved work (bench/RESULTS.md). This one spins
+// about as long as a step's phase takes, then waits on the atomic (a futex),
+// so an oversubscribed machine still gets the core back. Same memory effects
+// as a barrier: everything a thread wrote before wait() is visible to every
+// thread after it (release/acquire on the generation). One object per team;
+// every member calls wait(nt) the same number of times.
+class SpinBarrier {
+ public:
+  SpinBarrier() = default;
+  // Between parallel regions no thread waits, so a copy is a fresh barrier
+  // (lets the owner of one, Simulation, be copied).
+  SpinBarrier(const SpinBarrier&) {}
+  SpinBarrier& operator=(const SpinBarrier&) { return *this; }
+
+  void wait(std::size_t nt) {
+    if (nt <= 1) return;
+    const unsigned gen = generation_.load(std::memory_order_acquire);
+    if (arrived_.fetch_add(1, std::memory_order_acq_rel) + 1 == nt) {
+      arrived_.store(0, std::memory_order_relaxed);
+      generation_.fetch_add(1, std::memory_order_release);
+      generation_.notify_all();
+      return;
+    }
+    for (int i = 0; i < kSpins; ++i) {
+      if (generation_.load(std::memory_order_acquire) != gen) return;
+      pause();
+    }
+    while (generation_.load(std::memory_order_acquire) == gen) generation_.wait(gen, std::memory_order_acquire);
+  }
+
+ private:
+  static constexpr int kSpins = 4000;  // ~50-200 us of pause instructions
+  static void pause() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+  }
+  alignas(64) std::atomic<unsigned> arrived_{0};
+  alignas(64) std::atomic<unsigned> generation_{0};
+};
 
 }  // namespace gr::dem
