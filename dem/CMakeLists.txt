@@ -3,6 +3,7 @@ add_library(gr_dem
   case_config.cpp
   particle_state.cpp
   pair_list.cpp
+  thread_team.cpp
   contact_forces.cpp
   insertion.cpp
   simulation.cpp

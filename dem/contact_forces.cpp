@@ -395,16 +395,13 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
   out.prepare(list.size(), s.size(), static_cast<std::size_t>(max_team_size()));
   ContactSummary cs;
   SpinBarrier barrier;
-#pragma omp parallel
-  {
-    const TeamMember me = this_team_member();
+  run_in_team([&](const TeamMember& me) {
     contact_forces_in_team(s, box, list, law, dt, out, me.t, me.nt, barrier);
     barrier.wait(me.nt);
     const ParticleBlock pb = even_block(s.size(), me.t, me.nt);
     gather_contact_forces(s, box, list, out, pb.begin, pb.end);
-#pragma omp single nowait
-    cs = team_contact_summary(out, me.nt);
-  }
+    if (me.t == 0) cs = team_contact_summary(out, me.nt);
+  });
   return cs;
 }
 

@@ -250,9 +250,8 @@ void build_pairs(const CandidatePairs& candidates, const HistoryById& history, P
   std::vector<std::uint32_t> count(n + 1, 0);
   const std::size_t previous_pairs = list.size();
   std::vector<std::vector<FoundPair>> found(max_team_size());
-#pragma omp parallel
-  {
-    const TeamMember me = this_team_member();
+  SpinBarrier barrier;
+  run_in_team([&](const TeamMember& me) {
     const ParticleBlock pb = even_block(n, me.t, me.nt);
     std::vector<FoundPair>& mine = found[me.t];
     mine.reserve(previous_pairs / me.nt + previous_pairs / (8 * me.nt) + 64);
@@ -263,9 +262,8 @@ void build_pairs(const CandidatePairs& candidates, const HistoryById& history, P
       });
       count[i + 1] = static_cast<std::uint32_t>(mine.size() - before);
     }
-#pragma omp barrier
-#pragma omp single
-    {
+    barrier.wait(me.nt);
+    if (me.t == 0) {
       list.offset.assign(n + 1, 0);
       for (std::size_t i = 0; i < n; ++i) list.offset[i + 1] = list.offset[i] + count[i + 1];
       const std::size_t npairs = list.offset[n];
@@ -277,7 +275,8 @@ void build_pairs(const CandidatePairs& candidates, const HistoryById& history, P
       list.xi_x.resize(npairs);
       list.xi_y.resize(npairs);
       list.xi_z.resize(npairs);
-    }  // the single's barrier: every thread sees the offsets
+    }
+    barrier.wait(me.nt);  // every thread sees the offsets
     std::uint32_t at = list.offset[pb.begin];
     std::size_t m = 0;
     for (std::size_t i = pb.begin; i < pb.end; ++i) {
@@ -296,7 +295,7 @@ void build_pairs(const CandidatePairs& candidates, const HistoryById& history, P
         list.xi_z[at] = hz;
       }
     }
-  }
+  });
 }
 
 // The transpose: for each particle, the pairs in which it is j, in list order.
@@ -339,9 +338,7 @@ bool pair_list_needs_rebuild(const ParticleState& s, const Box& box, const PairL
   if (list.x0.size() != s.size()) return true;
   const double a = affine_slope(box, list), zc = affine_centre(box);
   double max_d2 = 0.0;
-  const std::size_t n = s.size();
-#pragma omp parallel for schedule(static) reduction(max : max_d2)
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = 0; k < s.size(); ++k) {  // serial: the step measures this in its own team loop
     const double dx = (s.x[k] - list.x0[k]) - a * (list.z0[k] - zc), dy = s.y[k] - list.y0[k];
     const double dz = s.z[k] - list.z0[k];
     max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);

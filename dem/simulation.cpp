@@ -377,12 +377,10 @@ void Simulation::evaluate_forces() {
   wall_pass();
   const BodyForceTerms terms = body_force_terms();
   if (!terms.any) return;
-#pragma omp parallel
-  {
-    const TeamMember me = this_team_member();
+  run_in_team([&](const TeamMember& me) {
     const ParticleBlock pb = even_block(s_.particles.size(), me.t, me.nt);
     body_forces_block(terms, pb.begin, pb.end);
-  }
+  });
 }
 
 void Simulation::check_stability(const ContactSummary& cs) {
@@ -553,7 +551,7 @@ void Simulation::forces_and_second_kick(const TeamMember& me, StepOutcome& out) 
 
 void Simulation::step() {
   if (s_.phase == Phase::Done) throw std::logic_error("Simulation::step after the run is done");
-  // One parallel region per step unless the pair list is rebuilt (then two,
+  // One team region per step unless the pair list is rebuilt (then two,
   // with the serial rebuild between): each thread kicks, drifts and measures
   // its own block of particles, the team agrees on the rebuild from the
   // per-thread largest displacements, then the force loop runs
@@ -568,9 +566,7 @@ void Simulation::step() {
   max_displacement2_.resize(max_team_size());
   StepOutcome out;
   bool rebuild = false;
-#pragma omp parallel
-  {
-    const TeamMember me = this_team_member();
+  run_in_team([&](const TeamMember& me) {
     const ParticleBlock pb = even_block(n, me.t, me.nt);
     half_kick_block(pb.begin, pb.end);
     max_displacement2_[me.t] = drift_block(drift, pb.begin, pb.end);
@@ -580,12 +576,11 @@ void Simulation::step() {
     const bool stale = list_stale || displacement_needs_rebuild(max_d2, s_.box, s_.pairs, neighbour_);
     if (me.t == 0) rebuild = stale;
     if (!stale) forces_and_second_kick(me, out);
-  }
+  });
   if (rebuild) {
     rebuild_neighbours();
     pair_forces_.prepare(s_.pairs.size(), n, max_team_size());
-#pragma omp parallel
-    forces_and_second_kick(this_team_member(), out);
+    run_in_team([&](const TeamMember& me) { forces_and_second_kick(me, out); });
   }
   if (!out.wall_error.empty()) throw InstabilityError(out.wall_error);
   check_stability(out.contacts);

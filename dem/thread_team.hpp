@@ -1,12 +1,14 @@
 #pragma once
-// The OpenMP team a step runs on: which member the calling thread is, and the
-// contiguous block of items each member owns. One member (0 of 1) when built
-// without OpenMP. Blocks depend only on (n, t, nt), so loops that split their
-// work with them in one parallel region give each item to the same thread
-// every time, and need no barrier between them when they touch only their
-// own items.
+// The thread team a step runs on (run_in_team below): which member the
+// calling thread is, and the contiguous block of items each member owns. Its
+// size is OpenMP's thread count (omp_get_max_threads(): dem-run --threads,
+// OMP_NUM_THREADS); one member when built without OpenMP. Blocks depend only
+// on (n, t, nt), so loops that split their work with them in one region give
+// each item to the same thread every time, and need no barrier between them
+// when they touch only their own items.
 #include <atomic>
 #include <cstddef>
+#include <functional>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -18,14 +20,6 @@ struct TeamMember {
   std::size_t t = 0;   // this thread's number in the team
   std::size_t nt = 1;  // threads in the team
 };
-
-inline TeamMember this_team_member() {
-#ifdef _OPENMP
-  return TeamMember{static_cast<std::size_t>(omp_get_thread_num()), static_cast<std::size_t>(omp_get_num_threads())};
-#else
-  return TeamMember{};
-#endif
-}
 
 // Upper bound on the size of the next parallel region's team.
 inline std::size_t max_team_size() {
@@ -90,5 +84,18 @@ class SpinBarrier {
   alignas(64) std::atomic<unsigned> arrived_{0};
   alignas(64) std::atomic<unsigned> generation_{0};
 };
+
+// Runs job(member) on every member of the process's thread team (the
+// calling thread is member 0) and returns when all have finished: a
+// parallel region without OpenMP's fork and join. The team is made once,
+// with max_team_size() threads, and kept; between regions its workers wait
+// on a SpinBarrier (a bounded spin, then a sleep), so a region that follows
+// another within ~100 us starts without a kernel wake-up. Under
+// OMP_WAIT_POLICY=passive every OpenMP region start and end was a futex
+// sleep and wake-up of tens of microseconds on this KVM guest, as much as a
+// 2000-particle step's work (bench/RESULTS.md). A region opened inside a
+// region runs on its caller alone (as OpenMP without nesting); regions
+// opened from two threads at once take turns. The job must not throw.
+void run_in_team(const std::function<void(const TeamMember&)>& job);
 
 }  // namespace gr::dem

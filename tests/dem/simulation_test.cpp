@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include <omp.h>
+#include "dem/thread_team.hpp"
 
 #include "common/rng.hpp"
 #include "dem/observables.hpp"
@@ -375,13 +375,11 @@ TEST(SimulationConcave, TheLayerPacksUnderTheWallAndStaysPackedUnderTheOutwardFo
 
 std::string run_fingerprint(const DemConfig& c, std::uint64_t seed, int threads, int steps) {
   test::OmpThreads t(threads);
-  int team = 0;
-#pragma omp parallel
-  {
-#pragma omp single
-    team = omp_get_num_threads();
-  }
-  EXPECT_EQ(team, threads);  // the parallel loops really run on that many threads
+  std::size_t team = 0;
+  run_in_team([&](const TeamMember& me) {
+    if (me.t == 0) team = me.nt;
+  });
+  EXPECT_EQ(team, static_cast<std::size_t>(threads));  // the step's regions really run on that many threads
   Simulation sim(c, seed);
   for (int n = 0; n < steps && !sim.done(); ++n) sim.step();
   EXPECT_EQ(sim.state().phase, Phase::Production);  // the run crossed the switch
