@@ -31,7 +31,11 @@ ViscosityLaw local_law(const fit::Rheology& r, const Regularisation& reg) {
   // falling law has no convex energy and no unique steady flow, so it is held
   // at its maximum there (tau stays non-decreasing).
   const double I_peak = peak_inertial_number(r);
-  return [mu_loc, dimension, reg, lo, span, I_peak](std::size_t, double P, double gd) {
+  // Inside the window mu_loc is taken at I_high, a constant: evaluated once
+  // here, not per call (its two powers were the solver's largest cost: about
+  // half the cells, and most of the energy's quadrature points, sit there).
+  const double mu_high = mu_loc(reg.I_high);
+  return [mu_loc, dimension, reg, lo, span, I_peak, mu_high](std::size_t, double P, double gd) {
     const double I = std::min(inertial_number(gd, P, dimension), I_peak);
     // Above the window the step is 1 and the creep term 0: mu_loc alone, the
     // same number without the window's logarithm.
@@ -41,7 +45,7 @@ ViscosityLaw local_law(const fit::Rheology& r, const Regularisation& reg) {
     // The creep term fades out as the step fades in, so mu = mu_loc exactly for
     // I >= I_high, and mu still increases everywhere (each term does).
     const double creep = reg.creep * mu_loc.mu_s * I / (I + reg.I_low);
-    const double mu = mu_loc(std::max(I, reg.I_high)) * step + creep * (1.0 - step);
+    const double mu = mu_high * step + creep * (1.0 - step);
     return mu * P / gd;
   };
 }
