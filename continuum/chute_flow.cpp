@@ -30,18 +30,25 @@ struct LineSearchResult {
   std::vector<double> eta;       // the viscosities there: the next Hessian's
 };
 
-// Minimises the convex phi(alpha) = E(u + alpha d) through its derivative
-// phi'(alpha) = grad E(u + alpha d).d, which increases with alpha. A step is
-// accepted when c phi'(0) <= phi'(alpha) <= 0: still on the descending side,
-// so the energy has fallen (phi decreases on [0, alpha]), and close enough to
-// the minimum (a strong-Wolfe-like curvature test). The full step is tried
+// Descends along d on the convex phi(alpha) = E(u + alpha d) through its
+// derivative phi'(alpha) = grad E(u + alpha d).d, which increases with alpha.
+// A step is accepted when c phi'(0) <= phi'(alpha) <= 0: still on the
+// descending side, so the energy has fallen (phi decreases on [0, alpha]),
+// and the slope has lost at least a tenth of its size (the curvature test of
+// the Wolfe conditions, with Newton's usual c = 0.9). The full step is tried
 // first, then the zero of phi' is bracketed (by doubling) and closed in by
-// regula falsi (Illinois variant). Accepting points just past the minimum
-// would be cheaper but can raise the energy where tau is steep (the
+// regula falsi (Illinois variant).
+// Why not closer to the minimum (c = 0.25 once): the local law's
+// regularisation window makes many cells nearly plastic, where the
+// linearisation overestimates how far they move; the minimum along such a
+// direction throws them out of place and the next steps are short (400 x 500:
+// 11 iterations at a residual ~10, 85 evaluations on the fine grid against 22
+// with the first acceptable point). Accepting points just past the minimum
+// would be cheaper still but can raise the energy where tau is steep (the
 // regularised yield), which was measured. grad0 is grad E(u).
 LineSearchResult line_minimise(const ChuteEnergy& energy, const std::vector<double>& u, const std::vector<double>& d,
                                double slope0, const std::vector<double>& grad0, const std::vector<double>& eta0) {
-  constexpr double c = 0.25;
+  constexpr double c = 0.9;
   constexpr std::size_t max_evaluations = 60;
   std::vector<double> g_eval, g_lo = grad0, eta_eval, eta_lo = eta0;
   auto slope = [&](double alpha) {
