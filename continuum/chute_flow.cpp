@@ -30,25 +30,31 @@ struct LineSearchResult {
   std::vector<double> eta;       // the viscosities there: the next Hessian's
 };
 
+// The line search's curvature constants (line_minimise's c). Newton's steps
+// stop at the first acceptable point, Newton's usual 0.9, not close to the
+// minimum (0.25 once): the local law's regularisation window makes many cells
+// nearly plastic, where the linearisation overestimates how far they move,
+// and the minimum along such a direction throws them out of place, after
+// which the steps are short (400 x 500: 11 iterations at a residual ~10 and
+// 85 evaluations on the fine grid, against none and 22). The start is scaled
+// close to the minimum along it (a single search, on a direction of no
+// such bias).
+constexpr double kNewtonCurvature = 0.9;
+constexpr double kStartCurvature = 0.25;
+
 // Descends along d on the convex phi(alpha) = E(u + alpha d) through its
 // derivative phi'(alpha) = grad E(u + alpha d).d, which increases with alpha.
 // A step is accepted when c phi'(0) <= phi'(alpha) <= 0: still on the
 // descending side, so the energy has fallen (phi decreases on [0, alpha]),
-// and the slope has lost at least a tenth of its size (the curvature test of
-// the Wolfe conditions, with Newton's usual c = 0.9). The full step is tried
-// first, then the zero of phi' is bracketed (by doubling) and closed in by
-// regula falsi (Illinois variant).
-// Why not closer to the minimum (c = 0.25 once): the local law's
-// regularisation window makes many cells nearly plastic, where the
-// linearisation overestimates how far they move; the minimum along such a
-// direction throws them out of place and the next steps are short (400 x 500:
-// 11 iterations at a residual ~10, 85 evaluations on the fine grid against 22
-// with the first acceptable point). Accepting points just past the minimum
-// would be cheaper still but can raise the energy where tau is steep (the
-// regularised yield), which was measured. grad0 is grad E(u).
+// and the slope has lost at least the fraction 1 - c of its size (the
+// curvature test of the Wolfe conditions). The full step is tried first, then
+// the zero of phi' is bracketed (by doubling) and closed in by regula falsi
+// (Illinois variant). Accepting points just past the minimum would be
+// cheaper but can raise the energy where tau is steep (the regularised
+// yield), which was measured. grad0 is grad E(u).
 LineSearchResult line_minimise(const ChuteEnergy& energy, const std::vector<double>& u, const std::vector<double>& d,
-                               double slope0, const std::vector<double>& grad0, const std::vector<double>& eta0) {
-  constexpr double c = 0.9;
+                               double slope0, const std::vector<double>& grad0, const std::vector<double>& eta0,
+                               double c) {
   constexpr std::size_t max_evaluations = 60;
   std::vector<double> g_eval, g_lo = grad0, eta_eval, eta_lo = eta0;
   auto slope = [&](double alpha) {
@@ -189,7 +195,7 @@ void scale_to_energy_minimum(const ChuteEnergy& energy, std::vector<double>& u) 
   const std::vector<double> zero(u.size(), 0.0);
   std::vector<double> eta_zero;
   const std::vector<double> grad_zero = energy.gradient(zero, &eta_zero);
-  const LineSearchResult start = line_minimise(energy, zero, u, -dot(energy.load(), u), grad_zero, eta_zero);
+  const LineSearchResult start = line_minimise(energy, zero, u, -dot(energy.load(), u), grad_zero, eta_zero, kStartCurvature);
   for (double& x : u) x *= start.alpha;
 }
 
@@ -332,7 +338,7 @@ void iterate_newton(ChuteIteration& ci, std::vector<double>& u) {
     LineSearchResult ls{};
     {
       CpuTimer timer(t.line_search);
-      ls = line_minimise(ci.energy, u, d, slope0, grad, eta);
+      ls = line_minimise(ci.energy, u, d, slope0, grad, eta, kNewtonCurvature);
       u = axpy(u, ls.alpha, d);
     }
     // A short line-search step makes a small change far from the solution

@@ -239,6 +239,27 @@ TEST(GridSequencing, SameFlowInFewerFineIterations) {
   EXPECT_LT(relative_l2_error(seq.v, plain.v), 1e-7);
 }
 
+TEST(GridSequencing, PaperGridLocalSolveTakesFewIterationsAndEvaluations) {
+  // The paper's 41 x 50 grid under mu_loc(I) as fv-chute solves it (from
+  // 21 x 25). The line search stops at the first point that still descends
+  // and has cut the slope by a tenth: closer minimisation along the step
+  // threw the regularisation window's nearly plastic cells out of place
+  // (measured: 21 iterations and 103 line-search evaluations then, 15 and 33
+  // now; printed).
+  const ChuteProblem p = paper_chute();
+  const gr::fit::Rheology r = gr::fit::builtin_rheology("3d-mup0.4");
+  SolverOptions o;
+  o.record_energy = false;
+  const ChuteSolution s = solve_chute_sequenced(p, [&](const ChuteGrid&) { return local_law(r); }, o);
+  ASSERT_TRUE(s.converged);
+  std::size_t evaluations = 0;
+  for (const auto& h : s.history) evaluations += h.line_search_evaluations;
+  std::printf("[paper grid, local] %zu iterations (+%zu on 21 x 25), %zu line-search evaluations\n",
+              s.history.size(), s.coarse_levels.at(0).iterations, evaluations);
+  EXPECT_LE(s.history.size(), 18u);
+  EXPECT_LE(evaluations, 50u);
+}
+
 }  // namespace
 
 namespace {
