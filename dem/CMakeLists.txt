@@ -4,6 +4,7 @@ add_library(gr_dem
   particle_state.cpp
   pair_list.cpp
   thread_team.cpp
+  work_split.cpp
   contact_forces.cpp
   insertion.cpp
   simulation.cpp

@@ -1,6 +1,7 @@
 #include "dem/contact_forces.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -235,6 +236,7 @@ void PairForces::prepare(std::size_t npairs, std::size_t nparticles, std::size_t
   block_contacts.resize(max_threads + 1);
   block_max_overlap.resize(max_threads);
   block_bad.resize(max_threads);
+  block_wait_seconds.resize(max_threads);
 }
 
 void PairForces::reset(std::size_t npairs, std::size_t nparticles) {
@@ -258,8 +260,20 @@ ParticleBlock particle_block(const PairList& list, std::size_t nparticles, std::
   return ParticleBlock{start(t), start(t + 1)};
 }
 
+ParticleBlock pair_share_block(const PairList& list, std::size_t nparticles, double begin, double end) {
+  auto start = [&](double fraction) -> std::size_t {
+    if (fraction <= 0.0) return 0;
+    if (fraction >= 1.0) return nparticles;
+    const auto target = static_cast<std::size_t>(std::llround(fraction * static_cast<double>(list.size())));
+    const auto it = std::lower_bound(list.offset.begin(), list.offset.begin() + nparticles, target);
+    return static_cast<std::size_t>(it - list.offset.begin());
+  };
+  return ParticleBlock{start(begin), start(end)};
+}
+
 void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, const ContactParams& law, double dt,
-                            PairForces& out, std::size_t t, std::size_t nt, SpinBarrier& barrier) {
+                            PairForces& out, std::size_t t, std::size_t nt, ParticleBlock pb,
+                            SpinBarrier& barrier) {
   const std::size_t npairs = list.size();
   const BoxTerms g{box.Lx, box.Ly, box.Lz, box.le_shift, box.le_velocity()};
   const Arrays a = arrays_of(s, list);
@@ -269,12 +283,13 @@ void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, co
 
   // Pass 1, contact test, over this thread's pairs: those of a block of
   // particles, so that it can also fill those particles' first_contact.
-  const ParticleBlock pb = particle_block(list, s.size(), t, nt);
   const std::size_t k0 = list.offset[pb.begin], k1 = list.offset[pb.end];
   const bool planar = box.dimension == 2;
   out.block_contacts[t + 1] = planar ? contact_test_pass<true>(a, g, touching, k0, k1)
                                      : contact_test_pass<false>(a, g, touching, k0, k1);
+  const auto arrived = std::chrono::steady_clock::now();
   barrier.wait(nt);
+  out.block_wait_seconds[t] = std::chrono::duration<double>(std::chrono::steady_clock::now() - arrived).count();
   std::uint32_t c_begin = 0, total = 0;  // every thread sums the block counts itself: no second barrier
   for (std::size_t u = 0; u < nt; ++u) {
     if (u == t) c_begin = total;
@@ -396,7 +411,8 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
   ContactSummary cs;
   SpinBarrier barrier;
   run_in_team([&](const TeamMember& me) {
-    contact_forces_in_team(s, box, list, law, dt, out, me.t, me.nt, barrier);
+    contact_forces_in_team(s, box, list, law, dt, out, me.t, me.nt, particle_block(list, s.size(), me.t, me.nt),
+                           barrier);
     barrier.wait(me.nt);
     const ParticleBlock pb = even_block(s.size(), me.t, me.nt);
     gather_contact_forces(s, box, list, out, pb.begin, pb.end);

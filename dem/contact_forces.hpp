@@ -40,6 +40,7 @@ struct PairForces {
   std::vector<std::uint32_t> block_contacts;
   std::vector<double> block_max_overlap;
   std::vector<int> block_bad;
+  std::vector<double> block_wait_seconds;  // time spent in the barrier between passes 1 and 2
 
   std::size_t contacts() const { return ncontacts; }
   // Sizes every array for this list and at most max_threads threads (no
@@ -67,13 +68,18 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
 //   a barrier of the team
 //   team_contact_summary       the same answer on every thread;
 //   gather_contact_forces      pass 3 on any split of the particles.
+// pb is thread t's block of particles for passes 1 and 2 (particle_block or
+// pair_share_block); the blocks of the team must tile [0, N) in thread order.
 void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, const ContactParams& law, double dt,
-                            PairForces& out, std::size_t t, std::size_t nt, SpinBarrier& barrier);
+                            PairForces& out, std::size_t t, std::size_t nt, ParticleBlock pb, SpinBarrier& barrier);
 ContactSummary team_contact_summary(const PairForces& out, std::size_t nt);
 void gather_contact_forces(ParticleState& s, const Box& box, const PairList& list, const PairForces& out,
                            std::size_t p0, std::size_t p1);
 // Thread t's particles in pass 1: a block whose pairs make about 1/nt of the list.
 ParticleBlock particle_block(const PairList& list, std::size_t nparticles, std::size_t t, std::size_t nt);
+// The block of particles whose pairs start from the fraction `begin` of the
+// list up to the fraction `end` (0 and 1 give the first and last particle).
+ParticleBlock pair_share_block(const PairList& list, std::size_t nparticles, double begin, double end);
 
 // Number of touching pairs in which particle k takes part (walls included).
 std::vector<std::uint32_t> contacts_per_particle(const ParticleState& s, const PairList& list,

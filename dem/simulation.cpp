@@ -1,6 +1,7 @@
 #include "dem/simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -517,16 +518,36 @@ void Simulation::advance_phase() {
   if (s_.phase == Phase::Production && s_.phase_step >= production_steps()) s_.phase = Phase::Done;
 }
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+}  // namespace
+
+void Simulation::fix_thread_shares(const std::vector<double>& particle_shares,
+                                   const std::vector<double>& pair_shares) {
+  particle_split_.fix(particle_shares);
+  pair_split_.fix(pair_shares);
+}
+
 void Simulation::forces_and_second_kick(const TeamMember& me, StepOutcome& out) {
   ParticleState& p = s_.particles;
-  contact_forces_in_team(p, s_.box, s_.pairs, law_, config_.dt, pair_forces_, me.t, me.nt, barrier_);
+  const Clock::time_point forces_start = Clock::now();
+  const ParticleBlock cb =
+      pair_share_block(s_.pairs, p.size(), pair_split_.edge(me.t), pair_split_.edge(me.t + 1));
+  contact_forces_in_team(p, s_.box, s_.pairs, law_, config_.dt, pair_forces_, me.t, me.nt, cb, barrier_);
+  pair_split_.add_busy(me.t, seconds_since(forces_start) - pair_forces_.block_wait_seconds[me.t]);
   barrier_.wait(me.nt);
   const ContactSummary cs = team_contact_summary(pair_forces_, me.nt);
   if (me.t == 0) out.contacts = cs;
   if (!cs.finite || !(cs.max_overlap <= config_.overlap_limit)) return;  // every thread alike
-  const ParticleBlock pb = even_block(p.size(), me.t, me.nt);
+  const ParticleBlock pb = particle_split_.block(p.size(), me.t);
+  Clock::time_point busy_start = Clock::now();
+  double busy = 0;
   gather_contact_forces(p, s_.box, s_.pairs, pair_forces_, pb.begin, pb.end);
   if (has_wall_pass()) {
+    busy += seconds_since(busy_start);
     // The wall sums read every wall particle's force, and the floor plate
     // adds to free particles' forces before their body force (as the serial
     // order always was): one thread, between two barriers.
@@ -541,12 +562,14 @@ void Simulation::forces_and_second_kick(const TeamMember& me, StepOutcome& out) 
     }
     barrier_.wait(me.nt);
     if (!out.wall_error.empty()) return;
+    busy_start = Clock::now();
   } else if (me.t == 0) {
     top_wall_feedback_kick();
   }
   const BodyForceTerms terms = body_force_terms();
   if (terms.any) body_forces_block(terms, pb.begin, pb.end);
   half_kick_block(pb.begin, pb.end);
+  particle_split_.add_busy(me.t, busy + seconds_since(busy_start));
 }
 
 void Simulation::step() {
@@ -562,14 +585,19 @@ void Simulation::step() {
   ParticleState& p = s_.particles;
   const std::size_t n = p.size();
   const bool list_stale = s_.pairs.x0.size() != n;
-  pair_forces_.prepare(s_.pairs.size(), n, max_team_size());
-  max_displacement2_.resize(max_team_size());
+  const std::size_t team = max_team_size();
+  pair_forces_.prepare(s_.pairs.size(), n, team);
+  max_displacement2_.resize(team);
+  particle_split_.prepare(team);
+  pair_split_.prepare(team);
   StepOutcome out;
   bool rebuild = false;
   run_in_team([&](const TeamMember& me) {
-    const ParticleBlock pb = even_block(n, me.t, me.nt);
+    const Clock::time_point start = Clock::now();
+    const ParticleBlock pb = particle_split_.block(n, me.t);
     half_kick_block(pb.begin, pb.end);
     max_displacement2_[me.t] = drift_block(drift, pb.begin, pb.end);
+    particle_split_.add_busy(me.t, seconds_since(start));
     barrier_.wait(me.nt);
     double max_d2 = 0.0;
     for (std::size_t u = 0; u < me.nt; ++u) max_d2 = std::max(max_d2, max_displacement2_[u]);
@@ -584,6 +612,11 @@ void Simulation::step() {
   }
   if (!out.wall_error.empty()) throw InstabilityError(out.wall_error);
   check_stability(out.contacts);
+  if (++steps_since_rebalance_ == kStepsPerRebalance) {
+    particle_split_.rebalance();
+    pair_split_.rebalance();
+    steps_since_rebalance_ = 0;
+  }
   ++s_.step;
   ++s_.phase_step;
   advance_phase();

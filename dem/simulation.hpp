@@ -16,6 +16,7 @@
 #include "dem/insertion.hpp"
 #include "dem/pair_list.hpp"
 #include "dem/particle_state.hpp"
+#include "dem/work_split.hpp"
 
 namespace gr::dem {
 
@@ -65,6 +66,11 @@ class Simulation {
   const SimulationState& state() const { return s_; }
   SimulationState& mutable_state() { return s_; }
   const PairForces& pair_forces() const { return pair_forces_; }
+  // Fixes how the team shares the particles (kicks, drift, gather) and the
+  // pair list (contact test and forces) instead of balancing them from the
+  // threads' times (dem/work_split.hpp); one positive share per thread.
+  // Any shares give the same answer; for tests and benchmarks.
+  void fix_thread_shares(const std::vector<double>& particle_shares, const std::vector<double>& pair_shares);
 
   std::int64_t compaction_steps() const { return s_.compaction_steps; }
   std::int64_t production_steps() const { return config_.delta_n * config_.n_out; }
@@ -132,6 +138,9 @@ class Simulation {
   PairForces pair_forces_;
   std::vector<double> max_displacement2_;  // per thread of the last step
   SpinBarrier barrier_;                     // the step's team barriers (thread_team.hpp)
+  WorkSplit particle_split_, pair_split_;   // the team's shares, balanced every few steps
+  int steps_since_rebalance_ = 0;
+  static constexpr int kStepsPerRebalance = 32;  // ~3-5 ms of steps at N = 2000: many timer ticks
   double last_max_overlap_ = 0;
 };
 

@@ -406,6 +406,31 @@ TEST(SimulationDeterminism, SameFingerprintForOneAndTwoThreads) {
   }
 }
 
+TEST(SimulationDeterminism, SkewedThreadSharesGiveTheSameFingerprint) {
+  // The team's shares follow the threads' clocks (dem/work_split.hpp), which
+  // is allowed only because no value depends on which thread computes it:
+  // very uneven fixed shares, on two and three threads, reproduce the
+  // one-thread run bit for bit (walls, gravity-free shear and a resorting
+  // Lees-Edwards box).
+  const DemConfig shear = test::config_from_text(kShear2D, {"prepare.compaction_time=0.2", "run.skin=0.02"});
+  const DemConfig le = test::config_from_text(periodic_case(200, "0.35", "1e4", "0.24", "0.4", "0.2"),
+                                              {"load.shear_rate=0.5", "run.skin=0.05", "run.sort_every=1"});
+  auto run = [](const DemConfig& c, int threads, const std::vector<double>& particles,
+                const std::vector<double>& pairs) {
+    test::OmpThreads t(threads);
+    Simulation sim(c, 5);
+    if (!particles.empty()) sim.fix_thread_shares(particles, pairs);
+    for (int n = 0; n < 250 && !sim.done(); ++n) sim.step();
+    return state_fingerprint(sim.state()).hex();
+  };
+  for (const DemConfig* c : {&shear, &le}) {
+    const std::string one = run(*c, 1, {}, {});
+    EXPECT_EQ(one, run(*c, 2, {0.9, 0.1}, {0.15, 0.85})) << to_string(c->geometry);
+    EXPECT_EQ(one, run(*c, 2, {0.05, 0.95}, {0.97, 0.03})) << to_string(c->geometry);
+    EXPECT_EQ(one, run(*c, 3, {0.2, 0.7, 0.1}, {0.6, 0.05, 0.35})) << to_string(c->geometry);
+  }
+}
+
 TEST(SimulationRestart, ContinuingFromACopiedStateIsBitwiseIdentical) {
   test::OmpThreads one(1);
   // The state constructor continues exactly as the uninterrupted run (what a

@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "dem/work_split.hpp"
 #include "dem_test_support.hpp"
 
 namespace gr::dem {
@@ -83,6 +84,56 @@ TEST(ThreadTeam, TheBarrierOrdersPhasesInsideARegion) {
     EXPECT_EQ(seen[0], region * 10 + 1);
     EXPECT_EQ(seen[1], region * 10 + 0);
   }
+}
+
+TEST(WorkSplit, BlocksTileTheItemsInThreadOrder) {
+  WorkSplit split;
+  split.fix({1.0, 3.0, 0.5});
+  std::size_t next = 0;
+  for (std::size_t t = 0; t < 3; ++t) {
+    const ParticleBlock b = split.block(1001, t);
+    EXPECT_EQ(b.begin, next);
+    next = b.end;
+  }
+  EXPECT_EQ(next, 1001u);
+  EXPECT_NEAR(split.edge(1), 1.0 / 4.5, 1e-15);
+  EXPECT_EQ(split.edge(3), 1.0);
+}
+
+TEST(WorkSplit, MovesHalfwayTowardsEqualFinishingTimes) {
+  WorkSplit split;
+  split.prepare(2);
+  EXPECT_EQ(split.edge(1), 0.5);
+  // Thread 1 took three times as long for the same share: equal times need
+  // shares 3/4 and 1/4; the split moves halfway, to 5/8 and 3/8.
+  split.add_busy(0, 1.0);
+  split.add_busy(1, 3.0);
+  split.rebalance();
+  EXPECT_NEAR(split.edge(1), 0.625, 1e-12);
+  // No time for one thread: nothing to learn from, no change.
+  split.add_busy(0, 1.0);
+  split.rebalance();
+  EXPECT_NEAR(split.edge(1), 0.625, 1e-12);
+  // Equal times keep the shares (thread 0's pending 1.0 counts too: 1.25
+  // against 1.25).
+  split.add_busy(0, 0.25);
+  split.add_busy(1, 1.25);
+  split.rebalance();
+  EXPECT_NEAR(split.edge(1), 0.625, 1e-12);
+}
+
+TEST(WorkSplit, FixedSharesAreKeptAndBadOnesRefused) {
+  WorkSplit split;
+  split.fix({0.2, 0.8});
+  split.prepare(2);
+  split.add_busy(0, 5.0);
+  split.add_busy(1, 1.0);
+  split.rebalance();
+  EXPECT_NEAR(split.edge(1), 0.2, 1e-15);
+  split.prepare(3);  // another team size: even again
+  EXPECT_NEAR(split.edge(1), 1.0 / 3.0, 1e-15);
+  EXPECT_THROW(split.fix({1.0, 0.0}), std::invalid_argument);
+  EXPECT_THROW(split.fix({}), std::invalid_argument);
 }
 
 }  // namespace
