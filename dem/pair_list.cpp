@@ -324,30 +324,57 @@ void rebuild_pair_list(ParticleState& s, Box& box, PairList& list, const Neighbo
   list.y0 = s.y;
   list.z0 = s.z;
   list.le_shift0 = box.le_shift;
+  find_sliding_wall(s, list);
   ++list.builds;
 }
 
-double affine_slope(const Box& box, const PairList& list) {
-  return box.periodic_z ? (box.le_shift - list.le_shift0) / box.Lz : 0.0;
+void find_sliding_wall(const ParticleState& s, PairList& list) {
+  list.wall_probe = -1;
+  if (list.z0.size() != s.size()) return;
+  double top = 0, bottom = 0;
+  std::size_t n_top = 0, n_bottom = 0;
+  std::int64_t probe = -1;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    if (s.kind[k] == TopWall) {
+      if (probe < 0) probe = static_cast<std::int64_t>(k);
+      top += list.z0[k];
+      ++n_top;
+    } else if (s.kind[k] == BottomWall) {
+      bottom += list.z0[k];
+      ++n_bottom;
+    }
+  }
+  if (n_top == 0 || n_bottom == 0) return;
+  const double z_top = top / static_cast<double>(n_top), z_bottom = bottom / static_cast<double>(n_bottom);
+  if (!(z_top > z_bottom)) return;
+  list.wall_probe = probe;
+  list.wall_z_bottom = z_bottom;
+  list.wall_height = z_top - z_bottom;
 }
 
-double affine_centre(const Box& box) { return box.periodic_z ? 0.5 * box.Lz : 0.0; }
+AffineShear affine_shear(const ParticleState& s, const Box& box, const PairList& list, double pending_wall_dx) {
+  if (box.periodic_z) return AffineShear{(box.le_shift - list.le_shift0) / box.Lz, 0.5 * box.Lz};
+  if (list.wall_probe < 0 || list.x0.size() != s.size()) return AffineShear{};
+  const auto k = static_cast<std::size_t>(list.wall_probe);
+  return AffineShear{((s.x[k] + pending_wall_dx) - list.x0[k]) / list.wall_height, list.wall_z_bottom};
+}
 
 bool pair_list_needs_rebuild(const ParticleState& s, const Box& box, const PairList& list,
                              const NeighbourSettings& ns) {
   if (list.x0.size() != s.size()) return true;
-  const double a = affine_slope(box, list), zc = affine_centre(box);
+  const AffineShear shear = affine_shear(s, box, list, 0.0);
+  const double a = shear.slope, zc = shear.centre;
   double max_d2 = 0.0;
   for (std::size_t k = 0; k < s.size(); ++k) {  // serial: the step measures this in its own team loop
     const double dx = (s.x[k] - list.x0[k]) - a * (list.z0[k] - zc), dy = s.y[k] - list.y0[k];
     const double dz = s.z[k] - list.z0[k];
     max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
   }
-  return displacement_needs_rebuild(max_d2, box, list, ns);
+  return displacement_needs_rebuild(max_d2, a, ns);
 }
 
-bool displacement_needs_rebuild(double max_d2, const Box& box, const PairList& list, const NeighbourSettings& ns) {
-  const double d = std::sqrt(max_d2), a = std::fabs(affine_slope(box, list));
+bool displacement_needs_rebuild(double max_d2, double slope, const NeighbourSettings& ns) {
+  const double d = std::sqrt(max_d2), a = std::fabs(slope);
   return 2.0 * d + a * (2.0 * ns.max_radius + 2.0 * d) > ns.skin;
 }
 

@@ -30,6 +30,13 @@ struct PairList {
   std::vector<double> x0, y0, z0;
   double le_shift0 = 0;
   std::int64_t builds = 0;
+  // A top wall that slides in x (simple shear, shear with gravity): one of
+  // its particles, whose x displacement since the build is the wall's, and
+  // the mean heights z0 of the top- and bottom-wall particles at the build;
+  // wall_probe = -1 without a top wall. Derived from the state (kind, z0) by
+  // find_sliding_wall at every build and on a restart; not stored.
+  std::int64_t wall_probe = -1;
+  double wall_z_bottom = 0, wall_height = 0;
 
   std::size_t size() const { return j.size(); }
 };
@@ -46,26 +53,40 @@ struct NeighbourSettings {
 void rebuild_pair_list(ParticleState& s, Box& box, PairList& list, const NeighbourSettings& ns,
                        bool resort);
 
-// The rebuild criterion. Displacements since the build are measured from the
-// affine shear of a Lees-Edwards box (D = x - x0 - a (z0 - Lz/2) e_x, a the
-// change of the image shift since the build over Lz; a = 0 in every other
-// box), because the pair separations follow that flow: for any pair and
-// image, the change of separation is D_j - D_i + a (z0_j + i_z Lz - z0_i) e_x.
-// (A common offset of all D changes no separation; the one chosen, the flow
-// at mid-height, is the box's own: dem-run starts it with v_x = 0 there.) A pair that was
-// farther apart than r_i + r_j + skin at the build and touches now had
+// The rebuild criterion. Displacements since the build are measured from an
+// affine shear, D = x - x0 - a (z0 - z_c) e_x, because the pair separations
+// follow the mean flow: for any pair and image, the change of separation is
+// D_j - D_i + a (z0_j + i_z Lz - z0_i) e_x, for any a and z_c. A pair that
+// was farther apart than r_i + r_j + skin at the build and touches now had
 // |z0_j + i_z Lz - z0_i| <= 2 r_max + 2 max|D|, so no such pair exists while
 //   2 max|D| + |a| (2 r_max + 2 max|D|) <= skin.
-// Without the shear (a = 0) this is the usual 2 max|D| <= skin. With it the
-// skin is not spent on the mean flow (the image shift alone moves by Lz per
-// unit strain), so a sheared box rebuilds when its particles have moved
-// relative to the flow, not when the flow has carried them.
-double affine_slope(const Box& box, const PairList& list);
-double affine_centre(const Box& box);  // Lz/2 in a Lees-Edwards box, else 0
+// Without the shear (a = 0) this is the usual 2 max|D| <= skin. The bound
+// holds for any a; the one chosen is the box's mean flow, so that the skin
+// is not spent on it and a sheared box rebuilds when its particles have
+// moved relative to the flow, not when the flow has carried them:
+//  - Lees-Edwards: a = (change of the image shift since the build) / Lz,
+//    z_c = Lz/2 (dem-run starts the flow with v_x = 0 there; a common offset
+//    of all D changes no separation). The image shift alone moves by Lz per
+//    unit strain.
+//  - A top wall sliding in x: a = (the wall's x displacement since the
+//    build) / (mean top-wall height - mean bottom-wall height), z_c the
+//    bottom wall's mean height: both walls' particles then have D ~ 0 (the
+//    wall at V_wall used to set max|D| by itself and forced a rebuild every
+//    ~16 steps of a 2D simple-shear row).
+//  - Otherwise a = 0.
+struct AffineShear {
+  double slope = 0, centre = 0;  // a and z_c
+};
+// pending_wall_dx: the top wall's x displacement of a drift not yet applied
+// to the positions (the step measures after its drift; 0 otherwise).
+AffineShear affine_shear(const ParticleState& s, const Box& box, const PairList& list, double pending_wall_dx);
+// Sets list.wall_probe, wall_z_bottom and wall_height from the state.
+void find_sliding_wall(const ParticleState& s, PairList& list);
 bool pair_list_needs_rebuild(const ParticleState& s, const Box& box, const PairList& list,
                              const NeighbourSettings& ns);
 // The same criterion from the largest squared displacement max|D|^2 since the
-// build (for callers that measure it in a loop of their own).
-bool displacement_needs_rebuild(double max_d2, const Box& box, const PairList& list, const NeighbourSettings& ns);
+// build, measured from the affine shear of slope a (for callers that measure
+// it in a loop of their own).
+bool displacement_needs_rebuild(double max_d2, double slope, const NeighbourSettings& ns);
 
 }  // namespace gr::dem

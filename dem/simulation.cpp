@@ -192,6 +192,7 @@ Simulation::Simulation(const DemConfig& config, SimulationState state)
   // per-pair results are not stored (they are rebuilt by the next step);
   // until then they read as "no pair touching".
   pair_forces_.reset(s_.pairs.size(), s_.particles.size());
+  find_sliding_wall(s_.particles, s_.pairs);  // derived at the build, not stored
   require_planar_invariant();
 }
 
@@ -349,13 +350,13 @@ double drift_loop(const DriftArrays& a, double dt, double wall_dx, double wall_d
 
 }  // namespace
 
-double Simulation::drift_block(const DriftTerms& d, std::size_t b, std::size_t e) {
+double Simulation::drift_block(const DriftTerms& d, const AffineShear& shear, std::size_t b, std::size_t e) {
   ParticleState& p = s_.particles;
   const PairList& list = s_.pairs;
   const bool measure = list.x0.size() == p.size();  // else the list is rebuilt anyway
   const DriftArrays a{p.kind.data(), p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(),
                       p.vy.data(),   p.vz.data(), list.x0.data(), list.y0.data(), list.z0.data()};
-  const double affine = affine_slope(s_.box, list), centre = affine_centre(s_.box);
+  const double affine = shear.slope, centre = shear.centre;
   const double max_d2 =
       s_.box.dimension == 2
           ? drift_loop<true>(a, config_.dt, d.wall_dx, d.wall_dz, d.wall_vx, d.wall_vz, measure, affine, centre, b, e)
@@ -582,6 +583,9 @@ void Simulation::step() {
   // phase-by-phase loops computed.
   top_wall_feedback_kick();
   const DriftTerms drift = advance_walls_and_box();
+  // The mean flow the rebuild criterion measures from, as it will be after
+  // this drift (computed here: the drift moves the wall's particles).
+  const AffineShear shear = affine_shear(s_.particles, s_.box, s_.pairs, drift.wall_dx);
   ParticleState& p = s_.particles;
   const std::size_t n = p.size();
   const bool list_stale = s_.pairs.x0.size() != n;
@@ -596,12 +600,12 @@ void Simulation::step() {
     const Clock::time_point start = Clock::now();
     const ParticleBlock pb = particle_split_.block(n, me.t);
     half_kick_block(pb.begin, pb.end);
-    max_displacement2_[me.t] = drift_block(drift, pb.begin, pb.end);
+    max_displacement2_[me.t] = drift_block(drift, shear, pb.begin, pb.end);
     particle_split_.add_busy(me.t, seconds_since(start));
     barrier_.wait(me.nt);
     double max_d2 = 0.0;
     for (std::size_t u = 0; u < me.nt; ++u) max_d2 = std::max(max_d2, max_displacement2_[u]);
-    const bool stale = list_stale || displacement_needs_rebuild(max_d2, s_.box, s_.pairs, neighbour_);
+    const bool stale = list_stale || displacement_needs_rebuild(max_d2, shear.slope, neighbour_);
     if (me.t == 0) rebuild = stale;
     if (!stale) forces_and_second_kick(me, out);
   });

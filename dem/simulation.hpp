@@ -118,7 +118,8 @@ class Simulation {
   void require_planar_invariant() const;
   void half_kick_block(std::size_t b, std::size_t e);
   DriftTerms advance_walls_and_box();
-  double drift_block(const DriftTerms& d, std::size_t b, std::size_t e);  // largest squared displacement
+  // Largest squared displacement from the affine shear (pair_list.hpp).
+  double drift_block(const DriftTerms& d, const AffineShear& shear, std::size_t b, std::size_t e);
   void rebuild_neighbours();
   void forces_and_second_kick(const TeamMember& me, StepOutcome& out);  // every thread of the team calls it
   void evaluate_forces();  // serial form, for the first evaluation

@@ -282,6 +282,61 @@ TEST(PairListRebuild, WhileTheCriterionHoldsNoTouchingPairIsMissing) {
   EXPECT_GT(kept, trials / 5) << "too few states kept the list: the test would test nothing";
 }
 
+// The same for a layer between two rough walls whose top wall slides in x
+// (simple shear): the top wall's particles move by W, the bottom wall's stay,
+// the free particles follow the linear profile between them and jiggle.
+// Measured from that shear, states whose plain displacements (up to |W|)
+// exceed the skin many times keep the list, and no touching pair is missing.
+// Fails (checked) for the criterion without the a (2 r_max + 2 max|D|) term.
+TEST(PairListRebuild, ASlidingTopWallIsMeasuredFromTheShearBetweenTheWalls) {
+  Rng rng(78, RngStream::TestData);
+  int kept = 0, trials = 0, kept_beyond_plain = 0;
+  for (int dim : {3, 2}) {
+    for (int trial = 0; trial < 60; ++trial, ++trials) {
+      Box box = test::periodic_box(dim, 6.0);
+      box.periodic_z = false;
+      box.Lz = 0;
+      ParticleState s = random_state(dim, box, dim == 3 ? 240 : 60, 300 + trial, 0, 7.0, 1.0, 6.0);
+      // Flat walls, so that the shear alone, not the walls' roughness, sets
+      // how far the wall may slide before the list must be rebuilt.
+      for (std::size_t k = 0; k < s.size(); ++k) {
+        if (s.kind[k] == BottomWall) s.z[k] = 0.5;
+        if (s.kind[k] == TopWall) s.z[k] = 6.5;
+      }
+      PairList list;
+      const NeighbourSettings ns = settings();
+      rebuild_pair_list(s, box, list, ns, false);
+      ASSERT_GE(list.wall_probe, 0);
+      EXPECT_DOUBLE_EQ(list.wall_height, 6.0);
+      const double W = rng.uniform(-3.5, 3.5), m = rng.uniform(0.0, 0.02);
+      const double a = W / list.wall_height;
+      double plain_max = 0;
+      for (std::size_t k = 0; k < s.size(); ++k) {
+        if (s.kind[k] == TopWall) {
+          s.x[k] = list.x0[k] + W;
+        } else if (s.kind[k] == Free) {
+          s.x[k] = list.x0[k] + a * (list.z0[k] - list.wall_z_bottom) + m * rng.uniform(-1, 1);
+          if (dim == 3) s.y[k] = list.y0[k] + m * rng.uniform(-1, 1);
+          s.z[k] = list.z0[k] + m * rng.uniform(-1, 1);
+        }
+        plain_max = std::max(plain_max, std::fabs(s.x[k] - list.x0[k]));
+      }
+      EXPECT_NEAR(affine_shear(s, box, list, 0.0).slope, a, 1e-12);
+      if (pair_list_needs_rebuild(s, box, list, ns)) continue;
+      ++kept;
+      if (2.0 * plain_max > 3.0 * ns.skin) ++kept_beyond_plain;
+      const std::vector<Entry> touching = brute_force(s, box, 0.0), listed = entries(list);
+      std::vector<Entry> missing;
+      std::set_difference(touching.begin(), touching.end(), listed.begin(), listed.end(),
+                          std::back_inserter(missing));
+      EXPECT_TRUE(missing.empty()) << "dim " << dim << " trial " << trial << ": W = " << W << ", m = " << m << ", "
+                                   << missing.size() << " touching pairs not in the list";
+    }
+  }
+  EXPECT_GT(kept, trials / 5) << "too few states kept the list: the test would test nothing";
+  EXPECT_GT(kept_beyond_plain, 5) << "the shear reference should keep lists the plain criterion would rebuild";
+}
+
 // ---------------------------------------------------------------------------
 // Contact history across a rebuild with re-sorting.
 
