@@ -24,5 +24,11 @@ runs:
     case: cases/small/inclined3d-small.ini
     family: inclined
     set: [prepare.compaction_time=10, run.n_out=30, coarsegrain.lines_y=20, coarsegrain.lines_z=20]
+# The predictions (fv-planar, fv-chute) with the paper's laws: a few-second
+# fit of three tiny runs gives p anywhere in its scan, at or below 0 for some
+# trajectories (p = -0.1, the scan's edge, after the rebuild criterion for
+# sliding walls reordered the pairs), and fv-planar rightly refuses such a
+# law; the fit and its figure are still made and checked.
+predictions_rheology: builtin
 # A light fit: the runs are too short for the paper's analysis anyway.
 fit_options: [--p-step, "0.02", --bootstrap, "10", --bootstrap-fits, "2"]
