@@ -71,6 +71,10 @@ def main():
                 label=r"$\Theta_{loc}=(f/\mu_{loc})^{1/p}$")
         ax.legend(fontsize=7)
     ax.set(xscale="log", yscale="log", xlabel="$I$", ylabel=r"$\Theta$", title=r"(b) $\Theta$ vs $I$")
+    # The data set the scale: with a small p, (f/mu_loc)^(1/p) spans tens of decades.
+    theta = pts["Theta"][pts["Theta"] > 0]
+    if theta.size:
+        ax.set_ylim(theta.min() / 10, theta.max() * 10)
 
     ax = axes[0, 2]
     yerr = np.hypot(pts["Theta"] ** p * pts["mu_err"], pts["mu"] * p * pts["Theta"] ** (p - 1) * pts["Theta_err"])
