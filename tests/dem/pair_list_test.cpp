@@ -247,6 +247,14 @@ TEST(PairListRebuild, Criterion) {
   EXPECT_TRUE(pair_list_needs_rebuild(s, box, list, ns));
 }
 
+// Touching pairs and images (brute force) that the list does not hold.
+std::size_t touching_pairs_missing(const ParticleState& s, const Box& box, const PairList& list) {
+  const std::vector<Entry> touching = brute_force(s, box, 0.0), listed = entries(list);
+  std::vector<Entry> missing;
+  std::set_difference(touching.begin(), touching.end(), listed.begin(), listed.end(), std::back_inserter(missing));
+  return missing.size();
+}
+
 // The criterion is safe: in random sheared and jiggled states of a
 // Lees-Edwards box, whenever it says the list still serves, every pair and
 // image that touches (brute force) is in the list. Fails (checked) for the
@@ -271,12 +279,8 @@ TEST(PairListRebuild, WhileTheCriterionHoldsNoTouchingPairIsMissing) {
       box.le_shift = list.le_shift0 + a * box.Lz;
       if (pair_list_needs_rebuild(s, box, list, ns)) continue;
       ++kept;
-      const std::vector<Entry> touching = brute_force(s, box, 0.0), listed = entries(list);
-      std::vector<Entry> missing;
-      std::set_difference(touching.begin(), touching.end(), listed.begin(), listed.end(),
-                          std::back_inserter(missing));
-      EXPECT_TRUE(missing.empty()) << "dim " << dim << " trial " << trial << ": a = " << a << ", m = " << m << ", "
-                                   << missing.size() << " touching pairs not in the list";
+      EXPECT_EQ(touching_pairs_missing(s, box, list), 0u)
+          << "dim " << dim << " trial " << trial << ": a = " << a << ", m = " << m;
     }
   }
   EXPECT_GT(kept, trials / 5) << "too few states kept the list: the test would test nothing";
@@ -325,12 +329,8 @@ TEST(PairListRebuild, ASlidingTopWallIsMeasuredFromTheShearBetweenTheWalls) {
       if (pair_list_needs_rebuild(s, box, list, ns)) continue;
       ++kept;
       if (2.0 * plain_max > 3.0 * ns.skin) ++kept_beyond_plain;
-      const std::vector<Entry> touching = brute_force(s, box, 0.0), listed = entries(list);
-      std::vector<Entry> missing;
-      std::set_difference(touching.begin(), touching.end(), listed.begin(), listed.end(),
-                          std::back_inserter(missing));
-      EXPECT_TRUE(missing.empty()) << "dim " << dim << " trial " << trial << ": W = " << W << ", m = " << m << ", "
-                                   << missing.size() << " touching pairs not in the list";
+      EXPECT_EQ(touching_pairs_missing(s, box, list), 0u)
+          << "dim " << dim << " trial " << trial << ": W = " << W << ", m = " << m;
     }
   }
   EXPECT_GT(kept, trials / 5) << "too few states kept the list: the test would test nothing";
