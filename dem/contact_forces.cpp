@@ -248,16 +248,9 @@ void PairForces::reset(std::size_t npairs, std::size_t nparticles) {
 }
 
 ParticleBlock particle_block(const PairList& list, std::size_t nparticles, std::size_t t, std::size_t nt) {
-  // Block t starts at the first particle whose pairs start at or after
-  // t/nt of the list; the last block ends at the last particle.
-  auto start = [&](std::size_t u) -> std::size_t {
-    if (u == 0) return 0;
-    if (u >= nt) return nparticles;
-    const std::size_t target = list.size() * u / nt;
-    const auto it = std::lower_bound(list.offset.begin(), list.offset.begin() + nparticles, target);
-    return static_cast<std::size_t>(it - list.offset.begin());
-  };
-  return ParticleBlock{start(t), start(t + 1)};
+  // Even shares of the list (t + 1 == nt gives exactly 1: the last particle).
+  const auto share = [nt](std::size_t u) { return static_cast<double>(u) / static_cast<double>(nt); };
+  return pair_share_block(list, nparticles, share(t), share(t + 1));
 }
 
 ParticleBlock pair_share_block(const PairList& list, std::size_t nparticles, double begin, double end) {
