@@ -46,13 +46,12 @@ inline PlanarSeparation planar_separation(const Arrays& a, const BoxTerms& g, st
 }
 
 // Pass 1 over pairs [k0, k1): touching[k] set, the history of a pair that
-// does not touch ended; returns the number touching. Planar (a 2D run, every
+// does not touch ended. Planar (a 2D run, every
 // y at +0) leaves the y terms out: dx^2 + (+0) is dx^2, the same bits.
 template <bool Planar>
-std::uint32_t contact_test_pass(const Arrays a, const BoxTerms g, std::uint8_t* __restrict touching,
-                                std::size_t k0, std::size_t k1) {
-  std::uint32_t count = 0;
-#pragma omp simd reduction(+ : count)
+void contact_test_pass(const Arrays a, const BoxTerms g, std::uint8_t* __restrict touching, std::size_t k0,
+                       std::size_t k1) {
+#pragma omp simd
   for (std::size_t k = k0; k < k1; ++k) {
     const std::uint32_t i = a.i[k], j = a.j[k];
     double r2;
@@ -70,9 +69,7 @@ std::uint32_t contact_test_pass(const Arrays a, const BoxTerms g, std::uint8_t* 
       a.xi_x[k] = a.xi_z[k] = 0.0;
       if constexpr (!Planar) a.xi_y[k] = 0.0;
     }
-    count += touch;
   }
-  return count;
 }
 
 // Pass 2 over contacts [c0, c1): force and torque lever of each, history advanced.
@@ -189,29 +186,31 @@ void contact_pass_planar(const Arrays a, const BoxTerms g, const ContactParams l
   bad |= b;
 }
 
-// Numbers the contacts of block pb's pairs in list order, from c_begin:
-// contact_of[k] is pair k's contact (zero_slot if it does not touch),
-// pair[c] contact c's pair, first_contact[p] particle p's first contact.
-// Branch-free (whether a pair touches is unpredictable): a pair that does
-// not touch writes its number to this thread's own spare slot of `pair`
-// instead, so that no thread ever writes into another's contacts.
-__attribute__((noinline)) void number_contacts(const PairList& list, const std::uint8_t* __restrict touching,
-                                               ParticleBlock pb, std::uint32_t c_begin, std::uint32_t zero_slot,
-                                               std::uint32_t spare_slot, std::uint32_t* __restrict contact_of,
-                                               std::uint32_t* __restrict pair,
-                                               std::uint32_t* __restrict first_contact) {
+// Numbers the contacts of block pb's pairs in list order, from c_begin (the
+// block's first pair: a block never has more contacts than pairs, so each
+// block's contacts fit in the room of its own pairs and no thread needs
+// another's count): pair[c] is contact c's pair, [contact_begin[p],
+// contact_end[p]) particle p's contacts. Returns the end of the block's
+// contacts. Branch-free (whether a pair touches is unpredictable): every
+// pair writes its number at the next free place, which the next touching
+// pair overwrites if this one does not touch; that place is never beyond
+// the pair's own index, so it stays in the block.
+__attribute__((noinline)) std::uint32_t number_contacts(const PairList& list, const std::uint8_t* __restrict touching,
+                                                        ParticleBlock pb, std::uint32_t c_begin,
+                                                        std::uint32_t* __restrict pair,
+                                                        std::uint32_t* __restrict contact_begin,
+                                                        std::uint32_t* __restrict contact_end) {
   const std::uint32_t* __restrict offset = list.offset.data();
   std::uint32_t c = c_begin;
   for (std::size_t p = pb.begin; p < pb.end; ++p) {
-    first_contact[p] = c;
+    contact_begin[p] = c;
     for (std::uint32_t k = offset[p]; k < offset[p + 1]; ++k) {
-      const std::uint32_t touch = touching[k];
-      const std::uint32_t mask = 0u - touch;  // all ones if the pair touches
-      contact_of[k] = (c & mask) | (zero_slot & ~mask);
-      pair[(c & mask) | (spare_slot & ~mask)] = k;
-      c += touch;
+      pair[c] = k;
+      c += touching[k];
     }
+    contact_end[p] = c;
   }
+  return c;
 }
 
 Arrays arrays_of(ParticleState& s, PairList& list) {
@@ -225,25 +224,21 @@ Arrays arrays_of(ParticleState& s, PairList& list) {
 
 void PairForces::prepare(std::size_t npairs, std::size_t nparticles, std::size_t max_threads) {
   touching.resize(npairs);
-  contact_of_pair.resize(npairs);
-  first_contact.resize(nparticles + 1);
-  pair.resize(npairs + max_threads);  // one spare slot per thread after the contacts' room
-  // At most every pair touches; the zero slot sits after them, at npairs.
-  for (auto* v : {&fx, &fy, &fz, &nx_ftx, &nx_fty, &nx_ftz}) {
-    v->resize(npairs + 1);
-    (*v)[npairs] = 0.0;
-  }
-  block_contacts.resize(max_threads + 1);
+  contact_begin.resize(nparticles);
+  contact_end.resize(nparticles);
+  pair.resize(npairs);
+  for (auto* v : {&fx, &fy, &fz, &nx_ftx, &nx_fty, &nx_ftz}) v->resize(npairs);
+  block_contacts.resize(max_threads);
   block_max_overlap.resize(max_threads);
   block_bad.resize(max_threads);
-  block_wait_seconds.resize(max_threads);
 }
 
 void PairForces::reset(std::size_t npairs, std::size_t nparticles) {
   prepare(npairs, nparticles, 1);
   std::fill(touching.begin(), touching.end(), std::uint8_t{0});
-  std::fill(first_contact.begin(), first_contact.end(), 0u);
-  std::fill(contact_of_pair.begin(), contact_of_pair.end(), static_cast<std::uint32_t>(npairs));
+  std::fill(contact_begin.begin(), contact_begin.end(), 0u);
+  std::fill(contact_end.begin(), contact_end.end(), 0u);
+  std::fill(block_contacts.begin(), block_contacts.end(), 0u);
   ncontacts = 0;
 }
 
@@ -265,41 +260,27 @@ ParticleBlock pair_share_block(const PairList& list, std::size_t nparticles, dou
 }
 
 void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, const ContactParams& law, double dt,
-                            PairForces& out, std::size_t t, std::size_t nt, ParticleBlock pb,
-                            SpinBarrier& barrier) {
-  const std::size_t npairs = list.size();
+                            PairForces& out, std::size_t t, ParticleBlock pb) {
   const BoxTerms g{box.Lx, box.Ly, box.Lz, box.le_shift, box.le_velocity()};
   const Arrays a = arrays_of(s, list);
   std::uint8_t* __restrict touching = out.touching.data();
-  std::uint32_t* __restrict contact_of = out.contact_of_pair.data();
-  std::uint32_t* __restrict pair = out.pair.data();
 
   // Pass 1, contact test, over this thread's pairs: those of a block of
-  // particles, so that it can also fill those particles' first_contact.
+  // particles, so that it can also number those particles' contacts.
   const std::size_t k0 = list.offset[pb.begin], k1 = list.offset[pb.end];
   const bool planar = box.dimension == 2;
-  out.block_contacts[t + 1] = planar ? contact_test_pass<true>(a, g, touching, k0, k1)
-                                     : contact_test_pass<false>(a, g, touching, k0, k1);
-  const auto arrived = std::chrono::steady_clock::now();
-  barrier.wait(nt);
-  out.block_wait_seconds[t] = std::chrono::duration<double>(std::chrono::steady_clock::now() - arrived).count();
-  std::uint32_t c_begin = 0, total = 0;  // every thread sums the block counts itself: no second barrier
-  for (std::size_t u = 0; u < nt; ++u) {
-    if (u == t) c_begin = total;
-    total += out.block_contacts[u + 1];
-  }
-  const std::uint32_t c_end = c_begin + out.block_contacts[t + 1];
-  const auto zero_slot = static_cast<std::uint32_t>(npairs);
-
-  number_contacts(list, touching, pb, c_begin, zero_slot, static_cast<std::uint32_t>(npairs + t), contact_of, pair,
-                  out.first_contact.data());
-  if (t + 1 == nt) {
-    out.first_contact[s.size()] = total;
-    out.ncontacts = total;
-  }
+  if (planar)
+    contact_test_pass<true>(a, g, touching, k0, k1);
+  else
+    contact_test_pass<false>(a, g, touching, k0, k1);
+  const auto c_begin = static_cast<std::uint32_t>(k0);
+  const std::uint32_t c_end =
+      number_contacts(list, touching, pb, c_begin, out.pair.data(), out.contact_begin.data(), out.contact_end.data());
+  out.block_contacts[t] = c_end - c_begin;
 
   // Pass 2: the force of every contact this thread numbered (it reads only
-  // the pair numbers it wrote itself, so no barrier is needed before it).
+  // the pair numbers it wrote itself: no barrier anywhere in passes 1 and 2).
+  const std::uint32_t* pair = out.pair.data();
   double max_overlap = 0.0;
   int bad = 0;
   auto pass = [&]<DampingModel M>() {
@@ -324,34 +305,79 @@ ContactSummary team_contact_summary(const PairForces& out, std::size_t nt) {
   for (std::size_t u = 0; u < nt; ++u) {
     cs.max_overlap = std::max(cs.max_overlap, out.block_max_overlap[u]);
     if (out.block_bad[u] != 0) cs.finite = false;
+    cs.contacts += out.block_contacts[u];
   }
   return cs;
 }
 
 namespace {
 
-// Pass 3 for a 2D run: only f_x, f_z and the y torque (the planar pass
-// writes no other component; s.fy, s.tx, s.tz keep the +0 that the 3D sums
-// of +-0 give).
-void gather_planar(ParticleState& s, const PairList& list, const PairForces& out, std::size_t p0, std::size_t p1) {
-  const double *ffx = out.fx.data(), *ffz = out.fz.data(), *fty = out.nx_fty.data();
-  const std::uint32_t* contact_of = out.contact_of_pair.data();
+// Pass 3 (docs/dem-model.md, "The gather"). Each particle's sums run in one
+// fixed order for any split of the particles: first its pairs as j in list
+// order (contact j-side: -f, +lever), then its contacts as i in list order.
+// That order lets a block be summed mostly by scattering: walking the block's
+// particles in order, each contact adds its force to i's running sum and
+// subtracts it from j's stored one, and j's stored sum is complete (every
+// pair with j as j and i < j already seen) when the walk reaches j. Pairs
+// whose i lies before the block were evaluated by another thread: their part
+// of j's sum is gathered first (a prefix of j's list of pairs as j, since that
+// list is in list order). Only touching pairs are summed: the sums of the
+// original all-pairs loop, whose other pairs added +0, are the same bits
+// (x - (+0) = x, and no sum here is ever -0).
+// While the walk runs, s.t* hold the raw lever sums; each particle's torque
+// is r times its sum, formed when the walk reaches it.
+
+// The part of particle p's sum from the contacts among pairs k < k_begin
+// (evaluated before this block), into acc[0..NC). Such a pair's contact
+// number is its i's first contact plus the touching pairs of i before it.
+template <int NC>
+inline void prefix_as_j(const PairList& list, const PairForces& pf, const double* const (&f)[NC], std::size_t p,
+                        std::uint32_t k_begin, int n_force, double (&acc)[NC]) {
+  for (std::uint32_t m = list.as_j_offset[p]; m < list.as_j_offset[p + 1]; ++m) {
+    const std::uint32_t k = list.as_j_pair[m];
+    if (k >= k_begin) break;
+    if (!pf.touching[k]) continue;
+    const std::uint32_t i = list.i[k];
+    std::uint32_t c = pf.contact_begin[i];
+    for (std::uint32_t q = list.offset[i]; q < k; ++q) c += pf.touching[q];
+    for (int q = 0; q < n_force; ++q) acc[q] -= f[q][c];
+    for (int q = n_force; q < NC; ++q) acc[q] += f[q][c];
+  }
+}
+
+// The walk for components f[0..n_force) (forces: + on i, - on j) and
+// f[n_force..NC) (levers: + on both), summed into out[...] (lever sums
+// multiplied by the radius at the end).
+template <int NC>
+void scatter_gather(const ParticleState& s, const PairList& list, const PairForces& pf,
+                    const double* const (&f)[NC], double* const (&out)[NC], int n_force, std::size_t p0,
+                    std::size_t p1) {
+  const std::uint32_t* pair = pf.pair.data();
+  const std::uint32_t* c_first = pf.contact_begin.data();
+  const std::uint32_t* c_last = pf.contact_end.data();
+  const std::uint32_t* jj = list.j.data();
+  const std::uint32_t k_begin = list.offset[p0];
   for (std::size_t p = p0; p < p1; ++p) {
-    double fx = 0, fz = 0, cy = 0;
-    for (std::uint32_t c = out.first_contact[p]; c < out.first_contact[p + 1]; ++c) {
-      fx += ffx[c];
-      fz += ffz[c];
-      cy += fty[c];
+    double acc[NC] = {};
+    if (k_begin > 0) prefix_as_j<NC>(list, pf, f, p, k_begin, n_force, acc);
+    for (int q = 0; q < NC; ++q) out[q][p] = acc[q];
+  }
+  for (std::size_t p = p0; p < p1; ++p) {
+    double acc[NC];
+    for (int q = 0; q < NC; ++q) acc[q] = out[q][p];
+    for (std::uint32_t c = c_first[p]; c < c_last[p]; ++c) {
+      const std::uint32_t j = jj[pair[c]];
+      double v[NC];
+      for (int q = 0; q < NC; ++q) v[q] = f[q][c];
+      for (int q = 0; q < NC; ++q) acc[q] += v[q];
+      if (j < p1) {  // j's owner is this block; otherwise j's own block gathers it (prefix_as_j)
+        for (int q = 0; q < n_force; ++q) out[q][j] -= v[q];
+        for (int q = n_force; q < NC; ++q) out[q][j] += v[q];
+      }
     }
-    for (std::uint32_t m = list.as_j_offset[p]; m < list.as_j_offset[p + 1]; ++m) {
-      const std::uint32_t c = contact_of[list.as_j_pair[m]];
-      fx -= ffx[c];
-      fz -= ffz[c];
-      cy += fty[c];
-    }
-    s.fx[p] = fx;
-    s.fz[p] = fz;
-    s.ty[p] = s.radius[p] * cy;
+    const double r = s.radius[p];
+    for (int q = 0; q < n_force; ++q) out[q][p] = acc[q];
+    for (int q = n_force; q < NC; ++q) out[q][p] = r * acc[q];
   }
 }
 
@@ -359,43 +385,19 @@ void gather_planar(ParticleState& s, const PairList& list, const PairForces& out
 
 void gather_contact_forces(ParticleState& s, const Box& box, const PairList& list, const PairForces& out,
                            std::size_t p0, std::size_t p1) {
+  if (p0 >= p1) return;
   if (box.dimension == 2) {
-    gather_planar(s, list, out, p0, p1);
+    // Only f_x, f_z and the y torque (the planar pass writes no other
+    // component; s.fy, s.tx, s.tz keep the +0 that the 3D sums of +-0 give).
+    const double* const f[3] = {out.fx.data(), out.fz.data(), out.nx_fty.data()};
+    double* const o[3] = {s.fx.data(), s.fz.data(), s.ty.data()};
+    scatter_gather<3>(s, list, out, f, o, 2, p0, p1);
     return;
   }
-  // Each particle sums its contacts as i, then its pairs as j (non-touching
-  // ones read the zero slot), in list order.
-  const double *ffx = out.fx.data(), *ffy = out.fy.data(), *ffz = out.fz.data();
-  const double *ftx = out.nx_ftx.data(), *fty = out.nx_fty.data(), *ftz = out.nx_ftz.data();
-  const std::uint32_t* contact_of = out.contact_of_pair.data();
-  for (std::size_t p = p0; p < p1; ++p) {
-    double fx = 0, fy = 0, fz = 0, cx = 0, cy = 0, cz = 0;
-    for (std::uint32_t c = out.first_contact[p]; c < out.first_contact[p + 1]; ++c) {
-      fx += ffx[c];
-      fy += ffy[c];
-      fz += ffz[c];
-      cx += ftx[c];
-      cy += fty[c];
-      cz += ftz[c];
-    }
-    for (std::uint32_t m = list.as_j_offset[p]; m < list.as_j_offset[p + 1]; ++m) {
-      const std::uint32_t k = list.as_j_pair[m];
-      const std::uint32_t c = contact_of[k];
-      fx -= ffx[c];
-      fy -= ffy[c];
-      fz -= ffz[c];
-      cx += ftx[c];
-      cy += fty[c];
-      cz += ftz[c];
-    }
-    const double r = s.radius[p];
-    s.fx[p] = fx;
-    s.fy[p] = fy;
-    s.fz[p] = fz;
-    s.tx[p] = r * cx;
-    s.ty[p] = r * cy;
-    s.tz[p] = r * cz;
-  }
+  const double* const f[6] = {out.fx.data(), out.fy.data(), out.fz.data(),
+                              out.nx_ftx.data(), out.nx_fty.data(), out.nx_ftz.data()};
+  double* const o[6] = {s.fx.data(), s.fy.data(), s.fz.data(), s.tx.data(), s.ty.data(), s.tz.data()};
+  scatter_gather<6>(s, list, out, f, o, 3, p0, p1);
 }
 
 ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList& list,
@@ -404,12 +406,14 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
   ContactSummary cs;
   SpinBarrier barrier;
   run_in_team([&](const TeamMember& me) {
-    contact_forces_in_team(s, box, list, law, dt, out, me.t, me.nt, particle_block(list, s.size(), me.t, me.nt),
-                           barrier);
+    contact_forces_in_team(s, box, list, law, dt, out, me.t, particle_block(list, s.size(), me.t, me.nt));
     barrier.wait(me.nt);
     const ParticleBlock pb = even_block(s.size(), me.t, me.nt);
     gather_contact_forces(s, box, list, out, pb.begin, pb.end);
-    if (me.t == 0) cs = team_contact_summary(out, me.nt);
+    if (me.t == 0) {
+      cs = team_contact_summary(out, me.nt);
+      out.ncontacts = cs.contacts;
+    }
   });
   return cs;
 }
@@ -417,11 +421,10 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
 std::vector<std::uint32_t> contacts_per_particle(const ParticleState& s, const PairList& list,
                                                  const PairForces& pf) {
   std::vector<std::uint32_t> z(s.size(), 0);
-  for (std::size_t c = 0; c < pf.contacts(); ++c) {
-    const std::uint32_t k = pf.pair[c];
+  for_each_contact(pf, s.size(), [&](std::size_t, std::uint32_t k) {
     ++z[list.i[k]];
     ++z[list.j[k]];
-  }
+  });
   return z;
 }
 
@@ -429,8 +432,7 @@ std::vector<double> particle_contact_stress(const ParticleState& s, const Box& b
                                             const PairForces& pf) {
   const std::size_t n = s.size();
   std::vector<double> sigma(9 * n, 0.0);
-  for (std::size_t c = 0; c < pf.contacts(); ++c) {
-    const std::uint32_t k = pf.pair[c];
+  for_each_contact(pf, s.size(), [&](std::size_t c, std::uint32_t k) {
     const std::uint32_t i = list.i[k], j = list.j[k];
     const double iz = list.img_z[k];
     const double dx = s.x[j] + list.img_x[k] * box.Lx + iz * box.le_shift - s.x[i];
@@ -448,7 +450,7 @@ std::vector<double> particle_contact_stress(const ParticleState& s, const Box& b
         sigma[9 * j + 3 * a + b] += (-f[a]) * (-lj * n[b]);
       }
     }
-  }
+  });
   const double pi = std::numbers::pi;
   for (std::size_t p = 0; p < n; ++p) {
     const double r = s.radius[p];

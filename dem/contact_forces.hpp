@@ -2,10 +2,11 @@
 // The force loop, in three passes over flat arrays (docs/dem-model.md,
 // determinism contract):
 //   1. contact test: every pair of the list is tested for overlap; touching
-//      pairs are numbered in list order (a compacted contact list);
+//      pairs are numbered in list order (a compacted contact list per block);
 //   2. contact forces: every contact is evaluated independently (no races),
 //      its force and torque lever stored per contact;
-//   3. gather: each particle sums its contacts as i, then as j, in list order.
+//   3. gather: each particle sums its pairs as j, then as i, in list order
+//      (mostly by scattering within a block, gather_contact_forces).
 // No atomics, no reduction that depends on scheduling: the contact list and
 // the sums are bitwise the same for any thread count. Pairs that do not touch
 // contribute exactly +0 to the sums of the original all-pairs loop, so
@@ -22,25 +23,24 @@
 namespace gr::dem {
 
 // Results of the last evaluation, per contact (a touching pair of the list).
+// Contacts are numbered in list order within each thread's block of
+// particles, from the block's first pair (a block has no more contacts than
+// pairs): the blocks' contacts leave gaps between them, so walk them per
+// particle (for_each_contact), never as 0..contacts().
 struct PairForces {
-  std::vector<std::uint8_t> touching;          // per pair of the list: 1 if it touched
-  std::vector<std::uint32_t> contact_of_pair;  // per pair: its contact, or the zero slot
-  std::vector<std::uint32_t> first_contact;    // per particle i: contacts with this i
-  std::vector<std::uint32_t> pair;             // per contact: its pair (increasing); the first contacts() used,
-                                               // then room for every pair and one spare slot per thread
-  std::size_t ncontacts = 0;
-  // Per contact (the first contacts() entries), room for every pair, and one
-  // zero slot after that room (index = number of pairs) that the gather reads
-  // for a pair that does not touch.
-  std::vector<double> fx, fy, fz;              // force on i from j
+  std::vector<std::uint8_t> touching;        // per pair of the list: 1 if it touched
+  std::vector<std::uint32_t> contact_begin;  // per particle i: its contacts as i are
+  std::vector<std::uint32_t> contact_end;    //   [contact_begin[i], contact_end[i])
+  std::vector<std::uint32_t> pair;           // per contact: its pair (room for every pair)
+  std::size_t ncontacts = 0;                 // touching pairs in all
+  std::vector<double> fx, fy, fz;              // per contact: force on i from j
   std::vector<double> nx_ftx, nx_fty, nx_ftz;  // n x F_t: torque on i is r_i n x F_t, on j r_j n x F_t
-  // Per thread of the last evaluation: contacts numbered (entry t + 1),
-  // largest overlap, non-finite flag. Read by every thread after a barrier,
-  // each summing them in thread order, so all decide alike.
+  // Per thread of the last evaluation: contacts numbered, largest overlap,
+  // non-finite flag. Read by every thread after a barrier, each summing them
+  // in thread order, so all decide alike.
   std::vector<std::uint32_t> block_contacts;
   std::vector<double> block_max_overlap;
   std::vector<int> block_bad;
-  std::vector<double> block_wait_seconds;  // time spent in the barrier between passes 1 and 2
 
   std::size_t contacts() const { return ncontacts; }
   // Sizes every array for this list and at most max_threads threads (no
@@ -50,9 +50,18 @@ struct PairForces {
   void reset(std::size_t npairs, std::size_t nparticles);
 };
 
+// Calls fn(c, k) for every contact c (pair k) of the last evaluation, in
+// list order.
+template <class Fn>
+void for_each_contact(const PairForces& pf, std::size_t nparticles, Fn&& fn) {
+  for (std::size_t p = 0; p < nparticles; ++p)
+    for (std::uint32_t c = pf.contact_begin[p]; c < pf.contact_end[p]; ++c) fn(std::size_t{c}, pf.pair[c]);
+}
+
 struct ContactSummary {
   double max_overlap = 0;    // largest overlap, d
   bool finite = true;        // false if any force was not finite
+  std::size_t contacts = 0;  // touching pairs
 };
 
 // Evaluates every pair (advancing the tangential histories by dt, ending the
@@ -64,14 +73,15 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
 // The same loop for a team already running, so that a time step needs one
 // parallel region (docs/dem-model.md, "Threads"). Every thread of the team
 // calls, after out.prepare(...) for this list:
-//   contact_forces_in_team     passes 1 and 2 on thread t's block (one barrier inside);
+//   contact_forces_in_team     passes 1 and 2 on thread t's block (no barrier inside);
 //   a barrier of the team
-//   team_contact_summary       the same answer on every thread;
+//   team_contact_summary       the same answer on every thread (thread 0
+//                              stores its contact count in out.ncontacts);
 //   gather_contact_forces      pass 3 on any split of the particles.
 // pb is thread t's block of particles for passes 1 and 2 (particle_block or
 // pair_share_block); the blocks of the team must tile [0, N) in thread order.
 void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, const ContactParams& law, double dt,
-                            PairForces& out, std::size_t t, std::size_t nt, ParticleBlock pb, SpinBarrier& barrier);
+                            PairForces& out, std::size_t t, ParticleBlock pb);
 ContactSummary team_contact_summary(const PairForces& out, std::size_t nt);
 void gather_contact_forces(ParticleState& s, const Box& box, const PairList& list, const PairForces& out,
                            std::size_t p0, std::size_t p1);

@@ -537,11 +537,14 @@ void Simulation::forces_and_second_kick(const TeamMember& me, StepOutcome& out) 
   const Clock::time_point forces_start = Clock::now();
   const ParticleBlock cb =
       pair_share_block(s_.pairs, p.size(), pair_split_.edge(me.t), pair_split_.edge(me.t + 1));
-  contact_forces_in_team(p, s_.box, s_.pairs, law_, config_.dt, pair_forces_, me.t, me.nt, cb, barrier_);
-  pair_split_.add_busy(me.t, seconds_since(forces_start) - pair_forces_.block_wait_seconds[me.t]);
+  contact_forces_in_team(p, s_.box, s_.pairs, law_, config_.dt, pair_forces_, me.t, cb);
+  pair_split_.add_busy(me.t, seconds_since(forces_start));
   barrier_.wait(me.nt);
   const ContactSummary cs = team_contact_summary(pair_forces_, me.nt);
-  if (me.t == 0) out.contacts = cs;
+  if (me.t == 0) {
+    out.contacts = cs;
+    pair_forces_.ncontacts = cs.contacts;
+  }
   if (!cs.finite || !(cs.max_overlap <= config_.overlap_limit)) return;  // every thread alike
   const ParticleBlock pb = particle_split_.block(p.size(), me.t);
   Clock::time_point busy_start = Clock::now();

@@ -438,8 +438,7 @@ TEST(CoulombFriction, ObliqueCollisionStaysInTheConeAndSlides) {
     EXPECT_EQ(p.fz[0], -p.fz[1]);
     const PairForces& pf = sim.pair_forces();
     const PairList& list = sim.state().pairs;
-    for (std::size_t q = 0; q < pf.contacts(); ++q) {
-      const std::size_t k = pf.pair[q];
+    for_each_contact(pf, p.size(), [&](std::size_t q, std::size_t k) {
       ASSERT_TRUE(pf.touching[k]);
       ++touching;
       const test::Sep d = test::pair_separation(p, sim.state().box, list, k);
@@ -453,7 +452,7 @@ TEST(CoulombFriction, ObliqueCollisionStaysInTheConeAndSlides) {
       EXPECT_LE(ratio, c.mu_p * (1 + 1e-12)) << "step " << n;
       if (std::fabs(ratio - c.mu_p) < 1e-12 * c.mu_p) ++sliding;
       else if (ratio < c.mu_p * (1 - 1e-6)) ++sticking;
-    }
+    });
   }
   EXPECT_GT(touching, 10);
   EXPECT_GT(sliding, 3);   // the spin makes the first part of the contact slide

@@ -185,14 +185,14 @@ void print_and_record(const Flow& flow, const Measured& m, const PlanarGroup& g,
 
 Measured run_and_measure(const Flow& flow) {
   ScratchDir dir("momentum-" + flow.name);
-  // delta_n = 100 steps (0.13 t0), 1500 outputs (195 t0 of production after
-  // the automatic compaction): ~16 s on one core per run. The imbalance
+  // delta_n = 100 steps (0.13 t0), 2000 outputs (260 t0 of production after
+  // the automatic compaction): ~20 s on one core per run. The imbalance
   // decorrelates within an output interval, so frequent outputs buy
   // statistics at no extra stepping. No checkpoints (a 21 MB series each);
   // every snapshot kept (no bins), since the balance is tested per snapshot.
   const std::string c = write_case(
       dir, flow.name + ".ini",
-      case_2d(flow.geometry, flow.load, 100, 1500, "checkpoint_every = 1000000000\n[coarsegrain]\nseries_bins = 1500\n"));
+      case_2d(flow.geometry, flow.load, 100, 2000, "checkpoint_every = 1000000000\n[coarsegrain]\nseries_bins = 2000\n"));
   const auto run = dem_run(dir, c, "r");
   EXPECT_EQ(run.exit_code, 0) << run.err;
   if (run.exit_code != 0) return {};
@@ -215,10 +215,11 @@ Measured run_and_measure(const Flow& flow) {
   EXPECT_GE(g.wall_top - m.bulk_hi, 3.0);
   const std::size_t start = static_cast<std::size_t>(g.start);
   // Enough of the run must be steady (the detection searches up to 3/4):
-  // at least a third, 500 snapshots, for the block means below. (The
-  // shear-with-gravity run has been found steady from snapshot 840 of 1500
-  // on one trajectory, below 750 on others: where the detection settles
-  // varies with the trajectory, not with the physics.)
+  // at least a third, for the block means below. Where the detection
+  // settles varies with the trajectory, not with the physics: of 1500
+  // outputs, the shear-with-gravity run was found steady from snapshot
+  // 840 on one trajectory and below 750 on others, the vertical chute from
+  // 1110 on another (balanced within its error there too), hence 2000.
   EXPECT_LE(start, 2 * ns / 3) << "steady for less than a third of the run";
 
   const SnapshotMeasures s = measure_snapshots(g, bulk, start, Gx, Gz);
