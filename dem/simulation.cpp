@@ -305,30 +305,60 @@ struct DriftArrays {
   const double *x0, *y0, *z0;
 };
 
+// What the first half kick needs when it is done in the drift's loop.
+struct KickArrays {
+  const double *inv_m, *inv_i, *fx, *fy, *fz, *tx, *ty, *tz;
+  double *wx, *wy, *wz;
+  double h;  // dt / 2
+};
+
 // Selects on the kind instead of branches (vectorised; the same values):
 // free particles move with their velocity, top-wall particles with the
 // wall, bottom-wall particles not at all. Planar (disks, y = v_y = +0 and
 // y0 = +0) leaves y out: y + dt (+0) is y, and dx^2 + (+0) is dx^2.
-template <bool Planar>
-double drift_loop(const DriftArrays& a, double dt, double wall_dx, double wall_dz, double wall_vx, double wall_vz,
-                  bool measure, double affine, double affine_centre, std::size_t b, std::size_t e) {
+// With Kick, the loop first applies the half kick of half_kick_block to
+// each particle (the same expressions, so the same values as the two loops
+// one after the other; one pass over the velocities instead of two).
+template <bool Planar, bool Kick>
+double drift_loop(const DriftArrays& a, const KickArrays& q, double dt, double wall_dx, double wall_dz,
+                  double wall_vx, double wall_vz, bool measure, double affine, double affine_centre, std::size_t b,
+                  std::size_t e) {
   const std::uint8_t* __restrict kind = a.kind;
   double *__restrict x = a.x, *__restrict y = a.y, *__restrict z = a.z;
   double *__restrict vx = a.vx, *__restrict vy = a.vy, *__restrict vz = a.vz;
   const double *__restrict x0 = a.x0, *__restrict y0 = a.y0, *__restrict z0 = a.z0;
+  const double *__restrict inv_m = q.inv_m, *__restrict inv_i = q.inv_i;
+  const double *__restrict fx = q.fx, *__restrict fy = q.fy, *__restrict fz = q.fz;
+  const double *__restrict tx = q.tx, *__restrict ty = q.ty, *__restrict tz = q.tz;
+  double *__restrict wx = q.wx, *__restrict wy = q.wy, *__restrict wz = q.wz;
+  const double h = q.h;
   double max_d2 = 0.0;
 #pragma omp simd reduction(max : max_d2)
   for (std::size_t k = b; k < e; ++k) {
     const bool free = kind[k] == Free, top = kind[k] == TopWall;
-    const double xk = free ? x[k] + dt * vx[k] : (top ? x[k] + wall_dx : x[k]);
-    const double zk = free ? z[k] + dt * vz[k] : (top ? z[k] + wall_dz : z[k]);
+    double vxk = vx[k], vyk = 0.0, vzk = vz[k];
+    if constexpr (!Planar) vyk = vy[k];
+    if constexpr (Kick) {
+      const double am = h * inv_m[k], bi = h * inv_i[k];
+      vxk = free ? vxk + am * fx[k] : vxk;
+      vzk = free ? vzk + am * fz[k] : vzk;
+      wy[k] = free ? wy[k] + bi * ty[k] : wy[k];
+      if constexpr (!Planar) {
+        vyk = free ? vyk + am * fy[k] : vyk;
+        vy[k] = vyk;
+        wx[k] = free ? wx[k] + bi * tx[k] : wx[k];
+        wz[k] = free ? wz[k] + bi * tz[k] : wz[k];
+      }
+    }
+    const double xk = free ? x[k] + dt * vxk : (top ? x[k] + wall_dx : x[k]);
+    const double zk = free ? z[k] + dt * vzk : (top ? z[k] + wall_dz : z[k]);
     x[k] = xk;
     z[k] = zk;
-    vx[k] = top ? wall_vx : vx[k];
-    vz[k] = top ? wall_vz : vz[k];
+    vx[k] = top ? wall_vx : vxk;
+    vz[k] = top ? wall_vz : vzk;
     double yk = 0.0;
     if constexpr (!Planar) {
-      yk = free ? y[k] + dt * vy[k] : y[k];
+      yk = free ? y[k] + dt * vyk : y[k];
       y[k] = yk;
     }
     if (measure) {
@@ -350,17 +380,27 @@ double drift_loop(const DriftArrays& a, double dt, double wall_dx, double wall_d
 
 }  // namespace
 
-double Simulation::drift_block(const DriftTerms& d, const AffineShear& shear, std::size_t b, std::size_t e) {
+double Simulation::kick_and_drift_block(const DriftTerms& d, const AffineShear& shear, std::size_t b,
+                                        std::size_t e) {
+  // While compacting, the speed cap acts between the kick and the drift.
+  const bool fused = s_.phase != Phase::Compaction;
+  if (!fused) half_kick_block(b, e);
   ParticleState& p = s_.particles;
   const PairList& list = s_.pairs;
   const bool measure = list.x0.size() == p.size();  // else the list is rebuilt anyway
   const DriftArrays a{p.kind.data(), p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(),
                       p.vy.data(),   p.vz.data(), list.x0.data(), list.y0.data(), list.z0.data()};
+  const KickArrays q{p.inv_mass.data(), p.inv_inertia.data(), p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(),
+                     p.ty.data(),       p.tz.data(),          p.wx.data(), p.wy.data(), p.wz.data(), 0.5 * config_.dt};
   const double affine = shear.slope, centre = shear.centre;
-  const double max_d2 =
-      s_.box.dimension == 2
-          ? drift_loop<true>(a, config_.dt, d.wall_dx, d.wall_dz, d.wall_vx, d.wall_vz, measure, affine, centre, b, e)
-          : drift_loop<false>(a, config_.dt, d.wall_dx, d.wall_dz, d.wall_vx, d.wall_vz, measure, affine, centre, b, e);
+  auto loop = [&]<bool Planar, bool Kick>() {
+    return drift_loop<Planar, Kick>(a, q, config_.dt, d.wall_dx, d.wall_dz, d.wall_vx, d.wall_vz, measure, affine,
+                                    centre, b, e);
+  };
+  const bool planar = s_.box.dimension == 2;
+  const double max_d2 = planar ? (fused ? loop.template operator()<true, true>() : loop.template operator()<true, false>())
+                               : (fused ? loop.template operator()<false, true>()
+                                        : loop.template operator()<false, false>());
   // Lees-Edwards compaction grows the particles to full size.
   if (config_.geometry == Geometry::LeesEdwards && s_.phase == Phase::Compaction) {
     for (std::size_t k = b; k < e; ++k) p.radius[k] = p.final_radius[k] * d.radius_scale;
@@ -602,8 +642,7 @@ void Simulation::step() {
   run_in_team([&](const TeamMember& me) {
     const Clock::time_point start = Clock::now();
     const ParticleBlock pb = particle_split_.block(n, me.t);
-    half_kick_block(pb.begin, pb.end);
-    max_displacement2_[me.t] = drift_block(drift, shear, pb.begin, pb.end);
+    max_displacement2_[me.t] = kick_and_drift_block(drift, shear, pb.begin, pb.end);
     particle_split_.add_busy(me.t, seconds_since(start));
     barrier_.wait(me.nt);
     double max_d2 = 0.0;
