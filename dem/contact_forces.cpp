@@ -1,7 +1,6 @@
 #include "dem/contact_forces.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -312,7 +311,7 @@ ContactSummary team_contact_summary(const PairForces& out, std::size_t nt) {
 
 namespace {
 
-// Pass 3 (docs/dem-model.md, "The gather"). Each particle's sums run in one
+// Pass 3 (docs/dem-model.md, "Determinism contract"). Each particle's sums run in one
 // fixed order for any split of the particles: first its pairs as j in list
 // order (contact j-side: -f, +lever), then its contacts as i in list order.
 // That order lets a block be summed mostly by scattering: walking the block's
