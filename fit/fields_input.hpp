@@ -17,6 +17,11 @@ const std::vector<std::string>& theta_dataset_names();
 
 struct FieldsInput {
   std::string theta_dataset = "Theta";  // which Theta the points carry (set before reading)
+  // Points whose I is less certain than this (standard error / I) are left
+  // out (set before reading; 0 = none left out). Not a cut of the paper: a
+  // diagnostic for regions whose shear rate the averaging did not resolve
+  // (docs/rheology.md, "Unresolved shear rates").
+  double max_relative_I_error = 0;
   std::vector<RunInfo> runs;
   std::vector<RheologyPoint> points;
   std::vector<std::string> skipped;  // files or groups left out, with the reason

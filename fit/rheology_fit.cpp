@@ -122,7 +122,7 @@ std::string report_to_json(const RheologyFitReport& rep) {
   for (const auto& q : rep.data.points) ++counts[q.run];
   for (std::size_t r = 0; r < rep.data.runs.size(); ++r)
     runs.push_back({{"source", rep.data.runs[r].source}, {"geometry", rep.data.runs[r].geometry}, {"points", counts[r]}});
-  j["data"] = {{"family", rep.family}, {"theta_dataset", rep.data.theta_dataset}, {"runs", runs}, {"points", rep.data.points.size()}, {"skipped", rep.data.skipped}};
+  j["data"] = {{"family", rep.family}, {"theta_dataset", rep.data.theta_dataset}, {"max_relative_I_error", rep.data.max_relative_I_error}, {"runs", runs}, {"points", rep.data.points.size()}, {"skipped", rep.data.skipped}};
   // The unit of every quantity above (docs/file-formats.md): all dimensionless.
   j["units"] = {
       {"about", "unit strings of docs/file-formats.md; every number in this file is dimensionless (\"1\"): the "

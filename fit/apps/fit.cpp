@@ -44,6 +44,12 @@ int run(int argc, char** argv) {
                  "which temperature: Theta (the paper's, default), Theta_centre (about the mean flow at each "
                  "particle's centre) or Theta_collective (that plus the plane velocity's variance); docs/rheology.md")
       ->check(CLI::IsMember(gr::fit::theta_dataset_names()));
+  double max_i_error = 0;
+  app.add_option("--max-I-error", max_i_error,
+                 "leave out points whose I standard error exceeds this fraction of I (default 0: none; not a cut "
+                 "of the paper, a diagnostic for unresolved shear rates; docs/rheology.md)")
+      ->check(gr::kFinite)
+      ->check(CLI::NonNegativeNumber);
   if (const auto code = gr::parse_command_line(app, "fit", argc, argv)) return *code;
   if (inputs.empty() || family.empty()) throw gr::InputError("fit", 0, "", "needs fields files and --family (see --help)");
   int dim = 0;
@@ -51,6 +57,7 @@ int run(int argc, char** argv) {
   gr::fit::parse_family(family, &dim, &mu_p);
   gr::fit::FieldsInput all;
   all.theta_dataset = theta;
+  all.max_relative_I_error = max_i_error;
   for (const auto& f : inputs) {
     if (!std::filesystem::exists(f)) throw gr::InputError(f, 0, "input", "no such file");
     gr::fit::read_fields_file(f, all);

@@ -184,6 +184,37 @@ TEST(FieldsInput, AllCutGroupIsListedAsSkipped) {
   std::filesystem::remove(path);
 }
 
+// --max-I-error: a point whose I error exceeds the given fraction of I is
+// left out and counted in `skipped`; one at the limit stays (every error of
+// the fixture is 1%).
+TEST(FieldsInput, PointsWithTooUncertainIAreLeftOutAndCounted) {
+  Planar p = planar(4);
+  p.cut[1] = 1;  // cut points are not counted among those left out
+  const gr::CaseInfo info = run_case(2, 0.4);
+  const std::string path = temp_path("a");
+  write_fields_file(path, &info, &p);
+  for (double limit : {0.0, 0.01, 0.02}) {
+    SCOPED_TRACE("limit " + std::to_string(limit));
+    FieldsInput in;
+    in.max_relative_I_error = limit;
+    gr::fit::read_fields_file(path, in);
+    EXPECT_EQ(in.points.size(), 3u);
+    EXPECT_TRUE(in.skipped.empty());
+  }
+  FieldsInput in;
+  in.max_relative_I_error = 0.005;
+  gr::fit::read_fields_file(path, in);
+  EXPECT_TRUE(in.points.empty());
+  ASSERT_EQ(in.skipped.size(), 2u);
+  EXPECT_NE(in.skipped[0].find(path), std::string::npos);
+  EXPECT_NE(in.skipped[0].find("3 of 3 kept points left out, I error above 0.005 I"), std::string::npos)
+      << in.skipped[0];
+  EXPECT_NE(in.skipped[1].find("every point is cut"), std::string::npos);
+  // The setting goes with the family selection.
+  EXPECT_EQ(gr::fit::select_family(in, 2, 0.4).max_relative_I_error, 0.005);
+  std::filesystem::remove(path);
+}
+
 // A hand-made /case with every attribute read_case_info needs, except
 // `omit`, and with `dimension` and a string mu_p when asked.
 std::function<void(gr::h5::Location)> hand_made_case(const std::string& omit, long long dimension = 3,
