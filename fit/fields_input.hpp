@@ -24,7 +24,7 @@ struct FieldsInput {
   double max_relative_I_error = 0;
   std::vector<RunInfo> runs;
   std::vector<RheologyPoint> points;
-  std::vector<std::string> skipped;  // files or groups left out, with the reason
+  std::vector<std::string> skipped;  // files, groups or points left out, with the reason
 };
 
 // Adds the file's points, with Theta from the dataset into.theta_dataset;
