@@ -1,8 +1,14 @@
 #include "dem/contact_forces.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <numbers>
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 
 namespace gr::dem {
@@ -27,25 +33,43 @@ struct BoxTerms {
 struct Separation {
   double dx, dy, dz, iz_img;
 };
-inline Separation separation(const Arrays& a, const BoxTerms& g, std::size_t k, std::uint32_t i, std::uint32_t j) {
-  const double iz_img = a.img_z[k];
-  return Separation{a.x[j] + a.img_x[k] * g.Lx + iz_img * g.shift - a.x[i], a.y[j] + a.img_y[k] * g.Ly - a.y[i],
+inline Separation separation(const Arrays& a, const BoxTerms& g, std::uint32_t i, std::uint32_t j,
+                             std::int32_t img_x, std::int32_t img_y, std::int32_t img_z) {
+  const double iz_img = img_z;
+  return Separation{a.x[j] + img_x * g.Lx + iz_img * g.shift - a.x[i], a.y[j] + img_y * g.Ly - a.y[i],
                     a.z[j] + iz_img * g.Lz - a.z[i], iz_img};
+}
+inline Separation separation(const Arrays& a, const BoxTerms& g, std::size_t k, std::uint32_t i, std::uint32_t j) {
+  return separation(a, g, i, j, a.img_x[k], a.img_y[k], a.img_z[k]);
 }
 
 // The same in the x-z plane (dy = +0 there).
 struct PlanarSeparation {
   double dx, dz, iz_img;
 };
-inline PlanarSeparation planar_separation(const Arrays& a, const BoxTerms& g, std::size_t k, std::uint32_t i,
-                                          std::uint32_t j) {
-  const double iz_img = a.img_z[k];
-  return PlanarSeparation{a.x[j] + a.img_x[k] * g.Lx + iz_img * g.shift - a.x[i], a.z[j] + iz_img * g.Lz - a.z[i],
+inline PlanarSeparation planar_separation(const Arrays& a, const BoxTerms& g, std::uint32_t i, std::uint32_t j,
+                                          std::int32_t img_x, std::int32_t img_z) {
+  const double iz_img = img_z;
+  return PlanarSeparation{a.x[j] + img_x * g.Lx + iz_img * g.shift - a.x[i], a.z[j] + iz_img * g.Lz - a.z[i],
                           iz_img};
 }
+inline PlanarSeparation planar_separation(const Arrays& a, const BoxTerms& g, std::size_t k, std::uint32_t i,
+                                          std::uint32_t j) {
+  return planar_separation(a, g, i, j, a.img_x[k], a.img_z[k]);
+}
 
-// Pass 1 over pairs [k0, k1): touching[k] set, the history of a pair that
-// does not touch ended. Planar (a 2D run, every
+// Contact c's pair and that pair's particles and image, copied per contact
+// when the contacts are numbered, so that the force pass loads them in
+// order instead of gathering them through the pair number.
+// The pair's tangential history is copied too (and copied back after the
+// force pass, return_histories), for the same reason.
+struct ContactIndex {
+  const std::uint32_t *pair, *i, *j;
+  const std::int32_t *img_x, *img_y, *img_z;
+  double *xi_x, *xi_y, *xi_z;
+};
+
+// Pass 1 over pairs [k0, k1): touching[k] set. Planar (a 2D run, every
 // y at +0) leaves the y terms out: dx^2 + (+0) is dx^2, the same bits.
 template <bool Planar>
 void contact_test_pass(const Arrays a, const BoxTerms g, std::uint8_t* __restrict touching, std::size_t k0,
@@ -63,11 +87,7 @@ void contact_test_pass(const Arrays a, const BoxTerms g, std::uint8_t* __restric
     }
     const double rsum = a.radius[i] + a.radius[j];
     const bool touch = !(r2 >= rsum * rsum);   // NaN counts as touching: pass 2 flags it
-    touching[k] = touch;
-    if (!touch) {  // contact lost: history ends (xi_y of a planar run is zero and not used)
-      a.xi_x[k] = a.xi_z[k] = 0.0;
-      if constexpr (!Planar) a.xi_y[k] = 0.0;
-    }
+    touching[k] = touch;  // a pair that does not touch has its history ended by return_histories
   }
 }
 
@@ -75,16 +95,15 @@ void contact_test_pass(const Arrays a, const BoxTerms g, std::uint8_t* __restric
 // Called by every thread with its own block; the caller synchronises.
 template <DampingModel M>
 void contact_pass(const Arrays a, const BoxTerms g, const ContactParams law, double dt,
-                  const std::uint32_t* __restrict pair, double* __restrict ofx, double* __restrict ofy,
+                  const ContactIndex ci, double* __restrict ofx, double* __restrict ofy,
                   double* __restrict ofz, double* __restrict otx, double* __restrict oty,
                   double* __restrict otz, std::size_t c0, std::size_t c1, double& max_overlap, int& bad) {
   double mo = max_overlap;
   int b = bad;
 #pragma omp simd reduction(max : mo) reduction(| : b)
   for (std::size_t c = c0; c < c1; ++c) {
-    const std::uint32_t k = pair[c];
-    const std::uint32_t i = a.i[k], j = a.j[k];
-    const Separation d = separation(a, g, k, i, j);
+    const std::uint32_t i = ci.i[c], j = ci.j[c];
+    const Separation d = separation(a, g, i, j, ci.img_x[c], ci.img_y[c], ci.img_z[c]);
     const double dx = d.dx, dy = d.dy, dz = d.dz, iz_img = d.iz_img;
     const double r2 = dx * dx + dy * dy + dz * dz;
     const double ri = a.radius[i], rj = a.radius[j];
@@ -111,11 +130,11 @@ void contact_pass(const Arrays a, const BoxTerms g, const ContactParams law, dou
 
     const double gamma = pair_damping_as<M>(law, a.inv_mass[i], a.inv_mass[j]);
     const double fn = hooke_normal(law.k_n, gamma, overlap, vn);
-    Vec3 xi{a.xi_x[k], a.xi_y[k], a.xi_z[k]};
+    Vec3 xi{ci.xi_x[c], ci.xi_y[c], ci.xi_z[c]};
     const Vec3 ft = tangential_history_force(law.k_t, law.mu_p, fn, n, vt, dt, xi);
-    a.xi_x[k] = xi.x;
-    a.xi_y[k] = xi.y;
-    a.xi_z[k] = xi.z;
+    ci.xi_x[c] = xi.x;
+    ci.xi_y[c] = xi.y;
+    ci.xi_z[c] = xi.z;
 
     const double fx = -fn * n.x + ft.x, fy = -fn * n.y + ft.y, fz = -fn * n.z + ft.z;
     ofx[c] = fx;
@@ -141,15 +160,14 @@ void contact_pass(const Arrays a, const BoxTerms g, const ContactParams law, dou
 // already hold: they are not written, nor read by the planar gather.
 template <DampingModel M>
 void contact_pass_planar(const Arrays a, const BoxTerms g, const ContactParams law, double dt,
-                         const std::uint32_t* __restrict pair, double* __restrict ofx, double* __restrict ofz,
+                         const ContactIndex ci, double* __restrict ofx, double* __restrict ofz,
                          double* __restrict oty, std::size_t c0, std::size_t c1, double& max_overlap, int& bad) {
   double mo = max_overlap;
   int b = bad;
 #pragma omp simd reduction(max : mo) reduction(| : b)
   for (std::size_t c = c0; c < c1; ++c) {
-    const std::uint32_t k = pair[c];
-    const std::uint32_t i = a.i[k], j = a.j[k];
-    const PlanarSeparation d = planar_separation(a, g, k, i, j);
+    const std::uint32_t i = ci.i[c], j = ci.j[c];
+    const PlanarSeparation d = planar_separation(a, g, i, j, ci.img_x[c], ci.img_z[c]);
     const double dx = d.dx, dz = d.dz, iz_img = d.iz_img;
     const double r2 = dx * dx + dz * dz;
     const double ri = a.radius[i], rj = a.radius[j];
@@ -170,10 +188,10 @@ void contact_pass_planar(const Arrays a, const BoxTerms g, const ContactParams l
 
     const double gamma = pair_damping_as<M>(law, a.inv_mass[i], a.inv_mass[j]);
     const double fn = hooke_normal(law.k_n, gamma, overlap, vn);
-    double xix = a.xi_x[k], xiz = a.xi_z[k], ftx, ftz;
+    double xix = ci.xi_x[c], xiz = ci.xi_z[c], ftx, ftz;
     tangential_history_force_planar(law.k_t, law.mu_p, fn, nx, nz, vtx, vtz, dt, xix, xiz, ftx, ftz);
-    a.xi_x[k] = xix;
-    a.xi_z[k] = xiz;
+    ci.xi_x[c] = xix;
+    ci.xi_z[c] = xiz;
 
     const double fx = -fn * nx + ftx, fz = -fn * nz + ftz;
     ofx[c] = fx;
@@ -185,31 +203,185 @@ void contact_pass_planar(const Arrays a, const BoxTerms g, const ContactParams l
   bad |= b;
 }
 
+// Where the numbering writes, per contact: its pair, and that pair's
+// particles and image (ContactIndex).
+struct ContactSlots {
+  std::uint32_t *pair, *i, *j;
+  std::int32_t *img_x, *img_y, *img_z;
+  double *xi_x, *xi_y, *xi_z;
+  bool planar;  // xi_y is neither copied nor returned (+-0 throughout, not used)
+};
+
 // Numbers the contacts of block pb's pairs in list order, from c_begin (the
 // block's first pair: a block never has more contacts than pairs, so each
 // block's contacts fit in the room of its own pairs and no thread needs
-// another's count): pair[c] is contact c's pair, [contact_begin[p],
+// another's count): slots.pair[c] is contact c's pair, [contact_begin[p],
 // contact_end[p]) particle p's contacts. Returns the end of the block's
 // contacts. Branch-free (whether a pair touches is unpredictable): every
 // pair writes its number at the next free place, which the next touching
 // pair overwrites if this one does not touch; that place is never beyond
 // the pair's own index, so it stays in the block.
-__attribute__((noinline)) std::uint32_t number_contacts(const PairList& list, const std::uint8_t* __restrict touching,
-                                                        ParticleBlock pb, std::uint32_t c_begin,
-                                                        std::uint32_t* __restrict pair,
-                                                        std::uint32_t* __restrict contact_begin,
-                                                        std::uint32_t* __restrict contact_end) {
+[[maybe_unused]] std::uint32_t number_contacts_scalar(const PairList& list, const std::uint8_t* __restrict touching,
+                                                      ParticleBlock pb, std::uint32_t c_begin,
+                                                      const ContactSlots out,
+                                                      std::uint32_t* __restrict contact_begin,
+                                                      std::uint32_t* __restrict contact_end) {
   const std::uint32_t* __restrict offset = list.offset.data();
   std::uint32_t c = c_begin;
   for (std::size_t p = pb.begin; p < pb.end; ++p) {
     contact_begin[p] = c;
     for (std::uint32_t k = offset[p]; k < offset[p + 1]; ++k) {
-      pair[c] = k;
+      out.pair[c] = k;
+      out.i[c] = list.i[k];
+      out.j[c] = list.j[k];
+      out.img_x[c] = list.img_x[k];
+      out.img_y[c] = list.img_y[k];
+      out.img_z[c] = list.img_z[k];
+      out.xi_x[c] = list.xi_x[k];
+      out.xi_y[c] = list.xi_y[k];
+      out.xi_z[c] = list.xi_z[k];
       c += touching[k];
     }
     contact_end[p] = c;
   }
   return c;
+}
+
+#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
+// The same numbering, 16 pairs at a time (the numbers are the scalar
+// version's, bit for bit: both count touching pairs in list order). Pass 1
+// compresses each run of 16 pairs' touching ones into the slots and notes,
+// per run, its first contact number and its touching mask; pass 2 gives
+// each particle the number at its first pair (the run's first number plus
+// the touching pairs of the run before it). The stores are masked to the
+// contacts found, so nothing is written past the block's last contact.
+std::uint32_t number_contacts_avx512(const PairList& list, const std::uint8_t* __restrict touching,
+                                     ParticleBlock pb, std::uint32_t c_begin, const ContactSlots out,
+                                     std::uint32_t* __restrict contact_begin, std::uint32_t* __restrict contact_end,
+                                     std::vector<std::uint64_t>& runs) {
+  const std::uint32_t* __restrict offset = list.offset.data();
+  const std::uint32_t k0 = offset[pb.begin], k1 = offset[pb.end];
+  const std::size_t nruns = (k1 - k0 + 15) / 16;
+  if (runs.size() < nruns) runs.resize(nruns);
+  std::uint64_t* __restrict run = runs.data();
+  const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  // Compresses 16 values of src from pair k under mask m into dst + c.
+  auto pack = [](__mmask16 in_block, __mmask16 m, __mmask16 first, const void* src, void* dst) {
+    const __m512i v = _mm512_maskz_loadu_epi32(in_block, src);
+    _mm512_mask_storeu_epi32(dst, first, _mm512_maskz_compress_epi32(m, v));
+  };
+  std::uint32_t c = c_begin;
+  for (std::size_t r = 0; r < nruns; ++r) {
+    const std::uint32_t k = k0 + static_cast<std::uint32_t>(16 * r);
+    const __mmask16 in_block = k1 - k >= 16 ? __mmask16(0xFFFF) : __mmask16((1u << (k1 - k)) - 1u);
+    const __m128i t = _mm_maskz_loadu_epi8(in_block, touching + k);
+    const __mmask16 m = _mm_test_epi8_mask(t, t);
+    const unsigned found = static_cast<unsigned>(__builtin_popcount(m));
+    const __mmask16 first = __mmask16((1u << found) - 1u);
+    const __m512i idx = _mm512_maskz_compress_epi32(m, _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(k)), lane));
+    _mm512_mask_storeu_epi32(out.pair + c, first, idx);
+    pack(in_block, m, first, list.i.data() + k, out.i + c);
+    pack(in_block, m, first, list.j.data() + k, out.j + c);
+    pack(in_block, m, first, list.img_x.data() + k, out.img_x + c);
+    pack(in_block, m, first, list.img_y.data() + k, out.img_y + c);
+    pack(in_block, m, first, list.img_z.data() + k, out.img_z + c);
+    // The histories, eight doubles at a time.
+    const __mmask8 in_lo = __mmask8(in_block & 0xFF), in_hi = __mmask8(in_block >> 8);
+    const __mmask8 m_lo = __mmask8(m & 0xFF), m_hi = __mmask8(m >> 8);
+    const unsigned found_lo = static_cast<unsigned>(__builtin_popcount(m_lo));
+    const __mmask8 first_lo = __mmask8((1u << found_lo) - 1u), first_hi = __mmask8((1u << (found - found_lo)) - 1u);
+    auto pack_pd = [&](const double* src, double* dst) {
+      _mm512_mask_storeu_pd(dst, first_lo, _mm512_maskz_compress_pd(m_lo, _mm512_maskz_loadu_pd(in_lo, src)));
+      _mm512_mask_storeu_pd(dst + found_lo, first_hi,
+                            _mm512_maskz_compress_pd(m_hi, _mm512_maskz_loadu_pd(in_hi, src + 8)));
+    };
+    pack_pd(list.xi_x.data() + k, out.xi_x + c);
+    if (!out.planar) pack_pd(list.xi_y.data() + k, out.xi_y + c);
+    pack_pd(list.xi_z.data() + k, out.xi_z + c);
+    run[r] = (std::uint64_t{c} << 16) | m;
+    c += found;
+  }
+  for (std::size_t p = pb.begin; p < pb.end; ++p) {
+    const std::uint32_t at = offset[p] - k0;
+    const std::uint64_t rv = at / 16 < nruns ? run[at / 16] : (std::uint64_t{c} << 16);
+    const unsigned before = static_cast<unsigned>(rv & 0xFFFFu) & ((1u << (at % 16)) - 1u);
+    contact_begin[p] = static_cast<std::uint32_t>(rv >> 16) + static_cast<std::uint32_t>(__builtin_popcount(before));
+    if (p > pb.begin) contact_end[p - 1] = contact_begin[p];
+  }
+  if (pb.end > pb.begin) contact_end[pb.end - 1] = c;
+  return c;
+}
+#endif
+
+#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
+// After the force pass: each contact's advanced history back to its pair,
+// and +0 to every pair of the block that does not touch (its contact
+// ended), from the runs number_contacts_avx512 noted.
+void return_histories_avx512(const PairList& list, ParticleBlock pb, const ContactIndex ci, bool planar,
+                             PairList& out, const std::vector<std::uint64_t>& runs) {
+  const std::uint32_t k0 = list.offset[pb.begin], k1 = list.offset[pb.end];
+  const std::size_t nruns = (k1 - k0 + 15) / 16;
+  const std::uint64_t* __restrict run = runs.data();
+  for (std::size_t r = 0; r < nruns; ++r) {
+    const std::uint32_t k = k0 + static_cast<std::uint32_t>(16 * r);
+    const __mmask16 in_block = k1 - k >= 16 ? __mmask16(0xFFFF) : __mmask16((1u << (k1 - k)) - 1u);
+    const auto c = static_cast<std::uint32_t>(run[r] >> 16);
+    const auto m = static_cast<__mmask16>(run[r] & 0xFFFFu);
+    const __mmask8 in_lo = __mmask8(in_block & 0xFF), in_hi = __mmask8(in_block >> 8);
+    const __mmask8 m_lo = __mmask8(m & 0xFF), m_hi = __mmask8(m >> 8);
+    const unsigned found_lo = static_cast<unsigned>(__builtin_popcount(m_lo));
+    const unsigned found_hi = static_cast<unsigned>(__builtin_popcount(m_hi));
+    auto unpack = [&](const double* src, double* dst) {
+      const __m512d lo = _mm512_maskz_loadu_pd(__mmask8((1u << found_lo) - 1u), src);
+      const __m512d hi = _mm512_maskz_loadu_pd(__mmask8((1u << found_hi) - 1u), src + found_lo);
+      _mm512_mask_storeu_pd(dst, in_lo, _mm512_maskz_expand_pd(m_lo, lo));
+      _mm512_mask_storeu_pd(dst + 8, in_hi, _mm512_maskz_expand_pd(m_hi, hi));
+    };
+    unpack(ci.xi_x + c, out.xi_x.data() + k);
+    if (!planar) unpack(ci.xi_y + c, out.xi_y.data() + k);
+    unpack(ci.xi_z + c, out.xi_z.data() + k);
+  }
+}
+#endif
+
+[[maybe_unused]] void return_histories_scalar(const PairList& list, const PairForces& pf, ParticleBlock pb,
+                                              const ContactIndex ci, bool planar, PairList& out) {
+  for (std::size_t p = pb.begin; p < pb.end; ++p) {
+    std::uint32_t c = pf.contact_begin[p];
+    for (std::uint32_t k = list.offset[p]; k < list.offset[p + 1]; ++k) {
+      const bool touch = pf.touching[k] != 0;
+      out.xi_x[k] = touch ? ci.xi_x[c] : 0.0;
+      if (!planar) out.xi_y[k] = touch ? ci.xi_y[c] : 0.0;
+      out.xi_z[k] = touch ? ci.xi_z[c] : 0.0;
+      c += touch ? 1 : 0;
+    }
+  }
+}
+
+__attribute__((noinline)) void return_histories(PairList& list, const PairForces& pf, ParticleBlock pb,
+                                                const ContactIndex ci, bool planar,
+                                                const std::vector<std::uint64_t>& runs) {
+#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
+  (void)pf;
+  return_histories_avx512(list, pb, ci, planar, list, runs);
+#else
+  (void)runs;
+  return_histories_scalar(list, pf, pb, ci, planar, list);
+#endif
+}
+
+__attribute__((noinline)) std::uint32_t number_contacts(const PairList& list, const std::uint8_t* __restrict touching,
+                                                        ParticleBlock pb, std::uint32_t c_begin,
+                                                        const ContactSlots out,
+                                                        std::uint32_t* __restrict contact_begin,
+                                                        std::uint32_t* __restrict contact_end,
+                                                        std::vector<std::uint64_t>& runs) {
+#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
+  return number_contacts_avx512(list, touching, pb, c_begin, out, contact_begin, contact_end, runs);
+#else
+  (void)runs;
+  return number_contacts_scalar(list, touching, pb, c_begin, out, contact_begin, contact_end);
+#endif
 }
 
 Arrays arrays_of(ParticleState& s, PairList& list) {
@@ -226,10 +398,15 @@ void PairForces::prepare(std::size_t npairs, std::size_t nparticles, std::size_t
   contact_begin.resize(nparticles);
   contact_end.resize(nparticles);
   pair.resize(npairs);
-  for (auto* v : {&fx, &fy, &fz, &nx_ftx, &nx_fty, &nx_ftz}) v->resize(npairs);
+  for (auto* v : {&contact_i, &contact_j}) v->resize(npairs);
+  sums.resize(nparticles * kRecord);
+  for (auto* v : {&contact_img_x, &contact_img_y, &contact_img_z}) v->resize(npairs);
+  for (auto* v : {&fx, &fy, &fz, &nx_ftx, &nx_fty, &nx_ftz, &contact_xi_x, &contact_xi_y, &contact_xi_z})
+    v->resize(npairs);
   block_contacts.resize(max_threads);
   block_max_overlap.resize(max_threads);
   block_bad.resize(max_threads);
+  if (number_runs.size() < max_threads) number_runs.resize(max_threads);
 }
 
 void PairForces::reset(std::size_t npairs, std::size_t nparticles) {
@@ -274,12 +451,18 @@ void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, co
     contact_test_pass<false>(a, g, touching, k0, k1);
   const auto c_begin = static_cast<std::uint32_t>(k0);
   const std::uint32_t c_end =
-      number_contacts(list, touching, pb, c_begin, out.pair.data(), out.contact_begin.data(), out.contact_end.data());
+      number_contacts(list, touching, pb, c_begin,
+                      ContactSlots{out.pair.data(), out.contact_i.data(), out.contact_j.data(), out.contact_img_x.data(),
+                                   out.contact_img_y.data(), out.contact_img_z.data(), out.contact_xi_x.data(),
+                                   out.contact_xi_y.data(), out.contact_xi_z.data(), planar},
+                      out.contact_begin.data(), out.contact_end.data(), out.number_runs[t]);
   out.block_contacts[t] = c_end - c_begin;
 
   // Pass 2: the force of every contact this thread numbered (it reads only
   // the pair numbers it wrote itself: no barrier anywhere in passes 1 and 2).
-  const std::uint32_t* pair = out.pair.data();
+  const ContactIndex pair{out.pair.data(),          out.contact_i.data(),     out.contact_j.data(),
+                          out.contact_img_x.data(), out.contact_img_y.data(), out.contact_img_z.data(),
+                          out.contact_xi_x.data(),  out.contact_xi_y.data(),  out.contact_xi_z.data()};
   double max_overlap = 0.0;
   int bad = 0;
   auto pass = [&]<DampingModel M>() {
@@ -295,6 +478,8 @@ void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, co
     case DampingModel::ConstantRestitution: pass.template operator()<DampingModel::ConstantRestitution>(); break;
     case DampingModel::Lammps: pass.template operator()<DampingModel::Lammps>(); break;
   }
+  return_histories(list, out, pb, pair, planar, out.number_runs[t]);
+
   out.block_max_overlap[t] = max_overlap;
   out.block_bad[t] = bad;
 }
@@ -329,9 +514,9 @@ namespace {
 // The part of particle p's sum from the contacts among pairs k < k_begin
 // (evaluated before this block), into acc[0..NC). Such a pair's contact
 // number is its i's first contact plus the touching pairs of i before it.
-template <int NC>
+template <int S, int NF, int NC>
 inline void prefix_as_j(const PairList& list, const PairForces& pf, const double* const (&f)[NC], std::size_t p,
-                        std::uint32_t k_begin, int n_force, double (&acc)[NC]) {
+                        std::uint32_t k_begin, double (&acc)[S]) {
   for (std::uint32_t m = list.as_j_offset[p]; m < list.as_j_offset[p + 1]; ++m) {
     const std::uint32_t k = list.as_j_pair[m];
     if (k >= k_begin) break;
@@ -339,50 +524,68 @@ inline void prefix_as_j(const PairList& list, const PairForces& pf, const double
     const std::uint32_t i = list.i[k];
     std::uint32_t c = pf.contact_begin[i];
     for (std::uint32_t q = list.offset[i]; q < k; ++q) c += pf.touching[q];
-    for (int q = 0; q < n_force; ++q) acc[q] -= f[q][c];
-    for (int q = n_force; q < NC; ++q) acc[q] += f[q][c];
+    for (int q = 0; q < NF; ++q) acc[q] -= f[q][c];
+    for (int q = NF; q < NC; ++q) acc[q] += f[q][c];
   }
 }
 
-// The walk for components f[0..n_force) (forces: + on i, - on j) and
-// f[n_force..NC) (levers: + on both), summed into out[...] (lever sums
-// multiplied by the radius at the end).
-template <int NC>
+// The walk for the components f[0..NF) (forces: + on i, - on j) and
+// f[NF..NC) (levers: + on both), each contact's as one vector of S doubles
+// (the rest +0): sums[p * S ..] is particle p's running sum while the walk
+// runs (PairForces::sums, aligned so that a sum is one cache line or half
+// of one), and a contact's part of i's and j's sums is one vector addition
+// each instead of NC scalar ones. The additions are the same, component by
+// component, as separate scalar sums make (j's part is x + (-v), which is
+// x - v bit for bit). Lever sums are multiplied by the radius at the end.
+// (Storing the contacts themselves as such records, written by the force
+// pass or transposed after it, was slower: bench/RESULTS.md, 2026-12-23.)
+template <int S>
+struct RecordVector {
+  typedef double type __attribute__((vector_size(S * sizeof(double))));
+};
+
+template <int S, int NF, int NC>
 void scatter_gather(const ParticleState& s, const PairList& list, const PairForces& pf,
-                    const double* const (&f)[NC], double* const (&out)[NC], int n_force, std::size_t p0,
-                    std::size_t p1) {
-  const std::uint32_t* pair = pf.pair.data();
+                    const double* const (&f)[NC], double* __restrict sums, double* const (&out)[NC],
+                    std::size_t p0, std::size_t p1) {
+  static_assert(NC <= S);
+  using V = typename RecordVector<S>::type;
+  const std::uint32_t* cj = pf.contact_j.data();
   const std::uint32_t* c_first = pf.contact_begin.data();
   const std::uint32_t* c_last = pf.contact_end.data();
-  const std::uint32_t* jj = list.j.data();
   const std::uint32_t k_begin = list.offset[p0];
+  V sign;
+  for (int q = 0; q < S; ++q) sign[q] = q < NF ? -1.0 : 1.0;
   for (std::size_t p = p0; p < p1; ++p) {
-    double acc[NC] = {};
-    if (k_begin > 0) prefix_as_j<NC>(list, pf, f, p, k_begin, n_force, acc);
-    for (int q = 0; q < NC; ++q) out[q][p] = acc[q];
+    double acc[S] = {};
+    if (k_begin > 0) prefix_as_j<S, NF, NC>(list, pf, f, p, k_begin, acc);
+    for (int q = 0; q < S; ++q) sums[p * S + q] = acc[q];
   }
   for (std::size_t p = p0; p < p1; ++p) {
-    double acc[NC];
-    for (int q = 0; q < NC; ++q) acc[q] = out[q][p];
+    V acc;
+    std::memcpy(&acc, sums + p * S, sizeof acc);
     for (std::uint32_t c = c_first[p]; c < c_last[p]; ++c) {
-      const std::uint32_t j = jj[pair[c]];
-      double v[NC];
+      const std::uint32_t j = cj[c];
+      V v = {};
       for (int q = 0; q < NC; ++q) v[q] = f[q][c];
-      for (int q = 0; q < NC; ++q) acc[q] += v[q];
+      acc += v;
       if (j < p1) {  // j's owner is this block; otherwise j's own block gathers it (prefix_as_j)
-        for (int q = 0; q < n_force; ++q) out[q][j] -= v[q];
-        for (int q = n_force; q < NC; ++q) out[q][j] += v[q];
+        double* sj = sums + std::size_t{j} * S;
+        V sum_j;
+        std::memcpy(&sum_j, sj, sizeof sum_j);
+        sum_j += sign * v;
+        std::memcpy(sj, &sum_j, sizeof sum_j);
       }
     }
     const double r = s.radius[p];
-    for (int q = 0; q < n_force; ++q) out[q][p] = acc[q];
-    for (int q = n_force; q < NC; ++q) out[q][p] = r * acc[q];
+    for (int q = 0; q < NF; ++q) out[q][p] = acc[q];
+    for (int q = NF; q < NC; ++q) out[q][p] = r * acc[q];
   }
 }
 
 }  // namespace
 
-void gather_contact_forces(ParticleState& s, const Box& box, const PairList& list, const PairForces& out,
+void gather_contact_forces(ParticleState& s, const Box& box, const PairList& list, PairForces& out,
                            std::size_t p0, std::size_t p1) {
   if (p0 >= p1) return;
   if (box.dimension == 2) {
@@ -390,13 +593,13 @@ void gather_contact_forces(ParticleState& s, const Box& box, const PairList& lis
     // component; s.fy, s.tx, s.tz keep the +0 that the 3D sums of +-0 give).
     const double* const f[3] = {out.fx.data(), out.fz.data(), out.nx_fty.data()};
     double* const o[3] = {s.fx.data(), s.fz.data(), s.ty.data()};
-    scatter_gather<3>(s, list, out, f, o, 2, p0, p1);
+    scatter_gather<kPlanarRecord, 2, 3>(s, list, out, f, out.sums.data(), o, p0, p1);
     return;
   }
   const double* const f[6] = {out.fx.data(), out.fy.data(), out.fz.data(),
                               out.nx_ftx.data(), out.nx_fty.data(), out.nx_ftz.data()};
   double* const o[6] = {s.fx.data(), s.fy.data(), s.fz.data(), s.tx.data(), s.ty.data(), s.tz.data()};
-  scatter_gather<6>(s, list, out, f, o, 3, p0, p1);
+  scatter_gather<kRecord, 3, 6>(s, list, out, f, out.sums.data(), o, p0, p1);
 }
 
 ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList& list,

@@ -2,7 +2,8 @@
 // The force loop, in three passes over flat arrays (docs/dem-model.md,
 // determinism contract):
 //   1. contact test: every pair of the list is tested for overlap; touching
-//      pairs are numbered in list order (a compacted contact list per block);
+//      pairs are numbered in list order (a compacted contact list per block,
+//      with copies of each contact's particles, image and history);
 //   2. contact forces: every contact is evaluated independently (no races),
 //      its force and torque lever stored per contact;
 //   3. gather: each particle sums its pairs as j, then as i, in list order
@@ -14,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/aligned_allocator.hpp"
 #include "dem/box.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/pair_list.hpp"
@@ -27,20 +29,31 @@ namespace gr::dem {
 // particles, from the block's first pair (a block has no more contacts than
 // pairs): the blocks' contacts leave gaps between them, so walk them per
 // particle (for_each_contact), never as 0..contacts().
+inline constexpr int kRecord = 8, kPlanarRecord = 4;
+
 struct PairForces {
   std::vector<std::uint8_t> touching;        // per pair of the list: 1 if it touched
   std::vector<std::uint32_t> contact_begin;  // per particle i: its contacts as i are
   std::vector<std::uint32_t> contact_end;    //   [contact_begin[i], contact_end[i])
   std::vector<std::uint32_t> pair;           // per contact: its pair (room for every pair)
+  std::vector<std::uint32_t> contact_i, contact_j;  // per contact: its pair's i and j,
+  std::vector<std::int32_t> contact_img_x, contact_img_y, contact_img_z;  // and the image of j
+  std::vector<double> contact_xi_x, contact_xi_y, contact_xi_z;  // and its history (scratch of one evaluation)
   std::size_t ncontacts = 0;                 // touching pairs in all
   std::vector<double> fx, fy, fz;              // per contact: force on i from j
   std::vector<double> nx_ftx, nx_fty, nx_ftz;  // n x F_t: torque on i is r_i n x F_t, on j r_j n x F_t
+  // Per particle, the gather's running sums as one record of kRecord doubles
+  // (3D) or kPlanarRecord (planar): scratch of the gather.
+  std::vector<double, AlignedAllocator<double, 64>> sums;
   // Per thread of the last evaluation: contacts numbered, largest overlap,
   // non-finite flag. Read by every thread after a barrier, each summing them
   // in thread order, so all decide alike.
   std::vector<std::uint32_t> block_contacts;
   std::vector<double> block_max_overlap;
   std::vector<int> block_bad;
+  // Per thread: scratch of the vectorised contact numbering (each thread
+  // sizes its own; contact_forces.cpp, number_contacts).
+  std::vector<std::vector<std::uint64_t>> number_runs;
 
   std::size_t contacts() const { return ncontacts; }
   // Sizes every array for this list and at most max_threads threads (no
@@ -83,7 +96,7 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
 void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, const ContactParams& law, double dt,
                             PairForces& out, std::size_t t, ParticleBlock pb);
 ContactSummary team_contact_summary(const PairForces& out, std::size_t nt);
-void gather_contact_forces(ParticleState& s, const Box& box, const PairList& list, const PairForces& out,
+void gather_contact_forces(ParticleState& s, const Box& box, const PairList& list, PairForces& out,
                            std::size_t p0, std::size_t p1);
 // Thread t's particles in pass 1: a block whose pairs make about 1/nt of the list.
 ParticleBlock particle_block(const PairList& list, std::size_t nparticles, std::size_t t, std::size_t nt);
