@@ -20,7 +20,6 @@ struct Arrays {
   const double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz, *radius, *inv_mass;
   const std::uint32_t *i, *j;
   const std::int32_t *img_x, *img_y, *img_z;
-  double *xi_x, *xi_y, *xi_z;
 };
 
 struct BoxTerms {
@@ -58,13 +57,13 @@ inline PlanarSeparation planar_separation(const Arrays& a, const BoxTerms& g, st
   return planar_separation(a, g, i, j, a.img_x[k], a.img_z[k]);
 }
 
-// Contact c's pair and that pair's particles and image, copied per contact
+// Contact c's particles and image (its pair's), copied per contact
 // when the contacts are numbered, so that the force pass loads them in
 // order instead of gathering them through the pair number.
 // The pair's tangential history is copied too (and copied back after the
 // force pass, return_histories), for the same reason.
 struct ContactIndex {
-  const std::uint32_t *pair, *i, *j;
+  const std::uint32_t *i, *j;
   const std::int32_t *img_x, *img_y, *img_z;
   double *xi_x, *xi_y, *xi_z;
 };
@@ -388,7 +387,7 @@ Arrays arrays_of(ParticleState& s, PairList& list) {
   return Arrays{s.x.data(),      s.y.data(),      s.z.data(),      s.vx.data(),      s.vy.data(),
                 s.vz.data(),     s.wx.data(),     s.wy.data(),     s.wz.data(),      s.radius.data(),
                 s.inv_mass.data(), list.i.data(), list.j.data(),   list.img_x.data(), list.img_y.data(),
-                list.img_z.data(), list.xi_x.data(), list.xi_y.data(), list.xi_z.data()};
+                list.img_z.data()};
 }
 
 }  // namespace
@@ -459,18 +458,18 @@ void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, co
   out.block_contacts[t] = c_end - c_begin;
 
   // Pass 2: the force of every contact this thread numbered (it reads only
-  // the pair numbers it wrote itself: no barrier anywhere in passes 1 and 2).
-  const ContactIndex pair{out.pair.data(),          out.contact_i.data(),     out.contact_j.data(),
-                          out.contact_img_x.data(), out.contact_img_y.data(), out.contact_img_z.data(),
-                          out.contact_xi_x.data(),  out.contact_xi_y.data(),  out.contact_xi_z.data()};
+  // the contacts it numbered itself: no barrier anywhere in passes 1 and 2).
+  const ContactIndex copies{out.contact_i.data(),     out.contact_j.data(),     out.contact_img_x.data(),
+                            out.contact_img_y.data(), out.contact_img_z.data(), out.contact_xi_x.data(),
+                            out.contact_xi_y.data(),  out.contact_xi_z.data()};
   double max_overlap = 0.0;
   int bad = 0;
   auto pass = [&]<DampingModel M>() {
     if (planar)
-      contact_pass_planar<M>(a, g, law, dt, pair, out.fx.data(), out.fz.data(), out.nx_fty.data(), c_begin, c_end,
+      contact_pass_planar<M>(a, g, law, dt, copies, out.fx.data(), out.fz.data(), out.nx_fty.data(), c_begin, c_end,
                              max_overlap, bad);
     else
-      contact_pass<M>(a, g, law, dt, pair, out.fx.data(), out.fy.data(), out.fz.data(), out.nx_ftx.data(),
+      contact_pass<M>(a, g, law, dt, copies, out.fx.data(), out.fy.data(), out.fz.data(), out.nx_ftx.data(),
                       out.nx_fty.data(), out.nx_ftz.data(), c_begin, c_end, max_overlap, bad);
   };
   switch (law.damping) {
@@ -478,7 +477,7 @@ void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, co
     case DampingModel::ConstantRestitution: pass.template operator()<DampingModel::ConstantRestitution>(); break;
     case DampingModel::Lammps: pass.template operator()<DampingModel::Lammps>(); break;
   }
-  return_histories(list, out, pb, pair, planar, out.number_runs[t]);
+  return_histories(list, out, pb, copies, planar, out.number_runs[t]);
 
   out.block_max_overlap[t] = max_overlap;
   out.block_bad[t] = bad;
