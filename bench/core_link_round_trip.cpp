@@ -5,7 +5,7 @@
 // the cores every step, so its speed-up over one thread follows this number:
 // on the 2-vCPU guest of bench/RESULTS.md ("a host whose two cores are not
 // always close") it was 410-530 ns while two threads gave 1.1-1.6x. Print it
-// beside any two-thread timing (bench/vs_lammps.py does). The threads are not
+// beside any two-thread timing (bench/vs_lammps.sh does). The threads are not
 // pinned: the operating system places them, as it places dem-run's.
 #include <algorithm>
 #include <atomic>

@@ -6,8 +6,13 @@
 #include <cstring>
 #include <numbers>
 
-#if defined(__AVX512F__)
+// The vectorised contact numbering needs AVX-512 F, BW and VL (a build for
+// another CPU uses the scalar loops, with the same numbers).
+#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
+#define GR_CONTACT_AVX512 1
 #include <immintrin.h>
+#else
+#define GR_CONTACT_AVX512 0
 #endif
 
 
@@ -246,7 +251,7 @@ struct ContactSlots {
   return c;
 }
 
-#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
+#if GR_CONTACT_AVX512
 // The same numbering, 16 pairs at a time (the numbers are the scalar
 // version's, bit for bit: both count touching pairs in list order). Pass 1
 // compresses each run of 16 pairs' touching ones into the slots and notes,
@@ -312,7 +317,7 @@ std::uint32_t number_contacts_avx512(const PairList& list, const std::uint8_t* _
 }
 #endif
 
-#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
+#if GR_CONTACT_AVX512
 // After the force pass: each contact's advanced history back to its pair,
 // and +0 to every pair of the block that does not touch (its contact
 // ended), from the runs number_contacts_avx512 noted.
@@ -360,7 +365,7 @@ void return_histories_avx512(const PairList& list, ParticleBlock pb, const Conta
 __attribute__((noinline)) void return_histories(PairList& list, const PairForces& pf, ParticleBlock pb,
                                                 const ContactIndex ci, bool planar,
                                                 const std::vector<std::uint64_t>& runs) {
-#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
+#if GR_CONTACT_AVX512
   (void)pf;
   return_histories_avx512(list, pb, ci, planar, list, runs);
 #else
@@ -375,7 +380,7 @@ __attribute__((noinline)) std::uint32_t number_contacts(const PairList& list, co
                                                         std::uint32_t* __restrict contact_begin,
                                                         std::uint32_t* __restrict contact_end,
                                                         std::vector<std::uint64_t>& runs) {
-#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
+#if GR_CONTACT_AVX512
   return number_contacts_avx512(list, touching, pb, c_begin, out, contact_begin, contact_end, runs);
 #else
   (void)runs;
