@@ -20,9 +20,8 @@ namespace gr::dem {
 
 namespace {
 
-// Raw pointers for the loops: the vectoriser needs to see plain arrays.
+// The pair list's arrays, as raw pointers: the vectoriser needs plain arrays.
 struct Arrays {
-  const double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz, *radius, *inv_mass;
   const std::uint32_t *i, *j;
   const std::int32_t *img_x, *img_y, *img_z;
 };
@@ -31,36 +30,109 @@ struct BoxTerms {
   double Lx, Ly, Lz, shift, le_v;
 };
 
-// Separation from i to the image of j that pair k uses, and that image's
-// z index. One expression for both passes, so the contact test and the
-// force agree on every pair bit for bit.
+// Separation from i at (xi, yi, zi) to the image (img_x, img_y, img_z) of j
+// at (xj, yj, zj), and that image's z index. One expression for both
+// passes, so the contact test and the force agree on every pair bit for bit.
 struct Separation {
   double dx, dy, dz, iz_img;
 };
-inline Separation separation(const Arrays& a, const BoxTerms& g, std::uint32_t i, std::uint32_t j,
+inline Separation separation(const BoxTerms& g, double xi, double yi, double zi, double xj, double yj, double zj,
                              std::int32_t img_x, std::int32_t img_y, std::int32_t img_z) {
   const double iz_img = img_z;
-  return Separation{a.x[j] + img_x * g.Lx + iz_img * g.shift - a.x[i], a.y[j] + img_y * g.Ly - a.y[i],
-                    a.z[j] + iz_img * g.Lz - a.z[i], iz_img};
-}
-inline Separation separation(const Arrays& a, const BoxTerms& g, std::size_t k, std::uint32_t i, std::uint32_t j) {
-  return separation(a, g, i, j, a.img_x[k], a.img_y[k], a.img_z[k]);
+  return Separation{xj + img_x * g.Lx + iz_img * g.shift - xi, yj + img_y * g.Ly - yi, zj + iz_img * g.Lz - zi,
+                    iz_img};
 }
 
 // The same in the x-z plane (dy = +0 there).
 struct PlanarSeparation {
   double dx, dz, iz_img;
 };
-inline PlanarSeparation planar_separation(const Arrays& a, const BoxTerms& g, std::uint32_t i, std::uint32_t j,
+inline PlanarSeparation planar_separation(const BoxTerms& g, double xi, double zi, double xj, double zj,
                                           std::int32_t img_x, std::int32_t img_z) {
   const double iz_img = img_z;
-  return PlanarSeparation{a.x[j] + img_x * g.Lx + iz_img * g.shift - a.x[i], a.z[j] + iz_img * g.Lz - a.z[i],
-                          iz_img};
+  return PlanarSeparation{xj + img_x * g.Lx + iz_img * g.shift - xi, zj + iz_img * g.Lz - zi, iz_img};
 }
-inline PlanarSeparation planar_separation(const Arrays& a, const BoxTerms& g, std::size_t k, std::uint32_t i,
-                                          std::uint32_t j) {
-  return planar_separation(a, g, i, j, a.img_x[k], a.img_z[k]);
+
+// Contacts (or pairs) are evaluated kBatch at a time from columns of their
+// particles' values (a loop of that length is vectorised; one of 8 is
+// unrolled by GCC before its vectoriser sees it, and left scalar).
+constexpr int kBatch = 64;
+
+// Four consecutive fields of n <= 8 particles' records as columns:
+// col[q][at + l] = rec[stride * idx[l] + q]. With AVX-512, eight records are
+// loaded whole and transposed (two records per register, then unpack and
+// two-source permutes; the values are copied, not computed).
+// (GCC 12's _mm512_insertf64x4 starts from an undefined register, which
+// -Wmaybe-uninitialized reports at every use: silenced for this function.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+inline void load_columns8(const double* __restrict rec, std::size_t stride, const std::uint32_t* __restrict idx, int n,
+                          double (&col)[4][kBatch], int at) {
+#if GR_CONTACT_AVX512
+  if (n == 8) {
+    // Register q holds the records of lanes q and q + 4.
+    auto two = [&](int q) {
+      return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(rec + stride * idx[q])),
+                                _mm256_load_pd(rec + stride * idx[q + 4]), 1);
+    };
+    const __m512d a0 = two(0), a1 = two(1), a2 = two(2), a3 = two(3);
+    // Fields 0 and 2 of lanes (0 1 | 4 5) and (2 3 | 6 7); likewise 1 and 3.
+    const __m512d even01 = _mm512_unpacklo_pd(a0, a1), odd01 = _mm512_unpackhi_pd(a0, a1);
+    const __m512d even23 = _mm512_unpacklo_pd(a2, a3), odd23 = _mm512_unpackhi_pd(a2, a3);
+    const __m512i low = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), high = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+    _mm512_store_pd(col[0] + at, _mm512_permutex2var_pd(even01, low, even23));
+    _mm512_store_pd(col[1] + at, _mm512_permutex2var_pd(odd01, low, odd23));
+    _mm512_store_pd(col[2] + at, _mm512_permutex2var_pd(even01, high, even23));
+    _mm512_store_pd(col[3] + at, _mm512_permutex2var_pd(odd01, high, odd23));
+    return;
+  }
+#endif
+  for (int l = 0; l < n; ++l)
+    for (int q = 0; q < 4; ++q) col[q][at + l] = rec[stride * idx[l] + q];
 }
+#pragma GCC diagnostic pop
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+// The inverse of load_columns8: rec[stride * (k + l) + q] = col[q][k + l]
+// for q < 4, l < n (n <= 8); a null column stores +0.
+void store_records8(const double* const (&col)[4], double* __restrict rec, std::size_t stride, std::size_t k, int n) {
+#if GR_CONTACT_AVX512
+  if (n == 8) {
+    auto field = [&](int q) { return col[q] ? _mm512_loadu_pd(col[q] + k) : _mm512_setzero_pd(); };
+    const __m512d f0 = field(0), f1 = field(1), f2 = field(2), f3 = field(3);
+    const __m512i low = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), high = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+    const __m512d even01 = _mm512_permutex2var_pd(f0, low, f2), even23 = _mm512_permutex2var_pd(f0, high, f2);
+    const __m512d odd01 = _mm512_permutex2var_pd(f1, low, f3), odd23 = _mm512_permutex2var_pd(f1, high, f3);
+    // Register q holds the records of particles k + q and k + q + 4.
+    const __m512d a[4] = {_mm512_unpacklo_pd(even01, odd01), _mm512_unpackhi_pd(even01, odd01),
+                          _mm512_unpacklo_pd(even23, odd23), _mm512_unpackhi_pd(even23, odd23)};
+    for (int q = 0; q < 4; ++q) {
+      _mm256_store_pd(rec + stride * (k + q), _mm512_castpd512_pd256(a[q]));
+      _mm256_store_pd(rec + stride * (k + q + 4), _mm512_extractf64x4_pd(a[q], 1));
+    }
+    return;
+  }
+#endif
+  for (int l = 0; l < n; ++l)
+    for (int q = 0; q < 4; ++q) rec[stride * (k + l) + q] = col[q] ? col[q][k + l] : 0.0;
+}
+#pragma GCC diagnostic pop
+
+// The same for n <= kBatch particles.
+inline void load_columns(const double* __restrict rec, std::size_t stride, const std::uint32_t* __restrict idx, int n,
+                         double (&col)[4][kBatch]) {
+  for (int at = 0; at < n; at += 8) load_columns8(rec, stride, idx + at, std::min(8, n - at), col, at);
+}
+
+// Up to kBatch contacts' (or pairs') particle values, a column per field:
+// 3D pos x y z r, vel vx vy vz 1/m, spin wx wy wz 0; planar pos x z r 1/m,
+// vel vx vz wy 0 (the records' fields, kParticleRecord).
+struct Lanes {
+  alignas(64) double pos[4][kBatch];
+  alignas(64) double vel[4][kBatch];
+  alignas(64) double spin[4][kBatch];
+};
 
 // Contact c's particles and image (its pair's), copied per contact
 // when the contacts are numbered, so that the force pass loads them in
@@ -73,80 +145,107 @@ struct ContactIndex {
   double *xi_x, *xi_y, *xi_z;
 };
 
-// Pass 1 over pairs [k0, k1): touching[k] set. Planar (a 2D run, every
-// y at +0) leaves the y terms out: dx^2 + (+0) is dx^2, the same bits.
-template <bool Planar>
-void contact_test_pass(const Arrays a, const BoxTerms g, std::uint8_t* __restrict touching, std::size_t k0,
-                       std::size_t k1) {
+// Pass 1 on the n pairs from k (n = kBatch, or fewer at the end of a block):
+// touching[k + l] set. Planar (a 2D run, every y at +0) leaves the y terms
+// out: dx^2 + (+0) is dx^2, the same bits.
+template <bool Planar, bool Full>
+inline void contact_test_lanes(const Arrays a, const BoxTerms g, const Lanes& P, const Lanes& Q,
+                               std::uint8_t* __restrict touching, std::size_t k, int n) {
+  const int m = Full ? kBatch : n;
 #pragma omp simd
-  for (std::size_t k = k0; k < k1; ++k) {
-    const std::uint32_t i = a.i[k], j = a.j[k];
-    double r2;
+  for (int l = 0; l < m; ++l) {
+    double r2, rsum;
     if constexpr (Planar) {
-      const PlanarSeparation d = planar_separation(a, g, k, i, j);
+      const PlanarSeparation d =
+          planar_separation(g, P.pos[0][l], P.pos[1][l], Q.pos[0][l], Q.pos[1][l], a.img_x[k + l], a.img_z[k + l]);
       r2 = d.dx * d.dx + d.dz * d.dz;
+      rsum = P.pos[2][l] + Q.pos[2][l];
     } else {
-      const Separation d = separation(a, g, k, i, j);
+      const Separation d = separation(g, P.pos[0][l], P.pos[1][l], P.pos[2][l], Q.pos[0][l], Q.pos[1][l],
+                                      Q.pos[2][l], a.img_x[k + l], a.img_y[k + l], a.img_z[k + l]);
       r2 = d.dx * d.dx + d.dy * d.dy + d.dz * d.dz;
+      rsum = P.pos[3][l] + Q.pos[3][l];
     }
-    const double rsum = a.radius[i] + a.radius[j];
     const bool touch = !(r2 >= rsum * rsum);   // NaN counts as touching: pass 2 flags it
-    touching[k] = touch;  // a pair that does not touch has its history ended by return_histories
+    touching[k + l] = touch;  // a pair that does not touch has its history ended by return_histories
   }
 }
 
-// Pass 2 over contacts [c0, c1): force and torque lever of each, history advanced.
-// Called by every thread with its own block; the caller synchronises.
-template <DampingModel M>
-void contact_pass(const Arrays a, const BoxTerms g, const ContactParams law, double dt,
-                  const ContactIndex ci, double* __restrict ofx, double* __restrict ofy,
-                  double* __restrict ofz, double* __restrict otx, double* __restrict oty,
-                  double* __restrict otz, std::size_t c0, std::size_t c1, double& max_overlap, int& bad) {
+// Pass 1 over pairs [k0, k1), kBatch at a time.
+template <bool Planar>
+void contact_test_pass(const Arrays a, const BoxTerms g, const double* __restrict rec,
+                       std::uint8_t* __restrict touching, std::size_t k0, std::size_t k1) {
+  constexpr std::size_t S = Planar ? kPlanarParticleRecord : kParticleRecord;
+  for (std::size_t k = k0; k < k1; k += kBatch) {
+    const int n = static_cast<int>(std::min<std::size_t>(kBatch, k1 - k));
+    Lanes P, Q;
+    load_columns(rec, S, a.i + k, n, P.pos);
+    load_columns(rec, S, a.j + k, n, Q.pos);
+    if (n == kBatch)
+      contact_test_lanes<Planar, true>(a, g, P, Q, touching, k, n);
+    else
+      contact_test_lanes<Planar, false>(a, g, P, Q, touching, k, n);
+  }
+}
+
+// Where pass 2 writes, per contact.
+struct ContactOut {
+  double *fx, *fy, *fz, *tx, *ty, *tz;  // force on i, lever n x F_t (planar: fx, fz, ty only)
+};
+
+// Pass 2 on the n contacts from c: force and torque lever of each, history
+// advanced.
+template <DampingModel M, bool Full>
+inline void contact_lanes(const BoxTerms g, const ContactParams law, double dt, const ContactIndex ci,
+                          const Lanes& P, const Lanes& Q, const ContactOut o, std::size_t c0, int n,
+                          double& max_overlap, int& bad) {
+  const int m = Full ? kBatch : n;
   double mo = max_overlap;
   int b = bad;
 #pragma omp simd reduction(max : mo) reduction(| : b)
-  for (std::size_t c = c0; c < c1; ++c) {
-    const std::uint32_t i = ci.i[c], j = ci.j[c];
-    const Separation d = separation(a, g, i, j, ci.img_x[c], ci.img_y[c], ci.img_z[c]);
+  for (int l = 0; l < m; ++l) {
+    const std::size_t c = c0 + static_cast<std::size_t>(l);
+    const Separation d = separation(g, P.pos[0][l], P.pos[1][l], P.pos[2][l], Q.pos[0][l], Q.pos[1][l],
+                                    Q.pos[2][l], ci.img_x[c], ci.img_y[c], ci.img_z[c]);
     const double dx = d.dx, dy = d.dy, dz = d.dz, iz_img = d.iz_img;
     const double r2 = dx * dx + dy * dy + dz * dz;
-    const double ri = a.radius[i], rj = a.radius[j];
+    const double ri = P.pos[3][l], rj = Q.pos[3][l];
     const double rsum = ri + rj;
     const double r = std::sqrt(r2);
     const double inv_r = 1.0 / r;
-    const Vec3 n{dx * inv_r, dy * inv_r, dz * inv_r};  // from i to j
+    const Vec3 n_ij{dx * inv_r, dy * inv_r, dz * inv_r};  // from i to j
     const double overlap = rsum - r;
     mo = std::max(mo, overlap);
 
     // Velocity of i relative to (the image of) j.
-    const double vrx = a.vx[i] - (a.vx[j] + iz_img * g.le_v);
-    const double vry = a.vy[i] - a.vy[j];
-    const double vrz = a.vz[i] - a.vz[j];
-    const double vn = vrx * n.x + vry * n.y + vrz * n.z;  // > 0 approaching
+    const double vrx = P.vel[0][l] - (Q.vel[0][l] + iz_img * g.le_v);
+    const double vry = P.vel[1][l] - Q.vel[1][l];
+    const double vrz = P.vel[2][l] - Q.vel[2][l];
+    const double vn = vrx * n_ij.x + vry * n_ij.y + vrz * n_ij.z;  // > 0 approaching
     // Slip at the contact: translational part minus normal, plus rolling part
     // (r_i w_i + r_j w_j) x n, with the full radii as lever arms (as LAMMPS).
-    const double wsx = ri * a.wx[i] + rj * a.wx[j];
-    const double wsy = ri * a.wy[i] + rj * a.wy[j];
-    const double wsz = ri * a.wz[i] + rj * a.wz[j];
-    const Vec3 vt{vrx - vn * n.x + (wsy * n.z - wsz * n.y),
-                  vry - vn * n.y + (wsz * n.x - wsx * n.z),
-                  vrz - vn * n.z + (wsx * n.y - wsy * n.x)};
+    const double wsx = ri * P.spin[0][l] + rj * Q.spin[0][l];
+    const double wsy = ri * P.spin[1][l] + rj * Q.spin[1][l];
+    const double wsz = ri * P.spin[2][l] + rj * Q.spin[2][l];
+    const Vec3 vt{vrx - vn * n_ij.x + (wsy * n_ij.z - wsz * n_ij.y),
+                  vry - vn * n_ij.y + (wsz * n_ij.x - wsx * n_ij.z),
+                  vrz - vn * n_ij.z + (wsx * n_ij.y - wsy * n_ij.x)};
 
-    const double gamma = pair_damping_as<M>(law, a.inv_mass[i], a.inv_mass[j]);
+    const double gamma = pair_damping_as<M>(law, P.vel[3][l], Q.vel[3][l]);
     const double fn = hooke_normal(law.k_n, gamma, overlap, vn);
     Vec3 xi{ci.xi_x[c], ci.xi_y[c], ci.xi_z[c]};
-    const Vec3 ft = tangential_history_force(law.k_t, law.mu_p, fn, n, vt, dt, xi);
+    const Vec3 ft = tangential_history_force(law.k_t, law.mu_p, fn, n_ij, vt, dt, xi);
     ci.xi_x[c] = xi.x;
     ci.xi_y[c] = xi.y;
     ci.xi_z[c] = xi.z;
 
-    const double fx = -fn * n.x + ft.x, fy = -fn * n.y + ft.y, fz = -fn * n.z + ft.z;
-    ofx[c] = fx;
-    ofy[c] = fy;
-    ofz[c] = fz;
-    otx[c] = n.y * ft.z - n.z * ft.y;
-    oty[c] = n.z * ft.x - n.x * ft.z;
-    otz[c] = n.x * ft.y - n.y * ft.x;
+    const double fx = -fn * n_ij.x + ft.x, fy = -fn * n_ij.y + ft.y, fz = -fn * n_ij.z + ft.z;
+    o.fx[c] = fx;
+    o.fy[c] = fy;
+    o.fz[c] = fz;
+    o.tx[c] = n_ij.y * ft.z - n_ij.z * ft.y;
+    o.ty[c] = n_ij.z * ft.x - n_ij.x * ft.z;
+    o.tz[c] = n_ij.x * ft.y - n_ij.y * ft.x;
     b |= std::isfinite(fx + fy + fz) ? 0 : 1;
   }
   max_overlap = std::max(max_overlap, mo);
@@ -154,7 +253,7 @@ void contact_pass(const Arrays a, const BoxTerms g, const ContactParams law, dou
 }
 
 // Pass 2 for a 2D run (disks in the x-z plane: y = v_y = w_x = w_z = +0 and
-// xi_y = +-0 throughout, dem/planar_state.hpp). contact_pass with every y
+// xi_y = +-0 throughout, dem/planar_state.hpp). contact_lanes with every y
 // term written out as the value it has there, so each result is the 3D
 // pass's (bitwise; tangential_history_force_planar says where a zero may
 // differ in sign): n_y = v_ry = w_x = w_z = +0, a term that adds such a
@@ -162,19 +261,21 @@ void contact_pass(const Arrays a, const BoxTerms g, const ContactParams law, dou
 // does), one subtracted from a value is dropped (a - (+0) is a). The y force
 // and the x, z torque levers would be +-0 and sum to +0, which the arrays
 // already hold: they are not written, nor read by the planar gather.
-template <DampingModel M>
-void contact_pass_planar(const Arrays a, const BoxTerms g, const ContactParams law, double dt,
-                         const ContactIndex ci, double* __restrict ofx, double* __restrict ofz,
-                         double* __restrict oty, std::size_t c0, std::size_t c1, double& max_overlap, int& bad) {
+template <DampingModel M, bool Full>
+inline void contact_lanes_planar(const BoxTerms g, const ContactParams law, double dt, const ContactIndex ci,
+                                 const Lanes& P, const Lanes& Q, const ContactOut o, std::size_t c0, int n,
+                                 double& max_overlap, int& bad) {
+  const int m = Full ? kBatch : n;
   double mo = max_overlap;
   int b = bad;
 #pragma omp simd reduction(max : mo) reduction(| : b)
-  for (std::size_t c = c0; c < c1; ++c) {
-    const std::uint32_t i = ci.i[c], j = ci.j[c];
-    const PlanarSeparation d = planar_separation(a, g, i, j, ci.img_x[c], ci.img_z[c]);
+  for (int l = 0; l < m; ++l) {
+    const std::size_t c = c0 + static_cast<std::size_t>(l);
+    const PlanarSeparation d =
+        planar_separation(g, P.pos[0][l], P.pos[1][l], Q.pos[0][l], Q.pos[1][l], ci.img_x[c], ci.img_z[c]);
     const double dx = d.dx, dz = d.dz, iz_img = d.iz_img;
     const double r2 = dx * dx + dz * dz;
-    const double ri = a.radius[i], rj = a.radius[j];
+    const double ri = P.pos[2][l], rj = Q.pos[2][l];
     const double rsum = ri + rj;
     const double r = std::sqrt(r2);
     const double inv_r = 1.0 / r;
@@ -182,15 +283,15 @@ void contact_pass_planar(const Arrays a, const BoxTerms g, const ContactParams l
     const double overlap = rsum - r;
     mo = std::max(mo, overlap);
 
-    const double vrx = a.vx[i] - (a.vx[j] + iz_img * g.le_v);
-    const double vrz = a.vz[i] - a.vz[j];
+    const double vrx = P.vel[0][l] - (Q.vel[0][l] + iz_img * g.le_v);
+    const double vrz = P.vel[1][l] - Q.vel[1][l];
     const double vn = (vrx * nx + 0.0) + vrz * nz;  // + v_ry n_y = +0
-    const double wsy = ri * a.wy[i] + rj * a.wy[j];
+    const double wsy = ri * P.vel[2][l] + rj * Q.vel[2][l];
     // The 3D slip's x: (w_sy n_z - w_sz n_y), its z: (w_sx n_y - w_sy n_x)
     // with w_sx n_y = +0; its y is +0.
     const double vtx = (vrx - vn * nx) + wsy * nz, vtz = (vrz - vn * nz) + (0.0 - wsy * nx);
 
-    const double gamma = pair_damping_as<M>(law, a.inv_mass[i], a.inv_mass[j]);
+    const double gamma = pair_damping_as<M>(law, P.pos[3][l], Q.pos[3][l]);
     const double fn = hooke_normal(law.k_n, gamma, overlap, vn);
     double xix = ci.xi_x[c], xiz = ci.xi_z[c], ftx, ftz;
     tangential_history_force_planar(law.k_t, law.mu_p, fn, nx, nz, vtx, vtz, dt, xix, xiz, ftx, ftz);
@@ -198,13 +299,43 @@ void contact_pass_planar(const Arrays a, const BoxTerms g, const ContactParams l
     ci.xi_z[c] = xiz;
 
     const double fx = -fn * nx + ftx, fz = -fn * nz + ftz;
-    ofx[c] = fx;
-    ofz[c] = fz;
-    oty[c] = nz * ftx - nx * ftz;
+    o.fx[c] = fx;
+    o.fz[c] = fz;
+    o.ty[c] = nz * ftx - nx * ftz;
     b |= std::isfinite(fx + fz) ? 0 : 1;
   }
   max_overlap = std::max(max_overlap, mo);
   bad |= b;
+}
+
+// Pass 2 over contacts [c0, c1), kBatch at a time. Called by every thread
+// with its own block; the caller synchronises.
+template <DampingModel M, bool Planar>
+void contact_pass(const BoxTerms g, const ContactParams law, double dt, const double* __restrict rec,
+                  const ContactIndex ci, const ContactOut o, std::size_t c0, std::size_t c1, double& max_overlap,
+                  int& bad) {
+  constexpr std::size_t S = Planar ? kPlanarParticleRecord : kParticleRecord;
+  for (std::size_t c = c0; c < c1; c += kBatch) {
+    const int n = static_cast<int>(std::min<std::size_t>(kBatch, c1 - c));
+    Lanes P, Q;
+    load_columns(rec, S, ci.i + c, n, P.pos);
+    load_columns(rec + 4, S, ci.i + c, n, P.vel);
+    load_columns(rec, S, ci.j + c, n, Q.pos);
+    load_columns(rec + 4, S, ci.j + c, n, Q.vel);
+    if constexpr (Planar) {
+      if (n == kBatch)
+        contact_lanes_planar<M, true>(g, law, dt, ci, P, Q, o, c, n, max_overlap, bad);
+      else
+        contact_lanes_planar<M, false>(g, law, dt, ci, P, Q, o, c, n, max_overlap, bad);
+    } else {
+      load_columns(rec + 8, S, ci.i + c, n, P.spin);
+      load_columns(rec + 8, S, ci.j + c, n, Q.spin);
+      if (n == kBatch)
+        contact_lanes<M, true>(g, law, dt, ci, P, Q, o, c, n, max_overlap, bad);
+      else
+        contact_lanes<M, false>(g, law, dt, ci, P, Q, o, c, n, max_overlap, bad);
+    }
+  }
 }
 
 // Where the numbering writes, per contact: its pair, and that pair's
@@ -388,11 +519,8 @@ __attribute__((noinline)) std::uint32_t number_contacts(const PairList& list, co
 #endif
 }
 
-Arrays arrays_of(ParticleState& s, PairList& list) {
-  return Arrays{s.x.data(),      s.y.data(),      s.z.data(),      s.vx.data(),      s.vy.data(),
-                s.vz.data(),     s.wx.data(),     s.wy.data(),     s.wz.data(),      s.radius.data(),
-                s.inv_mass.data(), list.i.data(), list.j.data(),   list.img_x.data(), list.img_y.data(),
-                list.img_z.data()};
+Arrays arrays_of(const PairList& list) {
+  return Arrays{list.i.data(), list.j.data(), list.img_x.data(), list.img_y.data(), list.img_z.data()};
 }
 
 }  // namespace
@@ -405,6 +533,7 @@ void PairForces::prepare(std::size_t npairs, std::size_t nparticles, std::size_t
   for (auto* v : {&contact_i, &contact_j}) v->resize(npairs);
   sums.resize(nparticles * kRecord);
   for (auto* v : {&contact_img_x, &contact_img_y, &contact_img_z}) v->resize(npairs);
+  records.resize(nparticles * kParticleRecord);
   for (auto* v : {&fx, &fy, &fz, &nx_ftx, &nx_fty, &nx_ftz, &contact_xi_x, &contact_xi_y, &contact_xi_z})
     v->resize(npairs);
   block_contacts.resize(max_threads);
@@ -439,10 +568,29 @@ ParticleBlock pair_share_block(const PairList& list, std::size_t nparticles, dou
   return ParticleBlock{start(begin), start(end)};
 }
 
-void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, const ContactParams& law, double dt,
+void copy_particle_records(const ParticleState& s, int dimension, PairForces& out, std::size_t b, std::size_t e) {
+  double* rec = out.records.data();
+  const double* z0 = nullptr;  // the last group's fourth field is +0
+  const std::size_t planar = dimension == 2;
+  const double* const groups3[3][4] = {{s.x.data(), s.y.data(), s.z.data(), s.radius.data()},
+                                       {s.vx.data(), s.vy.data(), s.vz.data(), s.inv_mass.data()},
+                                       {s.wx.data(), s.wy.data(), s.wz.data(), z0}};
+  const double* const groups2[2][4] = {{s.x.data(), s.z.data(), s.radius.data(), s.inv_mass.data()},
+                                       {s.vx.data(), s.vz.data(), s.wy.data(), z0}};
+  const std::size_t stride = planar ? kPlanarParticleRecord : kParticleRecord;
+  const int ngroups = planar ? 2 : 3;
+  for (std::size_t k = b; k < e; k += 8) {
+    const int n = static_cast<int>(std::min<std::size_t>(8, e - k));
+    for (int q = 0; q < ngroups; ++q)
+      store_records8(planar ? groups2[q] : groups3[q], rec + 4 * q, stride, k, n);
+  }
+}
+
+void contact_forces_in_team(const Box& box, PairList& list, const ContactParams& law, double dt,
                             PairForces& out, std::size_t t, ParticleBlock pb) {
   const BoxTerms g{box.Lx, box.Ly, box.Lz, box.le_shift, box.le_velocity()};
-  const Arrays a = arrays_of(s, list);
+  const Arrays a = arrays_of(list);
+  const double* rec = out.records.data();
   std::uint8_t* __restrict touching = out.touching.data();
 
   // Pass 1, contact test, over this thread's pairs: those of a block of
@@ -450,9 +598,9 @@ void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, co
   const std::size_t k0 = list.offset[pb.begin], k1 = list.offset[pb.end];
   const bool planar = box.dimension == 2;
   if (planar)
-    contact_test_pass<true>(a, g, touching, k0, k1);
+    contact_test_pass<true>(a, g, rec, touching, k0, k1);
   else
-    contact_test_pass<false>(a, g, touching, k0, k1);
+    contact_test_pass<false>(a, g, rec, touching, k0, k1);
   const auto c_begin = static_cast<std::uint32_t>(k0);
   const std::uint32_t c_end =
       number_contacts(list, touching, pb, c_begin,
@@ -469,13 +617,12 @@ void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, co
                             out.contact_xi_y.data(),  out.contact_xi_z.data()};
   double max_overlap = 0.0;
   int bad = 0;
+  const ContactOut o{out.fx.data(), out.fy.data(), out.fz.data(), out.nx_ftx.data(), out.nx_fty.data(), out.nx_ftz.data()};
   auto pass = [&]<DampingModel M>() {
     if (planar)
-      contact_pass_planar<M>(a, g, law, dt, copies, out.fx.data(), out.fz.data(), out.nx_fty.data(), c_begin, c_end,
-                             max_overlap, bad);
+      contact_pass<M, true>(g, law, dt, rec, copies, o, c_begin, c_end, max_overlap, bad);
     else
-      contact_pass<M>(a, g, law, dt, copies, out.fx.data(), out.fy.data(), out.fz.data(), out.nx_ftx.data(),
-                      out.nx_fty.data(), out.nx_ftz.data(), c_begin, c_end, max_overlap, bad);
+      contact_pass<M, false>(g, law, dt, rec, copies, o, c_begin, c_end, max_overlap, bad);
   };
   switch (law.damping) {
     case DampingModel::Characteristic: pass.template operator()<DampingModel::Characteristic>(); break;
@@ -606,13 +753,20 @@ void gather_contact_forces(ParticleState& s, const Box& box, const PairList& lis
   scatter_gather<kRecord, 3, 6>(s, list, out, f, out.sums.data(), o, p0, p1);
 }
 
+std::array<double, 3> PairForces::force(std::size_t c, int dimension) const {
+  return {fx[c], dimension == 2 ? 0.0 : fy[c], fz[c]};  // planar: fy not written
+}
+
 ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList& list,
                                       const ContactParams& law, double dt, PairForces& out) {
   out.prepare(list.size(), s.size(), static_cast<std::size_t>(max_team_size()));
   ContactSummary cs;
   SpinBarrier barrier;
   run_in_team([&](const TeamMember& me) {
-    contact_forces_in_team(s, box, list, law, dt, out, me.t, particle_block(list, s.size(), me.t, me.nt));
+    const ParticleBlock own = even_block(s.size(), me.t, me.nt);
+    copy_particle_records(s, box.dimension, out, own.begin, own.end);
+    barrier.wait(me.nt);
+    contact_forces_in_team(box, list, law, dt, out, me.t, particle_block(list, s.size(), me.t, me.nt));
     barrier.wait(me.nt);
     const ParticleBlock pb = even_block(s.size(), me.t, me.nt);
     gather_contact_forces(s, box, list, out, pb.begin, pb.end);
@@ -647,7 +801,7 @@ std::vector<double> particle_contact_stress(const ParticleState& s, const Box& b
     const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
     const double overlap = s.radius[i] + s.radius[j] - r;
     const double n[3] = {dx / r, dy / r, dz / r};
-    const double f[3] = {pf.fx[c], box.dimension == 2 ? 0.0 : pf.fy[c], pf.fz[c]};  // planar: fy not written
+    const std::array<double, 3> f = pf.force(c, box.dimension);
     const double li = s.radius[i] - 0.5 * overlap;   // i's centre to contact, along +n
     const double lj = s.radius[j] - 0.5 * overlap;   // j's centre to contact, along -n
     for (int a = 0; a < 3; ++a) {

@@ -12,6 +12,7 @@
 // the sums are bitwise the same for any thread count. Pairs that do not touch
 // contribute exactly +0 to the sums of the original all-pairs loop, so
 // skipping them changes no bit.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -30,6 +31,14 @@ namespace gr::dem {
 // pairs): the blocks' contacts leave gaps between them, so walk them per
 // particle (for_each_contact), never as 0..contacts().
 inline constexpr int kRecord = 8, kPlanarRecord = 4;
+// Per particle, what the contact test and the force pass read, as records
+// that one load fetches (an 8-lane vector gather of one field costs about
+// four times the loads and transposes of 8 records on this project's
+// machine: bench/RESULTS.md, 2026-12-24). 3D, 12 doubles:
+//   x y z r | vx vy vz 1/m | wx wy wz 0
+// planar (disks in x-z), 8 doubles:
+//   x z r 1/m | vx vz wy 0
+inline constexpr int kParticleRecord = 12, kPlanarParticleRecord = 8;
 
 struct PairForces {
   std::vector<std::uint8_t> touching;        // per pair of the list: 1 if it touched
@@ -45,6 +54,9 @@ struct PairForces {
   // Per particle, the gather's running sums as one record of kRecord doubles
   // (3D) or kPlanarRecord (planar): scratch of the gather.
   std::vector<double, AlignedAllocator<double, 64>> sums;
+  // Per particle, the copy of the state the passes read (kParticleRecord
+  // doubles, or kPlanarParticleRecord in 2D; copy_particle_records).
+  std::vector<double, AlignedAllocator<double, 64>> records;
   // Per thread of the last evaluation: contacts numbered, largest overlap,
   // non-finite flag. Read by every thread after a barrier, each summing them
   // in thread order, so all decide alike.
@@ -56,6 +68,8 @@ struct PairForces {
   std::vector<std::vector<std::uint64_t>> number_runs;
 
   std::size_t contacts() const { return ncontacts; }
+  // Contact c's force on i from j (planar: f_y = +0).
+  std::array<double, 3> force(std::size_t c, int dimension) const;
   // Sizes every array for this list and at most max_threads threads (no
   // allocation when nothing changed since the last call).
   void prepare(std::size_t npairs, std::size_t nparticles, std::size_t max_threads);
@@ -83,9 +97,16 @@ struct ContactSummary {
 ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList& list,
                                       const ContactParams& law, double dt, PairForces& out);
 
+// Copies particles [b, e) of s into out.records (out.prepare first). The
+// passes read positions, radii, velocities and inverse masses from there, so
+// every particle's record must be copied after the state last changed and
+// before contact_forces_in_team runs on any thread.
+void copy_particle_records(const ParticleState& s, int dimension, PairForces& out, std::size_t b, std::size_t e);
+
 // The same loop for a team already running, so that a time step needs one
 // parallel region (docs/dem-model.md, "Threads"). Every thread of the team
-// calls, after out.prepare(...) for this list:
+// calls, after out.prepare(...) for this list and copy_particle_records for
+// every particle (and a barrier, if the team shared that copy out):
 //   contact_forces_in_team     passes 1 and 2 on thread t's block (no barrier inside);
 //   a barrier of the team
 //   team_contact_summary       the same answer on every thread (thread 0
@@ -93,7 +114,7 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
 //   gather_contact_forces      pass 3 on any split of the particles.
 // pb is thread t's block of particles for passes 1 and 2 (particle_block or
 // pair_share_block); the blocks of the team must tile [0, N) in thread order.
-void contact_forces_in_team(ParticleState& s, const Box& box, PairList& list, const ContactParams& law, double dt,
+void contact_forces_in_team(const Box& box, PairList& list, const ContactParams& law, double dt,
                             PairForces& out, std::size_t t, ParticleBlock pb);
 ContactSummary team_contact_summary(const PairForces& out, std::size_t nt);
 void gather_contact_forces(ParticleState& s, const Box& box, const PairList& list, PairForces& out,

@@ -393,17 +393,31 @@ double Simulation::kick_and_drift_block(const DriftTerms& d, const AffineShear& 
   const KickArrays q{p.inv_mass.data(), p.inv_inertia.data(), p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(),
                      p.ty.data(),       p.tz.data(),          p.wx.data(), p.wy.data(), p.wz.data(), 0.5 * config_.dt};
   const double affine = shear.slope, centre = shear.centre;
-  auto loop = [&]<bool Planar, bool Kick>() {
+  auto loop = [&]<bool Planar, bool Kick>(std::size_t cb, std::size_t ce) {
     return drift_loop<Planar, Kick>(a, q, config_.dt, d.wall_dx, d.wall_dz, d.wall_vx, d.wall_vz, measure, affine,
-                                    centre, b, e);
+                                    centre, cb, ce);
   };
   const bool planar = s_.box.dimension == 2;
-  const double max_d2 = planar ? (fused ? loop.template operator()<true, true>() : loop.template operator()<true, false>())
-                               : (fused ? loop.template operator()<false, true>()
-                                        : loop.template operator()<false, false>());
+  const bool growing = config_.geometry == Geometry::LeesEdwards && s_.phase == Phase::Compaction;
+  // The force passes' records (copy_particle_records) of each chunk are
+  // copied right after its drift, while the chunk is in the L1 cache; a
+  // growing packing copies them after the radii below. The largest
+  // displacement is the same over chunks as over the block (max is exact).
+  constexpr std::size_t kChunk = 256;
+  double max_d2 = 0.0;
+  for (std::size_t cb = b; cb < e; cb += kChunk) {
+    const std::size_t ce = std::min(e, cb + kChunk);
+    const double m = planar ? (fused ? loop.template operator()<true, true>(cb, ce)
+                                     : loop.template operator()<true, false>(cb, ce))
+                            : (fused ? loop.template operator()<false, true>(cb, ce)
+                                     : loop.template operator()<false, false>(cb, ce));
+    max_d2 = std::max(max_d2, m);
+    if (!growing) copy_particle_records(p, s_.box.dimension, pair_forces_, cb, ce);
+  }
   // Lees-Edwards compaction grows the particles to full size.
-  if (config_.geometry == Geometry::LeesEdwards && s_.phase == Phase::Compaction) {
+  if (growing) {
     for (std::size_t k = b; k < e; ++k) p.radius[k] = p.final_radius[k] * d.radius_scale;
+    copy_particle_records(p, s_.box.dimension, pair_forces_, b, e);
   }
   return max_d2;
 }
@@ -577,7 +591,7 @@ void Simulation::forces_and_second_kick(const TeamMember& me, StepOutcome& out) 
   const Clock::time_point forces_start = Clock::now();
   const ParticleBlock cb =
       pair_share_block(s_.pairs, p.size(), pair_split_.edge(me.t), pair_split_.edge(me.t + 1));
-  contact_forces_in_team(p, s_.box, s_.pairs, law_, config_.dt, pair_forces_, me.t, cb);
+  contact_forces_in_team(s_.box, s_.pairs, law_, config_.dt, pair_forces_, me.t, cb);
   pair_split_.add_busy(me.t, seconds_since(forces_start));
   barrier_.wait(me.nt);
   const ContactSummary cs = team_contact_summary(pair_forces_, me.nt);
@@ -642,6 +656,8 @@ void Simulation::step() {
   run_in_team([&](const TeamMember& me) {
     const Clock::time_point start = Clock::now();
     const ParticleBlock pb = particle_split_.block(n, me.t);
+    // (It also copies the block's records for the force passes, before the
+    // barrier; a rebuild recopies them all.)
     max_displacement2_[me.t] = kick_and_drift_block(drift, shear, pb.begin, pb.end);
     particle_split_.add_busy(me.t, seconds_since(start));
     barrier_.wait(me.nt);
@@ -654,6 +670,7 @@ void Simulation::step() {
   if (rebuild) {
     rebuild_neighbours();
     pair_forces_.prepare(s_.pairs.size(), n, max_team_size());
+    copy_particle_records(p, s_.box.dimension, pair_forces_, 0, n);  // the rebuild wraps and may reorder
     run_in_team([&](const TeamMember& me) { forces_and_second_kick(me, out); });
   }
   if (!out.wall_error.empty()) throw InstabilityError(out.wall_error);

@@ -119,8 +119,9 @@ class Simulation {
   void half_kick_block(std::size_t b, std::size_t e);
   DriftTerms advance_walls_and_box();
   // The first half kick and the drift of particles [b, e) (one loop outside
-  // compaction); returns the largest squared displacement from the affine
-  // shear (pair_list.hpp).
+  // compaction), and the copy of their records for the force passes
+  // (copy_particle_records); returns the largest squared displacement from
+  // the affine shear (pair_list.hpp).
   double kick_and_drift_block(const DriftTerms& d, const AffineShear& shear, std::size_t b, std::size_t e);
   void rebuild_neighbours();
   void forces_and_second_kick(const TeamMember& me, StepOutcome& out);  // every thread of the team calls it

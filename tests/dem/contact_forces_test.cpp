@@ -443,7 +443,7 @@ TEST(CoulombFriction, ObliqueCollisionStaysInTheConeAndSlides) {
       ++touching;
       const test::Sep d = test::pair_separation(p, sim.state().box, list, k);
       const double n_[3] = {d.dx / d.r, d.dy / d.r, d.dz / d.r};
-      const double f[3] = {pf.fx[q], pf.fy[q], pf.fz[q]};
+      const std::array<double, 3> f = pf.force(q, sim.state().box.dimension);
       const double fnorm = f[0] * n_[0] + f[1] * n_[1] + f[2] * n_[2];  // = -F_n
       double ft2 = 0;
       for (int a = 0; a < 3; ++a) ft2 += (f[a] - fnorm * n_[a]) * (f[a] - fnorm * n_[a]);
@@ -457,6 +457,44 @@ TEST(CoulombFriction, ObliqueCollisionStaysInTheConeAndSlides) {
   EXPECT_GT(touching, 10);
   EXPECT_GT(sliding, 3);   // the spin makes the first part of the contact slide
   EXPECT_GT(sticking, 0);  // and the spring sticks below the cone at some point
+}
+
+// ---------------------------------------------------------------------------
+// The particle records the passes read (copy_particle_records): every field
+// a copy of the state's, in the documented place, for a range that starts
+// and ends off the groups of eight the vector copy uses; particles outside
+// the range untouched.
+TEST(ParticleRecords, CopyEveryFieldInPlaceForAnyRange) {
+  for (const int dimension : {3, 2}) {
+    ParticleState s;
+    const std::size_t n = 37;
+    s.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double u = static_cast<double>(k);
+      s.x[k] = 1 + u, s.z[k] = 3 + u, s.vx[k] = 4 + u, s.vz[k] = 6 + u, s.wy[k] = 8 + u;
+      s.radius[k] = 10 + u, s.inv_mass[k] = 11 + u;
+      if (dimension == 3) s.y[k] = 2 + u, s.vy[k] = 5 + u, s.wx[k] = 7 + u, s.wz[k] = 9 + u;
+    }
+    PairForces pf;
+    pf.prepare(0, n, 1);
+    std::fill(pf.records.begin(), pf.records.end(), -1.0);
+    const std::size_t b = 3, e = 30;
+    copy_particle_records(s, dimension, pf, b, e);
+    const std::size_t stride = dimension == 3 ? kParticleRecord : kPlanarParticleRecord;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double* r = pf.records.data() + stride * k;
+      if (k < b || k >= e) {
+        for (std::size_t q = 0; q < stride; ++q) EXPECT_EQ(r[q], -1.0) << "particle " << k;
+        continue;
+      }
+      std::vector<double> want;
+      if (dimension == 3)
+        want = {s.x[k], s.y[k], s.z[k], s.radius[k], s.vx[k], s.vy[k], s.vz[k], s.inv_mass[k], s.wx[k], s.wy[k], s.wz[k], 0.0};
+      else
+        want = {s.x[k], s.z[k], s.radius[k], s.inv_mass[k], s.vx[k], s.vz[k], s.wy[k], 0.0};
+      for (std::size_t q = 0; q < stride; ++q) EXPECT_EQ(r[q], want[q]) << "dimension " << dimension << " particle " << k << " field " << q;
+    }
+  }
 }
 
 }  // namespace
