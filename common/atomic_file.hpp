@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <filesystem>
 #include <string>
 
 #include "common/errors.hpp"
@@ -34,6 +35,16 @@ inline std::string directory_of(const std::string& path) {
   if (slash == std::string::npos) return ".";
   if (slash == 0) return "/";
   return path.substr(0, slash);
+}
+
+// IoError unless path's directory exists and is a directory. Programs that
+// compute for minutes before writing call it first, so that a mistyped -o
+// fails at once instead of after the work.
+inline void require_output_directory(const std::string& path) {
+  std::error_code ec;
+  const std::string dir = directory_of(path);
+  if (!std::filesystem::is_directory(dir, ec))
+    throw IoError(path + ": cannot write there: " + dir + " is not an existing directory");
 }
 
 // fsync(2) of an existing file or directory; IoError naming it and the

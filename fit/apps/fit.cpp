@@ -52,6 +52,7 @@ int run(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   if (const auto code = gr::parse_command_line(app, "fit", argc, argv)) return *code;
   if (inputs.empty() || family.empty()) throw gr::InputError("fit", 0, "", "needs fields files and --family (see --help)");
+  gr::require_output_directory(output);  // before minutes of fitting, not after
   int dim = 0;
   double mu_p = 0;
   gr::fit::parse_family(family, &dim, &mu_p);

@@ -41,4 +41,21 @@ TEST(FitOutputs, JsonUnitsAndCsvUnitsLine) {
   gr::testing::expect_csv_units_line(dir / "r.points.csv");
 }
 
+// A -o into a directory that does not exist fails at once (exit 4, naming
+// the path), before the fit, and leaves nothing behind.
+TEST(FitOutputs, MissingOutputDirectoryFailsBeforeTheFit) {
+  const fs::path golden = fs::path(GR_SOURCE_DIR) / "golden" / "fit";
+  std::vector<std::string> argv = {GR_FIT};
+  for (const auto& e : fs::directory_iterator(golden))
+    if (e.path().filename().string().find(".fields.h5") != std::string::npos) argv.push_back(e.path().string());
+  gr::testing::ScratchDir dir("fitnodir");
+  for (const char* a : {"--family", "2d-mup0.4", "-o", "no/such/dir/r.json"}) argv.push_back(a);
+  const auto r = gr::testing::run_process(argv, dir.path());
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_NE(r.err.find("no/such/dir/r.json"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not an existing directory"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("family"), std::string::npos) << r.out;  // no fit was reported
+  EXPECT_TRUE(fs::is_empty(dir.path()));
+}
+
 }  // namespace
