@@ -58,43 +58,55 @@ inline PlanarSeparation planar_separation(const BoxTerms& g, double xi, double z
 // unrolled by GCC before its vectoriser sees it, and left scalar).
 constexpr int kBatch = 64;
 
-// Four consecutive fields of n <= 8 particles' records as columns:
-// col[q][at + l] = rec[stride * idx[l] + q]. With AVX-512, eight records are
-// loaded whole and transposed (two records per register, then unpack and
-// two-source permutes; the values are copied, not computed).
+// Columns of kBatch lanes for four consecutive fields of the records.
+using Columns = double[4][kBatch];
+
+// G groups of four consecutive fields of n <= 8 particles' records as
+// columns: (*cols[g])[q][at + l] = rec[stride * idx[l] + 4 g + q]. With
+// AVX-512, each group of eight records is loaded whole and transposed (two
+// records per register, then unpack and two-source permutes; the values are
+// copied, not computed); each lane's record address is computed once for
+// all groups.
 // (GCC 12's _mm512_insertf64x4 starts from an undefined register, which
 // -Wmaybe-uninitialized reports at every use: silenced for this function.)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+template <int G>
 inline void load_columns8(const double* __restrict rec, std::size_t stride, const std::uint32_t* __restrict idx, int n,
-                          double (&col)[4][kBatch], int at) {
+                          Columns* const (&cols)[G], int at) {
 #if GR_CONTACT_AVX512
   if (n == 8) {
-    // Register q holds the records of lanes q and q + 4.
-    auto two = [&](int q) {
-      return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(rec + stride * idx[q])),
-                                _mm256_load_pd(rec + stride * idx[q + 4]), 1);
-    };
-    const __m512d a0 = two(0), a1 = two(1), a2 = two(2), a3 = two(3);
-    // Fields 0 and 2 of lanes (0 1 | 4 5) and (2 3 | 6 7); likewise 1 and 3.
-    const __m512d even01 = _mm512_unpacklo_pd(a0, a1), odd01 = _mm512_unpackhi_pd(a0, a1);
-    const __m512d even23 = _mm512_unpacklo_pd(a2, a3), odd23 = _mm512_unpackhi_pd(a2, a3);
+    const double* p[8];
+    for (int l = 0; l < 8; ++l) p[l] = rec + stride * idx[l];
     const __m512i low = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), high = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
-    _mm512_store_pd(col[0] + at, _mm512_permutex2var_pd(even01, low, even23));
-    _mm512_store_pd(col[1] + at, _mm512_permutex2var_pd(odd01, low, odd23));
-    _mm512_store_pd(col[2] + at, _mm512_permutex2var_pd(even01, high, even23));
-    _mm512_store_pd(col[3] + at, _mm512_permutex2var_pd(odd01, high, odd23));
+    for (int g = 0; g < G; ++g) {
+      // Register q holds the group of lanes q and q + 4.
+      auto two = [&](int q) {
+        return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(p[q] + 4 * g)), _mm256_load_pd(p[q + 4] + 4 * g),
+                                  1);
+      };
+      const __m512d a0 = two(0), a1 = two(1), a2 = two(2), a3 = two(3);
+      // Fields 0 and 2 of lanes (0 1 | 4 5) and (2 3 | 6 7); likewise 1 and 3.
+      const __m512d even01 = _mm512_unpacklo_pd(a0, a1), odd01 = _mm512_unpackhi_pd(a0, a1);
+      const __m512d even23 = _mm512_unpacklo_pd(a2, a3), odd23 = _mm512_unpackhi_pd(a2, a3);
+      Columns& col = *cols[g];
+      _mm512_store_pd(col[0] + at, _mm512_permutex2var_pd(even01, low, even23));
+      _mm512_store_pd(col[1] + at, _mm512_permutex2var_pd(odd01, low, odd23));
+      _mm512_store_pd(col[2] + at, _mm512_permutex2var_pd(even01, high, even23));
+      _mm512_store_pd(col[3] + at, _mm512_permutex2var_pd(odd01, high, odd23));
+    }
     return;
   }
 #endif
   for (int l = 0; l < n; ++l)
-    for (int q = 0; q < 4; ++q) col[q][at + l] = rec[stride * idx[l] + q];
+    for (int g = 0; g < G; ++g)
+      for (int q = 0; q < 4; ++q) (*cols[g])[q][at + l] = rec[stride * idx[l] + 4 * g + q];
 }
 #pragma GCC diagnostic pop
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-// The inverse of load_columns8: rec[stride * (k + l) + q] = col[q][k + l]
+// The inverse of load_columns8 for one group: rec[stride * (k + l) + q] = col[q][k + l]
 // for q < 4, l < n (n <= 8); a null column stores +0.
 void store_records8(const double* const (&col)[4], double* __restrict rec, std::size_t stride, std::size_t k, int n) {
 #if GR_CONTACT_AVX512
@@ -120,9 +132,10 @@ void store_records8(const double* const (&col)[4], double* __restrict rec, std::
 #pragma GCC diagnostic pop
 
 // The same for n <= kBatch particles.
+template <int G>
 inline void load_columns(const double* __restrict rec, std::size_t stride, const std::uint32_t* __restrict idx, int n,
-                         double (&col)[4][kBatch]) {
-  for (int at = 0; at < n; at += 8) load_columns8(rec, stride, idx + at, std::min(8, n - at), col, at);
+                         Columns* const (&cols)[G]) {
+  for (int at = 0; at < n; at += 8) load_columns8<G>(rec, stride, idx + at, std::min(8, n - at), cols, at);
 }
 
 // Up to kBatch contacts' (or pairs') particle values, a column per field:
@@ -179,8 +192,9 @@ void contact_test_pass(const Arrays a, const BoxTerms g, const double* __restric
   for (std::size_t k = k0; k < k1; k += kBatch) {
     const int n = static_cast<int>(std::min<std::size_t>(kBatch, k1 - k));
     Lanes P, Q;
-    load_columns(rec, S, a.i + k, n, P.pos);
-    load_columns(rec, S, a.j + k, n, Q.pos);
+    Columns* const p[1] = {&P.pos}, *const q[1] = {&Q.pos};
+    load_columns<1>(rec, S, a.i + k, n, p);
+    load_columns<1>(rec, S, a.j + k, n, q);
     if (n == kBatch)
       contact_test_lanes<Planar, true>(a, g, P, Q, touching, k, n);
     else
@@ -318,18 +332,18 @@ void contact_pass(const BoxTerms g, const ContactParams law, double dt, const do
   for (std::size_t c = c0; c < c1; c += kBatch) {
     const int n = static_cast<int>(std::min<std::size_t>(kBatch, c1 - c));
     Lanes P, Q;
-    load_columns(rec, S, ci.i + c, n, P.pos);
-    load_columns(rec + 4, S, ci.i + c, n, P.vel);
-    load_columns(rec, S, ci.j + c, n, Q.pos);
-    load_columns(rec + 4, S, ci.j + c, n, Q.vel);
     if constexpr (Planar) {
+      Columns* const p[2] = {&P.pos, &P.vel}, *const q[2] = {&Q.pos, &Q.vel};
+      load_columns<2>(rec, S, ci.i + c, n, p);
+      load_columns<2>(rec, S, ci.j + c, n, q);
       if (n == kBatch)
         contact_lanes_planar<M, true>(g, law, dt, ci, P, Q, o, c, n, max_overlap, bad);
       else
         contact_lanes_planar<M, false>(g, law, dt, ci, P, Q, o, c, n, max_overlap, bad);
     } else {
-      load_columns(rec + 8, S, ci.i + c, n, P.spin);
-      load_columns(rec + 8, S, ci.j + c, n, Q.spin);
+      Columns* const p[3] = {&P.pos, &P.vel, &P.spin}, *const q[3] = {&Q.pos, &Q.vel, &Q.spin};
+      load_columns<3>(rec, S, ci.i + c, n, p);
+      load_columns<3>(rec, S, ci.j + c, n, q);
       if (n == kBatch)
         contact_lanes<M, true>(g, law, dt, ci, P, Q, o, c, n, max_overlap, bad);
       else
