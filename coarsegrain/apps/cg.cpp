@@ -136,6 +136,7 @@ int run(int argc, char** argv) {
   }
   if (input.empty() || output.empty()) throw gr::InputError("cg", 0, "", "needs an input and -o fields.h5 (see --help)");
   if (!fs::exists(input)) throw gr::InputError(input, 0, "input", "no such file");
+  gr::require_output_directory(output);  // before reading a whole dump, not after it
 
   if (!lines.empty()) return run_lines(input, output, lines[0], lines[1], in_situ, options, !no_series);
   gr::coarsegrain::PlanarSeries series;

@@ -709,6 +709,7 @@ int run(int argc, char** argv) {
   add_problem_options(app, a, given);
   add_solver_options(app, a);
   if (const auto code = gr::parse_command_line(app, "fv-chute", argc, argv)) return *code;
+  gr::require_output_directory(a.output);  // before the solve, not after it
   read_slopes(a, given);
   a.theta_constant_given = given.theta_constant->count() > 0;
   a.H_given = given.H->count() > 0;

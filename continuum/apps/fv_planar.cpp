@@ -294,6 +294,7 @@ int run(int argc, char** argv) {
   app.add_option("-o,--output", a.output, "output HDF5 file");
   app.add_option("--csv", a.csv, "also write a CSV, one row per plane");
   if (const auto code = gr::parse_command_line(app, "fv-planar", argc, argv)) return *code;
+  gr::require_output_directory(a.output);  // before the solve, not after it
 
   const PlanarSource src = read_source(a.input);
   const gr::fit::Rheology rheology = choose_rheology(a, src);
