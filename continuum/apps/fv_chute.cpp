@@ -187,8 +187,11 @@ void print_history(const ChuteSolution& s, Method method) {
   const std::size_t every = method == Method::Newton ? 1 : 50;  // lines printed
   for (const auto& h : s.history)
     if (h.iteration % every == 1 || every == 1 || &h == &s.history.back())
-      fmt::print(stderr, "{:6d} {:11.3e} {:11.3e} {:16.9e} {:8.4f} {:4d}\n", h.iteration, h.residual, h.change, h.energy,
-                 h.step, h.line_search_evaluations);
+      // The energy is evaluated every --energy-every iterations (NaN in between):
+      // the log shows "-" there, not "nan".
+      fmt::print(stderr, "{:6d} {:11.3e} {:11.3e} {:>16} {:8.4f} {:4d}\n", h.iteration, h.residual, h.change,
+                 std::isnan(h.energy) ? std::string("-") : fmt::format("{:16.9e}", h.energy), h.step,
+                 h.line_search_evaluations);
 }
 
 // A dataset with its unit and description (and, when it may hold NaN, what NaN means).
