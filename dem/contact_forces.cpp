@@ -726,14 +726,26 @@ void scatter_gather(const ParticleState& s, const PairList& list, const PairForc
     if (k_begin > 0) prefix_as_j<S, NF, NC>(list, pf, f, p, k_begin, acc);
     for (int q = 0; q < S; ++q) sums[p * S + q] = acc[q];
   }
-  for (std::size_t p = p0; p < p1; ++p) {
-    V acc;
-    std::memcpy(&acc, sums + p * S, sizeof acc);
-    for (std::uint32_t c = c_first[p]; c < c_last[p]; ++c) {
-      const std::uint32_t j = cj[c];
+  // The walk over the block's contacts in order, as runs of consecutive
+  // contact numbers (a run ends only where the numbering's blocks leave a
+  // gap): one loop per run instead of one per particle, whose exit a branch
+  // predictor cannot guess. Each contact adds to i's stored sum, which then
+  // holds exactly what a running sum of i would (its pairs as j come from
+  // earlier i's, all walked already), in the same order.
+  const std::uint32_t* ci = pf.contact_i.data();
+  for (std::size_t p = p0; p < p1;) {
+    std::size_t last = p;
+    while (last + 1 < p1 && c_first[last + 1] == c_last[last]) ++last;
+    const std::uint32_t c0 = c_first[p], c1 = c_last[last];
+    for (std::uint32_t c = c0; c < c1; ++c) {
+      const std::uint32_t i = ci[c], j = cj[c];
       V v = {};
       for (int q = 0; q < NC; ++q) v[q] = f[q][c];
-      acc += v;
+      double* si = sums + std::size_t{i} * S;
+      V sum_i;
+      std::memcpy(&sum_i, si, sizeof sum_i);
+      sum_i += v;
+      std::memcpy(si, &sum_i, sizeof sum_i);
       if (j < p1) {  // j's owner is this block; otherwise j's own block gathers it (prefix_as_j)
         double* sj = sums + std::size_t{j} * S;
         V sum_j;
@@ -742,9 +754,12 @@ void scatter_gather(const ParticleState& s, const PairList& list, const PairForc
         std::memcpy(sj, &sum_j, sizeof sum_j);
       }
     }
+    p = last + 1;
+  }
+  for (std::size_t p = p0; p < p1; ++p) {
     const double r = s.radius[p];
-    for (int q = 0; q < NF; ++q) out[q][p] = acc[q];
-    for (int q = NF; q < NC; ++q) out[q][p] = r * acc[q];
+    for (int q = 0; q < NF; ++q) out[q][p] = sums[p * S + q];
+    for (int q = NF; q < NC; ++q) out[q][p] = r * sums[p * S + q];
   }
 }
 
