@@ -62,7 +62,7 @@ constexpr int kBatch = 64;
 using Columns = double[4][kBatch];
 
 // G groups of four consecutive fields of n <= 8 particles' records as
-// columns: (*cols[g])[q][at + l] = rec[stride * idx[l] + 4 g + q]. With
+// columns (cols[0 .. G)): (*cols[g])[q][at + l] = rec[stride * idx[l] + 4 g + q]. With
 // AVX-512, each group of eight records is loaded whole and transposed (two
 // records per register, then unpack and two-source permutes; the values are
 // copied, not computed); each lane's record address is computed once for
@@ -73,7 +73,7 @@ using Columns = double[4][kBatch];
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 template <int G>
 inline void load_columns8(const double* __restrict rec, std::size_t stride, const std::uint32_t* __restrict idx, int n,
-                          Columns* const (&cols)[G], int at) {
+                          Columns* const* cols, int at) {
 #if GR_CONTACT_AVX512
   if (n == 8) {
     const double* p[8];
@@ -134,7 +134,7 @@ void store_records8(const double* const (&col)[4], double* __restrict rec, std::
 // The same for n <= kBatch particles.
 template <int G>
 inline void load_columns(const double* __restrict rec, std::size_t stride, const std::uint32_t* __restrict idx, int n,
-                         Columns* const (&cols)[G]) {
+                         Columns* const* cols) {
   for (int at = 0; at < n; at += 8) load_columns8<G>(rec, stride, idx + at, std::min(8, n - at), cols, at);
 }
 
@@ -332,23 +332,21 @@ void contact_pass(const BoxTerms g, const ContactParams law, double dt, const do
   for (std::size_t c = c0; c < c1; c += kBatch) {
     const int n = static_cast<int>(std::min<std::size_t>(kBatch, c1 - c));
     Lanes P, Q;
-    if constexpr (Planar) {
-      Columns* const p[2] = {&P.pos, &P.vel}, *const q[2] = {&Q.pos, &Q.vel};
-      load_columns<2>(rec, S, ci.i + c, n, p);
-      load_columns<2>(rec, S, ci.j + c, n, q);
-      if (n == kBatch)
-        contact_lanes_planar<M, true>(g, law, dt, ci, P, Q, o, c, n, max_overlap, bad);
+    // Planar records have two groups (no spin), 3D ones three.
+    constexpr int G = Planar ? 2 : 3;
+    Columns* const p[3] = {&P.pos, &P.vel, &P.spin}, *const q[3] = {&Q.pos, &Q.vel, &Q.spin};
+    load_columns<G>(rec, S, ci.i + c, n, p);
+    load_columns<G>(rec, S, ci.j + c, n, q);
+    auto lanes = [&]<bool Full>() {
+      if constexpr (Planar)
+        contact_lanes_planar<M, Full>(g, law, dt, ci, P, Q, o, c, n, max_overlap, bad);
       else
-        contact_lanes_planar<M, false>(g, law, dt, ci, P, Q, o, c, n, max_overlap, bad);
-    } else {
-      Columns* const p[3] = {&P.pos, &P.vel, &P.spin}, *const q[3] = {&Q.pos, &Q.vel, &Q.spin};
-      load_columns<3>(rec, S, ci.i + c, n, p);
-      load_columns<3>(rec, S, ci.j + c, n, q);
-      if (n == kBatch)
-        contact_lanes<M, true>(g, law, dt, ci, P, Q, o, c, n, max_overlap, bad);
-      else
-        contact_lanes<M, false>(g, law, dt, ci, P, Q, o, c, n, max_overlap, bad);
-    }
+        contact_lanes<M, Full>(g, law, dt, ci, P, Q, o, c, n, max_overlap, bad);
+    };
+    if (n == kBatch)
+      lanes.template operator()<true>();
+    else
+      lanes.template operator()<false>();
   }
 }
 
