@@ -20,6 +20,11 @@
   and when the next chunk would not fit, the job stops with exit 75 leaving the
   checkpoint (under SLURM it also writes $GR_RESUBMIT_DIR/$SLURM_JOB_ID.resubmit,
   which tells workflow/profiles/slurm/status.py to resubmit the job).
+- SIGTERM or SIGINT (snakemake's shutdown, scancel, Ctrl-C) is passed on to
+  dem-run, which is waited for before this job exits: a dem-run left running
+  would write PREFIX.run.h5 again after snakemake removed the failed job's
+  output, and the next campaign would take the unfinished run for a finished
+  one. (stale_run_file() finds such a file left by an older version.)
 - A checkpoint that this dem-run refuses (an unknown format of another
   version, or another case or seed) stops the job with a message saying what
   to do; it is never deleted or overwritten.
@@ -69,6 +74,50 @@ def run_finished(path):
             return "run" in f and bool(f["run"].attrs.get("finished", 0))
     except (OSError, KeyError):
         return False
+
+
+def stale_run_file(prefix):
+    """PREFIX.run.h5 if it is an unfinished run file that no job is writing (its job lock is free), else None.
+
+    Such a file is left when dem-run outlived the job that snakemake stopped;
+    snakemake would count it as the rule's output and never continue the run.
+    It only mirrors the checkpoint (dem-run rewrites it at every checkpoint),
+    so setting it aside loses nothing."""
+    run_file = Path(str(prefix) + ".run.h5")
+    if not run_file.exists() or run_finished(run_file):
+        return None
+    try:
+        with open(str(prefix) + ".job.lock", "a+") as fh:
+            fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)  # released when fh closes
+    except OSError:
+        return None  # a job holds it: the run is going on
+    return run_file
+
+
+def stop_child(child, signum, grace=60.0):
+    """Pass signum on to the running dem-run and reap it (SIGKILL after grace seconds).
+
+    Called from a signal handler while the main thread waits in Popen.wait(),
+    so it reaps with os.waitpid itself (Popen's own wait would take a lock the
+    interrupted wait holds)."""
+    if child is None:
+        return
+    try:
+        os.kill(child.pid, signum)
+    except ProcessLookupError:
+        return
+    end = time.monotonic() + grace
+    while True:
+        try:
+            pid, _ = os.waitpid(child.pid, os.WNOHANG)
+        except ChildProcessError:
+            return
+        if pid != 0:
+            return
+        if time.monotonic() > end:
+            os.kill(child.pid, signal.SIGKILL)
+            end = float("inf")
+        time.sleep(0.05)
 
 
 def checkpoint_info(path):
@@ -224,7 +273,10 @@ def main(argv=None):
         keeper.seen = None
         keeper.start()
 
+    running = {"child": None}
+
     def on_term(signum, frame):  # SLURM's time limit, scancel, Ctrl-C: keep the latest checkpoint
+        stop_child(running["child"], signum)
         if keeper is not None:
             try:
                 keeper.sync()
@@ -287,7 +339,9 @@ def main(argv=None):
             lf.flush()
             t0 = time.monotonic()
             p = subprocess.Popen(args, stdout=lf, stderr=lf)
+            running["child"] = p
             rc = p.wait()
+            running["child"] = None
             if rc < 0:
                 rc = 128 - rc  # killed by a signal: the shell's convention
             elapsed = time.monotonic() - t0

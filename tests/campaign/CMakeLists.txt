@@ -1,6 +1,6 @@
 # The campaign on Snakemake (label `campaign`; docs/campaign.md, "Tests"): the
 # quick preset run uninterrupted (fixture campaign_reference), then killed and
-# resumed, continued on a "fresh clone" from the checkpoints kept in results/,
+# resumed (after SIGKILL and after SIGTERM), continued on a "fresh clone" from the checkpoints kept in results/,
 # redone from the committed fields alone, and through a real single-node SLURM
 # cluster started by the test. Each uses both cores (PROCESSORS 2).
 #   ctest --test-dir build -L campaign --output-on-failure
@@ -14,7 +14,7 @@ endfunction()
 
 gr_campaign_test(reference reference.sh)
 set_tests_properties(campaign_reference PROPERTIES FIXTURES_SETUP campaign_ref)
-foreach(t resume_sigkill kept_checkpoint slurm_cluster)
+foreach(t resume_sigkill resume_sigterm kept_checkpoint slurm_cluster)
   gr_campaign_test(${t} ${t}.sh ${out}/reference)
   set_tests_properties(campaign_${t} PROPERTIES FIXTURES_REQUIRED campaign_ref)
 endforeach()
