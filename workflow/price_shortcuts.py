@@ -15,6 +15,10 @@ Studies (the reduced case file of the row is the base; docs/speed-accuracy.md):
   Lx     system.Lx, with n_particles scaled so that the layer keeps its height
          (n = round(paper n Lx / paper Lx)).
 
+--seed N (N > 1) puts a variant under ROW/seedN/; `plot` draws every
+seed's variants against seed 1's reference (the largest value), so that a
+value's scatter over seeds shows how much of its departure is noise.
+
 `run` is resumable: a variant whose run file says finished is skipped, one
 with a checkpoint is continued (dem-run --restart). Each finished variant
 leaves, under results/shortcuts/STUDY/ROW/: VALUE.fields.h5 (cg --in-situ
@@ -93,9 +97,14 @@ def run_finished(path):
         return False
 
 
+def study_dirs(study, row, seed):
+    """(results folder, scratch folder) of a study's variants: ROW/ for seed 1, ROW/seedN/ for another seed."""
+    tail = [study, row] + ([] if seed == 1 else ["seed%d" % seed])
+    return os.path.join(ROOT, "results", "shortcuts", *tail), os.path.join(ROOT, "runs", "shortcuts", *tail)
+
+
 def run_variant(study, row, value, a):
-    out_dir = os.path.join(ROOT, "results", "shortcuts", study, row)
-    work = os.path.join(ROOT, "runs", "shortcuts", study, row)
+    out_dir, work = study_dirs(study, row, a.seed)
     os.makedirs(out_dir, exist_ok=True)
     os.makedirs(work, exist_ok=True)
     name = value_name(value)
@@ -156,10 +165,10 @@ def run_variant(study, row, value, a):
         row, study, name, spent, steps, particles), flush=True)
 
 
-def keep(study, row):
+def keep(study, row, seed):
     """Copies the checkpoint of every unfinished variant into results/ (to commit)."""
-    work = os.path.join(ROOT, "runs", "shortcuts", study, row)
-    out_dir = os.path.join(ROOT, "results", "shortcuts", study, row, "checkpoints")
+    results, work = study_dirs(study, row, seed)
+    out_dir = os.path.join(results, "checkpoints")
     for ckpt in sorted(glob.glob(os.path.join(work, "*.ckpt.h5"))):
         name = os.path.basename(ckpt)[:-len(".ckpt.h5")]
         if name.endswith(".prev") or os.path.exists(os.path.join(os.path.dirname(out_dir), name + ".json")):
@@ -205,6 +214,14 @@ def plot(study, row, a):
         sys.exit("price_shortcuts: fewer than two finished variants in %s" % out_dir)
     variants = [load_variant(out_dir, n) for n in names]
     ref_info, ref = variants[-1]   # the reference: the largest value (the paper's, or nearest to it)
+    labels = ["%s = %s" % (study, n) for n in names]
+    # Other seeds (ROW/seedN/, `run --seed N`), against the same reference: a
+    # value's scatter over seeds says how much of its departure is noise.
+    for seed_dir in sorted(glob.glob(os.path.join(out_dir, "seed[0-9]*"))):
+        for n in sorted((os.path.basename(p)[:-5] for p in glob.glob(os.path.join(seed_dir, "*.json"))), key=float):
+            variants.append(load_variant(seed_dir, n))
+            names.append(n)
+            labels.append("%s = %s, %s" % (study, n, os.path.basename(seed_dir).replace("seed", "seed ")))
     # Three temperatures (docs/coarse-graining.md, "Theta definitions"): the
     # paper's (about the plane mean), about the mean at each particle's own
     # centre, and with the plane mean's own variance over snapshots added.
@@ -217,7 +234,7 @@ def plot(study, row, a):
         if key not in ref:   # a fields file written before that definition existed
             axis.set_visible(False)
     rows = []
-    for (info, d), name in zip(variants, names):
+    for (info, d), name, label in zip(variants, names, labels):
         # Matched planes: the same z (the same layer height in every variant), kept in both.
         zr = np.round(ref["z"], 6)
         idx = {z: k for k, z in enumerate(zr)}
@@ -226,13 +243,13 @@ def plot(study, row, a):
         q = np.array([q for p, q in m if d["cut"][p] == 0 and ref["cut"][q] == 0], dtype=int)
         strain = info["production_time"] * float(np.median(d["gamma_dot"][d["cut"] == 0])) if np.any(d["cut"] == 0) else float("nan")
         cost = info["cpu_seconds"] / strain if strain > 0 else float("nan")
-        row_out = dict(value=info["value"], planes_kept=int(np.sum(d["cut"] == 0)), matched=int(len(k)),
+        row_out = dict(value=info["value"], seed=info.get("seed", 1), planes_kept=int(np.sum(d["cut"] == 0)), matched=int(len(k)),
                        cpu_seconds=info["cpu_seconds"], strain=strain, cpu_per_strain=cost)
         for key, axis in panels:
             if len(k) == 0 or key not in d:
                 continue
             ratio = d[key][k] / ref[key][q]
-            axis.plot(ref["I"][q], ratio, ".", ms=3, label="%s = %s" % (study, name))
+            axis.plot(ref["I"][q], ratio, ".", ms=3, label=label)
             row_out[key + "_ratio_median"] = float(np.median(ratio))
             row_out[key + "_ratio_iqr"] = [float(np.percentile(ratio, 25)), float(np.percentile(ratio, 75))]
         rows.append(row_out)
@@ -244,8 +261,13 @@ def plot(study, row, a):
         axis.set_title("%s at matched planes" % {"Theta": "Theta (the paper's)", "Theta_centre": "Theta (own-centre mean)",
                                                  "Theta_collective": "Theta + collective part"}.get(key, key))
         axis.legend(fontsize=7)
-    vals = [r["value"] for r in rows]
-    cost_axis.plot(vals, [r["cpu_per_strain"] for r in rows], "o-")
+    first = [r for r in rows if r["seed"] == ref_info.get("seed", 1)]
+    cost_axis.plot([r["value"] for r in first], [r["cpu_per_strain"] for r in first], "o-")
+    others = [r for r in rows if r["seed"] != ref_info.get("seed", 1)]
+    if others:
+        cost_axis.plot([r["value"] for r in others], [r["cpu_per_strain"] for r in others], "s", mfc="none",
+                       label="other seeds")
+        cost_axis.legend(fontsize=7)
     cost_axis.set_xscale("log")
     cost_axis.set_yscale("log")
     cost_axis.set_xlabel(study)
@@ -280,7 +302,7 @@ def main():
         for v in (a.values or DEFAULT_VALUES[a.study]).split(","):
             run_variant(a.study, a.row, float(v), a)
     elif a.command == "keep":
-        keep(a.study, a.row)
+        keep(a.study, a.row, a.seed)
     else:
         plot(a.study, a.row, a)
 
