@@ -1,5 +1,7 @@
 // fv-planar from the command line, on a golden fields file (golden/fit: a
-// reduced 2D shear-with-gravity run, cg output, group /planar): it writes the
+// reduced 2D shear-with-gravity run at the paper's simulated time, cg output,
+// group /planar), under the paper's law and under our own fit of the golden
+// runs (golden/fit/rheology.json): it writes the
 // prediction, all finite, with the two errors as attributes; a missing file is
 // an I/O error (4), a bad rheology or input without planar profiles bad input
 // (2), and nothing is written on failure.
@@ -44,29 +46,30 @@ TEST(FvPlanarCli, PredictsTheGoldenShearGravityProfile) {
   EXPECT_NE(gr::h5::read_string_attribute(f.id(), "local_law").find("unavailable"), std::string::npos);
   EXPECT_FALSE(gr::h5::exists(f.id(), "v_local"));
   // Regression: measured on this golden file with the paper's 2D f(I)
-  // (0.1613; the flowing layer is predicted slightly too slow).
+  // (0.1172, 2026-12-24, S3-16 at the paper's time).
   const double e = gr::h5::read_double_attribute(f.id(), "theta_relative_l2_error");
-  EXPECT_NEAR(e, 0.1613, 0.002);
-  EXPECT_EQ(gr::h5::read_integer_attribute(f.id(), "uncut_planes"), 78);
+  EXPECT_NEAR(e, 0.1172, 0.002);
+  EXPECT_EQ(gr::h5::read_integer_attribute(f.id(), "uncut_planes"), 171);
 }
 
-TEST(FvPlanarCli, BothLawsWithARheologyFileThatHasALocalLaw) {
+TEST(FvPlanarCli, BothLawsUnderOurOwnFitOfTheGoldenRuns) {
   ScratchDir dir("fvp");
-  // The paper's 2D f(I) with the mu_loc(I) that `fit` makes of the golden
-  // simple-shear runs (golden/fit/rheology.json; its p itself is not usable).
-  std::ofstream(dir / "r.json") << R"({"rheology": {"name": "test-2d", "dimension": 2, "mu_p": 0.4, "p": 0.125,
-    "f": {"a": 0.21, "alpha": 0.17, "b": 0.55, "beta": 0.75},
-    "mu_loc": {"mu_s": 0.24310160822784996, "c": 15.824793320068718, "beta": 0.9777052466903661,
-               "gamma": -3.931409098706653, "delta": 0.5378878877117127}}})";
-  const auto r = run_process({GR_FV_PLANAR, kGolden, "--rheology", "r.json", "-o", "p.h5"}, dir.path());
+  // golden/fit/rheology.json: `fit` of the eight golden runs, this one among
+  // them, with a determined p > 0 (which the loader requires) and a mu_loc(I).
+  const std::string law = std::string(GR_SOURCE_DIR) + "/golden/fit/rheology.json";
+  const auto r = run_process({GR_FV_PLANAR, kGolden, "--rheology", law, "-o", "p.h5"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   gr::h5::File f((dir / "p.h5").string(), gr::h5::Mode::ReadOnly);
   const std::size_t n = gr::h5::read_array<double>(f.id(), "z").size();
   for (const char* name : {"v_theta", "v_local", "I_local", "gamma_dot_local"}) expect_finite(f.id(), name, n);
+  EXPECT_EQ(gr::h5::read_string_attribute(f.id(), "rheology"), "fit/2d-mup0.4");
+  // Regression (2026-12-24): our law, fitted to this run among others,
+  // predicts it better than the paper's (0.0402 against 0.1172 above); our
+  // mu_loc(I) is poor (0.995: most planes below its yield, REPRODUCTION.md).
+  EXPECT_NEAR(gr::h5::read_double_attribute(f.id(), "theta_relative_l2_error"), 0.0402, 0.002);
   const double e_local = gr::h5::read_double_attribute(f.id(), "local_relative_l2_error");
   EXPECT_TRUE(std::isfinite(e_local));
   EXPECT_GT(e_local, 0.0);
-  EXPECT_EQ(gr::h5::read_string_attribute(f.id(), "rheology"), "test-2d");
 }
 
 TEST(FvPlanarCli, MissingFileIsAnIoError) {

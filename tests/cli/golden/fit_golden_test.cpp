@@ -48,7 +48,7 @@ TEST(FitGolden, RefitMatchesGoldenRheology) {
   std::vector<std::string> argv = {GR_FIT};
   argv.insert(argv.end(), files.begin(), files.end());
   for (const char* a : {"--family", "2d-mup0.4", "--p-step", "0.01", "--bootstrap", "20", "--bootstrap-fits", "3",
-                        "--seed", "7", "-o"})
+                        "--seed", "7", "--max-I-error", "0.5", "-o"})
     argv.push_back(a);
   argv.push_back((dir / "rheology.json").string());
   const auto r = gr::testing::run_process(argv, kGolden);
@@ -58,6 +58,27 @@ TEST(FitGolden, RefitMatchesGoldenRheology) {
   for (const char* key : {"rheology", "collapse", "f", "mu_loc", "phi_of_mu", "regime_slopes"})
     expect_close(fresh.at(key), golden.at(key), key);
   EXPECT_EQ(fresh.at("data").at("points"), golden.at("data").at("points"));
+}
+
+// The golden runs are the eight paper-time rows of the 2D mu_p = 0.4 subset
+// (every geometry of Table S3): on them p is determined, so the regression
+// above pins a resolved exponent, not a scan edge. Both collapse measures
+// have their minimum inside the scan, at a positive p, and the law is one
+// the continuum loader accepts (it refuses p <= 0).
+TEST(FitGolden, GoldenRunsDetermineP) {
+  const auto golden = nlohmann::json::parse(std::ifstream(kGolden / "rheology.json"));
+  const auto& c = golden.at("collapse");
+  EXPECT_FALSE(c.at("minimum_at_edge_of_scan").get<bool>());
+  const double chi2 = c.at("p_best_chi2").at("value").get<double>();
+  const double fit_free = c.at("p_best_fit_free").at("value").get<double>();
+  const auto& scan = c.at("profile").at("p");
+  const double lo = scan.front().get<double>(), hi = scan.back().get<double>();
+  for (double p : {chi2, fit_free}) {
+    EXPECT_GT(p, 0.0);
+    EXPECT_GT(p, lo + 0.02) << "minimum at the scan's lower end";
+    EXPECT_LT(p, hi - 0.02) << "minimum at the scan's upper end";
+  }
+  EXPECT_GT(golden.at("rheology").at("p").get<double>(), 0.0);
 }
 
 TEST(FitCli, OneRunIsNotACollapse) {
