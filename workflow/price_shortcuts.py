@@ -14,6 +14,10 @@ Studies (the reduced case file of the row is the base; docs/speed-accuracy.md):
          values above --short-above run only --short-outputs outputs.
   Lx     system.Lx, with n_particles scaled so that the layer keeps its height
          (n = round(paper n Lx / paper Lx)).
+  n_out  run.n_out, the number of outputs delta_n apart: the simulated time
+         of production (the paper's N_out is the reference; the reduced case
+         files cap it at 200). The cost panel shows the run's CPU seconds,
+         since every output costs the same.
 
 --seed N (N > 1) puts a variant under ROW/seedN/; `plot` draws every
 seed's variants against seed 1's reference (the largest value), so that a
@@ -48,7 +52,7 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 
 PAPER_KAPPA = 3.2e6
-DEFAULT_VALUES = {"kappa": "1e4,3e4,1e5,3.2e6", "Lx": "20,40,80,160"}
+DEFAULT_VALUES = {"kappa": "1e4,3e4,1e5,3.2e6", "Lx": "20,40,80,160", "n_out": "50,200,800,3600"}
 
 
 def case_file(kind, row):
@@ -82,6 +86,8 @@ def variant_sets(study, value, row, a):
     elif study == "Lx":
         n = round(int(paper["system"]["n_particles"]) * value / float(paper["system"]["Lx"]))
         sets += ["system.Lx=%g" % value, "system.n_particles=%d" % n]
+    elif study == "n_out":
+        n_out = int(value)
     else:
         sys.exit("price_shortcuts: unknown study %s" % study)
     sets.append("run.n_out=%d" % n_out)
@@ -262,17 +268,21 @@ def plot(study, row, a):
                                                  "Theta_collective": "Theta + collective part"}.get(key, key))
         axis.legend(fontsize=7)
     first = [r for r in rows if r["seed"] == ref_info.get("seed", 1)]
-    cost_axis.plot([r["value"] for r in first], [r["cpu_per_strain"] for r in first], "o-")
+    cost_key = "cpu_seconds" if study == "n_out" else "cpu_per_strain"
+    cost_axis.plot([r["value"] for r in first], [r[cost_key] for r in first], "o-")
     others = [r for r in rows if r["seed"] != ref_info.get("seed", 1)]
     if others:
-        cost_axis.plot([r["value"] for r in others], [r["cpu_per_strain"] for r in others], "s", mfc="none",
+        cost_axis.plot([r["value"] for r in others], [r[cost_key] for r in others], "s", mfc="none",
                        label="other seeds")
         cost_axis.legend(fontsize=7)
     cost_axis.set_xscale("log")
     cost_axis.set_yscale("log")
     cost_axis.set_xlabel(study)
-    cost_axis.set_ylabel("CPU s per unit strain (1 core)")
-    cost_axis.set_title("cost")
+    cost_axis.set_ylabel("CPU s of the run (1 core)" if study == "n_out" else "CPU s per unit strain (1 core)")
+    cost_axis.set_title("cost, and planes kept (right axis, open squares)")
+    kept_axis = cost_axis.twinx()
+    kept_axis.plot([r["value"] for r in first], [r["planes_kept"] for r in first], "s--", mfc="none", color="C1")
+    kept_axis.set_ylabel("planes kept by the paper's cuts", color="C1")
     fig.suptitle("%s: the %s shortcut (reduced case otherwise; %s)" % (row, study, ref_info["case"]))
     fig.tight_layout()
     png = os.path.join(out_dir, "%s-%s.png" % (row, study))
