@@ -184,11 +184,72 @@ inline void contact_test_lanes(const Arrays a, const BoxTerms g, const Lanes& P,
   }
 }
 
-// Pass 1 over pairs [k0, k1), kBatch at a time.
+#if GR_CONTACT_AVX512
+// The positions (record group 0) of the eight particles idx[0..8) as four
+// registers, one per field (the transpose of load_columns8, kept in registers).
+inline void position_columns8(const double* __restrict rec, std::size_t stride, const std::uint32_t* __restrict idx,
+                              __m512d (&col)[4]) {
+  const __m512i low = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), high = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  auto two = [&](int q) {
+    return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(rec + stride * idx[q])),
+                              _mm256_load_pd(rec + stride * idx[q + 4]), 1);
+  };
+  const __m512d a0 = two(0), a1 = two(1), a2 = two(2), a3 = two(3);
+  const __m512d even01 = _mm512_unpacklo_pd(a0, a1), odd01 = _mm512_unpackhi_pd(a0, a1);
+  const __m512d even23 = _mm512_unpacklo_pd(a2, a3), odd23 = _mm512_unpackhi_pd(a2, a3);
+  col[0] = _mm512_permutex2var_pd(even01, low, even23);
+  col[1] = _mm512_permutex2var_pd(odd01, low, odd23);
+  col[2] = _mm512_permutex2var_pd(even01, high, even23);
+  col[3] = _mm512_permutex2var_pd(odd01, high, odd23);
+}
+
+// Pass 1 on the eight pairs from k, written out: the vectorised batch loop
+// below runs 64 lanes wide (its narrowest type is the touching byte) through
+// columns on the stack. The same operations in the same order as
+// separation()/planar_separation() and contact_test_lanes (products, then
+// sums left to right; !(r2 >= rsum^2), true for a NaN), so the same flags.
+template <bool Planar>
+inline void contact_test8_avx512(const Arrays a, const BoxTerms g, const double* __restrict rec,
+                                 std::uint8_t* __restrict touching, std::size_t k) {
+  constexpr std::size_t S = Planar ? kPlanarParticleRecord : kParticleRecord;
+  __m512d P[4], Q[4];
+  position_columns8(rec, S, a.i + k, P);
+  position_columns8(rec, S, a.j + k, Q);
+  auto as_double = [&](const std::int32_t* img) {
+    return _mm512_cvtepi32_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(img + k)));
+  };
+  const __m512d ix = as_double(a.img_x), iz = as_double(a.img_z);
+  __m512d r2, rsum;
+  if constexpr (Planar) {  // x z r 1/m
+    const __m512d dx = _mm512_sub_pd(
+        _mm512_add_pd(_mm512_add_pd(Q[0], _mm512_mul_pd(ix, _mm512_set1_pd(g.Lx))), _mm512_mul_pd(iz, _mm512_set1_pd(g.shift))),
+        P[0]);
+    const __m512d dz = _mm512_sub_pd(_mm512_add_pd(Q[1], _mm512_mul_pd(iz, _mm512_set1_pd(g.Lz))), P[1]);
+    r2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dz, dz));
+    rsum = _mm512_add_pd(P[2], Q[2]);
+  } else {  // x y z r
+    const __m512d iy = as_double(a.img_y);
+    const __m512d dx = _mm512_sub_pd(
+        _mm512_add_pd(_mm512_add_pd(Q[0], _mm512_mul_pd(ix, _mm512_set1_pd(g.Lx))), _mm512_mul_pd(iz, _mm512_set1_pd(g.shift))),
+        P[0]);
+    const __m512d dy = _mm512_sub_pd(_mm512_add_pd(Q[1], _mm512_mul_pd(iy, _mm512_set1_pd(g.Ly))), P[1]);
+    const __m512d dz = _mm512_sub_pd(_mm512_add_pd(Q[2], _mm512_mul_pd(iz, _mm512_set1_pd(g.Lz))), P[2]);
+    r2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+    rsum = _mm512_add_pd(P[3], Q[3]);
+  }
+  const __mmask8 touch = _mm512_cmp_pd_mask(r2, _mm512_mul_pd(rsum, rsum), _CMP_NGE_UQ);
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(touching + k), _mm_maskz_set1_epi8(touch, 1));
+}
+#endif
+
+// Pass 1 over pairs [k0, k1), kBatch at a time (eight at a time with AVX-512).
 template <bool Planar>
 void contact_test_pass(const Arrays a, const BoxTerms g, const double* __restrict rec,
                        std::uint8_t* __restrict touching, std::size_t k0, std::size_t k1) {
   constexpr std::size_t S = Planar ? kPlanarParticleRecord : kParticleRecord;
+#if GR_CONTACT_AVX512
+  for (; k0 + 8 <= k1; k0 += 8) contact_test8_avx512<Planar>(a, g, rec, touching, k0);
+#endif
   for (std::size_t k = k0; k < k1; k += kBatch) {
     const int n = static_cast<int>(std::min<std::size_t>(kBatch, k1 - k));
     Lanes P, Q;

@@ -12,6 +12,13 @@
 #include "dem/insertion.hpp"
 #include "dem/planar_state.hpp"
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#define GR_KICK_AVX512 1
+#else
+#define GR_KICK_AVX512 0
+#endif
+
 namespace gr::dem {
 namespace {
 
@@ -219,6 +226,45 @@ double Simulation::radius_scale() const {
   return s_.growth_start_scale + (1.0 - s_.growth_start_scale) * f;
 }
 
+namespace {
+
+#if GR_KICK_AVX512
+// (GCC 12's _mm512_cvtepu8_epi64 starts from an undefined register, which
+// -Wmaybe-uninitialized reports at every use: silenced for the two kick loops.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+// The half kick, eight particles per instruction, written out: GCC
+// vectorises the plain loop below 64 lanes wide (its narrowest type is the
+// one-byte kind), which spills most of it to the stack. The same operations
+// per lane (a product, then a sum, no fused multiply-add; the kind selects
+// the old or the new value), so the same values. Returns the first particle
+// it left to the plain loop.
+std::size_t half_kick_avx512(const std::uint8_t* __restrict kind, const double* __restrict inv_m,
+                             const double* __restrict inv_i, const double* const (&f)[6], double* const (&v)[6],
+                             double h, bool planar, std::size_t b, std::size_t e) {
+  const __m512d hv = _mm512_set1_pd(h);
+  const __m512i free_kind = _mm512_set1_epi64(Free);
+  std::size_t k = b;
+  for (; k + 8 <= e; k += 8) {
+    const __m512i kinds = _mm512_cvtepu8_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(kind + k)));
+    const __mmask8 free = _mm512_cmpeq_epi64_mask(kinds, free_kind);
+    const __m512d a = _mm512_mul_pd(hv, _mm512_loadu_pd(inv_m + k));
+    const __m512d bb = _mm512_mul_pd(hv, _mm512_loadu_pd(inv_i + k));
+    for (int q = 0; q < 6; ++q) {
+      if (planar && q != 0 && q != 2 && q != 4) continue;  // disks: v_x, v_z, w_y only
+      const __m512d scale = q < 3 ? a : bb;
+      const __m512d old = _mm512_loadu_pd(v[q] + k);
+      const __m512d kicked = _mm512_add_pd(old, _mm512_mul_pd(scale, _mm512_loadu_pd(f[q] + k)));
+      _mm512_storeu_pd(v[q] + k, _mm512_mask_mov_pd(old, free, kicked));
+    }
+  }
+  return k;
+}
+#pragma GCC diagnostic pop
+#endif
+
+}  // namespace
+
 void Simulation::half_kick_block(std::size_t b, std::size_t e) {
   ParticleState& p = s_.particles;
   const double h = 0.5 * config_.dt;
@@ -230,10 +276,21 @@ void Simulation::half_kick_block(std::size_t b, std::size_t e) {
   const double *__restrict tx = p.tx.data(), *__restrict ty = p.ty.data(), *__restrict tz = p.tz.data();
   double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data(), *__restrict vz = p.vz.data();
   double *__restrict wx = p.wx.data(), *__restrict wy = p.wy.data(), *__restrict wz = p.wz.data();
+  std::size_t kb = b;  // the plain loops' first particle
+#if GR_KICK_AVX512
+  {
+    // The order of the arrays: (v_x, v_y, v_z, w_x, w_y, w_z) and their forces and torques.
+    const double* const f6[6] = {fx, fy, fz, tx, ty, tz};
+    double* const v6[6] = {vx, vy, vz, wx, wy, wz};
+    const bool planar = s_.box.dimension == 2;
+    // v_x, v_z, w_y for disks: indices 0, 2, 4.
+    kb = half_kick_avx512(kind, inv_m, inv_i, f6, v6, h, planar, b, e);
+  }
+#endif
   if (s_.box.dimension == 2) {
     // Disks: v_y, w_x, w_z are +0 and their kicks add +0 * (+0 force): left out.
 #pragma omp simd
-    for (std::size_t k = b; k < e; ++k) {
+    for (std::size_t k = kb; k < e; ++k) {
       const bool free = kind[k] == Free;
       const double a = h * inv_m[k], bb = h * inv_i[k];
       vx[k] = free ? vx[k] + a * fx[k] : vx[k];
@@ -242,7 +299,7 @@ void Simulation::half_kick_block(std::size_t b, std::size_t e) {
     }
   } else {
 #pragma omp simd
-    for (std::size_t k = b; k < e; ++k) {
+    for (std::size_t k = kb; k < e; ++k) {
       const bool free = kind[k] == Free;
       const double a = h * inv_m[k], bb = h * inv_i[k];
       vx[k] = free ? vx[k] + a * fx[k] : vx[k];
@@ -319,10 +376,96 @@ struct KickArrays {
 // With Kick, the loop first applies the half kick of half_kick_block to
 // each particle (the same expressions, so the same values as the two loops
 // one after the other; one pass over the velocities instead of two).
+#if GR_KICK_AVX512
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+// drift_loop<Planar, true> (the first half kick and the drift) eight
+// particles per instruction, for the reason of half_kick_avx512: the same
+// operations per lane in the same order (products, then sums; selects by
+// kind), so the same values. The largest displacement is kept as
+// std::max(max, d2) keeps it (a NaN d2 leaves it). Returns the first
+// particle it left to the plain loop; *max_d2 is the largest over the rest.
+template <bool Planar>
+std::size_t kick_drift_avx512(const DriftArrays& a, const KickArrays& q, double dt, double wall_dx, double wall_dz,
+                              double wall_vx, double wall_vz, bool measure, double affine, double affine_centre,
+                              std::size_t b, std::size_t e, double* max_d2) {
+  const __m512d h = _mm512_set1_pd(q.h), dtv = _mm512_set1_pd(dt);
+  const __m512d wdx = _mm512_set1_pd(wall_dx), wdz = _mm512_set1_pd(wall_dz);
+  const __m512d wvx = _mm512_set1_pd(wall_vx), wvz = _mm512_set1_pd(wall_vz);
+  const __m512d aff = _mm512_set1_pd(affine), centre = _mm512_set1_pd(affine_centre);
+  const __m512i free_kind = _mm512_set1_epi64(Free), top_kind = _mm512_set1_epi64(TopWall);
+  __m512d mx = _mm512_setzero_pd();
+  std::size_t k = b;
+  auto kicked = [](__m512d old, __m512d scale, const double* f, std::size_t k, __mmask8 free) {
+    return _mm512_mask_mov_pd(old, free, _mm512_add_pd(old, _mm512_mul_pd(scale, _mm512_loadu_pd(f + k))));
+  };
+  for (; k + 8 <= e; k += 8) {
+    const __m512i kinds = _mm512_cvtepu8_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(a.kind + k)));
+    const __mmask8 free = _mm512_cmpeq_epi64_mask(kinds, free_kind), top = _mm512_cmpeq_epi64_mask(kinds, top_kind);
+    const __m512d am = _mm512_mul_pd(h, _mm512_loadu_pd(q.inv_m + k));
+    const __m512d bi = _mm512_mul_pd(h, _mm512_loadu_pd(q.inv_i + k));
+    const __m512d vxk = kicked(_mm512_loadu_pd(a.vx + k), am, q.fx, k, free);
+    const __m512d vzk = kicked(_mm512_loadu_pd(a.vz + k), am, q.fz, k, free);
+    _mm512_storeu_pd(q.wy + k, kicked(_mm512_loadu_pd(q.wy + k), bi, q.ty, k, free));
+    __m512d vyk = _mm512_setzero_pd();
+    if constexpr (!Planar) {
+      vyk = kicked(_mm512_loadu_pd(a.vy + k), am, q.fy, k, free);
+      _mm512_storeu_pd(a.vy + k, vyk);
+      _mm512_storeu_pd(q.wx + k, kicked(_mm512_loadu_pd(q.wx + k), bi, q.tx, k, free));
+      _mm512_storeu_pd(q.wz + k, kicked(_mm512_loadu_pd(q.wz + k), bi, q.tz, k, free));
+    }
+    // free: x + dt v; top wall: x + the wall's step; bottom wall: x.
+    auto moved = [&](const double* x, __m512d v, __m512d wall_step) {
+      const __m512d x0 = _mm512_loadu_pd(x + k);
+      const __m512d walled = _mm512_mask_mov_pd(x0, top, _mm512_add_pd(x0, wall_step));
+      return _mm512_mask_mov_pd(walled, free, _mm512_add_pd(x0, _mm512_mul_pd(dtv, v)));
+    };
+    const __m512d xk = moved(a.x, vxk, wdx), zk = moved(a.z, vzk, wdz);
+    _mm512_storeu_pd(a.x + k, xk);
+    _mm512_storeu_pd(a.z + k, zk);
+    _mm512_storeu_pd(a.vx + k, _mm512_mask_mov_pd(vxk, top, wvx));
+    _mm512_storeu_pd(a.vz + k, _mm512_mask_mov_pd(vzk, top, wvz));
+    __m512d yk = _mm512_setzero_pd();
+    if constexpr (!Planar) {
+      const __m512d y0 = _mm512_loadu_pd(a.y + k);
+      yk = _mm512_mask_mov_pd(y0, free, _mm512_add_pd(y0, _mm512_mul_pd(dtv, vyk)));
+      _mm512_storeu_pd(a.y + k, yk);
+    }
+    if (measure) {
+      const __m512d z0 = _mm512_loadu_pd(a.z0 + k);
+      const __m512d dx = _mm512_sub_pd(_mm512_sub_pd(xk, _mm512_loadu_pd(a.x0 + k)),
+                                       _mm512_mul_pd(aff, _mm512_sub_pd(z0, centre)));
+      const __m512d dz = _mm512_sub_pd(zk, z0);
+      __m512d d2;
+      if constexpr (Planar) {
+        d2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dz, dz));
+      } else {
+        const __m512d dy = _mm512_sub_pd(yk, _mm512_loadu_pd(a.y0 + k));
+        d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+      }
+      mx = _mm512_max_pd(d2, mx);  // (d2 > mx) ? d2 : mx, as std::max(mx, d2)
+    }
+  }
+  alignas(64) double lanes[8];
+  _mm512_store_pd(lanes, mx);
+  double m = 0.0;
+  for (double l : lanes) m = std::max(m, l);
+  *max_d2 = m;
+  return k;
+}
+#pragma GCC diagnostic pop
+#endif
+
 template <bool Planar, bool Kick>
 double drift_loop(const DriftArrays& a, const KickArrays& q, double dt, double wall_dx, double wall_dz,
                   double wall_vx, double wall_vz, bool measure, double affine, double affine_centre, std::size_t b,
                   std::size_t e) {
+  double max_d2 = 0.0;
+#if GR_KICK_AVX512
+  if constexpr (Kick)
+    b = kick_drift_avx512<Planar>(a, q, dt, wall_dx, wall_dz, wall_vx, wall_vz, measure, affine, affine_centre, b, e,
+                                  &max_d2);
+#endif
   const std::uint8_t* __restrict kind = a.kind;
   double *__restrict x = a.x, *__restrict y = a.y, *__restrict z = a.z;
   double *__restrict vx = a.vx, *__restrict vy = a.vy, *__restrict vz = a.vz;
@@ -332,7 +475,6 @@ double drift_loop(const DriftArrays& a, const KickArrays& q, double dt, double w
   const double *__restrict tx = q.tx, *__restrict ty = q.ty, *__restrict tz = q.tz;
   double *__restrict wx = q.wx, *__restrict wy = q.wy, *__restrict wz = q.wz;
   const double h = q.h;
-  double max_d2 = 0.0;
 #pragma omp simd reduction(max : max_d2)
   for (std::size_t k = b; k < e; ++k) {
     const bool free = kind[k] == Free, top = kind[k] == TopWall;
