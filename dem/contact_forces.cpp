@@ -187,6 +187,10 @@ inline void contact_test_lanes(const Arrays a, const BoxTerms g, const Lanes& P,
 #if GR_CONTACT_AVX512
 // The positions (record group 0) of the eight particles idx[0..8) as four
 // registers, one per field (the transpose of load_columns8, kept in registers).
+// (-Wmaybe-uninitialized silenced as for load_columns8, down to contact_test_pass,
+// where these inline.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 inline void position_columns8(const double* __restrict rec, std::size_t stride, const std::uint32_t* __restrict idx,
                               __m512d (&col)[4]) {
   const __m512i low = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), high = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
@@ -262,6 +266,9 @@ void contact_test_pass(const Arrays a, const BoxTerms g, const double* __restric
       contact_test_lanes<Planar, false>(a, g, P, Q, touching, k, n);
   }
 }
+#if GR_CONTACT_AVX512
+#pragma GCC diagnostic pop
+#endif
 
 // Where pass 2 writes, per contact.
 struct ContactOut {
