@@ -220,6 +220,7 @@ def plot(study, row, a):
         sys.exit("price_shortcuts: fewer than two finished variants in %s" % out_dir)
     variants = [load_variant(out_dir, n) for n in names]
     ref_info, ref = variants[-1]   # the reference: the largest value (the paper's, or nearest to it)
+    ref_name = names[-1]
     labels = ["%s = %s" % (study, n) for n in names]
     # Other seeds (ROW/seedN/, `run --seed N`), against the same reference: a
     # value's scatter over seeds says how much of its departure is noise.
@@ -262,8 +263,8 @@ def plot(study, row, a):
     for key, axis in panels:
         axis.set_xscale("log")
         axis.axhline(1.0, color="k", lw=0.8)
-        axis.set_xlabel("I (reference, %s = %s)" % (study, names[-1]))
-        axis.set_ylabel("%s / %s at %s = %s" % (key, key, study, names[-1]))
+        axis.set_xlabel("I (reference, %s = %s)" % (study, ref_name))
+        axis.set_ylabel("%s / %s at %s = %s" % (key, key, study, ref_name))
         axis.set_title("%s at matched planes" % {"Theta": "Theta (the paper's)", "Theta_centre": "Theta (own-centre mean)",
                                                  "Theta_collective": "Theta + collective part"}.get(key, key))
         axis.legend(fontsize=7)
@@ -272,8 +273,8 @@ def plot(study, row, a):
     cost_axis.plot([r["value"] for r in first], [r[cost_key] for r in first], "o-")
     others = [r for r in rows if r["seed"] != ref_info.get("seed", 1)]
     if others:
-        cost_axis.plot([r["value"] for r in others], [r[cost_key] for r in others], "s", mfc="none",
-                       label="other seeds")
+        cost_axis.plot([r["value"] for r in others], [r[cost_key] for r in others], "x", color="C0",
+                       label="cost, other seeds")
         cost_axis.legend(fontsize=7)
     cost_axis.set_xscale("log")
     cost_axis.set_yscale("log")
