@@ -158,4 +158,16 @@ inline double floor_plate_force(const ContactParams& p, double radius, double z,
   return hooke_normal(p.k_n, pair_damping(p, inv_mass, 0.0), overlap, -vz);
 }
 
+// The flat plate over a top rough wall (the plane z = plate_z, moving with
+// the wall at plate_vz): the downward normal force on a free particle of
+// radius r at height z moving with vz, 0 without contact. The floor plate's
+// law mirrored: frictionless, the pair law's stiffness and damping, the
+// plate infinitely heavy (its reaction goes to the wall's force).
+inline double ceiling_plate_force(const ContactParams& p, double radius, double z, double vz, double plate_z,
+                                  double plate_vz, double inv_mass) {
+  const double overlap = z + radius - plate_z;
+  if (overlap <= 0) return 0.0;
+  return hooke_normal(p.k_n, pair_damping(p, inv_mass, 0.0), overlap, vz - plate_vz);
+}
+
 }  // namespace gr::dem

@@ -607,8 +607,21 @@ void Simulation::wall_pass() {
   // every step a pair-list rebuild). Frictionless Hookean contact with the
   // pair law's k_n and damping; its reaction counts as floor force. Serial:
   // one pass, a fixed summation order of the wall forces.
+  //
+  // Likewise a plate over the top rough wall, level with the highest
+  // wall-particle centres (the top of the slab its centres were placed in,
+  // max_r + 1 above the wall's reference height: fixed by the case, so a
+  // restart puts it exactly where the uninterrupted run has it), moving with
+  // the wall. Measured without it: in the reduced S4-09 (mu_p = 0.1, V_wall
+  // = 3.2 V0, a dilute fast flow) seed 2 lost 8 of 3370 disks through the top
+  // wall within 11% of production; they flew off, one to z = 2155 d, and the
+  // pair-list rebuilds over the grown box took 79% of the run's time. Its
+  // reaction counts as top-wall force (the pressure feedback feels it). A
+  // particle above it by more than r + 1 stops the run as unstable.
   const bool plate = config_.has_bottom_wall();
-  double wall_fx = 0, wall_fz = 0, bottom_fx = 0, bottom_fz = 0, plate_fz = 0;
+  const bool ceiling = config_.has_top_wall();
+  const double ceiling_z = s_.top_wall.z + max_radius() + 1.0;
+  double wall_fx = 0, wall_fz = 0, bottom_fx = 0, bottom_fz = 0, plate_fz = 0, ceiling_fz = 0;
   for (std::size_t k = 0; k < n; ++k) {
     if (p.kind[k] == TopWall) {
       wall_fx += p.fx[k];
@@ -625,9 +638,21 @@ void Simulation::wall_pass() {
       const double f = floor_plate_force(law_, p.radius[k], p.z[k], p.vz[k], p.inv_mass[k]);
       p.fz[k] += f;
       plate_fz -= f;
+    } else if (ceiling && p.z[k] > ceiling_z - p.radius[k]) {
+      if (p.z[k] > ceiling_z + p.radius[k] + 1.0) {
+        std::ostringstream m;
+        m << "particle " << p.id[k] << " is above the top wall's plate (z = " << p.z[k] << " d, plate at "
+          << ceiling_z << " d) at step " << s_.step;
+        throw InstabilityError(m.str());
+      }
+      const double f = ceiling_plate_force(law_, p.radius[k], p.z[k], p.vz[k], ceiling_z, s_.top_wall.vz,
+                                           p.inv_mass[k]);
+      p.fz[k] -= f;
+      ceiling_fz += f;
     }
   }
   bottom_fz += plate_fz;
+  if (ceiling_fz != 0) wall_fz += ceiling_fz;  // (adding +0 would turn a -0 sum into +0)
   s_.top_wall.force_x = wall_fx;
   s_.top_wall.force_z = wall_fz;
   s_.bottom_force_x = bottom_fx;

@@ -58,6 +58,20 @@ TEST(FloorPlate, PushesOnlyParticlesThatReachTheFloorLevel) {
   EXPECT_NEAR(floor_plate_force(p, 0.5, 0.5 - W / 1e4, 0.0, 2.0), W, 1e-12);
 }
 
+TEST(CeilingPlate, PushesDownOnlyParticlesThatReachThePlateRelativeToItsMotion) {
+  const ContactParams p{1e4, 2e4 / 7, 0.4, 12.5, DampingModel::Characteristic, 0.5};
+  // Plate at z = 40 moving up at 0.2.
+  EXPECT_EQ(ceiling_plate_force(p, 0.5, 39.5, 3.0, 40.0, 0.2, 2.0), 0.0);  // touching: no overlap yet
+  EXPECT_EQ(ceiling_plate_force(p, 0.5, 30.0, 3.0, 40.0, 0.2, 2.0), 0.0);  // far below
+  // Overlap 0.01, rising at 1.2 against a plate rising at 0.2: spring 100 plus dashpot 12.5.
+  EXPECT_NEAR(ceiling_plate_force(p, 0.5, 39.51, 1.2, 40.0, 0.2, 2.0), 100.0 + 12.5, 1e-9);
+  // Moving with the plate: the spring only.
+  EXPECT_NEAR(ceiling_plate_force(p, 0.5, 39.51, 0.2, 40.0, 0.2, 2.0), 100.0, 1e-9);
+  // The floor plate's law mirrored: the same force for the same overlap and
+  // approach (here both exact in binary: overlap 1/4, approach 1/2).
+  EXPECT_EQ(ceiling_plate_force(p, 0.5, 39.75, 0.7, 40.0, 0.2, 2.0), floor_plate_force(p, 0.5, 0.25, -0.5, 2.0));
+}
+
 TEST(HookeNormal, SpringPlusDashpot) {
   EXPECT_EQ(hooke_normal(100.0, 2.0, 0.01, 0.0), 1.0);
   EXPECT_EQ(hooke_normal(100.0, 2.0, 0.01, 0.5), 2.0);    // approaching: more repulsion

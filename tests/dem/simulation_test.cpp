@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "common/errors.hpp"
 #include "dem/thread_team.hpp"
 
 #include "common/rng.hpp"
@@ -334,6 +335,71 @@ TEST(SimulationTopWall, TimeAveragedWallStressEqualsPWall) {
   EXPECT_NEAR(lhs, rhs, 1e-9 * c.P_wall);
   // The wall moves at V_wall in x during production.
   EXPECT_EQ(w1.vx, c.V_wall);
+}
+
+// The plate over the top rough wall (dem/simulation.cpp, wall_pass): a free
+// particle pushed up through the wall layer is sent back by it, and one found
+// far above it stops the run.
+TEST(SimulationTopWall, APlateOverTheTopWallSendsBackAParticleThatGetsThrough) {
+  test::OmpThreads one(1);
+  const DemConfig c = test::config_from_text(kShear2D);
+  Simulation sim(c, 1);
+  run_compaction(sim);
+  SimulationState& s = sim.mutable_state();
+  ParticleState& p = s.particles;
+  // The smallest free disk, placed just under the plate (its top 0.02 d
+  // into it) in a gap made in the wall, as if it had slipped through one:
+  // the wall's disks within 1.5 d of the gap's x are lifted 5 d out of reach
+  // (they still move with the wall), at the x where the free disks below
+  // reach least high, so that it touches nothing but the plate.
+  const double plate = s.top_wall.z + 0.5 * (1.0 + c.polydispersity) + 1.0;
+  std::size_t k = p.size();
+  for (std::size_t w = 0; w < p.size(); ++w)
+    if (p.kind[w] == Free && (k == p.size() || p.radius[w] < p.radius[k])) k = w;
+  const double r = p.radius[k], z = plate - 2.0 * r + 0.02 + r;
+  auto dx_to = [&](std::size_t w, double x) {
+    double dx = p.x[w] - x;
+    return dx - c.Lx * std::nearbyint(dx / c.Lx);
+  };
+  double x_gap = 0, best = 1e300;
+  for (double x = 0; x < c.Lx; x += 0.25) {
+    double top = -1e300;
+    for (std::size_t w = 0; w < p.size(); ++w)
+      if (w != k && p.kind[w] == Free && std::fabs(dx_to(w, x)) < r + 0.6) top = std::max(top, p.z[w] + p.radius[w]);
+    if (top < best) best = top, x_gap = x;
+  }
+  for (std::size_t w = 0; w < p.size(); ++w)
+    if (p.kind[w] == TopWall && std::fabs(dx_to(w, x_gap)) < 1.5) p.z[w] += 5.0;
+  p.x[k] = x_gap;
+  p.z[k] = z;
+  p.vx[k] = s.top_wall.vx;
+  for (std::size_t w = 0; w < p.size(); ++w) {
+    if (w == k) continue;
+    const double dx = dx_to(w, p.x[k]), dz = p.z[w] - z;
+    ASSERT_GT(std::sqrt(dx * dx + dz * dz), p.radius[w] + r) << "the test disk overlaps disk " << w;
+  }
+  p.vz[k] = s.top_wall.vz + 2.0;
+  double highest = p.z[k];
+  for (int n = 0; n < 400; ++n) {
+    sim.step();
+    highest = std::max(highest, sim.state().particles.z[k]);
+  }
+  const ParticleState& q = sim.state().particles;
+  const double plate_now = sim.state().top_wall.z + 0.5 * (1.0 + c.polydispersity) + 1.0;
+  EXPECT_LT(highest, plate + q.radius[k]) << "went through the plate";
+  EXPECT_LT(q.z[k], plate_now) << "did not come back below the plate";
+
+  // Far above the plate: the run stops, naming the particle.
+  Simulation lost(c, 1);
+  run_compaction(lost);
+  SimulationState& t = lost.mutable_state();
+  t.particles.z[k] = t.top_wall.z + 50.0;
+  try {
+    for (int n = 0; n < 5; ++n) lost.step();
+    FAIL() << "no InstabilityError";
+  } catch (const InstabilityError& e) {
+    EXPECT_NE(std::string(e.what()).find("above the top wall's plate"), std::string::npos) << e.what();
+  }
 }
 
 // ---------------------------------------------------------------------------
