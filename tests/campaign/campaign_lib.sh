@@ -49,3 +49,38 @@ QUICK_PRODUCTS=(
   chute/inclined3d.seed1/chute_theta.h5 chute/inclined3d.seed1/chute_local.h5
   chute/inclined3d.seed1/chute_comparison.png chute/inclined3d.seed1/chute_collapse.png
 )
+
+# start_session_campaign DIR: the quick preset in DIR in its own session (so
+# that its dem-runs can be told from any other), in the background; sets smk.
+start_session_campaign() {
+  setsid snakemake -s "$ROOT/workflow/Snakefile" -d "$1" --profile "$ROOT/workflow/profiles/local" \
+    --cores 2 --config preset=quick build="$BUILD" -q >"$1/first.txt" 2>&1 &
+  smk=$!
+}
+
+# wait_for_running_dem_run DIR NEED: waits (up to 2 min) for an unfinished
+# dem-run of session $smk that has written a checkpoint; NEED adds a
+# condition: "a-finished-run" (some run's record exists) or "its-run-file"
+# (its PREFIX.run.h5 exists). Sets victim (its pid) and vprefix (its prefix).
+wait_for_running_dem_run() {
+  local dir=$1 need=$2 pid prefix
+  victim="" vprefix=""
+  for _ in $(seq 1 1200); do
+    sleep 0.1
+    kill -0 "$smk" 2>/dev/null || { cat "$dir/first.txt"; echo "FAIL: snakemake ended before it could be stopped" >&2; exit 1; }
+    if [ "$need" = a-finished-run ]; then ls "$dir"/results/quick/runs/*.json >/dev/null 2>&1 || continue; fi
+    for pid in $(ps -e -o pid=,sid=,comm= | awk -v s="$smk" '$2 == s && $3 == "dem-run" { print $1 }'); do
+      prefix=$(tr '\0' '\n' <"/proc/$pid/cmdline" 2>/dev/null | sed -n '/^-o$/{n;p;q}') || continue
+      [ -n "$prefix" ] || continue
+      case $prefix in /*) ;; *) prefix="$dir/$prefix" ;; esac
+      [ -f "$prefix.ckpt.h5" ] || continue
+      if [ "$need" = its-run-file ]; then [ -f "$prefix.run.h5" ] || continue; fi
+      if ! /usr/bin/python3 "$ROOT/workflow/fields_file.py" finished "$prefix.run.h5"; then
+        victim=$pid vprefix=$prefix
+        return 0
+      fi
+    done
+  done
+  echo "FAIL: no running dem-run with a checkpoint found" >&2
+  exit 1
+}

@@ -9,28 +9,9 @@ out=$1 BUILD=$2 ref=$3
 rm -rf "$out"
 mkdir -p "$out"
 
-# The campaign in its own session, so that its dem-runs can be told from any other.
-setsid snakemake -s "$ROOT/workflow/Snakefile" -d "$out" --profile "$ROOT/workflow/profiles/local" \
-  --cores 2 --config preset=quick build="$BUILD" -q >"$out/first.txt" 2>&1 &
-smk=$!
-
+start_session_campaign "$out"
 # Wait for a finished run and a dem-run of this session that has written a checkpoint.
-victim="" vprefix=""
-for _ in $(seq 1 1200); do
-  sleep 0.1
-  kill -0 "$smk" 2>/dev/null || { cat "$out/first.txt"; echo "FAIL: snakemake ended before it could be killed" >&2; exit 1; }
-  ls "$out"/results/quick/runs/*.json >/dev/null 2>&1 || continue
-  for pid in $(ps -e -o pid=,sid=,comm= | awk -v s="$smk" '$2 == s && $3 == "dem-run" { print $1 }'); do
-    prefix=$(tr '\0' '\n' <"/proc/$pid/cmdline" 2>/dev/null | sed -n '/^-o$/{n;p;q}') || continue
-    [ -n "$prefix" ] || continue
-    case $prefix in /*) ;; *) prefix="$out/$prefix" ;; esac
-    if [ -f "$prefix.ckpt.h5" ] && ! /usr/bin/python3 "$ROOT/workflow/fields_file.py" finished "$prefix.run.h5"; then
-      victim=$pid vprefix=$prefix
-      break 2
-    fi
-  done
-done
-[ -n "$victim" ] || { echo "FAIL: no running dem-run with a checkpoint found" >&2; exit 1; }
+wait_for_running_dem_run "$out" a-finished-run
 done_before=$(cd "$out/results/quick/runs" && ls *.json | sed 's/\.json$//')
 kill -KILL "$smk"
 kill -KILL "$victim"
