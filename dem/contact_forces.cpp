@@ -71,6 +71,25 @@ using Columns = double[4][kBatch];
 // -Wmaybe-uninitialized reports at every use: silenced for this function.)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#if GR_CONTACT_AVX512
+// Fields 4 g .. 4 g + 3 of the eight records p[0..8) as four registers, one
+// per field: two records per register, then unpack and two-source permutes.
+inline void transpose_records8(const double* const (&p)[8], int g, __m512d (&col)[4]) {
+  const __m512i low = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), high = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  // Register q holds the group of lanes q and q + 4.
+  auto two = [&](int q) {
+    return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(p[q] + 4 * g)), _mm256_load_pd(p[q + 4] + 4 * g), 1);
+  };
+  const __m512d a0 = two(0), a1 = two(1), a2 = two(2), a3 = two(3);
+  // Fields 0 and 2 of lanes (0 1 | 4 5) and (2 3 | 6 7); likewise 1 and 3.
+  const __m512d even01 = _mm512_unpacklo_pd(a0, a1), odd01 = _mm512_unpackhi_pd(a0, a1);
+  const __m512d even23 = _mm512_unpacklo_pd(a2, a3), odd23 = _mm512_unpackhi_pd(a2, a3);
+  col[0] = _mm512_permutex2var_pd(even01, low, even23);
+  col[1] = _mm512_permutex2var_pd(odd01, low, odd23);
+  col[2] = _mm512_permutex2var_pd(even01, high, even23);
+  col[3] = _mm512_permutex2var_pd(odd01, high, odd23);
+}
+#endif
 template <int G>
 inline void load_columns8(const double* __restrict rec, std::size_t stride, const std::uint32_t* __restrict idx, int n,
                           Columns* const* cols, int at) {
@@ -78,22 +97,10 @@ inline void load_columns8(const double* __restrict rec, std::size_t stride, cons
   if (n == 8) {
     const double* p[8];
     for (int l = 0; l < 8; ++l) p[l] = rec + stride * idx[l];
-    const __m512i low = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), high = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
     for (int g = 0; g < G; ++g) {
-      // Register q holds the group of lanes q and q + 4.
-      auto two = [&](int q) {
-        return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(p[q] + 4 * g)), _mm256_load_pd(p[q + 4] + 4 * g),
-                                  1);
-      };
-      const __m512d a0 = two(0), a1 = two(1), a2 = two(2), a3 = two(3);
-      // Fields 0 and 2 of lanes (0 1 | 4 5) and (2 3 | 6 7); likewise 1 and 3.
-      const __m512d even01 = _mm512_unpacklo_pd(a0, a1), odd01 = _mm512_unpackhi_pd(a0, a1);
-      const __m512d even23 = _mm512_unpacklo_pd(a2, a3), odd23 = _mm512_unpackhi_pd(a2, a3);
-      Columns& col = *cols[g];
-      _mm512_store_pd(col[0] + at, _mm512_permutex2var_pd(even01, low, even23));
-      _mm512_store_pd(col[1] + at, _mm512_permutex2var_pd(odd01, low, odd23));
-      _mm512_store_pd(col[2] + at, _mm512_permutex2var_pd(even01, high, even23));
-      _mm512_store_pd(col[3] + at, _mm512_permutex2var_pd(odd01, high, odd23));
+      __m512d v[4];
+      transpose_records8(p, g, v);
+      for (int q = 0; q < 4; ++q) _mm512_store_pd((*cols[g])[q] + at, v[q]);
     }
     return;
   }
@@ -193,18 +200,9 @@ inline void contact_test_lanes(const Arrays a, const BoxTerms g, const Lanes& P,
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 inline void position_columns8(const double* __restrict rec, std::size_t stride, const std::uint32_t* __restrict idx,
                               __m512d (&col)[4]) {
-  const __m512i low = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), high = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
-  auto two = [&](int q) {
-    return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(rec + stride * idx[q])),
-                              _mm256_load_pd(rec + stride * idx[q + 4]), 1);
-  };
-  const __m512d a0 = two(0), a1 = two(1), a2 = two(2), a3 = two(3);
-  const __m512d even01 = _mm512_unpacklo_pd(a0, a1), odd01 = _mm512_unpackhi_pd(a0, a1);
-  const __m512d even23 = _mm512_unpacklo_pd(a2, a3), odd23 = _mm512_unpackhi_pd(a2, a3);
-  col[0] = _mm512_permutex2var_pd(even01, low, even23);
-  col[1] = _mm512_permutex2var_pd(odd01, low, odd23);
-  col[2] = _mm512_permutex2var_pd(even01, high, even23);
-  col[3] = _mm512_permutex2var_pd(odd01, high, odd23);
+  const double* p[8];
+  for (int l = 0; l < 8; ++l) p[l] = rec + stride * idx[l];
+  transpose_records8(p, 0, col);
 }
 
 // Pass 1 on the eight pairs from k, written out: the vectorised batch loop

@@ -22,6 +22,9 @@
 namespace gr::dem {
 namespace {
 
+// Thickness of the slab in which a rough wall's particle centres are placed (d).
+constexpr double kRoughWallSlab = 1.0;
+
 constexpr double kPi = std::numbers::pi;
 
 double particle_mass(int dimension, double r) {
@@ -36,18 +39,18 @@ double particle_inertia(int dimension, double m, double r) {
 double draw_radius(Rng& rng, double w) { return 0.5 * (1.0 - w + 2.0 * w * rng.uniform()); }
 
 // A rough wall: RSA of particles of the same size distribution, centres in a
-// slab one diameter thick. Candidates are tried a fixed number of times, so the
+// slab kRoughWallSlab (one diameter) thick. Candidates are tried a fixed number of times, so the
 // layer is near the RSA jamming density, densely covering the plane.
 std::vector<Placed> rough_wall_layer(const DemConfig& c, Rng& rng, double z_centre_lo) {
   const double max_r = 0.5 * (1.0 + c.polydispersity);
-  RsaPacker packer(c.dimension, c.Lx, c.Ly, z_centre_lo - max_r, z_centre_lo + 1.0 + max_r, false, max_r);
+  RsaPacker packer(c.dimension, c.Lx, c.Ly, z_centre_lo - max_r, z_centre_lo + kRoughWallSlab + max_r, false, max_r);
   const double area = c.dimension == 3 ? c.Lx * c.Ly : c.Lx;
   const long candidates = static_cast<long>(std::ceil(3.0 * area));
   std::vector<Placed> out;
   for (long k = 0; k < candidates; ++k) {
     const double r = draw_radius(rng, c.polydispersity);
     Placed p;
-    if (packer.try_insert(rng, r, z_centre_lo, z_centre_lo + 1.0, 20, &p)) out.push_back(p);
+    if (packer.try_insert(rng, r, z_centre_lo, z_centre_lo + kRoughWallSlab, 20, &p)) out.push_back(p);
   }
   return out;
 }
@@ -84,6 +87,10 @@ Simulation::Simulation(const DemConfig& config, std::uint64_t seed) : config_(co
 }
 
 double Simulation::max_radius() const { return 0.5 * (1.0 + config_.polydispersity); }
+
+// The top wall's centres were placed in [z + max_r, z + max_r + kRoughWallSlab]
+// (insert_between_walls); the plate lies at the top of that slab.
+double Simulation::top_plate_z() const { return s_.top_wall.z + max_radius() + kRoughWallSlab; }
 
 Simulation::FreeSizes Simulation::draw_free_sizes(std::uint64_t seed) const {
   const DemConfig& c = config_;
@@ -620,7 +627,7 @@ void Simulation::wall_pass() {
   // particle above it by more than r + 1 stops the run as unstable.
   const bool plate = config_.has_bottom_wall();
   const bool ceiling = config_.has_top_wall();
-  const double ceiling_z = s_.top_wall.z + max_radius() + 1.0;
+  const double ceiling_z = top_plate_z();
   double wall_fx = 0, wall_fz = 0, bottom_fx = 0, bottom_fz = 0, plate_fz = 0, ceiling_fz = 0;
   for (std::size_t k = 0; k < n; ++k) {
     if (p.kind[k] == TopWall) {

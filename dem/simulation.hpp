@@ -72,6 +72,8 @@ class Simulation {
   // Any shares give the same answer; for tests and benchmarks.
   void fix_thread_shares(const std::vector<double>& particle_shares, const std::vector<double>& pair_shares);
 
+  // Height of the plate over the top rough wall (wall_pass; docs/dem-model.md, "Top plate").
+  double top_plate_z() const;
   std::int64_t compaction_steps() const { return s_.compaction_steps; }
   std::int64_t production_steps() const { return config_.delta_n * config_.n_out; }
   bool done() const { return s_.phase == Phase::Done; }

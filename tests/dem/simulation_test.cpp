@@ -352,7 +352,7 @@ TEST(SimulationTopWall, APlateOverTheTopWallSendsBackAParticleThatGetsThrough) {
   // the wall's disks within 1.5 d of the gap's x are lifted 5 d out of reach
   // (they still move with the wall), at the x where the free disks below
   // reach least high, so that it touches nothing but the plate.
-  const double plate = s.top_wall.z + 0.5 * (1.0 + c.polydispersity) + 1.0;
+  const double plate = sim.top_plate_z();
   std::size_t k = p.size();
   for (std::size_t w = 0; w < p.size(); ++w)
     if (p.kind[w] == Free && (k == p.size() || p.radius[w] < p.radius[k])) k = w;
@@ -385,7 +385,7 @@ TEST(SimulationTopWall, APlateOverTheTopWallSendsBackAParticleThatGetsThrough) {
     highest = std::max(highest, sim.state().particles.z[k]);
   }
   const ParticleState& q = sim.state().particles;
-  const double plate_now = sim.state().top_wall.z + 0.5 * (1.0 + c.polydispersity) + 1.0;
+  const double plate_now = sim.top_plate_z();
   EXPECT_LT(highest, plate + q.radius[k]) << "went through the plate";
   EXPECT_LT(q.z[k], plate_now) << "did not come back below the plate";
 
