@@ -7,6 +7,7 @@ add_library(gr_fit
   rheology.cpp
   collapse.cpp
   fields_input.cpp
+  local_rheology_fit.cpp
   rheology_fit.cpp
 )
 target_link_libraries(gr_fit PUBLIC gr_common PRIVATE gr_coarsegrain GSL::gsl nlohmann_json::nlohmann_json)

@@ -2,6 +2,7 @@
 // The fitted forms of Kim & Kamrin (2020), as CurveModels (value + gradient):
 //   master curve      f(I) = a I^alpha + b I^beta                 (SM, Fig. 2 fits)
 //   local rheology    mu_loc(I) = mu_s + c I^(beta - gamma I^delta)
+//                     and its gamma = 0 case mu_s + c I^beta (local_rheology_fit.hpp)
 //   packing fraction  phi(mu) = phi0 - a mu                       (Fig. 4a)
 #include <cmath>
 
@@ -45,6 +46,20 @@ inline CurveModel mu_local_model() {
     g[2] = p[1] * t * L;
     g[3] = -p[1] * t * L * Id;
     g[4] = -p[1] * t * L * p[3] * Id * L;
+  };
+  return m;
+}
+
+inline CurveModel mu_local_power_model() {
+  CurveModel m;
+  m.name = "mu_loc(I) = mu_s + c I^beta";
+  m.parameter_names = {"mu_s", "c", "beta"};
+  m.value = [](double I, const std::vector<double>& p) { return p[0] + p[1] * std::pow(I, p[2]); };
+  m.gradient = [](double I, const std::vector<double>& p, double* g) {
+    const double t = std::pow(I, p[2]);
+    g[0] = 1.0;
+    g[1] = t;
+    g[2] = p[1] * t * std::log(I);
   };
   return m;
 }

@@ -40,29 +40,8 @@ RheologyFitReport fit_rheology(const FieldsInput& data, const std::string& famil
   law.f = {f[0], f[1], f[2], f[3]};
 
   // mu_loc(I) from the homogeneous (simple-shear) runs alone.
-  FitData local;
-  for (const auto& q : data.points) {
-    const std::string& g = data.runs[q.run].geometry;
-    if (g != "simple_shear" && g != "lees_edwards") continue;
-    local.x.push_back(q.I);
-    local.y.push_back(q.mu);
-    local.sigma.push_back(std::max(q.mu_err, 1e-3 * q.mu));
-  }
-  if (local.x.size() > 5) {
-    try {
-      const MultiStartFit m = fit_curve_multistart(
-          mu_local_model(), local,
-          {{0.35, 0.36, 0.88, 0.42, 0.25}, {0.3, 0.5, 1.0, 0.1, 0.5}, {0.25, 0.3, 0.5, 0.0, 1.0}, {0.4, 1.0, 1.0, 0.5, 0.1}});
-      rep.mu_loc = m.best;
-      const auto& p = m.best.params;
-      law.mu_loc = LocalRheology{p[0], p[1], p[2], p[3], p[4]};
-      if (!m.failures.empty()) rep.mu_loc_note = std::to_string(m.failures.size()) + " of the starts did not converge";
-    } catch (const InputError& e) {
-      rep.mu_loc_note = e.what();
-    }
-  } else {
-    rep.mu_loc_note = "fewer than 6 simple-shear points: mu_loc(I) not fitted";
-  }
+  rep.local = fit_local_rheology(data);
+  law.mu_loc = rep.local.law;
 
   // phi(mu) = phi0 - a mu over the dense range.
   rep.phi_threshold = rep.dimension == 3 ? 0.5 : 0.78;
@@ -106,9 +85,14 @@ std::string report_to_json(const RheologyFitReport& rep) {
       {"fit_failures", c.mu_rescaled.failures},
   };
   j["f"] = fit_json(c.master_curve, master_curve_model().parameter_names);
-  if (rep.mu_loc) j["mu_loc"] = fit_json(*rep.mu_loc, mu_local_model().parameter_names);
-  else j["mu_loc"] = nullptr;
-  j["mu_loc_note"] = rep.mu_loc_note;
+  if (rep.local.fit) {
+    j["mu_loc"] = fit_json(*rep.local.fit, rep.local.parameter_names);
+    j["mu_loc"]["form"] = rep.local.form;
+    j["mu_loc"]["simple_shear_runs"] = rep.local.runs;
+  } else {
+    j["mu_loc"] = nullptr;
+  }
+  j["mu_loc_note"] = rep.local.note;
   if (rep.phi_of_mu) {
     j["phi_of_mu"] = fit_json(*rep.phi_of_mu, linear_phi_model().parameter_names);
     j["phi_of_mu"]["range"] = "phi > " + std::to_string(rep.phi_threshold);

@@ -9,6 +9,7 @@
 
 #include "fit/collapse.hpp"
 #include "fit/fields_input.hpp"
+#include "fit/local_rheology_fit.hpp"
 #include "fit/rheology.hpp"
 
 namespace gr::fit {
@@ -19,8 +20,7 @@ struct RheologyFitReport {
   double mu_p = 0;
   FieldsInput data;
   CollapseResult collapse;
-  std::optional<FitResult> mu_loc;       // from simple_shear / lees_edwards runs alone
-  std::string mu_loc_note;
+  LocalRheologyFit local;                // mu_loc(I), from simple_shear / lees_edwards runs alone
   std::optional<FitResult> phi_of_mu;
   double phi_threshold = 0;              // phi(mu) fitted where phi > this (paper: 0.5 3D, 0.78 2D)
   std::size_t phi_points = 0;

@@ -82,7 +82,16 @@ int run(int argc, char** argv) {
   fmt::print("f(I) = ({:.3g}+-{:.2g}) I^({:.3g}+-{:.2g}) + ({:.3g}+-{:.2g}) I^({:.3g}+-{:.2g}),  chi2/dof {:.3g}\n",
              f.params[0], f.errors[0], f.params[1], f.errors[1], f.params[2], f.errors[2], f.params[3], f.errors[3],
              f.chi2_per_dof);
-  if (!rep.mu_loc_note.empty()) fmt::print("mu_loc: {}\n", rep.mu_loc_note);
+  const auto& loc = rep.local;
+  if (loc.fit) {
+    std::string params;
+    for (std::size_t k = 0; k < loc.parameter_names.size(); ++k)
+      params += fmt::format("{}{} = {:.3g}+-{:.2g}", k ? ", " : "", loc.parameter_names[k], loc.fit->params[k],
+                            loc.fit->errors[k]);
+    fmt::print("{} from {} simple-shear runs: {},  chi2/dof {:.3g}\n", loc.form, loc.runs, params,
+               loc.fit->chi2_per_dof);
+  }
+  if (!loc.note.empty()) fmt::print("mu_loc: {}\n", loc.note);
   fmt::print("rheology: {}\npoints: {}\n", output, csv);
   return 0;
 }

@@ -60,6 +60,15 @@ TEST(CurveModels, MuLocalGradientEqualsFiniteDifferences) {
     expect_gradient_matches_finite_differences(m, p, kI);
 }
 
+TEST(CurveModels, MuLocalPowerGradientEqualsFiniteDifferences) {
+  const CurveModel m = gr::fit::mu_local_power_model();
+  ASSERT_EQ(m.parameter_names, (std::vector<std::string>{"mu_s", "c", "beta"}));
+  for (const auto& p : std::vector<std::vector<double>>{{0.26, 0.7, 0.75}, {0.3, 0.2, 1.4}})
+    expect_gradient_matches_finite_differences(m, p, kI);
+  // The gamma = 0 case of the paper's form, bit for bit.
+  for (double I : kI) EXPECT_EQ(m.value(I, {0.26, 0.7, 0.75}), gr::fit::mu_local(I, 0.26, 0.7, 0.75, 0.0, 1.0));
+}
+
 TEST(CurveModels, LinearPhiGradientEqualsFiniteDifferences) {
   const CurveModel m = gr::fit::linear_phi_model();
   ASSERT_EQ(m.parameter_names, (std::vector<std::string>{"phi0", "a"}));

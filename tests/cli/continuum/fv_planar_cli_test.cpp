@@ -64,12 +64,16 @@ TEST(FvPlanarCli, BothLawsUnderOurOwnFitOfTheGoldenRuns) {
   for (const char* name : {"v_theta", "v_local", "I_local", "gamma_dot_local"}) expect_finite(f.id(), name, n);
   EXPECT_EQ(gr::h5::read_string_attribute(f.id(), "rheology"), "fit/2d-mup0.4");
   // Regression (2026-12-24): our law, fitted to this run among others,
-  // predicts it better than the paper's (0.0402 against 0.1172 above); our
-  // mu_loc(I) is poor (0.995: most planes below its yield, REPRODUCTION.md).
-  EXPECT_NEAR(gr::h5::read_double_attribute(f.id(), "theta_relative_l2_error"), 0.0402, 0.002);
+  // predicts it better than the paper's (0.0402 against 0.1172 above). Our
+  // mu_loc(I) = 0.257 + 0.773 I^0.781 (three simple-shear runs) says that
+  // the slow lower layer does not flow (mu below mu_s: 390 planes), where
+  // the DEM creeps: 0.45, the paper's point about mu(I). (The five-parameter
+  // fit of the same three runs, with a maximum of its own making, gave 0.995.)
+  const double e_theta = gr::h5::read_double_attribute(f.id(), "theta_relative_l2_error");
+  EXPECT_NEAR(e_theta, 0.0402, 0.002);
   const double e_local = gr::h5::read_double_attribute(f.id(), "local_relative_l2_error");
-  EXPECT_TRUE(std::isfinite(e_local));
-  EXPECT_GT(e_local, 0.0);
+  EXPECT_NEAR(e_local, 0.450, 0.01);
+  EXPECT_LT(e_theta, 0.2 * e_local);
 }
 
 TEST(FvPlanarCli, MissingFileIsAnIoError) {

@@ -1,0 +1,36 @@
+#pragma once
+// mu_loc(I), the local rheology of homogeneous flow, fitted to the points of
+// the simple-shear (and Lees-Edwards) runs alone. The paper's form,
+// mu_s + c I^(beta - gamma I^delta), has five parameters; the runs of one
+// family give one cluster of points each (one wall speed, one I), so the
+// form a fit may use is decided by how many such runs there are:
+//   five or more runs   the paper's five-parameter form;
+//   three or four       its gamma = 0 case mu_s + c I^beta (three parameters;
+//                       five on three clusters made a curve with a maximum
+//                       the data do not have, REPRODUCTION.md);
+//   fewer               not fitted.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fit/fields_input.hpp"
+#include "fit/least_squares.hpp"
+#include "fit/rheology.hpp"
+
+namespace gr::fit {
+
+struct LocalRheologyFit {
+  std::size_t runs = 0;                      // homogeneous runs with points
+  std::string form;                          // the form fitted ("" if none)
+  std::vector<std::string> parameter_names;  // of `form`, in fit.params order
+  std::optional<FitResult> fit;
+  std::optional<LocalRheology> law;          // the fit as the paper's form (gamma = 0 for the short one)
+  std::string note;                          // why not fitted, or the starts that failed
+};
+
+// Fewest homogeneous runs for each form.
+inline constexpr std::size_t kRunsForFullLocalForm = 5, kRunsForPowerLocalForm = 3;
+
+LocalRheologyFit fit_local_rheology(const FieldsInput& data);
+
+}  // namespace gr::fit
