@@ -3,8 +3,10 @@
 // the simple-shear (and Lees-Edwards) runs alone. The paper's form,
 // mu_s + c I^(beta - gamma I^delta), has five parameters; the runs of one
 // family give one cluster of points each (one wall speed, one I), so the
-// form a fit may use is decided by how many such runs there are:
-//   five or more runs   the paper's five-parameter form;
+// form a fit may use is decided by how many distinct shear rates the runs
+// have (runs whose median I differ by less than kSameShearRate count once:
+// two seeds of one row are one cluster):
+//   five or more        the paper's five-parameter form;
 //   three or four       its gamma = 0 case mu_s + c I^beta (three parameters;
 //                       five on three clusters made a curve with a maximum
 //                       the data do not have, REPRODUCTION.md);
@@ -21,6 +23,7 @@ namespace gr::fit {
 
 struct LocalRheologyFit {
   std::size_t runs = 0;                      // homogeneous runs with points
+  std::size_t shear_rates = 0;               // their distinct shear rates (clusters of I)
   std::string form;                          // the form fitted ("" if none)
   std::vector<std::string> parameter_names;  // of `form`, in fit.params order
   std::optional<FitResult> fit;
@@ -28,8 +31,10 @@ struct LocalRheologyFit {
   std::string note;                          // why not fitted, or the starts that failed
 };
 
-// Fewest homogeneous runs for each form.
-inline constexpr std::size_t kRunsForFullLocalForm = 5, kRunsForPowerLocalForm = 3;
+// Fewest distinct shear rates for each form, and the ratio of median I
+// below which two runs have the same one.
+inline constexpr std::size_t kRatesForFullLocalForm = 5, kRatesForPowerLocalForm = 3;
+inline constexpr double kSameShearRate = 1.25;
 
 LocalRheologyFit fit_local_rheology(const FieldsInput& data);
 

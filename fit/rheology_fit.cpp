@@ -89,6 +89,7 @@ std::string report_to_json(const RheologyFitReport& rep) {
     j["mu_loc"] = fit_json(*rep.local.fit, rep.local.parameter_names);
     j["mu_loc"]["form"] = rep.local.form;
     j["mu_loc"]["simple_shear_runs"] = rep.local.runs;
+    j["mu_loc"]["distinct_shear_rates"] = rep.local.shear_rates;
   } else {
     j["mu_loc"] = nullptr;
   }

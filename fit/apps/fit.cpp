@@ -88,8 +88,8 @@ int run(int argc, char** argv) {
     for (std::size_t k = 0; k < loc.parameter_names.size(); ++k)
       params += fmt::format("{}{} = {:.3g}+-{:.2g}", k ? ", " : "", loc.parameter_names[k], loc.fit->params[k],
                             loc.fit->errors[k]);
-    fmt::print("{} from {} simple-shear runs: {},  chi2/dof {:.3g}\n", loc.form, loc.runs, params,
-               loc.fit->chi2_per_dof);
+    fmt::print("{} from {} simple-shear runs at {} shear rates: {},  chi2/dof {:.3g}\n", loc.form, loc.runs,
+               loc.shear_rates, params, loc.fit->chi2_per_dof);
   }
   if (!loc.note.empty()) fmt::print("mu_loc: {}\n", loc.note);
   fmt::print("rheology: {}\npoints: {}\n", output, csv);

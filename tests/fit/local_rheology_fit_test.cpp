@@ -1,8 +1,9 @@
 // fit/local_rheology_fit.hpp: mu_loc(I) from the homogeneous runs alone, in
-// the form their number can determine. Three simple-shear runs (one cluster
-// of points each) get mu_s + c I^beta and give back the law they were drawn
-// from; five get the paper's five-parameter form; two are not fitted, and the
-// note says why. Points of other geometries never enter.
+// the form their number of distinct shear rates can determine. Three
+// simple-shear runs (one cluster of points each) get mu_s + c I^beta and give
+// back the law they were drawn from, and so do six runs that are two seeds
+// of those three; five rates get the paper's five-parameter form; two are
+// not fitted, and the note says why. Points of other geometries never enter.
 #include "fit/local_rheology_fit.hpp"
 
 #include <gtest/gtest.h>
@@ -55,6 +56,7 @@ TEST(LocalRheologyFit, ThreeSimpleShearRunsGetThePowerFormAndItsParametersBack) 
 
   const gr::fit::LocalRheologyFit r = gr::fit::fit_local_rheology(in);
   EXPECT_EQ(r.runs, 3u);
+  EXPECT_EQ(r.shear_rates, 3u);
   EXPECT_EQ(r.form, "mu_loc(I) = mu_s + c I^beta");
   ASSERT_TRUE(r.fit.has_value()) << r.note;
   ASSERT_TRUE(r.law.has_value());
@@ -83,6 +85,7 @@ TEST(LocalRheologyFit, FiveSimpleShearRunsGetThePapersFiveParameterForm) {
   for (double I0 : {0.001, 0.005, 0.03, 0.1, 0.4}) add_run(in, "simple_shear", I0, law, rng);
   const gr::fit::LocalRheologyFit r = gr::fit::fit_local_rheology(in);
   EXPECT_EQ(r.runs, 5u);
+  EXPECT_EQ(r.shear_rates, 5u);
   EXPECT_EQ(r.form, gr::fit::mu_local_model().name);
   ASSERT_TRUE(r.law.has_value()) << r.note;
   EXPECT_LT(r.fit->chi2_per_dof, 1.5);
@@ -98,7 +101,22 @@ TEST(LocalRheologyFit, TwoSimpleShearRunsAreNotEnoughAndTheNoteSaysSo) {
   EXPECT_EQ(r.runs, 2u);
   EXPECT_FALSE(r.fit.has_value());
   EXPECT_FALSE(r.law.has_value());
-  EXPECT_NE(r.note.find("needs at least 3 runs"), std::string::npos) << r.note;
+  EXPECT_NE(r.note.find("needs at least 3 shear rates"), std::string::npos) << r.note;
+}
+
+TEST(LocalRheologyFit, SecondSeedsOfTheSameRowsAddPointsNotShearRates) {
+  const auto law = [](double I) { return 0.26 + 0.7 * std::pow(I, 0.75); };
+  gr::Rng rng(15, gr::RngStream::TestData);
+  FieldsInput in;
+  // Two seeds per wall speed: their median I differ by a few percent.
+  for (double I0 : {0.003, 0.04, 0.3})
+    for (double seed_shift : {1.0, 1.03}) add_run(in, "simple_shear", I0 * seed_shift, law, rng);
+  const gr::fit::LocalRheologyFit r = gr::fit::fit_local_rheology(in);
+  EXPECT_EQ(r.runs, 6u);
+  EXPECT_EQ(r.shear_rates, 3u);
+  EXPECT_EQ(r.form, "mu_loc(I) = mu_s + c I^beta");
+  ASSERT_TRUE(r.law.has_value()) << r.note;
+  EXPECT_LT(std::fabs(r.fit->params[2] - 0.75), 4.0 * r.fit->errors[2]);
 }
 
 }  // namespace
