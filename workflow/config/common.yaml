@@ -18,8 +18,16 @@ threads: 1
 # 2026-12-21 (another host, the planar 2D force loop, machine otherwise idle):
 #   measure_speed.py cases/reduced/S3-16-2d-mup0.4-shear_gravity.ini --production-steps 20000
 #     (Lx = 80, N_total 10067) 1 thread: 83.5 ns production, 62.5 over the whole run
+# 2026-12-24 (after issue 10's speed work, fd9c165): the campaign's own
+# progress lines (dem-run's particle-steps/s over each invocation), 1 thread
+# per run, two runs and a fit sharing the 2 cores, reduced-2d-mup0.1-seed2:
+#   simple shear (3532 particles) 2.99e7, 3.65e7, 4.85e7 particle-steps/s
+#   (33, 27, 21 ns); shear with gravity (10067) 2.53e7, 2.62e7 (40, 38 ns);
+#   60-degree chute (10067, the previous session) 1.87e7 (53 ns).
+# 2D now plans at 45 ns, the 10067-particle rows that cost most, with a
+# margin; 3D keeps 135 until a walled 3D row is measured the same way.
 ns_per_particle_step:
-  2: 80
+  2: 45
   3: 135
 # Speed-up of N threads over 1, as a fraction of N (3D, measured as above with
 # --threads 2; the small 2D reduced boxes scale worse, 0.55: run them on 1 thread).
