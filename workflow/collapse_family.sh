@@ -43,6 +43,7 @@ rm -rf "$out.old"
 mv "$tmp" "$out"
 trap - EXIT
 rm -rf "$out.old"
+sed -i "s|$tmp|results/collapse-$family|g" "$out/fit.log"
 # (Drawn in place, so that the figure names the file it draws.)
 (cd "$root" && MPLBACKEND=Agg /usr/bin/python3 workflow/plot_rheology.py "results/collapse-$family/rheology.json" \
    -o "results/collapse-$family/rheology.png" >/dev/null)
