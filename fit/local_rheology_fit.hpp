@@ -4,8 +4,8 @@
 // mu_s + c I^(beta - gamma I^delta), has five parameters; the runs of one
 // family give one cluster of points each (one wall speed, one I), so the
 // form a fit may use is decided by how many distinct shear rates the runs
-// have (runs whose median I differ by less than kSameShearRate count once:
-// two seeds of one row are one cluster):
+// have (runs whose median I lie within a factor kSameShearRate of each other
+// count once: two seeds of one row are one cluster):
 //   five or more        the paper's five-parameter form;
 //   three or four       its gamma = 0 case mu_s + c I^beta (three parameters;
 //                       five on three clusters made a curve with a maximum

@@ -26,6 +26,7 @@ fit_options=(--theta Theta --max-I-error 0.5 "$@")
 out=$root/results/collapse-$family
 tmp=$(mktemp -d "$root/results/.collapse-$family.XXXX")
 trap 'rm -rf "$tmp"' EXIT
+chmod 755 "$tmp"  # (mktemp makes it private; the results are for everyone)
 mkdir -p "$tmp/fields"
 for f in "${fields[@]}"; do
   rel=$(realpath -m --relative-to="$root/results/collapse-$family/fields" "$root/$f")
