@@ -8,8 +8,11 @@ checkpoint into a LAMMPS data file, and both codes continue it for S and 2S
 steps, alternating, `--reps` times per row; the cost of S steps is the
 difference of the two wall times (start-up, reading and the final write
 cancel), reported as ns per particle-step, median over the repetitions.
-Physics check: the mean contact number and contact shear stress over the 2S
-steps of the first repetition, both codes.
+dem-run's timed runs restart from the same state recorded with a case whose
+output.dump_every is 0 (add_timed_start), so that both codes' timed steps
+write scalar observables only. Physics check: the mean contact number and
+contact shear stress over 2S steps, dem-run from an untimed run that keeps
+its dump, LAMMPS from its first repetition.
 
 Only /usr/bin/python3 with h5py and numpy; LAMMPS is `lmp` (GRANULAR package).
 """
@@ -58,7 +61,7 @@ def lammps_gamma_n(dim):
     return 2.0 * gamma_c / m_char
 
 
-def case_text(dim, n, delta_n, compaction_time, dem_skin):
+def case_text(dim, n, delta_n, compaction_time, dem_skin, dump=True):
     side = (n * mean_volume(dim) / PHI[dim]) ** (1.0 / dim)   # cubic / square box
     lines = [
         "# bench/vs_lammps.py: dense Lees-Edwards shear, contact.damping = lammps",
@@ -80,7 +83,7 @@ def case_text(dim, n, delta_n, compaction_time, dem_skin):
         "[run]", "delta_n = %d" % delta_n, "n_out = 1000000000000", "checkpoint_every = 1000000000000000",
         "skin = %g" % dem_skin,
         "[coarsegrain]", "planar = off", "lines = off",
-        "[output]", "dump_every = 1", ""]
+        "[output]", "dump_every = %d" % (1 if dump else 0), ""]
     return "\n".join(lines)
 
 
@@ -103,7 +106,39 @@ def scalar(f, path):
 
 def copy_prefix(src, dst):
     for ext in (".ckpt.h5", ".dump.h5.part", ".run.h5"):
+        if ext != ".ckpt.h5" and not os.path.exists(src + ext):
+            continue   # the timed start has no dump
         shutil.copyfile(src + ext, dst + ext)
+
+
+def add_timed_start(a, info, work):
+    """The start state of the timed runs: the same state, recorded with the case
+    whose output.dump_every is 0 (start_state_from_checkpoint --without-dump).
+    LAMMPS's timed runs write thermo lines (Z and the virial every K steps);
+    dem-run's then write their series rows (the same observables and more)
+    and no particle frames. The dump's frames were inside dem-run's timed
+    steps before 2026-12-24 (a frame every K steps: 7% of a one-thread run at
+    N = 8000, and serial). The physics check keeps the dump (physics_run)."""
+    name = "%dd_n%d" % (info["dim"], info["n"])
+    case = os.path.join(work, name + ".timed.ini")
+    start = os.path.join(work, name + ".timed.start")
+    text = case_text(info["dim"], info["n"], info["K"], a.compaction_time, a.dem_skin, dump=False)
+    open(case, "w").write(text)
+    run([a.start_state_tool, info["start"] + ".ckpt.h5", start + ".ckpt.h5", "--without-dump"],
+        os.path.join(work, name + ".timed.start.log"))
+    shutil.copyfile(info["start"] + ".run.h5", start + ".run.h5")
+    info["timed_case_file"], info["timed_start"] = case, start
+
+
+def physics_run(a, info, work, nt):
+    """An untimed 2S-step run from the start state with its dump, for the
+    physics check (dem_physics reads the dump's contact stress)."""
+    name = "%dd_n%d" % (info["dim"], info["n"])
+    pre = os.path.join(work, "%s.physics.t%d" % (name, nt))
+    copy_prefix(info["start"], pre)
+    run([a.dem_run, info["case_file"], "--seed", "1", "-q", "--restart", "--threads", str(nt),
+         "--max-steps", str(2 * info["S"]), "-o", pre], pre + ".log")
+    return dem_physics(pre, info)
 
 
 class Row:
@@ -294,8 +329,10 @@ def main(argv=None):
     for dim in dims:
         for n in sizes:
             info = prepare(a, dim, n, work)
+            add_timed_start(a, info, work)
             name = "%dd_n%d" % (dim, n)
             S, N = info["S"], n
+            phys_dem = physics_run(a, info, work, threads[0])
             for nt in threads:
                 load = os.getloadavg()
                 times = {"dem": [], **{"lmp_" + nw: [] for nw in newtons}}
@@ -311,8 +348,8 @@ def main(argv=None):
                             tag = "%s.%s.t%d.r%d.s%d" % (name, code, nt, rep, steps)
                             pre = os.path.join(work, tag)
                             if code == "dem":
-                                copy_prefix(info["start"], pre)
-                                wall[steps] = run([a.dem_run, info["case_file"], "--seed", "1", "-q", "--restart",
+                                copy_prefix(info["timed_start"], pre)
+                                wall[steps] = run([a.dem_run, info["timed_case_file"], "--seed", "1", "-q", "--restart",
                                                    "--threads", str(nt), "--max-steps", str(steps), "-o", pre],
                                                   pre + ".log")
                                 with h5py.File(pre + ".ckpt.h5", "r") as f:
@@ -322,8 +359,6 @@ def main(argv=None):
                                     os.remove(pre + ".ckpt.prev.h5")
                                 if steps == 2 * S:
                                     builds.setdefault("dem", []).append(b)
-                                    if rep == 0 and nt == threads[0]:
-                                        phys_dem = dem_physics(pre, info)
                             else:
                                 nw = code[4:]
                                 cmd = lammps_command(a, nt, info["data"], dim, nw, info["dt"], info["K"], steps,
@@ -383,7 +418,8 @@ def main(argv=None):
             r["loop_ns"][c], rng(r["ns_all"]["dem"]), rng(r["ns_all"][c]),
             r["rebuilds_per_1000"]["dem"], r["rebuilds_per_1000"][c], r["load"][0]))
     print()
-    print("Physics over the 2S steps of the first alternation (%d thread/rank; LAMMPS newton %s): mean +- "
+    print("Physics over 2S steps (dem-run: an untimed run with its dump; LAMMPS: the first alternation; "
+          "%d thread/rank; LAMMPS newton %s): mean +- "
           "standard error of the samples (every S/5 steps; correlated, so the error is a lower bound)"
           % (threads[0], newtons[0]))
     print()

@@ -5,10 +5,11 @@
 #include <cmath>
 #include <cstring>
 #include <numbers>
+#include <stdexcept>
 
-// The vectorised contact numbering needs AVX-512 F, BW and VL (a build for
+// The vectorised contact numbering needs AVX-512 F, BW and VL, and BMI2 (a build for
 // another CPU uses the scalar loops, with the same numbers).
-#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
+#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__) && defined(__BMI2__)
 #define GR_CONTACT_AVX512 1
 #include <immintrin.h>
 #else
@@ -423,7 +424,18 @@ struct ContactSlots {
   std::int32_t *img_x, *img_y, *img_z;
   double *xi_x, *xi_y, *xi_z;
   bool planar;  // xi_y is neither copied nor returned (+-0 throughout, not used)
+  // The cross contacts' numbers (TeamSplit), in list order: a contact is one
+  // if some interior gather edge E (edges[0 .. nedges)) has i < E <= j.
+  std::uint32_t* cross;
+  const std::uint32_t* edges;
+  std::size_t nedges;
 };
+
+inline bool crosses_an_edge(const ContactSlots& out, std::uint32_t i, std::uint32_t j) {
+  bool any = false;
+  for (std::size_t e = 0; e < out.nedges; ++e) any |= i < out.edges[e] && out.edges[e] <= j;
+  return any;
+}
 
 // Numbers the contacts of block pb's pairs in list order, from c_begin (the
 // block's first pair: a block never has more contacts than pairs, so each
@@ -438,12 +450,16 @@ struct ContactSlots {
                                                       ParticleBlock pb, std::uint32_t c_begin,
                                                       const ContactSlots out,
                                                       std::uint32_t* __restrict contact_begin,
-                                                      std::uint32_t* __restrict contact_end) {
+                                                      std::uint32_t* __restrict contact_end,
+                                                      std::size_t& ncross) {
   const std::uint32_t* __restrict offset = list.offset.data();
   std::uint32_t c = c_begin;
+  std::size_t nx = 0;
   for (std::size_t p = pb.begin; p < pb.end; ++p) {
     contact_begin[p] = c;
     for (std::uint32_t k = offset[p]; k < offset[p + 1]; ++k) {
+      out.cross[nx] = c;
+      nx += touching[k] & static_cast<std::uint8_t>(crosses_an_edge(out, list.i[k], list.j[k]));
       out.pair[c] = k;
       out.i[c] = list.i[k];
       out.j[c] = list.j[k];
@@ -457,6 +473,7 @@ struct ContactSlots {
     }
     contact_end[p] = c;
   }
+  ncross = nx;
   return c;
 }
 
@@ -471,7 +488,7 @@ struct ContactSlots {
 std::uint32_t number_contacts_avx512(const PairList& list, const std::uint8_t* __restrict touching,
                                      ParticleBlock pb, std::uint32_t c_begin, const ContactSlots out,
                                      std::uint32_t* __restrict contact_begin, std::uint32_t* __restrict contact_end,
-                                     std::vector<std::uint64_t>& runs) {
+                                     std::vector<std::uint64_t>& runs, std::size_t& ncross) {
   const std::uint32_t* __restrict offset = list.offset.data();
   const std::uint32_t k0 = offset[pb.begin], k1 = offset[pb.end];
   const std::size_t nruns = (k1 - k0 + 15) / 16;
@@ -484,6 +501,7 @@ std::uint32_t number_contacts_avx512(const PairList& list, const std::uint8_t* _
     _mm512_mask_storeu_epi32(dst, first, _mm512_maskz_compress_epi32(m, v));
   };
   std::uint32_t c = c_begin;
+  std::size_t nx = 0;
   for (std::size_t r = 0; r < nruns; ++r) {
     const std::uint32_t k = k0 + static_cast<std::uint32_t>(16 * r);
     const __mmask16 in_block = k1 - k >= 16 ? __mmask16(0xFFFF) : __mmask16((1u << (k1 - k)) - 1u);
@@ -491,6 +509,21 @@ std::uint32_t number_contacts_avx512(const PairList& list, const std::uint8_t* _
     const __mmask16 m = _mm_test_epi8_mask(t, t);
     const unsigned found = static_cast<unsigned>(__builtin_popcount(m));
     const __mmask16 first = __mmask16((1u << found) - 1u);
+    if (out.nedges > 0) {
+      // The cross contacts among the touching ones, as contact numbers:
+      // the touching lanes' crossing flags packed down (pext), then c + rank.
+      const __m512i vi = _mm512_maskz_loadu_epi32(in_block, list.i.data() + k);
+      const __m512i vj = _mm512_maskz_loadu_epi32(in_block, list.j.data() + k);
+      __mmask16 x = 0;
+      for (std::size_t e = 0; e < out.nedges; ++e) {
+        const __m512i edge = _mm512_set1_epi32(static_cast<int>(out.edges[e]));
+        x |= _mm512_mask_cmplt_epu32_mask(_mm512_cmpge_epu32_mask(vj, edge), vi, edge);
+      }
+      const auto packed = static_cast<__mmask16>(_pext_u32(static_cast<unsigned>(x & m), static_cast<unsigned>(m)));
+      const __m512i numbers = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(c)), lane);
+      _mm512_mask_compressstoreu_epi32(out.cross + nx, packed, numbers);
+      nx += static_cast<std::size_t>(__builtin_popcount(packed));
+    }
     const __m512i idx = _mm512_maskz_compress_epi32(m, _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(k)), lane));
     _mm512_mask_storeu_epi32(out.pair + c, first, idx);
     pack(in_block, m, first, list.i.data() + k, out.i + c);
@@ -522,6 +555,7 @@ std::uint32_t number_contacts_avx512(const PairList& list, const std::uint8_t* _
     if (p > pb.begin) contact_end[p - 1] = contact_begin[p];
   }
   if (pb.end > pb.begin) contact_end[pb.end - 1] = c;
+  ncross = nx;
   return c;
 }
 #endif
@@ -588,12 +622,12 @@ __attribute__((noinline)) std::uint32_t number_contacts(const PairList& list, co
                                                         const ContactSlots out,
                                                         std::uint32_t* __restrict contact_begin,
                                                         std::uint32_t* __restrict contact_end,
-                                                        std::vector<std::uint64_t>& runs) {
+                                                        std::vector<std::uint64_t>& runs, std::size_t& ncross) {
 #if GR_CONTACT_AVX512
-  return number_contacts_avx512(list, touching, pb, c_begin, out, contact_begin, contact_end, runs);
+  return number_contacts_avx512(list, touching, pb, c_begin, out, contact_begin, contact_end, runs, ncross);
 #else
   (void)runs;
-  return number_contacts_scalar(list, touching, pb, c_begin, out, contact_begin, contact_end);
+  return number_contacts_scalar(list, touching, pb, c_begin, out, contact_begin, contact_end, ncross);
 #endif
 }
 
@@ -614,7 +648,10 @@ void PairForces::prepare(std::size_t npairs, std::size_t nparticles, std::size_t
   records.resize(nparticles * kParticleRecord);
   for (auto* v : {&fx, &fy, &fz, &nx_ftx, &nx_fty, &nx_ftz, &contact_xi_x, &contact_xi_y, &contact_xi_z})
     v->resize(npairs);
+  if (max_threads > kMaxTeam) throw std::logic_error("PairForces: more threads than kMaxTeam");
   block_contacts.resize(max_threads);
+  if (cross.size() < max_threads) cross.resize(max_threads);
+  if (exports.size() < max_threads) exports.resize(max_threads);
   block_max_overlap.resize(max_threads);
   block_bad.resize(max_threads);
   if (number_runs.size() < max_threads) number_runs.resize(max_threads);
@@ -664,8 +701,33 @@ void copy_particle_records(const ParticleState& s, int dimension, PairForces& ou
   }
 }
 
+namespace {
+
+// Thread t's export (PairForces::exports): the cross contacts' components
+// f[0..NC) and j, S doubles each, then the end record.
+template <int S, int NC>
+void write_export(const PairForces& out, const double* const (&f)[NC], const std::uint32_t* cross, std::size_t ncross,
+                  std::vector<double, AlignedAllocator<double, 64>>& exp) {
+  static_assert(NC < S);
+  if (exp.size() < (ncross + 1) * S) exp.resize(2 * (ncross + 1) * S);
+  double* __restrict e = exp.data();
+  const std::uint32_t* cj = out.contact_j.data();
+  for (std::size_t x = 0; x < ncross; ++x, e += S) {
+    const std::uint32_t c = cross[x];
+    for (int q = 0; q < NC; ++q) e[q] = f[q][c];
+    for (int q = NC; q < S - 1; ++q) e[q] = 0.0;
+    const std::uint64_t j = cj[c];
+    std::memcpy(e + S - 1, &j, sizeof j);
+  }
+  const std::uint64_t end = kEndOfExport;
+  std::memcpy(e + S - 1, &end, sizeof end);
+}
+
+}  // namespace
+
 void contact_forces_in_team(const Box& box, PairList& list, const ContactParams& law, double dt,
-                            PairForces& out, std::size_t t, ParticleBlock pb) {
+                            PairForces& out, std::size_t t, const TeamSplit& split) {
+  const ParticleBlock pb = split.forces[t];
   const BoxTerms g{box.Lx, box.Ly, box.Lz, box.le_shift, box.le_velocity()};
   const Arrays a = arrays_of(list);
   const double* rec = out.records.data();
@@ -680,12 +742,22 @@ void contact_forces_in_team(const Box& box, PairList& list, const ContactParams&
   else
     contact_test_pass<false>(a, g, rec, touching, k0, k1);
   const auto c_begin = static_cast<std::uint32_t>(k0);
+  // The interior gather edges this block's pairs can cross (i < E <= j).
+  // (PairForces::prepare refused a team larger than kMaxTeam.)
+  std::uint32_t edges[kMaxTeam];
+  std::size_t nedges = 0;
+  for (std::size_t u = 1; u < split.threads(); ++u)
+    if (split.gather[u].begin > pb.begin) edges[nedges++] = static_cast<std::uint32_t>(split.gather[u].begin);
+  std::vector<std::uint32_t>& cross = out.cross[t];
+  if (cross.size() < k1 - k0 + 16) cross.resize(2 * (k1 - k0) + 16);
+  std::size_t ncross = 0;
   const std::uint32_t c_end =
       number_contacts(list, touching, pb, c_begin,
                       ContactSlots{out.pair.data(), out.contact_i.data(), out.contact_j.data(), out.contact_img_x.data(),
                                    out.contact_img_y.data(), out.contact_img_z.data(), out.contact_xi_x.data(),
-                                   out.contact_xi_y.data(), out.contact_xi_z.data(), planar},
-                      out.contact_begin.data(), out.contact_end.data(), out.number_runs[t]);
+                                   out.contact_xi_y.data(), out.contact_xi_z.data(), planar, cross.data(), edges,
+                                   nedges},
+                      out.contact_begin.data(), out.contact_end.data(), out.number_runs[t], ncross);
   out.block_contacts[t] = c_end - c_begin;
 
   // Pass 2: the force of every contact this thread numbered (it reads only
@@ -708,6 +780,14 @@ void contact_forces_in_team(const Box& box, PairList& list, const ContactParams&
     case DampingModel::Lammps: pass.template operator()<DampingModel::Lammps>(); break;
   }
   return_histories(list, out, pb, copies, planar, out.number_runs[t]);
+  if (planar) {
+    const double* const f[3] = {out.fx.data(), out.fz.data(), out.nx_fty.data()};
+    write_export<kPlanarRecord, 3>(out, f, cross.data(), ncross, out.exports[t]);
+  } else {
+    const double* const f[6] = {out.fx.data(), out.fy.data(), out.fz.data(),
+                                out.nx_ftx.data(), out.nx_fty.data(), out.nx_ftz.data()};
+    write_export<kRecord, 6>(out, f, cross.data(), ncross, out.exports[t]);
+  }
 
   out.block_max_overlap[t] = max_overlap;
   out.block_bad[t] = bad;
@@ -732,31 +812,14 @@ namespace {
 // particles in order, each contact adds its force to i's running sum and
 // subtracts it from j's stored one, and j's stored sum is complete (every
 // pair with j as j and i < j already seen) when the walk reaches j. Pairs
-// whose i lies before the block were evaluated by another thread: their part
-// of j's sum is gathered first (a prefix of j's list of pairs as j, since that
-// list is in list order). Only touching pairs are summed: the sums of the
-// original all-pairs loop, whose other pairs added +0, are the same bits
-// (x - (+0) = x, and no sum here is ever -0).
+// whose i lies before the block are summed by another block: their part of
+// j's sum comes first, from the exports of the threads whose force blocks
+// start before this block (TeamSplit), read in thread order and each in
+// list order, which is j's order of its pairs as j. Only touching pairs are
+// summed: the sums of the original all-pairs loop, whose other pairs added
+// +0, are the same bits (x - (+0) = x, and no sum here is ever -0).
 // While the walk runs, s.t* hold the raw lever sums; each particle's torque
 // is r times its sum, formed when the walk reaches it.
-
-// The part of particle p's sum from the contacts among pairs k < k_begin
-// (evaluated before this block), into acc[0..NC). Such a pair's contact
-// number is its i's first contact plus the touching pairs of i before it.
-template <int S, int NF, int NC>
-inline void prefix_as_j(const PairList& list, const PairForces& pf, const double* const (&f)[NC], std::size_t p,
-                        std::uint32_t k_begin, double (&acc)[S]) {
-  for (std::uint32_t m = list.as_j_offset[p]; m < list.as_j_offset[p + 1]; ++m) {
-    const std::uint32_t k = list.as_j_pair[m];
-    if (k >= k_begin) break;
-    if (!pf.touching[k]) continue;
-    const std::uint32_t i = list.i[k];
-    std::uint32_t c = pf.contact_begin[i];
-    for (std::uint32_t q = list.offset[i]; q < k; ++q) c += pf.touching[q];
-    for (int q = 0; q < NF; ++q) acc[q] -= f[q][c];
-    for (int q = NF; q < NC; ++q) acc[q] += f[q][c];
-  }
-}
 
 // The walk for the components f[0..NF) (forces: + on i, - on j) and
 // f[NF..NC) (levers: + on both), each contact's as one vector of S doubles
@@ -774,21 +837,32 @@ struct RecordVector {
 };
 
 template <int S, int NF, int NC>
-void scatter_gather(const ParticleState& s, const PairList& list, const PairForces& pf,
-                    const double* const (&f)[NC], double* __restrict sums, double* const (&out)[NC],
-                    std::size_t p0, std::size_t p1) {
-  static_assert(NC <= S);
+void scatter_gather(const ParticleState& s, const PairForces& pf, const double* const (&f)[NC],
+                    double* __restrict sums, double* const (&out)[NC], std::size_t t, const TeamSplit& split) {
+  static_assert(NC < S);
   using V = typename RecordVector<S>::type;
+  const std::size_t p0 = split.gather[t].begin, p1 = split.gather[t].end;
   const std::uint32_t* cj = pf.contact_j.data();
   const std::uint32_t* c_first = pf.contact_begin.data();
   const std::uint32_t* c_last = pf.contact_end.data();
-  const std::uint32_t k_begin = list.offset[p0];
   V sign;
   for (int q = 0; q < S; ++q) sign[q] = q < NF ? -1.0 : 1.0;
-  for (std::size_t p = p0; p < p1; ++p) {
-    double acc[S] = {};
-    if (k_begin > 0) prefix_as_j<S, NF, NC>(list, pf, f, p, k_begin, acc);
-    for (int q = 0; q < S; ++q) sums[p * S + q] = acc[q];
+  std::memset(sums + p0 * S, 0, (p1 - p0) * S * sizeof(double));
+  // The contacts with i before the block (0 - v is +0 + (-v), bit for bit).
+  for (std::size_t u = 0; u < split.threads() && split.forces[u].begin < p0; ++u) {
+    for (const double* e = pf.exports[u].data();; e += S) {
+      std::uint64_t j;
+      std::memcpy(&j, e + S - 1, sizeof j);
+      if (j == kEndOfExport) break;
+      if (j < p0 || j >= p1) continue;
+      V v = {};
+      for (int q = 0; q < NC; ++q) v[q] = e[q];
+      double* sj = sums + j * S;
+      V sum_j;
+      std::memcpy(&sum_j, sj, sizeof sum_j);
+      sum_j += sign * v;
+      std::memcpy(sj, &sum_j, sizeof sum_j);
+    }
   }
   // The walk over the block's contacts in order, as runs of consecutive
   // contact numbers (a run ends only where the numbering's blocks leave a
@@ -810,7 +884,7 @@ void scatter_gather(const ParticleState& s, const PairList& list, const PairForc
       std::memcpy(&sum_i, si, sizeof sum_i);
       sum_i += v;
       std::memcpy(si, &sum_i, sizeof sum_i);
-      if (j < p1) {  // j's owner is this block; otherwise j's own block gathers it (prefix_as_j)
+      if (j < p1) {  // j's owner is this block; otherwise j's own block gathers it (from the export)
         double* sj = sums + std::size_t{j} * S;
         V sum_j;
         std::memcpy(&sum_j, sj, sizeof sum_j);
@@ -830,20 +904,21 @@ void scatter_gather(const ParticleState& s, const PairList& list, const PairForc
 }  // namespace
 
 void gather_contact_forces(ParticleState& s, const Box& box, const PairList& list, PairForces& out,
-                           std::size_t p0, std::size_t p1) {
-  if (p0 >= p1) return;
+                           std::size_t t, const TeamSplit& split) {
+  (void)list;
+  if (split.gather[t].begin >= split.gather[t].end) return;
   if (box.dimension == 2) {
     // Only f_x, f_z and the y torque (the planar pass writes no other
     // component; s.fy, s.tx, s.tz keep the +0 that the 3D sums of +-0 give).
     const double* const f[3] = {out.fx.data(), out.fz.data(), out.nx_fty.data()};
     double* const o[3] = {s.fx.data(), s.fz.data(), s.ty.data()};
-    scatter_gather<kPlanarRecord, 2, 3>(s, list, out, f, out.sums.data(), o, p0, p1);
+    scatter_gather<kPlanarRecord, 2, 3>(s, out, f, out.sums.data(), o, t, split);
     return;
   }
   const double* const f[6] = {out.fx.data(), out.fy.data(), out.fz.data(),
                               out.nx_ftx.data(), out.nx_fty.data(), out.nx_ftz.data()};
   double* const o[6] = {s.fx.data(), s.fy.data(), s.fz.data(), s.tx.data(), s.ty.data(), s.tz.data()};
-  scatter_gather<kRecord, 3, 6>(s, list, out, f, out.sums.data(), o, p0, p1);
+  scatter_gather<kRecord, 3, 6>(s, out, f, out.sums.data(), o, t, split);
 }
 
 std::array<double, 3> PairForces::force(std::size_t c, int dimension) const {
@@ -855,14 +930,22 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
   out.prepare(list.size(), s.size(), static_cast<std::size_t>(max_team_size()));
   ContactSummary cs;
   SpinBarrier barrier;
+  const std::size_t nt = max_team_size();
+  TeamSplit split;
+  for (std::size_t t = 0; t < nt; ++t) {
+    split.forces.push_back(particle_block(list, s.size(), t, nt));
+    split.gather.push_back(even_block(s.size(), t, nt));
+  }
   run_in_team([&](const TeamMember& me) {
-    const ParticleBlock own = even_block(s.size(), me.t, me.nt);
+    if (me.nt != split.threads()) {  // a region inside a region runs alone
+      split = TeamSplit{{ParticleBlock{0, s.size()}}, {ParticleBlock{0, s.size()}}};
+    }
+    const ParticleBlock own = split.gather[me.t];
     copy_particle_records(s, box.dimension, out, own.begin, own.end);
     barrier.wait(me.nt);
-    contact_forces_in_team(box, list, law, dt, out, me.t, particle_block(list, s.size(), me.t, me.nt));
+    contact_forces_in_team(box, list, law, dt, out, me.t, split);
     barrier.wait(me.nt);
-    const ParticleBlock pb = even_block(s.size(), me.t, me.nt);
-    gather_contact_forces(s, box, list, out, pb.begin, pb.end);
+    gather_contact_forces(s, box, list, out, me.t, split);
     if (me.t == 0) {
       cs = team_contact_summary(out, me.nt);
       out.ncontacts = cs.contacts;

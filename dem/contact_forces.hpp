@@ -7,7 +7,9 @@
 //   2. contact forces: every contact is evaluated independently (no races),
 //      its force and torque lever stored per contact;
 //   3. gather: each particle sums its pairs as j, then as i, in list order
-//      (mostly by scattering within a block, gather_contact_forces).
+//      (mostly by scattering within a block, gather_contact_forces; the
+//      contacts whose i another thread's block sums arrive as one packed
+//      stream per thread, TeamSplit).
 // No atomics, no reduction that depends on scheduling: the contact list and
 // the sums are bitwise the same for any thread count. Pairs that do not touch
 // contribute exactly +0 to the sums of the original all-pairs loop, so
@@ -40,6 +42,26 @@ inline constexpr int kRecord = 8, kPlanarRecord = 4;
 //   x z r 1/m | vx vz wy 0
 inline constexpr int kParticleRecord = 12, kPlanarParticleRecord = 8;
 
+// How a team shares one evaluation: per thread, the particles whose pairs
+// it tests and evaluates (passes 1 and 2) and the particles whose sums it
+// forms (pass 3). Both tile [0, N) in thread order; they may differ (the
+// two are balanced apart, dem/work_split.hpp).
+//
+// A contact whose j lies in a later gather block than its i is a cross
+// contact: the thread that evaluated it writes it, with its j, to its own
+// export (PairForces::exports) in list order, and j's gather block reads the
+// exports of the threads before it as one stream. That keeps j's order of
+// summation (its pairs as j in list order, then as i) and moves the
+// boundary's forces between cores as a few packed cache lines instead of
+// scattered ones through the pair list (bench/RESULTS.md, 2026-12-24: on
+// this host's two far cores a scattered line costs a ~350 ns round trip).
+inline constexpr std::uint32_t kEndOfExport = 0xFFFFFFFFu;
+inline constexpr std::size_t kMaxTeam = 256;  // threads of one evaluation, at most
+struct TeamSplit {
+  std::vector<ParticleBlock> forces, gather;
+  std::size_t threads() const { return forces.size(); }
+};
+
 struct PairForces {
   std::vector<std::uint8_t> touching;        // per pair of the list: 1 if it touched
   std::vector<std::uint32_t> contact_begin;  // per particle i: its contacts as i are
@@ -66,6 +88,13 @@ struct PairForces {
   // Per thread: scratch of the vectorised contact numbering (each thread
   // sizes its own; contact_forces.cpp, number_contacts).
   std::vector<std::vector<std::uint64_t>> number_runs;
+  // Per thread: the numbers of its cross contacts (TeamSplit), in list
+  // order, and their export: one record of kRecord doubles (planar
+  // kPlanarRecord) per contact, its force and lever components as the
+  // gather sums them, then j's index in the last field's bits; a record
+  // with j = kEndOfExport ends it. Each thread sizes its own.
+  std::vector<std::vector<std::uint32_t>> cross;
+  std::vector<std::vector<double, AlignedAllocator<double, 64>>> exports;
 
   std::size_t contacts() const { return ncontacts; }
   // Contact c's force on i from j (planar: f_y = +0).
@@ -111,14 +140,15 @@ void copy_particle_records(const ParticleState& s, int dimension, PairForces& ou
 //   a barrier of the team
 //   team_contact_summary       the same answer on every thread (thread 0
 //                              stores its contact count in out.ncontacts);
-//   gather_contact_forces      pass 3 on any split of the particles.
-// pb is thread t's block of particles for passes 1 and 2 (particle_block or
-// pair_share_block); the blocks of the team must tile [0, N) in thread order.
+//   gather_contact_forces      pass 3 on thread t's gather block.
+// split.forces[t] is thread t's block of particles for passes 1 and 2
+// (particle_block or pair_share_block), split.gather[t] its block for pass 3;
+// every thread passes the same split, for the team's size.
 void contact_forces_in_team(const Box& box, PairList& list, const ContactParams& law, double dt,
-                            PairForces& out, std::size_t t, ParticleBlock pb);
+                            PairForces& out, std::size_t t, const TeamSplit& split);
 ContactSummary team_contact_summary(const PairForces& out, std::size_t nt);
 void gather_contact_forces(ParticleState& s, const Box& box, const PairList& list, PairForces& out,
-                           std::size_t p0, std::size_t p1);
+                           std::size_t t, const TeamSplit& split);
 // Thread t's particles in pass 1: a block whose pairs make about 1/nt of the list.
 ParticleBlock particle_block(const PairList& list, std::size_t nparticles, std::size_t t, std::size_t nt);
 // The block of particles whose pairs start from the fraction `begin` of the

@@ -23,7 +23,10 @@ struct PairList {
   // loop can load them with vector gathers (there are no byte gathers).
   std::vector<std::int32_t> img_x, img_y, img_z;
   std::vector<double> xi_x, xi_y, xi_z;          // tangential history
-  // Transpose, for the deterministic gather: pairs in which k is the j.
+  // Transpose: pairs in which k is the j, in list order. The gather read it
+  // until 2026-12-24 (it now takes those pairs from the threads' exports,
+  // contact_forces.hpp); it stays in the list and its checkpoints, where
+  // the checkpoint reader validates it against the pairs.
   std::vector<std::uint32_t> as_j_offset, as_j_pair;
 
   // Reference state at the last build, for the rebuild criterion.

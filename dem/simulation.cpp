@@ -760,12 +760,20 @@ void Simulation::fix_thread_shares(const std::vector<double>& particle_shares,
   pair_split_.fix(pair_shares);
 }
 
+void Simulation::prepare_team_split(std::size_t team) {
+  const std::size_t n = s_.particles.size();
+  team_split_.forces.resize(team);
+  team_split_.gather.resize(team);
+  for (std::size_t t = 0; t < team; ++t) {
+    team_split_.forces[t] = pair_share_block(s_.pairs, n, pair_split_.edge(t), pair_split_.edge(t + 1));
+    team_split_.gather[t] = particle_split_.block(n, t);
+  }
+}
+
 void Simulation::forces_and_second_kick(const TeamMember& me, StepOutcome& out) {
   ParticleState& p = s_.particles;
   const Clock::time_point forces_start = Clock::now();
-  const ParticleBlock cb =
-      pair_share_block(s_.pairs, p.size(), pair_split_.edge(me.t), pair_split_.edge(me.t + 1));
-  contact_forces_in_team(s_.box, s_.pairs, law_, config_.dt, pair_forces_, me.t, cb);
+  contact_forces_in_team(s_.box, s_.pairs, law_, config_.dt, pair_forces_, me.t, team_split_);
   pair_split_.add_busy(me.t, seconds_since(forces_start));
   barrier_.wait(me.nt);
   const ContactSummary cs = team_contact_summary(pair_forces_, me.nt);
@@ -774,10 +782,10 @@ void Simulation::forces_and_second_kick(const TeamMember& me, StepOutcome& out) 
     pair_forces_.ncontacts = cs.contacts;
   }
   if (!cs.finite || !(cs.max_overlap <= config_.overlap_limit)) return;  // every thread alike
-  const ParticleBlock pb = particle_split_.block(p.size(), me.t);
+  const ParticleBlock pb = team_split_.gather[me.t];
   Clock::time_point busy_start = Clock::now();
   double busy = 0;
-  gather_contact_forces(p, s_.box, s_.pairs, pair_forces_, pb.begin, pb.end);
+  gather_contact_forces(p, s_.box, s_.pairs, pair_forces_, me.t, team_split_);
   if (has_wall_pass()) {
     busy += seconds_since(busy_start);
     // The wall sums read every wall particle's force, and the floor plate
@@ -825,6 +833,7 @@ void Simulation::step() {
   max_displacement2_.resize(team);
   particle_split_.prepare(team);
   pair_split_.prepare(team);
+  prepare_team_split(team);
   StepOutcome out;
   bool rebuild = false;
   run_in_team([&](const TeamMember& me) {
@@ -845,6 +854,7 @@ void Simulation::step() {
     rebuild_neighbours();
     pair_forces_.prepare(s_.pairs.size(), n, max_team_size());
     copy_particle_records(p, s_.box.dimension, pair_forces_, 0, n);  // the rebuild wraps and may reorder
+    prepare_team_split(team);  // the force blocks follow the new list
     run_in_team([&](const TeamMember& me) { forces_and_second_kick(me, out); });
   }
   if (!out.wall_error.empty()) throw InstabilityError(out.wall_error);

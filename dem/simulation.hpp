@@ -126,6 +126,8 @@ class Simulation {
   // the affine shear (pair_list.hpp).
   double kick_and_drift_block(const DriftTerms& d, const AffineShear& shear, std::size_t b, std::size_t e);
   void rebuild_neighbours();
+  // The blocks of this step's force loop from the two splits and the current list (serial).
+  void prepare_team_split(std::size_t team);
   void forces_and_second_kick(const TeamMember& me, StepOutcome& out);  // every thread of the team calls it
   void evaluate_forces();  // serial form, for the first evaluation
   void check_stability(const ContactSummary& cs);
@@ -145,6 +147,7 @@ class Simulation {
   std::vector<double> max_displacement2_;  // per thread of the last step
   SpinBarrier barrier_;                     // the step's team barriers (thread_team.hpp)
   WorkSplit particle_split_, pair_split_;   // the team's shares, balanced every few steps
+  TeamSplit team_split_;                    // this step's blocks of both (prepare_team_split)
   int steps_since_rebalance_ = 0;
   static constexpr int kStepsPerRebalance = 32;  // ~3-5 ms of steps at N = 2000: many timer ticks
   double last_max_overlap_ = 0;
