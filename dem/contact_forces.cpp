@@ -903,9 +903,8 @@ void scatter_gather(const ParticleState& s, const PairForces& pf, const double* 
 
 }  // namespace
 
-void gather_contact_forces(ParticleState& s, const Box& box, const PairList& list, PairForces& out,
-                           std::size_t t, const TeamSplit& split) {
-  (void)list;
+void gather_contact_forces(ParticleState& s, const Box& box, PairForces& out, std::size_t t,
+                           const TeamSplit& split) {
   if (split.gather[t].begin >= split.gather[t].end) return;
   if (box.dimension == 2) {
     // Only f_x, f_z and the y torque (the planar pass writes no other
@@ -945,7 +944,7 @@ ContactSummary compute_contact_forces(ParticleState& s, const Box& box, PairList
     barrier.wait(me.nt);
     contact_forces_in_team(box, list, law, dt, out, me.t, split);
     barrier.wait(me.nt);
-    gather_contact_forces(s, box, list, out, me.t, split);
+    gather_contact_forces(s, box, out, me.t, split);
     if (me.t == 0) {
       cs = team_contact_summary(out, me.nt);
       out.ncontacts = cs.contacts;

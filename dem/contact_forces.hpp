@@ -147,8 +147,8 @@ void copy_particle_records(const ParticleState& s, int dimension, PairForces& ou
 void contact_forces_in_team(const Box& box, PairList& list, const ContactParams& law, double dt,
                             PairForces& out, std::size_t t, const TeamSplit& split);
 ContactSummary team_contact_summary(const PairForces& out, std::size_t nt);
-void gather_contact_forces(ParticleState& s, const Box& box, const PairList& list, PairForces& out,
-                           std::size_t t, const TeamSplit& split);
+void gather_contact_forces(ParticleState& s, const Box& box, PairForces& out, std::size_t t,
+                           const TeamSplit& split);
 // Thread t's particles in pass 1: a block whose pairs make about 1/nt of the list.
 ParticleBlock particle_block(const PairList& list, std::size_t nparticles, std::size_t t, std::size_t nt);
 // The block of particles whose pairs start from the fraction `begin` of the

@@ -785,7 +785,7 @@ void Simulation::forces_and_second_kick(const TeamMember& me, StepOutcome& out) 
   const ParticleBlock pb = team_split_.gather[me.t];
   Clock::time_point busy_start = Clock::now();
   double busy = 0;
-  gather_contact_forces(p, s_.box, s_.pairs, pair_forces_, me.t, team_split_);
+  gather_contact_forces(p, s_.box, pair_forces_, me.t, team_split_);
   if (has_wall_pass()) {
     busy += seconds_since(busy_start);
     // The wall sums read every wall particle's force, and the floor plate
