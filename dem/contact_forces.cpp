@@ -155,15 +155,30 @@ struct Lanes {
   alignas(64) double spin[4][kBatch];
 };
 
-// Contact c's particles and image (its pair's), copied per contact
-// when the contacts are numbered, so that the force pass loads them in
-// order instead of gathering them through the pair number.
-// The pair's tangential history is copied too (and copied back after the
-// force pass, return_histories), for the same reason.
+// Up to kBatch contacts being evaluated: their particles (from the contact
+// arrays, at the batch's first contact) and their image and tangential
+// history (from the thread's pending contacts, PendingContacts), indexed by
+// the lane 0 .. kBatch.
 struct ContactIndex {
   const std::uint32_t *i, *j;
   const std::int32_t *img_x, *img_y, *img_z;
   double *xi_x, *xi_y, *xi_z;
+};
+
+// A thread's contacts numbered but not yet evaluated: the force pass runs
+// kBatch contacts at a time while the numbering walks the pairs, so that a
+// contact's image and history go from the pair list to the force lanes
+// through this buffer, in the first-level cache, instead of through
+// per-contact arrays the size of the list (at N = 50000 in 3D those copies
+// were a quarter of the bytes a step moved: bench/RESULTS.md, 2026-12-24).
+// The numbering adds at most 16 at a time, and the force pass takes kBatch
+// as soon as there are that many.
+struct PendingContacts {
+  static constexpr int kRoom = kBatch + 16;
+  alignas(64) double xi_x[kRoom], xi_y[kRoom], xi_z[kRoom];
+  alignas(64) std::int32_t img_x[kRoom], img_y[kRoom], img_z[kRoom];
+  int n = 0;                  // pending contacts, numbered from c_first
+  std::uint32_t c_first = 0;
 };
 
 // Pass 1 on the n pairs from k (n = kBatch, or fewer at the end of a block):
@@ -188,7 +203,7 @@ inline void contact_test_lanes(const Arrays a, const BoxTerms g, const Lanes& P,
       rsum = P.pos[3][l] + Q.pos[3][l];
     }
     const bool touch = !(r2 >= rsum * rsum);   // NaN counts as touching: pass 2 flags it
-    touching[k + l] = touch;  // a pair that does not touch has its history ended by return_histories
+    touching[k + l] = touch;  // a pair that does not touch has its history ended by the numbering (number_run)
   }
 }
 
@@ -278,14 +293,14 @@ struct ContactOut {
 // advanced.
 template <DampingModel M, bool Full>
 inline void contact_lanes(const BoxTerms g, const ContactParams law, double dt, const ContactIndex ci,
-                          const Lanes& P, const Lanes& Q, const ContactOut o, std::size_t c0, int n,
+                          const Lanes& P, const Lanes& Q, const ContactOut o, int n,
                           double& max_overlap, int& bad) {
   const int m = Full ? kBatch : n;
   double mo = max_overlap;
   int b = bad;
 #pragma omp simd reduction(max : mo) reduction(| : b)
   for (int l = 0; l < m; ++l) {
-    const std::size_t c = c0 + static_cast<std::size_t>(l);
+    const int c = l;
     const Separation d = separation(g, P.pos[0][l], P.pos[1][l], P.pos[2][l], Q.pos[0][l], Q.pos[1][l],
                                     Q.pos[2][l], ci.img_x[c], ci.img_y[c], ci.img_z[c]);
     const double dx = d.dx, dy = d.dy, dz = d.dz, iz_img = d.iz_img;
@@ -344,14 +359,14 @@ inline void contact_lanes(const BoxTerms g, const ContactParams law, double dt, 
 // already hold: they are not written, nor read by the planar gather.
 template <DampingModel M, bool Full>
 inline void contact_lanes_planar(const BoxTerms g, const ContactParams law, double dt, const ContactIndex ci,
-                                 const Lanes& P, const Lanes& Q, const ContactOut o, std::size_t c0, int n,
+                                 const Lanes& P, const Lanes& Q, const ContactOut o, int n,
                                  double& max_overlap, int& bad) {
   const int m = Full ? kBatch : n;
   double mo = max_overlap;
   int b = bad;
 #pragma omp simd reduction(max : mo) reduction(| : b)
   for (int l = 0; l < m; ++l) {
-    const std::size_t c = c0 + static_cast<std::size_t>(l);
+    const int c = l;
     const PlanarSeparation d =
         planar_separation(g, P.pos[0][l], P.pos[1][l], Q.pos[0][l], Q.pos[1][l], ci.img_x[c], ci.img_z[c]);
     const double dx = d.dx, dz = d.dz, iz_img = d.iz_img;
@@ -389,246 +404,195 @@ inline void contact_lanes_planar(const BoxTerms g, const ContactParams law, doub
   bad |= b;
 }
 
-// Pass 2 over contacts [c0, c1), kBatch at a time. Called by every thread
-// with its own block; the caller synchronises.
-template <DampingModel M, bool Planar>
-void contact_pass(const BoxTerms g, const ContactParams law, double dt, const double* __restrict rec,
-                  const ContactIndex ci, const ContactOut o, std::size_t c0, std::size_t c1, double& max_overlap,
-                  int& bad) {
+// Pass 2 on the first n (<= kBatch) contacts of pend, which are numbered
+// from pend.c_first: forces and levers into o, histories advanced, each
+// written back to its pair; the contacts after them move to the front.
+// (Not inlined: inside the numbering's loop GCC stops vectorising the lanes.)
+template <DampingModel M, bool Planar, bool Full>
+void evaluate_pending(const BoxTerms g, const ContactParams& law, double dt, const double* __restrict rec,
+                      PendingContacts& pend, int n, const ContactOut o, const std::uint32_t* __restrict contact_i,
+                      const std::uint32_t* __restrict contact_j, const std::uint32_t* __restrict pair,
+                      PairList& list, double& max_overlap, int& bad) {
   constexpr std::size_t S = Planar ? kPlanarParticleRecord : kParticleRecord;
-  for (std::size_t c = c0; c < c1; c += kBatch) {
-    const int n = static_cast<int>(std::min<std::size_t>(kBatch, c1 - c));
-    Lanes P, Q;
-    // Planar records have two groups (no spin), 3D ones three.
-    constexpr int G = Planar ? 2 : 3;
-    Columns* const p[3] = {&P.pos, &P.vel, &P.spin}, *const q[3] = {&Q.pos, &Q.vel, &Q.spin};
-    load_columns<G>(rec, S, ci.i + c, n, p);
-    load_columns<G>(rec, S, ci.j + c, n, q);
-    auto lanes = [&]<bool Full>() {
-      if constexpr (Planar)
-        contact_lanes_planar<M, Full>(g, law, dt, ci, P, Q, o, c, n, max_overlap, bad);
-      else
-        contact_lanes<M, Full>(g, law, dt, ci, P, Q, o, c, n, max_overlap, bad);
-    };
-    if (n == kBatch)
-      lanes.template operator()<true>();
-    else
-      lanes.template operator()<false>();
+  constexpr int G = Planar ? 2 : 3;  // planar records have two groups (no spin), 3D ones three
+  const std::uint32_t c0 = pend.c_first;
+  Lanes P, Q;
+  Columns* const p[3] = {&P.pos, &P.vel, &P.spin}, *const q[3] = {&Q.pos, &Q.vel, &Q.spin};
+  load_columns<G>(rec, S, contact_i + c0, n, p);
+  load_columns<G>(rec, S, contact_j + c0, n, q);
+  const ContactIndex ci{contact_i + c0, contact_j + c0, pend.img_x, pend.img_y, pend.img_z,
+                        pend.xi_x,      pend.xi_y,      pend.xi_z};
+  const ContactOut at{o.fx + c0, o.fy + c0, o.fz + c0, o.tx + c0, o.ty + c0, o.tz + c0};
+  if constexpr (Planar)
+    contact_lanes_planar<M, Full>(g, law, dt, ci, P, Q, at, n, max_overlap, bad);
+  else
+    contact_lanes<M, Full>(g, law, dt, ci, P, Q, at, n, max_overlap, bad);
+  double* __restrict hx = list.xi_x.data();
+  double* __restrict hy = list.xi_y.data();
+  double* __restrict hz = list.xi_z.data();
+  for (int l = 0; l < n; ++l) {
+    const std::uint32_t k = pair[c0 + static_cast<std::uint32_t>(l)];
+    hx[k] = pend.xi_x[l];
+    if constexpr (!Planar) hy[k] = pend.xi_y[l];
+    hz[k] = pend.xi_z[l];
   }
+  const int rest = pend.n - n;
+  for (int l = 0; l < rest; ++l) {
+    pend.img_x[l] = pend.img_x[n + l];
+    pend.img_y[l] = pend.img_y[n + l];
+    pend.img_z[l] = pend.img_z[n + l];
+    pend.xi_x[l] = pend.xi_x[n + l];
+    pend.xi_y[l] = pend.xi_y[n + l];
+    pend.xi_z[l] = pend.xi_z[n + l];
+  }
+  pend.n = rest;
+  pend.c_first = c0 + static_cast<std::uint32_t>(n);
 }
 
-// Where the numbering writes, per contact: its pair, and that pair's
-// particles and image (ContactIndex).
-struct ContactSlots {
+// Where the numbering of one run of pairs writes: per contact its pair and
+// particles (the contact arrays, at the contact's number), its image and
+// history (the pending contacts); per run its first number and touching
+// mask; and the cross contacts' numbers (TeamSplit), in list order: a
+// contact is one if some interior gather edge E (edges[0 .. nedges)) has
+// i < E <= j.
+struct RunSlots {
   std::uint32_t *pair, *i, *j;
-  std::int32_t *img_x, *img_y, *img_z;
-  double *xi_x, *xi_y, *xi_z;
-  bool planar;  // xi_y is neither copied nor returned (+-0 throughout, not used)
-  // The cross contacts' numbers (TeamSplit), in list order: a contact is one
-  // if some interior gather edge E (edges[0 .. nedges)) has i < E <= j.
+  std::uint64_t* run;
   std::uint32_t* cross;
   const std::uint32_t* edges;
   std::size_t nedges;
+  bool planar;  // xi_y is neither copied nor returned (+-0 throughout, not used)
 };
 
-inline bool crosses_an_edge(const ContactSlots& out, std::uint32_t i, std::uint32_t j) {
+inline bool crosses_an_edge(const RunSlots& out, std::uint32_t i, std::uint32_t j) {
   bool any = false;
   for (std::size_t e = 0; e < out.nedges; ++e) any |= i < out.edges[e] && out.edges[e] <= j;
   return any;
 }
 
-// Numbers the contacts of block pb's pairs in list order, from c_begin (the
-// block's first pair: a block never has more contacts than pairs, so each
-// block's contacts fit in the room of its own pairs and no thread needs
-// another's count): slots.pair[c] is contact c's pair, [contact_begin[p],
-// contact_end[p]) particle p's contacts. Returns the end of the block's
-// contacts. Branch-free (whether a pair touches is unpredictable): every
-// pair writes its number at the next free place, which the next touching
-// pair overwrites if this one does not touch; that place is never beyond
-// the pair's own index, so it stays in the block.
-[[maybe_unused]] std::uint32_t number_contacts_scalar(const PairList& list, const std::uint8_t* __restrict touching,
-                                                      ParticleBlock pb, std::uint32_t c_begin,
-                                                      const ContactSlots out,
-                                                      std::uint32_t* __restrict contact_begin,
-                                                      std::uint32_t* __restrict contact_end,
-                                                      std::size_t& ncross) {
-  const std::uint32_t* __restrict offset = list.offset.data();
-  std::uint32_t c = c_begin;
-  std::size_t nx = 0;
-  for (std::size_t p = pb.begin; p < pb.end; ++p) {
-    contact_begin[p] = c;
-    for (std::uint32_t k = offset[p]; k < offset[p + 1]; ++k) {
-      out.cross[nx] = c;
-      nx += touching[k] & static_cast<std::uint8_t>(crosses_an_edge(out, list.i[k], list.j[k]));
-      out.pair[c] = k;
-      out.i[c] = list.i[k];
-      out.j[c] = list.j[k];
-      out.img_x[c] = list.img_x[k];
-      out.img_y[c] = list.img_y[k];
-      out.img_z[c] = list.img_z[k];
-      out.xi_x[c] = list.xi_x[k];
-      out.xi_y[c] = list.xi_y[k];
-      out.xi_z[c] = list.xi_z[k];
-      c += touching[k];
+// Numbers the touching pairs among the n <= 16 pairs from k (run r of the
+// block) from c, in list order; the history of each pair that does not
+// touch ends (+0). Returns the contacts found; nx counts the cross contacts.
+[[maybe_unused]] inline __attribute__((always_inline)) unsigned number_run_scalar(PairList& list, const std::uint8_t* __restrict touching, std::uint32_t k,
+                                            int n, std::size_t r, std::uint32_t c, const RunSlots out,
+                                            PendingContacts& pend, std::size_t& nx) {
+  unsigned found = 0, mask = 0;
+  for (int l = 0; l < n; ++l) {
+    const std::uint32_t kk = k + static_cast<std::uint32_t>(l);
+    if (touching[kk] == 0) {
+      list.xi_x[kk] = 0.0;
+      if (!out.planar) list.xi_y[kk] = 0.0;
+      list.xi_z[kk] = 0.0;
+      continue;
     }
-    contact_end[p] = c;
+    const std::uint32_t cc = c + found;
+    if (crosses_an_edge(out, list.i[kk], list.j[kk])) out.cross[nx++] = cc;
+    out.pair[cc] = kk;
+    out.i[cc] = list.i[kk];
+    out.j[cc] = list.j[kk];
+    const int at = pend.n + static_cast<int>(found);
+    pend.img_x[at] = list.img_x[kk];
+    pend.img_y[at] = list.img_y[kk];
+    pend.img_z[at] = list.img_z[kk];
+    pend.xi_x[at] = list.xi_x[kk];
+    pend.xi_y[at] = out.planar ? 0.0 : list.xi_y[kk];
+    pend.xi_z[at] = list.xi_z[kk];
+    mask |= 1u << l;
+    ++found;
   }
-  ncross = nx;
-  return c;
+  out.run[r] = (std::uint64_t{c} << 16) | mask;
+  pend.n += static_cast<int>(found);
+  return found;
 }
 
 #if GR_CONTACT_AVX512
-// The same numbering, 16 pairs at a time (the numbers are the scalar
-// version's, bit for bit: both count touching pairs in list order). Pass 1
-// compresses each run of 16 pairs' touching ones into the slots and notes,
-// per run, its first contact number and its touching mask; pass 2 gives
-// each particle the number at its first pair (the run's first number plus
-// the touching pairs of the run before it). The stores are masked to the
-// contacts found, so nothing is written past the block's last contact.
-std::uint32_t number_contacts_avx512(const PairList& list, const std::uint8_t* __restrict touching,
-                                     ParticleBlock pb, std::uint32_t c_begin, const ContactSlots out,
-                                     std::uint32_t* __restrict contact_begin, std::uint32_t* __restrict contact_end,
-                                     std::vector<std::uint64_t>& runs, std::size_t& ncross) {
-  const std::uint32_t* __restrict offset = list.offset.data();
-  const std::uint32_t k0 = offset[pb.begin], k1 = offset[pb.end];
-  const std::size_t nruns = (k1 - k0 + 15) / 16;
-  if (runs.size() < nruns) runs.resize(nruns);
-  std::uint64_t* __restrict run = runs.data();
+// The same, 16 pairs at once: each field's touching lanes compressed into
+// place (the numbers are the scalar version's, bit for bit). The stores are
+// masked to the contacts found, so nothing is written past them.
+inline __attribute__((always_inline)) unsigned number_run_avx512(PairList& list, const std::uint8_t* __restrict touching, std::uint32_t k, int n,
+                           std::size_t r, std::uint32_t c, const RunSlots out, PendingContacts& pend,
+                           std::size_t& nx) {
   const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  // Compresses 16 values of src from pair k under mask m into dst + c.
-  auto pack = [](__mmask16 in_block, __mmask16 m, __mmask16 first, const void* src, void* dst) {
+  const __mmask16 in_block = n >= 16 ? __mmask16(0xFFFF) : __mmask16((1u << n) - 1u);
+  const __m128i t = _mm_maskz_loadu_epi8(in_block, touching + k);
+  const __mmask16 m = _mm_test_epi8_mask(t, t);
+  const unsigned found = static_cast<unsigned>(__builtin_popcount(m));
+  const __mmask16 first = __mmask16((1u << found) - 1u);
+  // Compresses 16 values of src under mask m into dst.
+  auto pack = [&](const void* src, void* dst) {
     const __m512i v = _mm512_maskz_loadu_epi32(in_block, src);
     _mm512_mask_storeu_epi32(dst, first, _mm512_maskz_compress_epi32(m, v));
   };
-  std::uint32_t c = c_begin;
-  std::size_t nx = 0;
-  for (std::size_t r = 0; r < nruns; ++r) {
-    const std::uint32_t k = k0 + static_cast<std::uint32_t>(16 * r);
-    const __mmask16 in_block = k1 - k >= 16 ? __mmask16(0xFFFF) : __mmask16((1u << (k1 - k)) - 1u);
-    const __m128i t = _mm_maskz_loadu_epi8(in_block, touching + k);
-    const __mmask16 m = _mm_test_epi8_mask(t, t);
-    const unsigned found = static_cast<unsigned>(__builtin_popcount(m));
-    const __mmask16 first = __mmask16((1u << found) - 1u);
-    if (out.nedges > 0) {
-      // The cross contacts among the touching ones, as contact numbers:
-      // the touching lanes' crossing flags packed down (pext), then c + rank.
-      const __m512i vi = _mm512_maskz_loadu_epi32(in_block, list.i.data() + k);
-      const __m512i vj = _mm512_maskz_loadu_epi32(in_block, list.j.data() + k);
-      __mmask16 x = 0;
-      for (std::size_t e = 0; e < out.nedges; ++e) {
-        const __m512i edge = _mm512_set1_epi32(static_cast<int>(out.edges[e]));
-        x |= _mm512_mask_cmplt_epu32_mask(_mm512_cmpge_epu32_mask(vj, edge), vi, edge);
-      }
-      const auto packed = static_cast<__mmask16>(_pext_u32(static_cast<unsigned>(x & m), static_cast<unsigned>(m)));
-      const __m512i numbers = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(c)), lane);
-      _mm512_mask_compressstoreu_epi32(out.cross + nx, packed, numbers);
-      nx += static_cast<std::size_t>(__builtin_popcount(packed));
+  if (out.nedges > 0) {
+    // The cross contacts among the touching ones, as contact numbers: the
+    // touching lanes' crossing flags packed down (pext), then c + rank.
+    const __m512i vi = _mm512_maskz_loadu_epi32(in_block, list.i.data() + k);
+    const __m512i vj = _mm512_maskz_loadu_epi32(in_block, list.j.data() + k);
+    __mmask16 x = 0;
+    for (std::size_t e = 0; e < out.nedges; ++e) {
+      const __m512i edge = _mm512_set1_epi32(static_cast<int>(out.edges[e]));
+      x |= _mm512_mask_cmplt_epu32_mask(_mm512_cmpge_epu32_mask(vj, edge), vi, edge);
     }
-    const __m512i idx = _mm512_maskz_compress_epi32(m, _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(k)), lane));
-    _mm512_mask_storeu_epi32(out.pair + c, first, idx);
-    pack(in_block, m, first, list.i.data() + k, out.i + c);
-    pack(in_block, m, first, list.j.data() + k, out.j + c);
-    pack(in_block, m, first, list.img_x.data() + k, out.img_x + c);
-    pack(in_block, m, first, list.img_y.data() + k, out.img_y + c);
-    pack(in_block, m, first, list.img_z.data() + k, out.img_z + c);
-    // The histories, eight doubles at a time.
-    const __mmask8 in_lo = __mmask8(in_block & 0xFF), in_hi = __mmask8(in_block >> 8);
-    const __mmask8 m_lo = __mmask8(m & 0xFF), m_hi = __mmask8(m >> 8);
-    const unsigned found_lo = static_cast<unsigned>(__builtin_popcount(m_lo));
-    const __mmask8 first_lo = __mmask8((1u << found_lo) - 1u), first_hi = __mmask8((1u << (found - found_lo)) - 1u);
-    auto pack_pd = [&](const double* src, double* dst) {
-      _mm512_mask_storeu_pd(dst, first_lo, _mm512_maskz_compress_pd(m_lo, _mm512_maskz_loadu_pd(in_lo, src)));
-      _mm512_mask_storeu_pd(dst + found_lo, first_hi,
-                            _mm512_maskz_compress_pd(m_hi, _mm512_maskz_loadu_pd(in_hi, src + 8)));
-    };
-    pack_pd(list.xi_x.data() + k, out.xi_x + c);
-    if (!out.planar) pack_pd(list.xi_y.data() + k, out.xi_y + c);
-    pack_pd(list.xi_z.data() + k, out.xi_z + c);
-    run[r] = (std::uint64_t{c} << 16) | m;
-    c += found;
+    const auto packed = static_cast<__mmask16>(_pext_u32(static_cast<unsigned>(x & m), static_cast<unsigned>(m)));
+    const __m512i numbers = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(c)), lane);
+    _mm512_mask_compressstoreu_epi32(out.cross + nx, packed, numbers);
+    nx += static_cast<std::size_t>(__builtin_popcount(packed));
   }
+  const __m512i idx = _mm512_maskz_compress_epi32(m, _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(k)), lane));
+  _mm512_mask_storeu_epi32(out.pair + c, first, idx);
+  pack(list.i.data() + k, out.i + c);
+  pack(list.j.data() + k, out.j + c);
+  pack(list.img_x.data() + k, pend.img_x + pend.n);
+  pack(list.img_y.data() + k, pend.img_y + pend.n);
+  pack(list.img_z.data() + k, pend.img_z + pend.n);
+  // The histories, eight doubles at a time: the touching ones to the
+  // pending contacts, +0 to the others (their contact ended).
+  const __mmask8 in_lo = __mmask8(in_block & 0xFF), in_hi = __mmask8(in_block >> 8);
+  const __mmask8 m_lo = __mmask8(m & 0xFF), m_hi = __mmask8(m >> 8);
+  const unsigned found_lo = static_cast<unsigned>(__builtin_popcount(m_lo));
+  const __mmask8 first_lo = __mmask8((1u << found_lo) - 1u), first_hi = __mmask8((1u << (found - found_lo)) - 1u);
+  auto pack_pd = [&](double* src, double* dst) {
+    _mm512_mask_storeu_pd(dst, first_lo, _mm512_maskz_compress_pd(m_lo, _mm512_maskz_loadu_pd(in_lo, src)));
+    _mm512_mask_storeu_pd(dst + found_lo, first_hi,
+                          _mm512_maskz_compress_pd(m_hi, _mm512_maskz_loadu_pd(in_hi, src + 8)));
+    _mm512_mask_storeu_pd(src, __mmask8(in_lo & ~m_lo), _mm512_setzero_pd());
+    _mm512_mask_storeu_pd(src + 8, __mmask8(in_hi & ~m_hi), _mm512_setzero_pd());
+  };
+  pack_pd(list.xi_x.data() + k, pend.xi_x + pend.n);
+  if (!out.planar) pack_pd(list.xi_y.data() + k, pend.xi_y + pend.n);
+  pack_pd(list.xi_z.data() + k, pend.xi_z + pend.n);
+  out.run[r] = (std::uint64_t{c} << 16) | m;
+  pend.n += static_cast<int>(found);
+  return found;
+}
+#endif
+
+inline __attribute__((always_inline)) unsigned number_run(PairList& list, const std::uint8_t* __restrict touching, std::uint32_t k, int n,
+                           std::size_t r, std::uint32_t c, const RunSlots out, PendingContacts& pend,
+                           std::size_t& nx) {
+#if GR_CONTACT_AVX512
+  return number_run_avx512(list, touching, k, n, r, c, out, pend, nx);
+#else
+  return number_run_scalar(list, touching, k, n, r, c, out, pend, nx);
+#endif
+}
+
+// Particle p's contacts as i from the runs' first numbers and masks: the
+// run's first number plus the touching pairs of the run before p's first
+// pair; a particle's contacts end where the next one's begin.
+void contact_ranges(const PairList& list, ParticleBlock pb, const std::uint64_t* __restrict run, std::size_t nruns,
+                    std::uint32_t c_end, std::uint32_t* __restrict contact_begin,
+                    std::uint32_t* __restrict contact_end) {
+  const std::uint32_t* __restrict offset = list.offset.data();
+  const std::uint32_t k0 = offset[pb.begin];
   for (std::size_t p = pb.begin; p < pb.end; ++p) {
     const std::uint32_t at = offset[p] - k0;
-    const std::uint64_t rv = at / 16 < nruns ? run[at / 16] : (std::uint64_t{c} << 16);
+    const std::uint64_t rv = at / 16 < nruns ? run[at / 16] : (std::uint64_t{c_end} << 16);
     const unsigned before = static_cast<unsigned>(rv & 0xFFFFu) & ((1u << (at % 16)) - 1u);
     contact_begin[p] = static_cast<std::uint32_t>(rv >> 16) + static_cast<std::uint32_t>(__builtin_popcount(before));
     if (p > pb.begin) contact_end[p - 1] = contact_begin[p];
   }
-  if (pb.end > pb.begin) contact_end[pb.end - 1] = c;
-  ncross = nx;
-  return c;
-}
-#endif
-
-#if GR_CONTACT_AVX512
-// After the force pass: each contact's advanced history back to its pair,
-// and +0 to every pair of the block that does not touch (its contact
-// ended), from the runs number_contacts_avx512 noted.
-void return_histories_avx512(const PairList& list, ParticleBlock pb, const ContactIndex ci, bool planar,
-                             PairList& out, const std::vector<std::uint64_t>& runs) {
-  const std::uint32_t k0 = list.offset[pb.begin], k1 = list.offset[pb.end];
-  const std::size_t nruns = (k1 - k0 + 15) / 16;
-  const std::uint64_t* __restrict run = runs.data();
-  for (std::size_t r = 0; r < nruns; ++r) {
-    const std::uint32_t k = k0 + static_cast<std::uint32_t>(16 * r);
-    const __mmask16 in_block = k1 - k >= 16 ? __mmask16(0xFFFF) : __mmask16((1u << (k1 - k)) - 1u);
-    const auto c = static_cast<std::uint32_t>(run[r] >> 16);
-    const auto m = static_cast<__mmask16>(run[r] & 0xFFFFu);
-    const __mmask8 in_lo = __mmask8(in_block & 0xFF), in_hi = __mmask8(in_block >> 8);
-    const __mmask8 m_lo = __mmask8(m & 0xFF), m_hi = __mmask8(m >> 8);
-    const unsigned found_lo = static_cast<unsigned>(__builtin_popcount(m_lo));
-    const unsigned found_hi = static_cast<unsigned>(__builtin_popcount(m_hi));
-    auto unpack = [&](const double* src, double* dst) {
-      const __m512d lo = _mm512_maskz_loadu_pd(__mmask8((1u << found_lo) - 1u), src);
-      const __m512d hi = _mm512_maskz_loadu_pd(__mmask8((1u << found_hi) - 1u), src + found_lo);
-      _mm512_mask_storeu_pd(dst, in_lo, _mm512_maskz_expand_pd(m_lo, lo));
-      _mm512_mask_storeu_pd(dst + 8, in_hi, _mm512_maskz_expand_pd(m_hi, hi));
-    };
-    unpack(ci.xi_x + c, out.xi_x.data() + k);
-    if (!planar) unpack(ci.xi_y + c, out.xi_y.data() + k);
-    unpack(ci.xi_z + c, out.xi_z.data() + k);
-  }
-}
-#endif
-
-[[maybe_unused]] void return_histories_scalar(const PairList& list, const PairForces& pf, ParticleBlock pb,
-                                              const ContactIndex ci, bool planar, PairList& out) {
-  for (std::size_t p = pb.begin; p < pb.end; ++p) {
-    std::uint32_t c = pf.contact_begin[p];
-    for (std::uint32_t k = list.offset[p]; k < list.offset[p + 1]; ++k) {
-      const bool touch = pf.touching[k] != 0;
-      out.xi_x[k] = touch ? ci.xi_x[c] : 0.0;
-      if (!planar) out.xi_y[k] = touch ? ci.xi_y[c] : 0.0;
-      out.xi_z[k] = touch ? ci.xi_z[c] : 0.0;
-      c += touch ? 1 : 0;
-    }
-  }
-}
-
-__attribute__((noinline)) void return_histories(PairList& list, const PairForces& pf, ParticleBlock pb,
-                                                const ContactIndex ci, bool planar,
-                                                const std::vector<std::uint64_t>& runs) {
-#if GR_CONTACT_AVX512
-  (void)pf;
-  return_histories_avx512(list, pb, ci, planar, list, runs);
-#else
-  (void)runs;
-  return_histories_scalar(list, pf, pb, ci, planar, list);
-#endif
-}
-
-__attribute__((noinline)) std::uint32_t number_contacts(const PairList& list, const std::uint8_t* __restrict touching,
-                                                        ParticleBlock pb, std::uint32_t c_begin,
-                                                        const ContactSlots out,
-                                                        std::uint32_t* __restrict contact_begin,
-                                                        std::uint32_t* __restrict contact_end,
-                                                        std::vector<std::uint64_t>& runs, std::size_t& ncross) {
-#if GR_CONTACT_AVX512
-  return number_contacts_avx512(list, touching, pb, c_begin, out, contact_begin, contact_end, runs, ncross);
-#else
-  (void)runs;
-  return number_contacts_scalar(list, touching, pb, c_begin, out, contact_begin, contact_end, ncross);
-#endif
+  if (pb.end > pb.begin) contact_end[pb.end - 1] = c_end;
 }
 
 Arrays arrays_of(const PairList& list) {
@@ -644,9 +608,8 @@ void PairForces::prepare(std::size_t npairs, std::size_t nparticles, std::size_t
   pair.resize(npairs);
   for (auto* v : {&contact_i, &contact_j}) v->resize(npairs);
   sums.resize(nparticles * kRecord);
-  for (auto* v : {&contact_img_x, &contact_img_y, &contact_img_z}) v->resize(npairs);
   records.resize(nparticles * kParticleRecord);
-  for (auto* v : {&fx, &fy, &fz, &nx_ftx, &nx_fty, &nx_ftz, &contact_xi_x, &contact_xi_y, &contact_xi_z})
+  for (auto* v : {&fx, &fy, &fz, &nx_ftx, &nx_fty, &nx_ftz})
     v->resize(npairs);
   if (max_threads > kMaxTeam) throw std::logic_error("PairForces: more threads than kMaxTeam");
   block_contacts.resize(max_threads);
@@ -725,23 +688,26 @@ void write_export(const PairForces& out, const double* const (&f)[NC], const std
 
 }  // namespace
 
-void contact_forces_in_team(const Box& box, PairList& list, const ContactParams& law, double dt,
-                            PairForces& out, std::size_t t, const TeamSplit& split) {
+namespace {
+
+// Passes 1 and 2 over thread t's block of particles (split.forces[t]): its
+// pairs kBatch at a time are tested, their touching ones numbered (16
+// pairs at a time) and, kBatch contacts at a time, evaluated; then the
+// particles' contact ranges and the thread's export. It reads only the
+// contacts it numbered itself: no barrier anywhere in passes 1 and 2.
+template <DampingModel M, bool Planar>
+void forces_of_block(const Box& box, PairList& list, const ContactParams& law, double dt, PairForces& out,
+                     std::size_t t, const TeamSplit& split) {
   const ParticleBlock pb = split.forces[t];
   const BoxTerms g{box.Lx, box.Ly, box.Lz, box.le_shift, box.le_velocity()};
   const Arrays a = arrays_of(list);
   const double* rec = out.records.data();
   std::uint8_t* __restrict touching = out.touching.data();
-
-  // Pass 1, contact test, over this thread's pairs: those of a block of
-  // particles, so that it can also number those particles' contacts.
-  const std::size_t k0 = list.offset[pb.begin], k1 = list.offset[pb.end];
-  const bool planar = box.dimension == 2;
-  if (planar)
-    contact_test_pass<true>(a, g, rec, touching, k0, k1);
-  else
-    contact_test_pass<false>(a, g, rec, touching, k0, k1);
-  const auto c_begin = static_cast<std::uint32_t>(k0);
+  const std::uint32_t k0 = list.offset[pb.begin], k1 = list.offset[pb.end];
+  // Contacts are numbered from the block's first pair (a block has no more
+  // contacts than pairs, so each block's contacts fit in the room of its
+  // own pairs and no thread needs another's count).
+  const std::uint32_t c_begin = k0;
   // The interior gather edges this block's pairs can cross (i < E <= j).
   // (PairForces::prepare refused a team larger than kMaxTeam.)
   std::uint32_t edges[kMaxTeam];
@@ -750,37 +716,40 @@ void contact_forces_in_team(const Box& box, PairList& list, const ContactParams&
     if (split.gather[u].begin > pb.begin) edges[nedges++] = static_cast<std::uint32_t>(split.gather[u].begin);
   std::vector<std::uint32_t>& cross = out.cross[t];
   if (cross.size() < k1 - k0 + 16) cross.resize(2 * (k1 - k0) + 16);
-  std::size_t ncross = 0;
-  const std::uint32_t c_end =
-      number_contacts(list, touching, pb, c_begin,
-                      ContactSlots{out.pair.data(), out.contact_i.data(), out.contact_j.data(), out.contact_img_x.data(),
-                                   out.contact_img_y.data(), out.contact_img_z.data(), out.contact_xi_x.data(),
-                                   out.contact_xi_y.data(), out.contact_xi_z.data(), planar, cross.data(), edges,
-                                   nedges},
-                      out.contact_begin.data(), out.contact_end.data(), out.number_runs[t], ncross);
-  out.block_contacts[t] = c_end - c_begin;
+  std::vector<std::uint64_t>& runs = out.number_runs[t];
+  const std::size_t nruns = (k1 - k0 + 15) / 16;
+  if (runs.size() < nruns) runs.resize(nruns);
+  const RunSlots slots{out.pair.data(), out.contact_i.data(), out.contact_j.data(), runs.data(),
+                       cross.data(),    edges,                nedges,               Planar};
+  const ContactOut o{out.fx.data(), out.fy.data(), out.fz.data(), out.nx_ftx.data(), out.nx_fty.data(), out.nx_ftz.data()};
 
-  // Pass 2: the force of every contact this thread numbered (it reads only
-  // the contacts it numbered itself: no barrier anywhere in passes 1 and 2).
-  const ContactIndex copies{out.contact_i.data(),     out.contact_j.data(),     out.contact_img_x.data(),
-                            out.contact_img_y.data(), out.contact_img_z.data(), out.contact_xi_x.data(),
-                            out.contact_xi_y.data(),  out.contact_xi_z.data()};
+  PendingContacts pend;
+  pend.c_first = c_begin;
+  std::uint32_t c = c_begin;
+  std::size_t ncross = 0;
   double max_overlap = 0.0;
   int bad = 0;
-  const ContactOut o{out.fx.data(), out.fy.data(), out.fz.data(), out.nx_ftx.data(), out.nx_fty.data(), out.nx_ftz.data()};
-  auto pass = [&]<DampingModel M>() {
-    if (planar)
-      contact_pass<M, true>(g, law, dt, rec, copies, o, c_begin, c_end, max_overlap, bad);
-    else
-      contact_pass<M, false>(g, law, dt, rec, copies, o, c_begin, c_end, max_overlap, bad);
-  };
-  switch (law.damping) {
-    case DampingModel::Characteristic: pass.template operator()<DampingModel::Characteristic>(); break;
-    case DampingModel::ConstantRestitution: pass.template operator()<DampingModel::ConstantRestitution>(); break;
-    case DampingModel::Lammps: pass.template operator()<DampingModel::Lammps>(); break;
+  for (std::uint32_t k = k0; k < k1; k += kBatch) {
+    const std::uint32_t kn = std::min<std::uint32_t>(kBatch, k1 - k);
+    std::uint32_t kt = k;
+#if GR_CONTACT_AVX512
+    for (; kt + 8 <= k + kn; kt += 8) contact_test8_avx512<Planar>(a, g, rec, touching, kt);
+#endif
+    if (kt < k + kn) contact_test_pass<Planar>(a, g, rec, touching, kt, k + kn);
+    for (std::uint32_t kr = k; kr < k + kn; kr += 16) {
+      const int n = static_cast<int>(std::min<std::uint32_t>(16, k + kn - kr));
+      c += number_run(list, touching, kr, n, (kr - k0) / 16, c, slots, pend, ncross);
+      if (pend.n >= kBatch)
+        evaluate_pending<M, Planar, true>(g, law, dt, rec, pend, kBatch, o, out.contact_i.data(),
+                                          out.contact_j.data(), out.pair.data(), list, max_overlap, bad);
+    }
   }
-  return_histories(list, out, pb, copies, planar, out.number_runs[t]);
-  if (planar) {
+  if (pend.n > 0)
+    evaluate_pending<M, Planar, false>(g, law, dt, rec, pend, pend.n, o, out.contact_i.data(), out.contact_j.data(),
+                                       out.pair.data(), list, max_overlap, bad);
+  contact_ranges(list, pb, runs.data(), nruns, c, out.contact_begin.data(), out.contact_end.data());
+  out.block_contacts[t] = c - c_begin;
+  if constexpr (Planar) {
     const double* const f[3] = {out.fx.data(), out.fz.data(), out.nx_fty.data()};
     write_export<kPlanarRecord, 3>(out, f, cross.data(), ncross, out.exports[t]);
   } else {
@@ -788,9 +757,26 @@ void contact_forces_in_team(const Box& box, PairList& list, const ContactParams&
                                 out.nx_ftx.data(), out.nx_fty.data(), out.nx_ftz.data()};
     write_export<kRecord, 6>(out, f, cross.data(), ncross, out.exports[t]);
   }
-
   out.block_max_overlap[t] = max_overlap;
   out.block_bad[t] = bad;
+}
+
+}  // namespace
+
+void contact_forces_in_team(const Box& box, PairList& list, const ContactParams& law, double dt,
+                            PairForces& out, std::size_t t, const TeamSplit& split) {
+  const bool planar = box.dimension == 2;
+  auto pass = [&]<DampingModel M>() {
+    if (planar)
+      forces_of_block<M, true>(box, list, law, dt, out, t, split);
+    else
+      forces_of_block<M, false>(box, list, law, dt, out, t, split);
+  };
+  switch (law.damping) {
+    case DampingModel::Characteristic: pass.template operator()<DampingModel::Characteristic>(); break;
+    case DampingModel::ConstantRestitution: pass.template operator()<DampingModel::ConstantRestitution>(); break;
+    case DampingModel::Lammps: pass.template operator()<DampingModel::Lammps>(); break;
+  }
 }
 
 ContactSummary team_contact_summary(const PairForces& out, std::size_t nt) {

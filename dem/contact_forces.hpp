@@ -3,9 +3,12 @@
 // determinism contract):
 //   1. contact test: every pair of the list is tested for overlap; touching
 //      pairs are numbered in list order (a compacted contact list per block,
-//      with copies of each contact's particles, image and history);
+//      with each contact's pair and particles);
 //   2. contact forces: every contact is evaluated independently (no races),
-//      its force and torque lever stored per contact;
+//      its force and torque lever stored per contact. Passes 1 and 2 run
+//      interleaved, kBatch contacts at a time: a contact's image and
+//      history go from the pair list to the force lanes through a small
+//      buffer, not through per-contact copies in memory;
 //   3. gather: each particle sums its pairs as j, then as i, in list order
 //      (mostly by scattering within a block, gather_contact_forces; the
 //      contacts whose i another thread's block sums arrive as one packed
@@ -67,9 +70,7 @@ struct PairForces {
   std::vector<std::uint32_t> contact_begin;  // per particle i: its contacts as i are
   std::vector<std::uint32_t> contact_end;    //   [contact_begin[i], contact_end[i])
   std::vector<std::uint32_t> pair;           // per contact: its pair (room for every pair)
-  std::vector<std::uint32_t> contact_i, contact_j;  // per contact: its pair's i and j,
-  std::vector<std::int32_t> contact_img_x, contact_img_y, contact_img_z;  // and the image of j
-  std::vector<double> contact_xi_x, contact_xi_y, contact_xi_z;  // and its history (scratch of one evaluation)
+  std::vector<std::uint32_t> contact_i, contact_j;  // per contact: its pair's i and j
   std::size_t ncontacts = 0;                 // touching pairs in all
   std::vector<double> fx, fy, fz;              // per contact: force on i from j
   std::vector<double> nx_ftx, nx_fty, nx_ftz;  // n x F_t: torque on i is r_i n x F_t, on j r_j n x F_t
@@ -86,7 +87,7 @@ struct PairForces {
   std::vector<double> block_max_overlap;
   std::vector<int> block_bad;
   // Per thread: scratch of the vectorised contact numbering (each thread
-  // sizes its own; contact_forces.cpp, number_contacts).
+  // sizes its own; contact_forces.cpp, number_run).
   std::vector<std::vector<std::uint64_t>> number_runs;
   // Per thread: the numbers of its cross contacts (TeamSplit), in list
   // order, and their export: one record of kRecord doubles (planar

@@ -33,11 +33,17 @@ struct ContactParams {
   double m_char = 0;         // characteristic mass
 };
 
+// The force loop calls the functions below inside `omp simd` loops, which
+// vectorise only where they are inlined. GCC stops inlining once a
+// translation unit has grown past a limit, so they are always inlined:
+// on 2026-12-24 one more inlined function elsewhere in contact_forces.cpp
+// left the force lanes scalar, three times slower.
+//
 // Damping coefficient of a pair (the force is gamma times the approach speed),
 // the model fixed at compile time (the force loop is compiled once per model,
 // so that it has no switch in it).
 template <DampingModel M>
-inline double pair_damping_as(const ContactParams& p, double inv_mass_i, double inv_mass_j) {
+[[gnu::always_inline]] inline double pair_damping_as(const ContactParams& p, double inv_mass_i, double inv_mass_j) {
   if constexpr (M == DampingModel::Characteristic) {
     return p.gamma_n_char;
   } else if constexpr (M == DampingModel::ConstantRestitution) {
@@ -62,7 +68,7 @@ inline double pair_damping(const ContactParams& p, double inv_mass_i, double inv
 // Normal force magnitude on the pair (positive = repulsive).
 // overlap = r_i + r_j - |x_j - x_i| > 0; approach_speed = (v_i - v_j).n, n
 // pointing from i to j (positive while the particles close in).
-inline double hooke_normal(double k_n, double gamma, double overlap, double approach_speed) {
+[[gnu::always_inline]] inline double hooke_normal(double k_n, double gamma, double overlap, double approach_speed) {
   return k_n * overlap + gamma * approach_speed;
 }
 
@@ -80,7 +86,7 @@ struct Vec3 {
 // Written with selects instead of branches (the values are the same as with
 // the branches: every unused lane is discarded), so that the force loop can
 // evaluate several contacts per vector instruction.
-inline Vec3 tangential_history_force(double k_t, double mu_p, double fn, const Vec3& n, const Vec3& vt,
+[[gnu::always_inline]] inline Vec3 tangential_history_force(double k_t, double mu_p, double fn, const Vec3& n, const Vec3& vt,
                                      double dt, Vec3& xi) {
   const double old_len2 = xi.x * xi.x + xi.y * xi.y + xi.z * xi.z;
   const double xn = xi.x * n.x + xi.y * n.y + xi.z * n.z;
@@ -123,7 +129,7 @@ inline Vec3 tangential_history_force(double k_t, double mu_p, double fn, const V
 // Scalars in and out rather than two-component structs: GCC keeps a
 // 16-byte struct in memory inside an `omp simd` loop (a per-lane array it
 // cannot scatter), which stops the force loop's vectorisation.
-inline void tangential_history_force_planar(double k_t, double mu_p, double fn, double nx, double nz, double vtx,
+[[gnu::always_inline]] inline void tangential_history_force_planar(double k_t, double mu_p, double fn, double nx, double nz, double vtx,
                                             double vtz, double dt, double& xix, double& xiz, double& ftx,
                                             double& ftz) {
   const double old_len2 = xix * xix + xiz * xiz;
