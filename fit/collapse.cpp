@@ -36,7 +36,7 @@ double parabolic_minimum(const std::vector<double>& x, const std::vector<double>
 // branch of solutions instead of jumping between local minima.
 double chi2_at(const std::vector<RheologyPoint>& pts, double p, const CollapseOptions& o, std::string* failure,
                FitResult* out = nullptr, std::vector<double>* previous = nullptr) {
-  const FitData d = collapsed_data(pts, p, o.min_relative_error);
+  const FitData d = collapsed_data(pts, p, o.min_relative_error, o.chi2_weights);
   try {
     std::vector<std::vector<double>> starts = master_curve_starts();
     if (previous && !previous->empty()) starts.push_back(*previous);
@@ -80,14 +80,20 @@ double stddev(const std::vector<double>& v) {
 
 }  // namespace
 
-FitData collapsed_data(const std::vector<RheologyPoint>& pts, double p, double min_rel) {
+const char* chi2_weights_name(Chi2Weights w) { return w == Chi2Weights::Runs ? "runs" : "points"; }
+
+FitData collapsed_data(const std::vector<RheologyPoint>& pts, double p, double min_rel, Chi2Weights weights) {
   FitData d;
+  std::map<std::size_t, std::size_t> per_run;
+  for (const auto& q : pts) ++per_run[q.run];
+  const double points_per_run = static_cast<double>(pts.size()) / static_cast<double>(std::max<std::size_t>(1, per_run.size()));
   for (const auto& q : pts) {
     const double tp = std::pow(q.theta, p);
     const double y = q.mu * tp;
     // Error propagation of y = mu Theta^p (mu and Theta errors taken as independent).
     const double e_mu = tp * q.mu_err, e_th = q.mu * p * std::pow(q.theta, p - 1.0) * q.theta_err;
-    const double e = std::max(std::sqrt(e_mu * e_mu + e_th * e_th), min_rel * std::fabs(y));
+    double e = std::max(std::sqrt(e_mu * e_mu + e_th * e_th), min_rel * std::fabs(y));
+    if (weights == Chi2Weights::Runs) e *= std::sqrt(static_cast<double>(per_run[q.run]) / points_per_run);
     d.x.push_back(q.I);
     d.y.push_back(y);
     d.sigma.push_back(e);
@@ -210,6 +216,7 @@ CollapseResult analyse_collapse(const std::vector<RheologyPoint>& pts, const Col
   CollapseResult r;
   r.runs = checked_run_count(pts);
   r.points = pts.size();
+  r.chi2_weights = o.chi2_weights;
   const std::vector<double> grid = grid_of(o.p_min, o.p_max, o.p_step);
   const std::vector<double> qgrid = grid_of(o.q_min, o.q_max, o.p_step);
   r.mu_rescaled = mu_rescaled_profile(pts, grid, o, true);

@@ -32,6 +32,16 @@ struct RunInfo {
   double mu_p = 0;
 };
 
+// How the chi^2 of f weighs the runs against each other (docs/rheology.md):
+//  - Points: every point by its own error, so a run with more planes (a
+//    chute: ~300 against ~140 of a simple shear) counts for more;
+//  - Runs: every point's error scaled by sqrt(n_run R / N) (n_run its run's
+//    points, R runs, N points), so that each run carries the weight of
+//    N / R points and the total weight is unchanged. The bootstrap already
+//    treats whole runs as the independent unit; this makes the fit agree.
+enum class Chi2Weights { Points, Runs };
+const char* chi2_weights_name(Chi2Weights w);
+
 struct CollapseOptions {
   // p is scanned past 0 so that a minimum at p = 0 (no Theta dependence) is
   // located, not pinned to the edge of the scan.
@@ -41,6 +51,7 @@ struct CollapseOptions {
   std::size_t bootstrap_fits = 30;    // of which the first this many also refit f(I) at every p
   std::uint64_t seed = 1;
   double min_relative_error = 0.01;  // floor on the relative error of y (numerical noise in the inputs)
+  Chi2Weights chi2_weights = Chi2Weights::Points;
 };
 
 struct CollapseProfile {
@@ -59,11 +70,13 @@ struct CollapseResult {
   double quality_mu_rescaled = 0, quality_i_rescaled = 0;  // fit-free measure at the minima
   FitResult master_curve;             // f(I) at p_best_fit
   bool minimum_at_edge = false;       // a minimum on the edge of the scan: p is not determined there
+  Chi2Weights chi2_weights = Chi2Weights::Points;  // the weighting the chi^2 profile used
   std::size_t points = 0, runs = 0;
 };
 
 // Data for the master-curve fit at exponent p: x = I, y = mu Theta^p.
-FitData collapsed_data(const std::vector<RheologyPoint>& pts, double p, double min_relative_error);
+FitData collapsed_data(const std::vector<RheologyPoint>& pts, double p, double min_relative_error,
+                       Chi2Weights weights = Chi2Weights::Points);
 
 // The fit-free measure for curves (x, y) grouped by run; smaller is better.
 double bhattacharjee_seno(const std::vector<RheologyPoint>& pts, const std::vector<double>& x,

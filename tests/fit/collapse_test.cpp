@@ -260,6 +260,60 @@ TEST(Collapse, CollapsedDataIsMuThetaToThePWithPropagatedErrors) {
   EXPECT_NEAR(d.sigma[1], 0.01 * 0.4 * std::pow(1e-2, kP), 1e-15);
 }
 
+TEST(Collapse, RunWeightsScaleEachRunsErrorsSoThatEveryRunCountsAlike) {
+  // Run 0 has three points, run 1 one: under run weights each run carries
+  // the weight of N / R = 2 points, so run 0's errors grow by sqrt(3/2) and
+  // run 1's shrink by sqrt(1/2); the sum of the weights 1/sigma^2 stays.
+  std::vector<RheologyPoint> pts;
+  for (std::size_t run : {0u, 0u, 0u, 1u}) pts.push_back(RheologyPoint{run, 0.01, 0.5, 1e-3, 0.6, 0, 0.01, 0, 0});
+  const auto by_points = gr::fit::collapsed_data(pts, kP, 0.01);
+  const auto by_runs = gr::fit::collapsed_data(pts, kP, 0.01, gr::fit::Chi2Weights::Runs);
+  ASSERT_EQ(by_runs.sigma.size(), 4u);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(by_runs.sigma[k], by_points.sigma[k] * std::sqrt(1.5), 1e-15);
+  EXPECT_NEAR(by_runs.sigma[3], by_points.sigma[3] * std::sqrt(0.5), 1e-15);
+  double w_points = 0, w_runs = 0, w_run0 = 0, w_run1 = 0;
+  for (int k = 0; k < 4; ++k) {
+    w_points += 1 / (by_points.sigma[k] * by_points.sigma[k]);
+    w_runs += 1 / (by_runs.sigma[k] * by_runs.sigma[k]);
+    (k < 3 ? w_run0 : w_run1) += 1 / (by_runs.sigma[k] * by_runs.sigma[k]);
+  }
+  EXPECT_NEAR(w_runs, w_points, 1e-9 * w_points);
+  EXPECT_NEAR(w_run0, w_run1, 1e-9 * w_run0);
+}
+
+TEST(Collapse, UnderRunWeightsARunWithManyPointsNoLongerDominatesTheMasterCurve) {
+  // Two runs on master curves a factor 1.2 apart in amplitude, one with 60
+  // points, one with 6, equal relative errors. Weighted by points, f follows
+  // the big run (its amplitude within 5% of that run's); weighted by runs,
+  // f lies between them, about the geometric middle.
+  std::vector<RheologyPoint> pts;
+  auto add = [&](std::size_t run, int n, double factor) {
+    for (int k = 0; k < n; ++k) {
+      const double I = std::pow(10.0, -3.0 + 2.5 * (k + 0.5) / n);
+      RheologyPoint q;
+      q.run = run;
+      q.I = I;
+      q.theta = 1e-3;
+      q.mu = factor * true_f(I) / std::pow(q.theta, kP);
+      q.phi = 0.6;
+      q.I_err = 1e-3 * I;
+      q.mu_err = 0.02 * q.mu;
+      pts.push_back(q);
+    }
+  };
+  add(0, 60, 1.0);
+  add(1, 6, 1.2);
+  auto fitted = [&](gr::fit::Chi2Weights w) {
+    const auto d = gr::fit::collapsed_data(pts, kP, 0.01, w);
+    return gr::fit::fit_curve_multistart(gr::fit::master_curve_model(), d, gr::fit::master_curve_starts()).best;
+  };
+  const auto by_points = fitted(gr::fit::Chi2Weights::Points), by_runs = fitted(gr::fit::Chi2Weights::Runs);
+  const double I = 0.01, f0 = true_f(I);
+  auto f_at = [&](const gr::fit::FitResult& r) { return gr::fit::master_curve(I, r.params[0], r.params[1], r.params[2], r.params[3]); };
+  EXPECT_NEAR(f_at(by_points) / f0, 1.0, 0.05);
+  EXPECT_NEAR(f_at(by_runs) / f0, std::sqrt(1.2), 0.03);
+}
+
 TEST(Collapse, BhattacharjeeSenoIsZeroForIdenticalCurvesAndLnOfAConstantRatio) {
   // Two runs on one power law in log-log: the piecewise-linear interpolation
   // is exact, so identical curves score 0 and a factor k between them scores ln k.

@@ -81,6 +81,44 @@ TEST(FitGolden, GoldenRunsDetermineP) {
   EXPECT_GT(golden.at("rheology").at("p").get<double>(), 0.0);
 }
 
+// --chi2-weights: a bad value is bad input naming the option; `runs` is
+// recorded in rheology.json, and on the golden runs it gives another chi^2
+// profile than the default (the weights reach the fit).
+TEST(FitCli, Chi2WeightsAreCheckedRecordedAndUsed) {
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(kGolden))
+    if (e.path().string().size() > 10 && e.path().string().rfind(".fields.h5") == e.path().string().size() - 10)
+      files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 2u);
+  gr::testing::ScratchDir dir("fitweights");
+  auto fit = [&](const std::string& weights, const std::string& out) {
+    std::vector<std::string> argv = {GR_FIT};
+    argv.insert(argv.end(), files.begin(), files.end());
+    for (const char* a : {"--family", "2d-mup0.4", "--p-step", "0.05", "--bootstrap", "2", "--bootstrap-fits", "1",
+                          "--max-I-error", "0.5", "--chi2-weights"})
+      argv.push_back(a);
+    argv.push_back(weights);
+    argv.push_back("-o");
+    argv.push_back((dir / out).string());
+    return gr::testing::run_process(argv, kGolden);
+  };
+  auto r = fit("bogus", "bad.json");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--chi2-weights"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "bad.json"));
+  r = fit("runs", "runs.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = fit("points", "points.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto runs = nlohmann::json::parse(std::ifstream(dir / "runs.json"));
+  const auto points = nlohmann::json::parse(std::ifstream(dir / "points.json"));
+  EXPECT_EQ(runs.at("collapse").at("chi2_weights"), "runs");
+  EXPECT_EQ(points.at("collapse").at("chi2_weights"), "points");
+  EXPECT_NE(runs.at("collapse").at("profile").at("chi2_per_dof"), points.at("collapse").at("profile").at("chi2_per_dof"));
+  EXPECT_EQ(runs.at("collapse").at("profile").at("fit_free"), points.at("collapse").at("profile").at("fit_free"));
+}
+
 TEST(FitCli, OneRunIsNotACollapse) {
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(kGolden))
