@@ -25,10 +25,16 @@ threads: 1
 #   (33, 27, 21 ns); shear with gravity (10067) 2.53e7, 2.62e7 (40, 38 ns);
 #   60-degree chute (10067, the previous session) 1.87e7 (53 ns).
 # 2D now plans at 45 ns, the 10067-particle rows that cost most, with a
-# margin; 3D keeps 135 until a walled 3D row is measured the same way.
+# margin.
+# 2026-12-24 (dd25437, machine otherwise idle, 1 thread), the walled 3D rows:
+#   measure_speed.py cases/reduced/S1-03-3d-mup0.4-simple_shear.ini --production-steps 20000
+#     (N_total 4742) 36.7 ns production, 33.6 over the whole run
+#   measure_speed.py cases/reduced/S1-17-3d-mup0.4-chute-theta90.ini --production-steps 20000
+#     (4742) 46.7 ns production, 37.5 over the whole run
+# 3D plans at 55 ns: the chute's 47 with a margin for a loaded machine.
 ns_per_particle_step:
   2: 45
-  3: 135
+  3: 55
 # Speed-up of N threads over 1, as a fraction of N (3D, measured as above with
 # --threads 2; the small 2D reduced boxes scale worse, 0.55: run them on 1 thread).
 thread_efficiency:
