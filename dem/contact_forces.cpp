@@ -21,6 +21,12 @@ namespace gr::dem {
 
 namespace {
 
+// The helpers below are marked always_inline: the loops that call them are
+// vectorised (or their loads scheduled) only where they are inlined, and
+// GCC stops inlining once this file has grown past its unit-growth limit
+// (on 2026-12-24 the two forms of passes 1 and 2, ForcePasses, left the
+// record transpose out of line and the force lanes scalar; contact_law.hpp).
+
 // The pair list's arrays, as raw pointers: the vectoriser needs plain arrays.
 struct Arrays {
   const std::uint32_t *i, *j;
@@ -37,7 +43,7 @@ struct BoxTerms {
 struct Separation {
   double dx, dy, dz, iz_img;
 };
-inline Separation separation(const BoxTerms& g, double xi, double yi, double zi, double xj, double yj, double zj,
+[[gnu::always_inline]] inline Separation separation(const BoxTerms& g, double xi, double yi, double zi, double xj, double yj, double zj,
                              std::int32_t img_x, std::int32_t img_y, std::int32_t img_z) {
   const double iz_img = img_z;
   return Separation{xj + img_x * g.Lx + iz_img * g.shift - xi, yj + img_y * g.Ly - yi, zj + iz_img * g.Lz - zi,
@@ -48,7 +54,7 @@ inline Separation separation(const BoxTerms& g, double xi, double yi, double zi,
 struct PlanarSeparation {
   double dx, dz, iz_img;
 };
-inline PlanarSeparation planar_separation(const BoxTerms& g, double xi, double zi, double xj, double zj,
+[[gnu::always_inline]] inline PlanarSeparation planar_separation(const BoxTerms& g, double xi, double zi, double xj, double zj,
                                           std::int32_t img_x, std::int32_t img_z) {
   const double iz_img = img_z;
   return PlanarSeparation{xj + img_x * g.Lx + iz_img * g.shift - xi, zj + iz_img * g.Lz - zi, iz_img};
@@ -72,10 +78,11 @@ using Columns = double[4][kBatch];
 // -Wmaybe-uninitialized reports at every use: silenced for this function.)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #if GR_CONTACT_AVX512
 // Fields 4 g .. 4 g + 3 of the eight records p[0..8) as four registers, one
 // per field: two records per register, then unpack and two-source permutes.
-inline void transpose_records8(const double* const (&p)[8], int g, __m512d (&col)[4]) {
+[[gnu::always_inline]] inline void transpose_records8(const double* const (&p)[8], int g, __m512d (&col)[4]) {
   const __m512i low = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), high = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
   // Register q holds the group of lanes q and q + 4.
   auto two = [&](int q) {
@@ -92,7 +99,7 @@ inline void transpose_records8(const double* const (&p)[8], int g, __m512d (&col
 }
 #endif
 template <int G>
-inline void load_columns8(const double* __restrict rec, std::size_t stride, const std::uint32_t* __restrict idx, int n,
+[[gnu::always_inline]] inline void load_columns8(const double* __restrict rec, std::size_t stride, const std::uint32_t* __restrict idx, int n,
                           Columns* const* cols, int at) {
 #if GR_CONTACT_AVX512
   if (n == 8) {
@@ -141,7 +148,7 @@ void store_records8(const double* const (&col)[4], double* __restrict rec, std::
 
 // The same for n <= kBatch particles.
 template <int G>
-inline void load_columns(const double* __restrict rec, std::size_t stride, const std::uint32_t* __restrict idx, int n,
+[[gnu::always_inline]] inline void load_columns(const double* __restrict rec, std::size_t stride, const std::uint32_t* __restrict idx, int n,
                          Columns* const* cols) {
   for (int at = 0; at < n; at += 8) load_columns8<G>(rec, stride, idx + at, std::min(8, n - at), cols, at);
 }
@@ -185,7 +192,7 @@ struct PendingContacts {
 // touching[k + l] set. Planar (a 2D run, every y at +0) leaves the y terms
 // out: dx^2 + (+0) is dx^2, the same bits.
 template <bool Planar, bool Full>
-inline void contact_test_lanes(const Arrays a, const BoxTerms g, const Lanes& P, const Lanes& Q,
+[[gnu::always_inline]] inline void contact_test_lanes(const Arrays a, const BoxTerms g, const Lanes& P, const Lanes& Q,
                                std::uint8_t* __restrict touching, std::size_t k, int n) {
   const int m = Full ? kBatch : n;
 #pragma omp simd
@@ -214,7 +221,7 @@ inline void contact_test_lanes(const Arrays a, const BoxTerms g, const Lanes& P,
 // where these inline.)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-inline void position_columns8(const double* __restrict rec, std::size_t stride, const std::uint32_t* __restrict idx,
+[[gnu::always_inline]] inline void position_columns8(const double* __restrict rec, std::size_t stride, const std::uint32_t* __restrict idx,
                               __m512d (&col)[4]) {
   const double* p[8];
   for (int l = 0; l < 8; ++l) p[l] = rec + stride * idx[l];
@@ -227,7 +234,7 @@ inline void position_columns8(const double* __restrict rec, std::size_t stride, 
 // separation()/planar_separation() and contact_test_lanes (products, then
 // sums left to right; !(r2 >= rsum^2), true for a NaN), so the same flags.
 template <bool Planar>
-inline void contact_test8_avx512(const Arrays a, const BoxTerms g, const double* __restrict rec,
+[[gnu::always_inline]] inline void contact_test8_avx512(const Arrays a, const BoxTerms g, const double* __restrict rec,
                                  std::uint8_t* __restrict touching, std::size_t k) {
   constexpr std::size_t S = Planar ? kPlanarParticleRecord : kParticleRecord;
   __m512d P[4], Q[4];
@@ -292,7 +299,7 @@ struct ContactOut {
 // Pass 2 on the n contacts from c: force and torque lever of each, history
 // advanced.
 template <DampingModel M, bool Full>
-inline void contact_lanes(const BoxTerms g, const ContactParams law, double dt, const ContactIndex ci,
+[[gnu::always_inline]] inline void contact_lanes(const BoxTerms g, const ContactParams law, double dt, const ContactIndex ci,
                           const Lanes& P, const Lanes& Q, const ContactOut o, int n,
                           double& max_overlap, int& bad) {
   const int m = Full ? kBatch : n;
@@ -358,7 +365,7 @@ inline void contact_lanes(const BoxTerms g, const ContactParams law, double dt, 
 // and the x, z torque levers would be +-0 and sum to +0, which the arrays
 // already hold: they are not written, nor read by the planar gather.
 template <DampingModel M, bool Full>
-inline void contact_lanes_planar(const BoxTerms g, const ContactParams law, double dt, const ContactIndex ci,
+[[gnu::always_inline]] inline void contact_lanes_planar(const BoxTerms g, const ContactParams law, double dt, const ContactIndex ci,
                                  const Lanes& P, const Lanes& Q, const ContactOut o, int n,
                                  double& max_overlap, int& bad) {
   const int m = Full ? kBatch : n;
@@ -404,29 +411,37 @@ inline void contact_lanes_planar(const BoxTerms g, const ContactParams law, doub
   bad |= b;
 }
 
-// Pass 2 on the first n (<= kBatch) contacts of pend, which are numbered
-// from pend.c_first: forces and levers into o, histories advanced, each
-// written back to its pair; the contacts after them move to the front.
-// (Not inlined: inside the numbering's loop GCC stops vectorising the lanes.)
+// Pass 2 on n (<= kBatch) contacts: ci and o point at the first of them
+// (ci's i and j index the records). Forces and levers into o, histories
+// advanced in place.
+template <DampingModel M, bool Planar, bool Full>
+inline void evaluate_contacts(const BoxTerms g, const ContactParams& law, double dt, const double* __restrict rec,
+                              const ContactIndex ci, const ContactOut o, int n, double& max_overlap, int& bad) {
+  constexpr std::size_t S = Planar ? kPlanarParticleRecord : kParticleRecord;
+  constexpr int G = Planar ? 2 : 3;  // planar records have two groups (no spin), 3D ones three
+  Lanes P, Q;
+  Columns* const p[3] = {&P.pos, &P.vel, &P.spin}, *const q[3] = {&Q.pos, &Q.vel, &Q.spin};
+  load_columns<G>(rec, S, ci.i, n, p);
+  load_columns<G>(rec, S, ci.j, n, q);
+  if constexpr (Planar)
+    contact_lanes_planar<M, Full>(g, law, dt, ci, P, Q, o, n, max_overlap, bad);
+  else
+    contact_lanes<M, Full>(g, law, dt, ci, P, Q, o, n, max_overlap, bad);
+}
+
+// The first n (<= kBatch) pending contacts, numbered from pend.c_first:
+// evaluated, each advanced history written back to its pair, and the
+// contacts after them moved to the front.
 template <DampingModel M, bool Planar, bool Full>
 void evaluate_pending(const BoxTerms g, const ContactParams& law, double dt, const double* __restrict rec,
                       PendingContacts& pend, int n, const ContactOut o, const std::uint32_t* __restrict contact_i,
                       const std::uint32_t* __restrict contact_j, const std::uint32_t* __restrict pair,
                       PairList& list, double& max_overlap, int& bad) {
-  constexpr std::size_t S = Planar ? kPlanarParticleRecord : kParticleRecord;
-  constexpr int G = Planar ? 2 : 3;  // planar records have two groups (no spin), 3D ones three
   const std::uint32_t c0 = pend.c_first;
-  Lanes P, Q;
-  Columns* const p[3] = {&P.pos, &P.vel, &P.spin}, *const q[3] = {&Q.pos, &Q.vel, &Q.spin};
-  load_columns<G>(rec, S, contact_i + c0, n, p);
-  load_columns<G>(rec, S, contact_j + c0, n, q);
   const ContactIndex ci{contact_i + c0, contact_j + c0, pend.img_x, pend.img_y, pend.img_z,
                         pend.xi_x,      pend.xi_y,      pend.xi_z};
   const ContactOut at{o.fx + c0, o.fy + c0, o.fz + c0, o.tx + c0, o.ty + c0, o.tz + c0};
-  if constexpr (Planar)
-    contact_lanes_planar<M, Full>(g, law, dt, ci, P, Q, at, n, max_overlap, bad);
-  else
-    contact_lanes<M, Full>(g, law, dt, ci, P, Q, at, n, max_overlap, bad);
+  evaluate_contacts<M, Planar, Full>(g, law, dt, rec, ci, at, n, max_overlap, bad);
   double* __restrict hx = list.xi_x.data();
   double* __restrict hy = list.xi_y.data();
   double* __restrict hz = list.xi_z.data();
@@ -442,12 +457,20 @@ void evaluate_pending(const BoxTerms g, const ContactParams& law, double dt, con
     pend.img_y[l] = pend.img_y[n + l];
     pend.img_z[l] = pend.img_z[n + l];
     pend.xi_x[l] = pend.xi_x[n + l];
-    pend.xi_y[l] = pend.xi_y[n + l];
+    if constexpr (!Planar) pend.xi_y[l] = pend.xi_y[n + l];
     pend.xi_z[l] = pend.xi_z[n + l];
   }
   pend.n = rest;
   pend.c_first = c0 + static_cast<std::uint32_t>(n);
 }
+
+// Where the numbering copies each contact's image and history: the
+// pending contacts (interleaved passes) or the per-contact arrays (passes
+// one after the other), at the run's first contact.
+struct CopyDest {
+  std::int32_t *img_x, *img_y, *img_z;
+  double *xi_x, *xi_y, *xi_z;
+};
 
 // Where the numbering of one run of pairs writes: per contact its pair and
 // particles (the contact arrays, at the contact's number), its image and
@@ -473,9 +496,9 @@ inline bool crosses_an_edge(const RunSlots& out, std::uint32_t i, std::uint32_t 
 // Numbers the touching pairs among the n <= 16 pairs from k (run r of the
 // block) from c, in list order; the history of each pair that does not
 // touch ends (+0). Returns the contacts found; nx counts the cross contacts.
-[[maybe_unused]] inline __attribute__((always_inline)) unsigned number_run_scalar(PairList& list, const std::uint8_t* __restrict touching, std::uint32_t k,
-                                            int n, std::size_t r, std::uint32_t c, const RunSlots out,
-                                            PendingContacts& pend, std::size_t& nx) {
+[[maybe_unused]] inline __attribute__((always_inline)) unsigned number_run_scalar(
+    PairList& list, const std::uint8_t* __restrict touching, std::uint32_t k, int n, std::size_t r, std::uint32_t c,
+    const RunSlots out, const CopyDest dst, std::size_t& nx) {
   unsigned found = 0, mask = 0;
   for (int l = 0; l < n; ++l) {
     const std::uint32_t kk = k + static_cast<std::uint32_t>(l);
@@ -490,18 +513,16 @@ inline bool crosses_an_edge(const RunSlots& out, std::uint32_t i, std::uint32_t 
     out.pair[cc] = kk;
     out.i[cc] = list.i[kk];
     out.j[cc] = list.j[kk];
-    const int at = pend.n + static_cast<int>(found);
-    pend.img_x[at] = list.img_x[kk];
-    pend.img_y[at] = list.img_y[kk];
-    pend.img_z[at] = list.img_z[kk];
-    pend.xi_x[at] = list.xi_x[kk];
-    pend.xi_y[at] = out.planar ? 0.0 : list.xi_y[kk];
-    pend.xi_z[at] = list.xi_z[kk];
+    dst.img_x[found] = list.img_x[kk];
+    dst.img_y[found] = list.img_y[kk];
+    dst.img_z[found] = list.img_z[kk];
+    dst.xi_x[found] = list.xi_x[kk];
+    if (!out.planar) dst.xi_y[found] = list.xi_y[kk];
+    dst.xi_z[found] = list.xi_z[kk];
     mask |= 1u << l;
     ++found;
   }
   out.run[r] = (std::uint64_t{c} << 16) | mask;
-  pend.n += static_cast<int>(found);
   return found;
 }
 
@@ -509,9 +530,10 @@ inline bool crosses_an_edge(const RunSlots& out, std::uint32_t i, std::uint32_t 
 // The same, 16 pairs at once: each field's touching lanes compressed into
 // place (the numbers are the scalar version's, bit for bit). The stores are
 // masked to the contacts found, so nothing is written past them.
-inline __attribute__((always_inline)) unsigned number_run_avx512(PairList& list, const std::uint8_t* __restrict touching, std::uint32_t k, int n,
-                           std::size_t r, std::uint32_t c, const RunSlots out, PendingContacts& pend,
-                           std::size_t& nx) {
+template <bool ZeroEnded = true>
+inline __attribute__((always_inline)) unsigned number_run_avx512(
+    PairList& list, const std::uint8_t* __restrict touching, std::uint32_t k, int n, std::size_t r, std::uint32_t c,
+    const RunSlots out, const CopyDest dst, std::size_t& nx) {
   const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   const __mmask16 in_block = n >= 16 ? __mmask16(0xFFFF) : __mmask16((1u << n) - 1u);
   const __m128i t = _mm_maskz_loadu_epi8(in_block, touching + k);
@@ -542,9 +564,9 @@ inline __attribute__((always_inline)) unsigned number_run_avx512(PairList& list,
   _mm512_mask_storeu_epi32(out.pair + c, first, idx);
   pack(list.i.data() + k, out.i + c);
   pack(list.j.data() + k, out.j + c);
-  pack(list.img_x.data() + k, pend.img_x + pend.n);
-  pack(list.img_y.data() + k, pend.img_y + pend.n);
-  pack(list.img_z.data() + k, pend.img_z + pend.n);
+  pack(list.img_x.data() + k, dst.img_x);
+  pack(list.img_y.data() + k, dst.img_y);
+  pack(list.img_z.data() + k, dst.img_z);
   // The histories, eight doubles at a time: the touching ones to the
   // pending contacts, +0 to the others (their contact ended).
   const __mmask8 in_lo = __mmask8(in_block & 0xFF), in_hi = __mmask8(in_block >> 8);
@@ -555,25 +577,27 @@ inline __attribute__((always_inline)) unsigned number_run_avx512(PairList& list,
     _mm512_mask_storeu_pd(dst, first_lo, _mm512_maskz_compress_pd(m_lo, _mm512_maskz_loadu_pd(in_lo, src)));
     _mm512_mask_storeu_pd(dst + found_lo, first_hi,
                           _mm512_maskz_compress_pd(m_hi, _mm512_maskz_loadu_pd(in_hi, src + 8)));
-    _mm512_mask_storeu_pd(src, __mmask8(in_lo & ~m_lo), _mm512_setzero_pd());
-    _mm512_mask_storeu_pd(src + 8, __mmask8(in_hi & ~m_hi), _mm512_setzero_pd());
+    if constexpr (ZeroEnded) {  // (otherwise the return pass writes the +0)
+      _mm512_mask_storeu_pd(src, __mmask8(in_lo & ~m_lo), _mm512_setzero_pd());
+      _mm512_mask_storeu_pd(src + 8, __mmask8(in_hi & ~m_hi), _mm512_setzero_pd());
+    }
   };
-  pack_pd(list.xi_x.data() + k, pend.xi_x + pend.n);
-  if (!out.planar) pack_pd(list.xi_y.data() + k, pend.xi_y + pend.n);
-  pack_pd(list.xi_z.data() + k, pend.xi_z + pend.n);
+  pack_pd(list.xi_x.data() + k, dst.xi_x);
+  if (!out.planar) pack_pd(list.xi_y.data() + k, dst.xi_y);
+  pack_pd(list.xi_z.data() + k, dst.xi_z);
   out.run[r] = (std::uint64_t{c} << 16) | m;
-  pend.n += static_cast<int>(found);
   return found;
 }
 #endif
 
-inline __attribute__((always_inline)) unsigned number_run(PairList& list, const std::uint8_t* __restrict touching, std::uint32_t k, int n,
-                           std::size_t r, std::uint32_t c, const RunSlots out, PendingContacts& pend,
-                           std::size_t& nx) {
+template <bool ZeroEnded = true>
+inline __attribute__((always_inline)) unsigned number_run(PairList& list, const std::uint8_t* __restrict touching,
+                                                          std::uint32_t k, int n, std::size_t r, std::uint32_t c,
+                                                          const RunSlots out, const CopyDest dst, std::size_t& nx) {
 #if GR_CONTACT_AVX512
-  return number_run_avx512(list, touching, k, n, r, c, out, pend, nx);
+  return number_run_avx512<ZeroEnded>(list, touching, k, n, r, c, out, dst, nx);
 #else
-  return number_run_scalar(list, touching, k, n, r, c, out, pend, nx);
+  return number_run_scalar(list, touching, k, n, r, c, out, dst, nx);
 #endif
 }
 
@@ -609,7 +633,8 @@ void PairForces::prepare(std::size_t npairs, std::size_t nparticles, std::size_t
   for (auto* v : {&contact_i, &contact_j}) v->resize(npairs);
   sums.resize(nparticles * kRecord);
   records.resize(nparticles * kParticleRecord);
-  for (auto* v : {&fx, &fy, &fz, &nx_ftx, &nx_fty, &nx_ftz})
+  for (auto* v : {&contact_img_x, &contact_img_y, &contact_img_z}) v->resize(npairs);
+  for (auto* v : {&fx, &fy, &fz, &nx_ftx, &nx_fty, &nx_ftz, &contact_xi_x, &contact_xi_y, &contact_xi_z})
     v->resize(npairs);
   if (max_threads > kMaxTeam) throw std::logic_error("PairForces: more threads than kMaxTeam");
   block_contacts.resize(max_threads);
@@ -690,75 +715,181 @@ void write_export(const PairForces& out, const double* const (&f)[NC], const std
 
 namespace {
 
-// Passes 1 and 2 over thread t's block of particles (split.forces[t]): its
-// pairs kBatch at a time are tested, their touching ones numbered (16
-// pairs at a time) and, kBatch contacts at a time, evaluated; then the
-// particles' contact ranges and the thread's export. It reads only the
-// contacts it numbered itself: no barrier anywhere in passes 1 and 2.
-template <DampingModel M, bool Planar>
-void forces_of_block(const Box& box, PairList& list, const ContactParams& law, double dt, PairForces& out,
-                     std::size_t t, const TeamSplit& split) {
-  const ParticleBlock pb = split.forces[t];
-  const BoxTerms g{box.Lx, box.Ly, box.Lz, box.le_shift, box.le_velocity()};
-  const Arrays a = arrays_of(list);
-  const double* rec = out.records.data();
-  std::uint8_t* __restrict touching = out.touching.data();
+// After pass 2 of the passes one after the other: each contact's advanced
+// history back to its pair, and +0 to the pairs apart (the scalar numbering already wrote it), from
+// the runs the numbering noted; expanded 16 pairs at a time with AVX-512.
+void return_histories(PairList& list, const PairForces& pf, ParticleBlock pb, bool planar,
+                      const std::vector<std::uint64_t>& runs) {
   const std::uint32_t k0 = list.offset[pb.begin], k1 = list.offset[pb.end];
-  // Contacts are numbered from the block's first pair (a block has no more
-  // contacts than pairs, so each block's contacts fit in the room of its
-  // own pairs and no thread needs another's count).
-  const std::uint32_t c_begin = k0;
-  // The interior gather edges this block's pairs can cross (i < E <= j).
-  // (PairForces::prepare refused a team larger than kMaxTeam.)
+  const std::size_t nruns = (k1 - k0 + 15) / 16;
+  const double* const from[3] = {pf.contact_xi_x.data(), pf.contact_xi_y.data(), pf.contact_xi_z.data()};
+  double* const to[3] = {list.xi_x.data(), list.xi_y.data(), list.xi_z.data()};
+  for (std::size_t r = 0; r < nruns; ++r) {
+    const auto k = static_cast<std::uint32_t>(k0 + 16 * r);
+    const auto c = static_cast<std::uint32_t>(runs[r] >> 16);
+    const auto m = static_cast<unsigned>(runs[r] & 0xFFFFu);
+    for (int q = 0; q < 3; ++q) {
+      if (q == 1 && planar) continue;
+#if GR_CONTACT_AVX512
+      // Every pair of the run in the block: the touching ones their
+      // contact's history, the others +0 (the AVX-512 numbering left them).
+      const __mmask16 in_block = k1 - k >= 16 ? __mmask16(0xFFFF) : __mmask16((1u << (k1 - k)) - 1u);
+      const auto in_lo = static_cast<__mmask8>(in_block & 0xFFu), in_hi = static_cast<__mmask8>(in_block >> 8);
+      const auto m_lo = static_cast<__mmask8>(m & 0xFFu), m_hi = static_cast<__mmask8>(m >> 8);
+      const auto found_lo = static_cast<unsigned>(__builtin_popcount(m_lo));
+      _mm512_mask_storeu_pd(to[q] + k, in_lo, _mm512_maskz_expandloadu_pd(m_lo, from[q] + c));
+      _mm512_mask_storeu_pd(to[q] + k + 8, in_hi, _mm512_maskz_expandloadu_pd(m_hi, from[q] + c + found_lo));
+#else
+      unsigned at = 0;
+      for (unsigned l = 0; l < 16; ++l)
+        if (m >> l & 1u) to[q][k + l] = from[q][c + at++];
+#endif
+    }
+  }
+}
+
+// What passes 1 and 2 share, per thread's block of particles.
+struct BlockSetup {
+  ParticleBlock pb;
+  BoxTerms g;
+  Arrays a;
+  const double* rec;
+  std::uint8_t* touching;
+  std::uint32_t k0, k1, c_begin;
+  std::size_t nruns;
+  RunSlots slots;
+  ContactOut o;
   std::uint32_t edges[kMaxTeam];
+};
+
+// Thread t's block (split.forces[t]): its pairs [k0, k1); contacts are
+// numbered from the block's first pair (a block has no more contacts than
+// pairs, so each block's contacts fit in the room of its own pairs and no
+// thread needs another's count); the interior gather edges its pairs can
+// cross (i < E <= j; PairForces::prepare refused a team larger than
+// kMaxTeam); the scratch of its cross contacts and runs, sized.
+void set_up_block(BlockSetup& b, const Box& box, const PairList& list, PairForces& out, std::size_t t,
+                  const TeamSplit& split, bool planar) {
+  b.pb = split.forces[t];
+  b.g = BoxTerms{box.Lx, box.Ly, box.Lz, box.le_shift, box.le_velocity()};
+  b.a = arrays_of(list);
+  b.rec = out.records.data();
+  b.touching = out.touching.data();
+  b.k0 = list.offset[b.pb.begin];
+  b.k1 = list.offset[b.pb.end];
+  b.c_begin = b.k0;
   std::size_t nedges = 0;
   for (std::size_t u = 1; u < split.threads(); ++u)
-    if (split.gather[u].begin > pb.begin) edges[nedges++] = static_cast<std::uint32_t>(split.gather[u].begin);
+    if (split.gather[u].begin > b.pb.begin) b.edges[nedges++] = static_cast<std::uint32_t>(split.gather[u].begin);
   std::vector<std::uint32_t>& cross = out.cross[t];
-  if (cross.size() < k1 - k0 + 16) cross.resize(2 * (k1 - k0) + 16);
+  if (cross.size() < b.k1 - b.k0 + 16) cross.resize(2 * (b.k1 - b.k0) + 16);
   std::vector<std::uint64_t>& runs = out.number_runs[t];
-  const std::size_t nruns = (k1 - k0 + 15) / 16;
-  if (runs.size() < nruns) runs.resize(nruns);
-  const RunSlots slots{out.pair.data(), out.contact_i.data(), out.contact_j.data(), runs.data(),
-                       cross.data(),    edges,                nedges,               Planar};
-  const ContactOut o{out.fx.data(), out.fy.data(), out.fz.data(), out.nx_ftx.data(), out.nx_fty.data(), out.nx_ftz.data()};
+  b.nruns = (b.k1 - b.k0 + 15) / 16;
+  if (runs.size() < b.nruns) runs.resize(b.nruns);
+  b.slots = RunSlots{out.pair.data(), out.contact_i.data(), out.contact_j.data(), runs.data(),
+                     cross.data(),    b.edges,              nedges,               planar};
+  b.o = ContactOut{out.fx.data(), out.fy.data(), out.fz.data(), out.nx_ftx.data(), out.nx_fty.data(), out.nx_ftz.data()};
+}
 
+// The end of passes 1 and 2 on a block whose contacts are [c_begin, c_end):
+// the particles' contact ranges, the thread's summary and its export.
+template <bool Planar>
+void finish_block(const BlockSetup& b, const PairList& list, PairForces& out, std::size_t t, std::uint32_t c_end,
+                  std::size_t ncross, double max_overlap, int bad) {
+  contact_ranges(list, b.pb, out.number_runs[t].data(), b.nruns, c_end, out.contact_begin.data(),
+                 out.contact_end.data());
+  out.block_contacts[t] = c_end - b.c_begin;
+  if constexpr (Planar) {
+    const double* const f[3] = {out.fx.data(), out.fz.data(), out.nx_fty.data()};
+    write_export<kPlanarRecord, 3>(out, f, out.cross[t].data(), ncross, out.exports[t]);
+  } else {
+    const double* const f[6] = {out.fx.data(), out.fy.data(), out.fz.data(),
+                                out.nx_ftx.data(), out.nx_fty.data(), out.nx_ftz.data()};
+    write_export<kRecord, 6>(out, f, out.cross[t].data(), ncross, out.exports[t]);
+  }
+  out.block_max_overlap[t] = max_overlap;
+  out.block_bad[t] = bad;
+}
+
+// (The inlined AVX-512 contact test: -Wmaybe-uninitialized and -Wuninitialized
+// silenced as for load_columns8.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+// Passes 1 and 2 interleaved (large lists): kBatch pairs at a time are
+// tested and their touching ones numbered, 16 pairs at a time, into the
+// pending contacts, which are evaluated kBatch at a time.
+template <DampingModel M, bool Planar>
+void forces_interleaved(const Box& box, PairList& list, const ContactParams& law, double dt, PairForces& out,
+                        std::size_t t, const TeamSplit& split) {
+  BlockSetup b;
+  set_up_block(b, box, list, out, t, split, Planar);
   PendingContacts pend;
-  pend.c_first = c_begin;
-  std::uint32_t c = c_begin;
+  pend.c_first = b.c_begin;
+  std::uint32_t c = b.c_begin;
   std::size_t ncross = 0;
   double max_overlap = 0.0;
   int bad = 0;
-  for (std::uint32_t k = k0; k < k1; k += kBatch) {
-    const std::uint32_t kn = std::min<std::uint32_t>(kBatch, k1 - k);
+  for (std::uint32_t k = b.k0; k < b.k1; k += kBatch) {
+    const std::uint32_t kn = std::min<std::uint32_t>(kBatch, b.k1 - k);
     std::uint32_t kt = k;
 #if GR_CONTACT_AVX512
-    for (; kt + 8 <= k + kn; kt += 8) contact_test8_avx512<Planar>(a, g, rec, touching, kt);
+    for (; kt + 8 <= k + kn; kt += 8) contact_test8_avx512<Planar>(b.a, b.g, b.rec, b.touching, kt);
 #endif
-    if (kt < k + kn) contact_test_pass<Planar>(a, g, rec, touching, kt, k + kn);
+    if (kt < k + kn) contact_test_pass<Planar>(b.a, b.g, b.rec, b.touching, kt, k + kn);
     for (std::uint32_t kr = k; kr < k + kn; kr += 16) {
       const int n = static_cast<int>(std::min<std::uint32_t>(16, k + kn - kr));
-      c += number_run(list, touching, kr, n, (kr - k0) / 16, c, slots, pend, ncross);
+      const CopyDest dst{pend.img_x + pend.n, pend.img_y + pend.n, pend.img_z + pend.n,
+                         pend.xi_x + pend.n,  pend.xi_y + pend.n,  pend.xi_z + pend.n};
+      const unsigned found = number_run(list, b.touching, kr, n, (kr - b.k0) / 16, c, b.slots, dst, ncross);
+      c += found;
+      pend.n += static_cast<int>(found);
       if (pend.n >= kBatch)
-        evaluate_pending<M, Planar, true>(g, law, dt, rec, pend, kBatch, o, out.contact_i.data(),
+        evaluate_pending<M, Planar, true>(b.g, law, dt, b.rec, pend, kBatch, b.o, out.contact_i.data(),
                                           out.contact_j.data(), out.pair.data(), list, max_overlap, bad);
     }
   }
   if (pend.n > 0)
-    evaluate_pending<M, Planar, false>(g, law, dt, rec, pend, pend.n, o, out.contact_i.data(), out.contact_j.data(),
-                                       out.pair.data(), list, max_overlap, bad);
-  contact_ranges(list, pb, runs.data(), nruns, c, out.contact_begin.data(), out.contact_end.data());
-  out.block_contacts[t] = c - c_begin;
-  if constexpr (Planar) {
-    const double* const f[3] = {out.fx.data(), out.fz.data(), out.nx_fty.data()};
-    write_export<kPlanarRecord, 3>(out, f, cross.data(), ncross, out.exports[t]);
-  } else {
-    const double* const f[6] = {out.fx.data(), out.fy.data(), out.fz.data(),
-                                out.nx_ftx.data(), out.nx_fty.data(), out.nx_ftz.data()};
-    write_export<kRecord, 6>(out, f, cross.data(), ncross, out.exports[t]);
+    evaluate_pending<M, Planar, false>(b.g, law, dt, b.rec, pend, pend.n, b.o, out.contact_i.data(),
+                                       out.contact_j.data(), out.pair.data(), list, max_overlap, bad);
+  finish_block<Planar>(b, list, out, t, c, ncross, max_overlap, bad);
+}
+
+#pragma GCC diagnostic pop
+
+// Passes 1 and 2 one after the other (lists that fit in the caches): every
+// pair tested, every touching one numbered with copies of its image and
+// history in the per-contact arrays, every contact evaluated from those,
+// and the histories returned.
+template <DampingModel M, bool Planar>
+void forces_in_passes(const Box& box, PairList& list, const ContactParams& law, double dt, PairForces& out,
+                      std::size_t t, const TeamSplit& split) {
+  BlockSetup b;
+  set_up_block(b, box, list, out, t, split, Planar);
+  contact_test_pass<Planar>(b.a, b.g, b.rec, b.touching, b.k0, b.k1);
+  std::uint32_t c = b.c_begin;
+  std::size_t ncross = 0;
+  for (std::uint32_t kr = b.k0; kr < b.k1; kr += 16) {
+    const int n = static_cast<int>(std::min<std::uint32_t>(16, b.k1 - kr));
+    const CopyDest dst{out.contact_img_x.data() + c, out.contact_img_y.data() + c, out.contact_img_z.data() + c,
+                       out.contact_xi_x.data() + c,  out.contact_xi_y.data() + c,  out.contact_xi_z.data() + c};
+    c += number_run<false>(list, b.touching, kr, n, (kr - b.k0) / 16, c, b.slots, dst, ncross);
   }
-  out.block_max_overlap[t] = max_overlap;
-  out.block_bad[t] = bad;
+  double max_overlap = 0.0;
+  int bad = 0;
+  for (std::uint32_t c0 = b.c_begin; c0 < c; c0 += kBatch) {
+    const int n = static_cast<int>(std::min<std::uint32_t>(kBatch, c - c0));
+    const ContactIndex ci{out.contact_i.data() + c0,  out.contact_j.data() + c0,  out.contact_img_x.data() + c0,
+                          out.contact_img_y.data() + c0, out.contact_img_z.data() + c0, out.contact_xi_x.data() + c0,
+                          out.contact_xi_y.data() + c0,  out.contact_xi_z.data() + c0};
+    const ContactOut at{b.o.fx + c0, b.o.fy + c0, b.o.fz + c0, b.o.tx + c0, b.o.ty + c0, b.o.tz + c0};
+    if (n == kBatch)
+      evaluate_contacts<M, Planar, true>(b.g, law, dt, b.rec, ci, at, n, max_overlap, bad);
+    else
+      evaluate_contacts<M, Planar, false>(b.g, law, dt, b.rec, ci, at, n, max_overlap, bad);
+  }
+  return_histories(list, out, b.pb, Planar, out.number_runs[t]);
+  finish_block<Planar>(b, list, out, t, c, ncross, max_overlap, bad);
 }
 
 }  // namespace
@@ -766,11 +897,18 @@ void forces_of_block(const Box& box, PairList& list, const ContactParams& law, d
 void contact_forces_in_team(const Box& box, PairList& list, const ContactParams& law, double dt,
                             PairForces& out, std::size_t t, const TeamSplit& split) {
   const bool planar = box.dimension == 2;
+  const bool interleave = out.force_passes == ForcePasses::Interleaved ||
+                          (out.force_passes == ForcePasses::BySize &&
+                           list.size() * (planar ? kPlanarPairBytes : kPairBytes) > kInterleaveAboveBytes);
   auto pass = [&]<DampingModel M>() {
-    if (planar)
-      forces_of_block<M, true>(box, list, law, dt, out, t, split);
+    if (planar && interleave)
+      forces_interleaved<M, true>(box, list, law, dt, out, t, split);
+    else if (planar)
+      forces_in_passes<M, true>(box, list, law, dt, out, t, split);
+    else if (interleave)
+      forces_interleaved<M, false>(box, list, law, dt, out, t, split);
     else
-      forces_of_block<M, false>(box, list, law, dt, out, t, split);
+      forces_in_passes<M, false>(box, list, law, dt, out, t, split);
   };
   switch (law.damping) {
     case DampingModel::Characteristic: pass.template operator()<DampingModel::Characteristic>(); break;

@@ -5,10 +5,11 @@
 //      pairs are numbered in list order (a compacted contact list per block,
 //      with each contact's pair and particles);
 //   2. contact forces: every contact is evaluated independently (no races),
-//      its force and torque lever stored per contact. Passes 1 and 2 run
-//      interleaved, kBatch contacts at a time: a contact's image and
-//      history go from the pair list to the force lanes through a small
-//      buffer, not through per-contact copies in memory;
+//      its force and torque lever stored per contact. For a large list
+//      passes 1 and 2 run interleaved, kBatch contacts at a time: a
+//      contact's image and history go from the pair list to the force
+//      lanes through a small buffer, not through per-contact copies
+//      (ForcePasses);
 //   3. gather: each particle sums its pairs as j, then as i, in list order
 //      (mostly by scattering within a block, gather_contact_forces; the
 //      contacts whose i another thread's block sums arrive as one packed
@@ -65,12 +66,31 @@ struct TeamSplit {
   std::size_t threads() const { return forces.size(); }
 };
 
+// How passes 1 and 2 run (the same bits either way, guarded by a test):
+// one after the other, with copies of each contact's image and history in
+// per-contact arrays, or interleaved, 64 contacts at a time through a small
+// buffer. The copies are cheap while the list fits in a core's second-level
+// cache and cost a quarter of a step's memory traffic when the step's
+// arrays outgrow the third: on this project's machine (1 MB of L2 per
+// core) the interleaved form is 13% slower at 3D N = 2000 (a 0.4 MB list),
+// 8% faster at N = 8000 (1.6 MB) and 15-20% faster at N = 50000 (10 MB),
+// and the same in 2D up to N = 8000 (bench/RESULTS.md, 2026-12-24). BySize
+// interleaves a list of more than kInterleaveAboveBytes.
+enum class ForcePasses { BySize, InPasses, Interleaved };
+inline constexpr std::size_t kPairBytes = 45, kPlanarPairBytes = 29;  // i j img xi touching (planar: no y)
+inline constexpr std::size_t kInterleaveAboveBytes = std::size_t{1} << 20;
+
 struct PairForces {
+  ForcePasses force_passes = ForcePasses::BySize;
   std::vector<std::uint8_t> touching;        // per pair of the list: 1 if it touched
   std::vector<std::uint32_t> contact_begin;  // per particle i: its contacts as i are
   std::vector<std::uint32_t> contact_end;    //   [contact_begin[i], contact_end[i])
   std::vector<std::uint32_t> pair;           // per contact: its pair (room for every pair)
   std::vector<std::uint32_t> contact_i, contact_j;  // per contact: its pair's i and j
+  // Per contact, the copies of its image and history that passes 1 and 2
+  // one after the other use (ForcePasses; scratch of one evaluation).
+  std::vector<std::int32_t> contact_img_x, contact_img_y, contact_img_z;
+  std::vector<double> contact_xi_x, contact_xi_y, contact_xi_z;
   std::size_t ncontacts = 0;                 // touching pairs in all
   std::vector<double> fx, fy, fz;              // per contact: force on i from j
   std::vector<double> nx_ftx, nx_fty, nx_ftz;  // n x F_t: torque on i is r_i n x F_t, on j r_j n x F_t

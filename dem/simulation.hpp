@@ -71,6 +71,10 @@ class Simulation {
   // threads' times (dem/work_split.hpp); one positive share per thread.
   // Any shares give the same answer; for tests and benchmarks.
   void fix_thread_shares(const std::vector<double>& particle_shares, const std::vector<double>& pair_shares);
+  // Fixes the form of the force loop's passes 1 and 2 instead of choosing
+  // it by the list's size (ForcePasses, dem/contact_forces.hpp). Either
+  // gives the same answer; for tests and benchmarks.
+  void fix_force_passes(ForcePasses passes) { pair_forces_.force_passes = passes; }
 
   // Height of the plate over the top rough wall (wall_pass; docs/dem-model.md, "Top plate").
   double top_plate_z() const;

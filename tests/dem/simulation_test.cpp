@@ -497,6 +497,36 @@ TEST(SimulationDeterminism, SkewedThreadSharesGiveTheSameFingerprint) {
   }
 }
 
+TEST(SimulationDeterminism, BothFormsOfTheForcePassesGiveTheSameFingerprint) {
+  // Passes 1 and 2 one after the other (the small lists of these cases) or
+  // interleaved through the pending contacts (large lists): the same bits
+  // on one and two threads, walls, rebuilds and re-sorts included.
+  const DemConfig shear = test::config_from_text(kShear2D, {"prepare.compaction_time=0.2", "run.skin=0.02"});
+  const DemConfig le = test::config_from_text(periodic_case(200, "0.35", "1e4", "0.24", "0.4", "0.2"),
+                                              {"load.shear_rate=0.5", "run.skin=0.05", "run.sort_every=1"});
+  // (The small walled shear has no contact in these 250 steps, the
+  // Lees-Edwards box from about step 100 on.)
+  std::size_t contact_steps = 0;  // so that the passes had contacts to evaluate
+  auto run = [&contact_steps](const DemConfig& c, int threads, ForcePasses passes) {
+    test::OmpThreads t(threads);
+    Simulation sim(c, 5);
+    sim.fix_force_passes(passes);
+    for (int n = 0; n < 250 && !sim.done(); ++n) {
+      sim.step();
+      contact_steps += sim.pair_forces().contacts();
+    }
+    return state_fingerprint(sim.state()).hex();
+  };
+  for (const DemConfig* c : {&shear, &le}) {
+    const std::string in_passes = run(*c, 1, ForcePasses::InPasses);
+    EXPECT_EQ(in_passes, run(*c, 1, ForcePasses::Interleaved)) << to_string(c->geometry);
+    EXPECT_EQ(in_passes, run(*c, 2, ForcePasses::Interleaved)) << to_string(c->geometry);
+    EXPECT_EQ(in_passes, run(*c, 2, ForcePasses::InPasses)) << to_string(c->geometry);
+    EXPECT_EQ(in_passes, run(*c, 1, ForcePasses::BySize)) << to_string(c->geometry);
+  }
+  EXPECT_GT(contact_steps, 1000u);
+}
+
 TEST(SimulationRestart, ContinuingFromACopiedStateIsBitwiseIdentical) {
   test::OmpThreads one(1);
   // The state constructor continues exactly as the uninterrupted run (what a
