@@ -36,13 +36,19 @@ void expect_close(const nlohmann::json& a, const nlohmann::json& b, const std::s
   }
 }
 
-TEST(FitGolden, RefitMatchesGoldenRheology) {
-  ASSERT_TRUE(fs::exists(kGolden / "rheology.json")) << "run golden/regenerate_fit.sh";
+// The golden fields files' names, sorted.
+std::vector<std::string> golden_fields_files() {
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(kGolden))
     if (e.path().string().size() > 10 && e.path().string().rfind(".fields.h5") == e.path().string().size() - 10)
       files.push_back(e.path().filename().string());
   std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(FitGolden, RefitMatchesGoldenRheology) {
+  ASSERT_TRUE(fs::exists(kGolden / "rheology.json")) << "run golden/regenerate_fit.sh";
+  const std::vector<std::string> files = golden_fields_files();
   ASSERT_GE(files.size(), 2u);
   gr::testing::ScratchDir dir("fitgolden");
   std::vector<std::string> argv = {GR_FIT};
@@ -85,11 +91,7 @@ TEST(FitGolden, GoldenRunsDetermineP) {
 // recorded in rheology.json, and on the golden runs it gives another chi^2
 // profile than the default (the weights reach the fit).
 TEST(FitCli, Chi2WeightsAreCheckedRecordedAndUsed) {
-  std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(kGolden))
-    if (e.path().string().size() > 10 && e.path().string().rfind(".fields.h5") == e.path().string().size() - 10)
-      files.push_back(e.path().filename().string());
-  std::sort(files.begin(), files.end());
+  const std::vector<std::string> files = golden_fields_files();
   ASSERT_GE(files.size(), 2u);
   gr::testing::ScratchDir dir("fitweights");
   auto fit = [&](const std::string& weights, const std::string& out) {
