@@ -31,7 +31,10 @@ threads: 1
 #     (N_total 4742) 36.7 ns production, 33.6 over the whole run
 #   measure_speed.py cases/reduced/S1-17-3d-mup0.4-chute-theta90.ini --production-steps 20000
 #     (4742) 46.7 ns production, 37.5 over the whole run
-# 3D plans at 55 ns: the chute's 47 with a margin for a loaded machine.
+#   With both forms of the force passes (5bb2c20; at 4742 particles the list
+#   is under 1 MB, so the passes run one after the other): 35.7 and 43.8 ns;
+#   the binary before issue 10's last change (27b7236): 36.4 and 41.7 ns.
+# 3D plans at 55 ns: the chute's 44-47 with a margin for a loaded machine.
 ns_per_particle_step:
   2: 45
   3: 55
