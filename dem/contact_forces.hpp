@@ -77,7 +77,9 @@ struct TeamSplit {
 // and the same in 2D up to N = 8000 (bench/RESULTS.md, 2026-12-24). BySize
 // interleaves a list of more than kInterleaveAboveBytes.
 enum class ForcePasses { BySize, InPasses, Interleaved };
-inline constexpr std::size_t kPairBytes = 45, kPlanarPairBytes = 29;  // i j img xi touching (planar: no y)
+// Bytes per pair that passes 1 and 2 read: i j, three images, the history
+// (planar: no y) and the touching flag.
+inline constexpr std::size_t kPairBytes = 45, kPlanarPairBytes = 37;
 inline constexpr std::size_t kInterleaveAboveBytes = std::size_t{1} << 20;
 
 struct PairForces {
