@@ -164,8 +164,8 @@ struct Lanes {
 
 // Up to kBatch contacts being evaluated: their particles (from the contact
 // arrays, at the batch's first contact) and their image and tangential
-// history (from the thread's pending contacts, PendingContacts), indexed by
-// the lane 0 .. kBatch.
+// history (the per-contact copies, or the thread's pending contacts when
+// the passes are interleaved: ForcePasses), indexed by the lane 0 .. kBatch.
 struct ContactIndex {
   const std::uint32_t *i, *j;
   const std::int32_t *img_x, *img_y, *img_z;
@@ -474,7 +474,7 @@ struct CopyDest {
 
 // Where the numbering of one run of pairs writes: per contact its pair and
 // particles (the contact arrays, at the contact's number), its image and
-// history (the pending contacts); per run its first number and touching
+// history (CopyDest, given per run); per run its first number and touching
 // mask; and the cross contacts' numbers (TeamSplit), in list order: a
 // contact is one if some interior gather edge E (edges[0 .. nedges)) has
 // i < E <= j.
@@ -567,8 +567,8 @@ inline __attribute__((always_inline)) unsigned number_run_avx512(
   pack(list.img_x.data() + k, dst.img_x);
   pack(list.img_y.data() + k, dst.img_y);
   pack(list.img_z.data() + k, dst.img_z);
-  // The histories, eight doubles at a time: the touching ones to the
-  // pending contacts, +0 to the others (their contact ended).
+  // The histories, eight doubles at a time: the touching ones to dst, and
+  // (ZeroEnded) +0 to the others, whose contact ended.
   const __mmask8 in_lo = __mmask8(in_block & 0xFF), in_hi = __mmask8(in_block >> 8);
   const __mmask8 m_lo = __mmask8(m & 0xFF), m_hi = __mmask8(m >> 8);
   const unsigned found_lo = static_cast<unsigned>(__builtin_popcount(m_lo));
