@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 #include "dem/thread_team.hpp"
 
@@ -138,6 +139,25 @@ HistoryById collect_history(const ParticleState& s, const PairList& list) {
   return h;
 }
 
+// One candidate found by a thread, kept until the list's offsets are known.
+struct FoundPair {
+  std::uint32_t j;
+  std::int32_t img_x, img_y, img_z;
+};
+
+// A thread's candidates: found[0..used) (the vector's size is its room).
+// One cache line each: the threads update theirs all through the visit, and
+// two in one line made every update a transfer between the cores (the
+// parallel visit was slower per particle than the serial one).
+struct alignas(64) FoundPairs {
+  std::vector<FoundPair> found;
+  std::size_t used = 0;
+  // Room for `more` candidates past `used`.
+  void make_room(std::size_t more) {
+    if (used + more > found.size()) found.resize(std::max(2 * found.size(), used + more));
+  }
+};
+
 // The candidate pairs of the list: every j > i within the cutoff
 // r_i + r_j + skin (final radii), with the periodic and Lees-Edwards image of
 // j that is that close, visited in a fixed order (cell by cell, then
@@ -149,12 +169,26 @@ struct CandidatePairs {
   double rc;    // cell search radius
   double skin;
 
-  template <class Emit>
-  void visit(std::size_t i, Emit&& emit) const {
+  // Appends i's candidates to out in that order. The cells of one row that
+  // share an image are consecutive, so their members are one range of
+  // grid.members; each member is tested without a branch (its entry is
+  // written, and kept by advancing `used` only if it is a candidate): the
+  // tests j > i and d < cutoff are as unpredictable as coin flips, and a
+  // rebuild spent most of its time in their mispredictions
+  // (bench/RESULTS.md, 2026-12-24). The arithmetic is the one the
+  // per-candidate loop did, so the same pairs in the same order.
+  void visit(std::size_t i, FoundPairs& out) const {
     const long nx = grid.nx, ny = grid.ny, nz = grid.nz;
     const bool three_d = box.dimension == 3;
     const double xi = s.x[i], yi = s.y[i], zi = s.z[i], ri = s.final_radius[i];
     const bool wall_i = s.kind[i] != Free;
+    const auto ii = static_cast<std::uint32_t>(i);
+    const double* __restrict x = s.x.data();
+    const double* __restrict y = s.y.data();
+    const double* __restrict z = s.z.data();
+    const double* __restrict rf = s.final_radius.data();
+    const std::uint8_t* __restrict kind = s.kind.data();
+    const std::uint32_t* __restrict members = grid.members.data();
     long z_lo, z_hi;
     if (grid.periodic_z) {
       z_lo = static_cast<long>(std::floor((zi - rc) / grid.csz));
@@ -172,29 +206,41 @@ struct CandidatePairs {
       const long img_z = grid.periodic_z ? floor_div(cz, nz) : 0;
       const long czw = cz - img_z * nz;
       const double shift = static_cast<double>(img_z) * box.le_shift;
+      const double oz = static_cast<double>(img_z) * box.Lz;
       const double xt = xi - shift;
       const long x_lo = static_cast<long>(std::floor((xt - rc) / grid.csx));
       const long x_hi = static_cast<long>(std::floor((xt + rc) / grid.csx));
       for (long cy = y_lo; cy <= y_hi; ++cy) {
         const long img_y = three_d ? floor_div(cy, ny) : 0;
         const long cyw = cy - img_y * ny;
-        for (long cx = x_lo; cx <= x_hi; ++cx) {
+        const double oy = static_cast<double>(img_y) * box.Ly;
+        for (long cx = x_lo; cx <= x_hi;) {
           const long img_x = floor_div(cx, nx);
           const long cxw = cx - img_x * nx;
+          // The cells cx.. of this row with the same x image.
+          const long last = std::min(x_hi, (img_x + 1) * nx - 1);
           const long c = grid.index(cxw, cyw, czw);
-          for (std::uint32_t m = grid.start[c]; m < grid.start[c + 1]; ++m) {
-            const std::uint32_t j = grid.members[m];
-            if (j <= i) continue;
-            if (wall_i && s.kind[j] != Free) continue;  // frozen-frozen: never a contact
-            const double dx = s.x[j] + static_cast<double>(img_x) * box.Lx + shift - xi;
-            const double dy = three_d ? s.y[j] + static_cast<double>(img_y) * box.Ly - yi : 0.0;
-            const double dz = s.z[j] + static_cast<double>(img_z) * box.Lz - zi;
-            const double cut = ri + s.final_radius[j] + skin;
-            if (dx * dx + dy * dy + dz * dz < cut * cut) {
-              emit(j, static_cast<std::int32_t>(img_x), static_cast<std::int32_t>(img_y),
-                   static_cast<std::int32_t>(img_z));
-            }
+          const std::uint32_t m0 = grid.start[c], m1 = grid.start[c + (last - cx) + 1];
+          const double ox = static_cast<double>(img_x) * box.Lx;
+          const FoundPair image{0, static_cast<std::int32_t>(img_x), static_cast<std::int32_t>(img_y),
+                                static_cast<std::int32_t>(img_z)};
+          out.make_room(m1 - m0);
+          FoundPair* __restrict o = out.found.data();
+          std::size_t used = out.used;
+          for (std::uint32_t m = m0; m < m1; ++m) {
+            const std::uint32_t j = members[m];
+            const double dx = x[j] + ox + shift - xi;
+            const double dy = three_d ? y[j] + oy - yi : 0.0;
+            const double dz = z[j] + oz - zi;
+            const double cut = ri + rf[j] + skin;
+            // frozen-frozen: never a contact
+            const bool keep = (j > ii) & !(wall_i & (kind[j] != Free)) & (dx * dx + dy * dy + dz * dz < cut * cut);
+            o[used] = image;
+            o[used].j = j;
+            used += keep;
           }
+          out.used = used;
+          cx = last + 1;
         }
       }
     }
@@ -215,11 +261,28 @@ CellGrid filled_grid(ParticleState& s, const Box& box, double rc, bool resort) {
   return grid;
 }
 
-// One candidate found by a thread, kept until the list's offsets are known.
-struct FoundPair {
-  std::uint32_t j;
-  std::int32_t img_x, img_y, img_z;
-};
+// The old list's pairs by particle index, for a rebuild that does not
+// re-sort: the indices are then the ones the old list was built with, and
+// every pair is (i, j > i) in both lists, so pair (i, j)'s history is
+// found among i's old pairs, where each thread reads it in parallel
+// (collect_history, the id-keyed alternative, is a serial pass over the
+// list: 15% of a 2D rebuild on one thread). A history of three zeros of
+// either sign carries as +0, as collect_history leaves it.
+using HistoryByIndex = PairList::PreviousPairs;
+
+inline void carried_history(const HistoryByIndex& old, std::uint32_t i, std::uint32_t j, double& hx, double& hy,
+                            double& hz) {
+  if (old.offset.empty()) return;  // no list before this one
+  for (std::uint32_t k = old.offset[i]; k < old.offset[i + 1]; ++k) {
+    if (old.j[k] != j) continue;
+    if (old.xi_x[k] != 0.0 || old.xi_y[k] != 0.0 || old.xi_z[k] != 0.0) {
+      hx = old.xi_x[k];
+      hy = old.xi_y[k];
+      hz = old.xi_z[k];
+    }
+    return;
+  }
+}
 
 // The history of pair (id_i, id_j) in the old list, oriented from i to j
 // (zero if the pair is new).
@@ -244,23 +307,22 @@ inline void carried_history(const HistoryById& history, std::int64_t id_i, std::
 // tangential history carried over from the old list by particle ids. The
 // pairs and their order are the ones a count-then-fill pass (which visited
 // every candidate twice) made.
-void build_pairs(const CandidatePairs& candidates, const HistoryById& history, PairList& list) {
+template <class History>
+void build_pairs(const CandidatePairs& candidates, const History& history, PairList& list) {
   const ParticleState& s = candidates.s;
   const std::size_t n = s.size();
   std::vector<std::uint32_t> count(n + 1, 0);
   const std::size_t previous_pairs = list.size();
-  std::vector<std::vector<FoundPair>> found(max_team_size());
+  std::vector<FoundPairs> found(max_team_size());
   SpinBarrier barrier;
   run_in_team([&](const TeamMember& me) {
     const ParticleBlock pb = even_block(n, me.t, me.nt);
-    std::vector<FoundPair>& mine = found[me.t];
-    mine.reserve(previous_pairs / me.nt + previous_pairs / (8 * me.nt) + 64);
+    FoundPairs& mine = found[me.t];
+    mine.found.resize(previous_pairs / me.nt + previous_pairs / (8 * me.nt) + 64);
     for (std::size_t i = pb.begin; i < pb.end; ++i) {
-      const std::size_t before = mine.size();
-      candidates.visit(i, [&](std::uint32_t j, std::int32_t ix, std::int32_t iy, std::int32_t iz) {
-        mine.push_back(FoundPair{j, ix, iy, iz});
-      });
-      count[i + 1] = static_cast<std::uint32_t>(mine.size() - before);
+      const std::size_t before = mine.used;
+      candidates.visit(i, mine);
+      count[i + 1] = static_cast<std::uint32_t>(mine.used - before);
     }
     barrier.wait(me.nt);
     if (me.t == 0) {
@@ -280,16 +342,18 @@ void build_pairs(const CandidatePairs& candidates, const HistoryById& history, P
     std::uint32_t at = list.offset[pb.begin];
     std::size_t m = 0;
     for (std::size_t i = pb.begin; i < pb.end; ++i) {
-      const std::int64_t id_i = s.id[i];
       for (std::uint32_t c = 0; c < count[i + 1]; ++c, ++m, ++at) {
-        const FoundPair& f = mine[m];
+        const FoundPair& f = mine.found[m];
         list.i[at] = static_cast<std::uint32_t>(i);
         list.j[at] = f.j;
         list.img_x[at] = f.img_x;
         list.img_y[at] = f.img_y;
         list.img_z[at] = f.img_z;
         double hx = 0.0, hy = 0.0, hz = 0.0;
-        carried_history(history, id_i, s.id[f.j], hx, hy, hz);
+        if constexpr (std::is_same_v<History, HistoryByIndex>)
+          carried_history(history, static_cast<std::uint32_t>(i), f.j, hx, hy, hz);
+        else
+          carried_history(history, s.id[i], s.id[f.j], hx, hy, hz);
         list.xi_x[at] = hx;
         list.xi_y[at] = hy;
         list.xi_z[at] = hz;
@@ -312,12 +376,25 @@ void transpose_for_gather(PairList& list, std::size_t n) {
 }  // namespace
 
 void rebuild_pair_list(ParticleState& s, Box& box, PairList& list, const NeighbourSettings& ns, bool resort) {
-  const HistoryById history = collect_history(s, list);
-  wrap_into_box(s, box);
   const double rc = 2.0 * ns.max_radius + ns.skin;
-  const CellGrid grid = filled_grid(s, box, rc, resort);
-  const CandidatePairs candidates{s, box, grid, rc, ns.skin};
-  build_pairs(candidates, history, list);
+  if (resort || list.offset.size() != s.size() + 1) {
+    const HistoryById history = collect_history(s, list);
+    wrap_into_box(s, box);
+    const CellGrid grid = filled_grid(s, box, rc, resort);
+    build_pairs(CandidatePairs{s, box, grid, rc, ns.skin}, history, list);
+  } else {
+    // The old pairs move to the scratch, and the new list is built in the
+    // arrays of the build before them.
+    HistoryByIndex& old = list.previous;
+    old.offset.swap(list.offset);
+    old.j.swap(list.j);
+    old.xi_x.swap(list.xi_x);
+    old.xi_y.swap(list.xi_y);
+    old.xi_z.swap(list.xi_z);
+    wrap_into_box(s, box);
+    const CellGrid grid = filled_grid(s, box, rc, false);
+    build_pairs(CandidatePairs{s, box, grid, rc, ns.skin}, old, list);
+  }
   transpose_for_gather(list, s.size());
   // Where the list was built: the rebuild criterion measures from here.
   list.x0 = s.x;

@@ -3,7 +3,8 @@
 // (i, j) within r_i + r_j + skin appears once, with i < j, grouped by i (CSR).
 // Periodic images are resolved at build time and stored per pair, so the
 // force loop needs no minimum-image arithmetic. The tangential history of each
-// pair lives here and is carried across rebuilds by particle id.
+// pair lives here and is carried across rebuilds: by particle index, or by
+// particle id when the rebuild re-sorts the particles.
 //
 // Determinism: the candidate order is a fixed function of the positions (cell
 // by cell, then particle index); the parallel build counts then fills into
@@ -28,6 +29,14 @@ struct PairList {
   // contact_forces.hpp); it stays in the list and its checkpoints, where
   // the checkpoint reader validates it against the pairs.
   std::vector<std::uint32_t> as_j_offset, as_j_pair;
+  // Scratch of the rebuild: the pairs of the build before this one, which a
+  // rebuild without a re-sort swaps in and reads the histories from
+  // (rebuild_pair_list), so that it reuses their arrays instead of
+  // allocating. Not part of the list's state (nor of its checkpoints).
+  struct PreviousPairs {
+    std::vector<std::uint32_t> offset, j;
+    std::vector<double> xi_x, xi_y, xi_z;
+  } previous;
 
   // Reference state at the last build, for the rebuild criterion.
   std::vector<double> x0, y0, z0;

@@ -338,7 +338,8 @@ TEST(PairListRebuild, ASlidingTopWallIsMeasuredFromTheShearBetweenTheWalls) {
 }
 
 // ---------------------------------------------------------------------------
-// Contact history across a rebuild with re-sorting.
+// Contact history across a rebuild, with re-sorting (carried by particle id)
+// and without (carried by particle index).
 
 // A jittered cubic (square) lattice of spacing 1 with radii in [0.5, 0.58]:
 // most neighbours touch, none nearly coincide.
@@ -384,7 +385,7 @@ std::map<std::pair<std::int64_t, std::int64_t>, History> history_by_id(const Par
   return h;
 }
 
-void check_history_survives(int dim, Box box, double tx, double ty, double tz) {
+void check_history_survives(int dim, Box box, double tx, double ty, double tz, bool resort = true) {
   const DemConfig c = test::periodic_config(dim);
   ParticleState s = touching_lattice(dim, 6, 11 + dim);
   PairList list;
@@ -407,8 +408,11 @@ void check_history_survives(int dim, Box box, double tx, double ty, double tz) {
     s.y[k] += ty;
     s.z[k] += tz;
   }
-  rebuild_pair_list(s, box, list, settings(), true);
-  EXPECT_NE(s.id, ids_before) << "the re-sort did not permute: the test would not exercise the transfer";
+  rebuild_pair_list(s, box, list, settings(), resort);
+  if (resort)
+    EXPECT_NE(s.id, ids_before) << "the re-sort did not permute: the test would not exercise the transfer";
+  else
+    EXPECT_EQ(s.id, ids_before);
   const auto after = history_by_id(s, list);
   // Same pairs, bit-identical history (the transfer copies and flips signs).
   ASSERT_EQ(after.size(), before.size());
@@ -443,6 +447,39 @@ TEST(PairListHistory, SurvivesResortAndImageChanges3D) {
 
 TEST(PairListHistory, SurvivesResortAndImageChanges2D) {
   check_history_survives(2, test::periodic_box(2, 6.0), 3.0, 0.0, 2.5);
+}
+
+TEST(PairListHistory, SurvivesImageChangesWithoutResort3D) {
+  check_history_survives(3, test::periodic_box(3, 6.0), 3.0, 2.0, 0.0, false);
+}
+
+TEST(PairListHistory, SurvivesImageChangesWithoutResort2D) {
+  check_history_survives(2, test::periodic_box(2, 6.0), 3.0, 0.0, 2.5, false);
+}
+
+// Two rebuilds without a re-sort: the second builds its list in the arrays
+// of the first (PairList::previous) and must still carry every history.
+TEST(PairListHistory, SurvivesTwoRebuildsWithoutResort) {
+  const DemConfig c = test::periodic_config(3);
+  Box box = test::periodic_box(3, 6.0);
+  ParticleState s = touching_lattice(3, 6, 17);
+  PairList list;
+  rebuild_pair_list(s, box, list, settings(), false);
+  PairForces pf;
+  for (int n = 0; n < 3; ++n) compute_contact_forces(s, box, list, test::law_of(c), c.dt, pf);
+  const auto before = history_by_id(s, list);
+  ASSERT_GT(before.size(), s.size());
+  rebuild_pair_list(s, box, list, settings(), false);
+  rebuild_pair_list(s, box, list, settings(), false);
+  const auto after = history_by_id(s, list);
+  ASSERT_EQ(after.size(), before.size());
+  for (const auto& [key, h] : before) {
+    const auto it = after.find(key);
+    ASSERT_NE(it, after.end()) << "history of pair (" << key.first << "," << key.second << ") lost";
+    EXPECT_EQ(it->second.x, h.x);
+    EXPECT_EQ(it->second.y, h.y);
+    EXPECT_EQ(it->second.z, h.z);
+  }
 }
 
 TEST(PairListHistory, SurvivesLeesEdwardsWrap) {
