@@ -20,7 +20,7 @@ echo "# $(date -u +%Y-%m-%dT%H:%MZ), $(uname -sm), $(grep -m1 'model name' /proc
 echo "# $("${LMP:-lmp}" -h | grep -m1 'Large-scale' | sed 's/^ *//'); dem-run $(git -C "$root" describe --always --dirty 2>/dev/null || echo '?')"
 # Two-thread speed-ups follow the distance between the cores, which a
 # virtual machine's host may change while the table runs: measured before and after.
-echo "# before: $("$build/bench/core_link_round_trip")"
+"$build/bench/core_link_round_trip" | sed 's/^/# before: /'
 /usr/bin/python3 "$root/bench/vs_lammps.py" --dem-run "$build/dem/dem-run" \
   --start-state-tool "$build/bench/start_state_from_checkpoint" --lmp "${LMP:-lmp}" "$@"
-echo "# after: $("$build/bench/core_link_round_trip")"
+"$build/bench/core_link_round_trip" | sed 's/^/# after: /'
