@@ -34,13 +34,34 @@ double parabolic_minimum(const std::vector<double>& x, const std::vector<double>
 // chi^2/dof of f(I) at p. `previous` (the best parameters at the neighbouring
 // p, if any) is tried as one more start, so that the profile follows one
 // branch of solutions instead of jumping between local minima.
+// Under Chi2Errors::EffectiveVariance the errors depend on f: after the fit
+// with the y errors, the errors are recomputed from the fitted slope and f
+// refitted from there, until chi^2/dof changes by less than 1e-6 of itself
+// (a few refits; at most kEffectiveVarianceRefits).
+constexpr int kEffectiveVarianceRefits = 8;
+
 double chi2_at(const std::vector<RheologyPoint>& pts, double p, const CollapseOptions& o, std::string* failure,
                FitResult* out = nullptr, std::vector<double>* previous = nullptr) {
   const FitData d = collapsed_data(pts, p, o.min_relative_error, o.chi2_weights);
   try {
     std::vector<std::vector<double>> starts = master_curve_starts();
     if (previous && !previous->empty()) starts.push_back(*previous);
-    const MultiStartFit m = fit_curve_multistart(master_curve_model(), d, starts);
+    MultiStartFit m = fit_curve_multistart(master_curve_model(), d, starts);
+    if (o.chi2_errors == Chi2Errors::EffectiveVariance) {
+      double last = m.best.chi2_per_dof;
+      for (int k = 0; k < kEffectiveVarianceRefits; ++k) {
+        const FitData dk = collapsed_data(pts, p, o.min_relative_error, o.chi2_weights, &m.best.params);
+        // From the last optimum, and from the usual starts as well: started at
+        // (nearly) its optimum, GSL's trust region can reject every step and
+        // stop at its iteration limit without converging.
+        std::vector<std::vector<double>> refit_starts = master_curve_starts();
+        refit_starts.insert(refit_starts.begin(), m.best.params);
+        m = fit_curve_multistart(master_curve_model(), dk, refit_starts);
+        const bool settled = std::fabs(m.best.chi2_per_dof - last) <= 1e-6 * last;
+        last = m.best.chi2_per_dof;
+        if (settled) break;
+      }
+    }
     if (previous) *previous = m.best.params;
     if (out) *out = m.best;
     return m.best.chi2_per_dof;
@@ -82,7 +103,14 @@ double stddev(const std::vector<double>& v) {
 
 const char* chi2_weights_name(Chi2Weights w) { return w == Chi2Weights::Runs ? "runs" : "points"; }
 
-FitData collapsed_data(const std::vector<RheologyPoint>& pts, double p, double min_rel, Chi2Weights weights) {
+const char* chi2_errors_name(Chi2Errors e) { return e == Chi2Errors::EffectiveVariance ? "xy" : "y"; }
+
+double master_curve_slope(double I, const std::vector<double>& f) {
+  return f[0] * f[1] * std::pow(I, f[1] - 1.0) + f[2] * f[3] * std::pow(I, f[3] - 1.0);
+}
+
+FitData collapsed_data(const std::vector<RheologyPoint>& pts, double p, double min_rel, Chi2Weights weights,
+                       const std::vector<double>* f_params) {
   FitData d;
   std::map<std::size_t, std::size_t> per_run;
   for (const auto& q : pts) ++per_run[q.run];
@@ -93,6 +121,7 @@ FitData collapsed_data(const std::vector<RheologyPoint>& pts, double p, double m
     // Error propagation of y = mu Theta^p (mu and Theta errors taken as independent).
     const double e_mu = tp * q.mu_err, e_th = q.mu * p * std::pow(q.theta, p - 1.0) * q.theta_err;
     double e = std::max(std::sqrt(e_mu * e_mu + e_th * e_th), min_rel * std::fabs(y));
+    if (f_params) e = std::hypot(e, master_curve_slope(q.I, *f_params) * q.I_err);
     if (weights == Chi2Weights::Runs) e *= std::sqrt(static_cast<double>(per_run[q.run]) / points_per_run);
     d.x.push_back(q.I);
     d.y.push_back(y);
@@ -217,6 +246,7 @@ CollapseResult analyse_collapse(const std::vector<RheologyPoint>& pts, const Col
   r.runs = checked_run_count(pts);
   r.points = pts.size();
   r.chi2_weights = o.chi2_weights;
+  r.chi2_errors = o.chi2_errors;
   const std::vector<double> grid = grid_of(o.p_min, o.p_max, o.p_step);
   const std::vector<double> qgrid = grid_of(o.q_min, o.q_max, o.p_step);
   r.mu_rescaled = mu_rescaled_profile(pts, grid, o, true);

@@ -42,6 +42,17 @@ struct RunInfo {
 enum class Chi2Weights { Points, Runs };
 const char* chi2_weights_name(Chi2Weights w);
 
+// Which errors the chi^2 of f uses (docs/rheology.md):
+//  - Y: the error of y = mu Theta^p alone, I taken as exact;
+//  - EffectiveVariance: also the error of I, carried through f's slope,
+//    sigma^2 = sigma_y^2 + (f'(I) sigma_I)^2 (Orear, Am. J. Phys. 50, 912
+//    (1982)), with f' from the fit itself, refitted until chi^2 settles.
+//    Where a plane's shear rate is barely resolved, its I is uncertain by
+//    20-50% while y is known to 1-3%; under Y such points weigh as if their
+//    I were exact.
+enum class Chi2Errors { Y, EffectiveVariance };
+const char* chi2_errors_name(Chi2Errors e);
+
 struct CollapseOptions {
   // p is scanned past 0 so that a minimum at p = 0 (no Theta dependence) is
   // located, not pinned to the edge of the scan.
@@ -52,6 +63,7 @@ struct CollapseOptions {
   std::uint64_t seed = 1;
   double min_relative_error = 0.01;  // floor on the relative error of y (numerical noise in the inputs)
   Chi2Weights chi2_weights = Chi2Weights::Points;
+  Chi2Errors chi2_errors = Chi2Errors::Y;
 };
 
 struct CollapseProfile {
@@ -71,12 +83,18 @@ struct CollapseResult {
   FitResult master_curve;             // f(I) at p_best_fit
   bool minimum_at_edge = false;       // a minimum on the edge of the scan: p is not determined there
   Chi2Weights chi2_weights = Chi2Weights::Points;  // the weighting the chi^2 profile used
+  Chi2Errors chi2_errors = Chi2Errors::Y;          // and its errors
   std::size_t points = 0, runs = 0;
 };
 
-// Data for the master-curve fit at exponent p: x = I, y = mu Theta^p.
+// Data for the master-curve fit at exponent p: x = I, y = mu Theta^p. With
+// f_params (a, alpha, b, beta), each sigma also carries the I error through
+// f's slope there (Chi2Errors::EffectiveVariance).
 FitData collapsed_data(const std::vector<RheologyPoint>& pts, double p, double min_relative_error,
-                       Chi2Weights weights = Chi2Weights::Points);
+                       Chi2Weights weights = Chi2Weights::Points, const std::vector<double>* f_params = nullptr);
+
+// f'(I) of f = a I^alpha + b I^beta.
+double master_curve_slope(double I, const std::vector<double>& f_params);
 
 // The fit-free measure for curves (x, y) grouped by run; smaller is better.
 double bhattacharjee_seno(const std::vector<RheologyPoint>& pts, const std::vector<double>& x,

@@ -75,6 +75,7 @@ std::string report_to_json(const RheologyFitReport& rep) {
   j["collapse"] = {
       {"p_best_chi2", {{"value", c.p_best_fit}, {"error", c.p_best_fit_err}}},
       {"chi2_weights", chi2_weights_name(c.chi2_weights)},
+      {"chi2_errors", chi2_errors_name(c.chi2_errors)},
       {"p_best_fit_free", {{"value", c.p_best_free}, {"error", c.p_best_free_err}}},
       {"fit_free_measure", "Bhattacharjee & Seno, J. Phys. A 34, 6375 (2001): mean |ln y - ln E_r(I)| between runs"},
       {"uncertainty", "standard deviation of the minimising exponent over bootstrap resamples of whole runs"},

@@ -44,6 +44,11 @@ int run(int argc, char** argv) {
                  "how the chi^2 of f weighs the runs: points (each point by its error, default) or runs (each run "
                  "alike, whatever its number of planes); docs/rheology.md")
       ->check(CLI::IsMember({"points", "runs"}));
+  std::string errors = "y";
+  app.add_option("--chi2-errors", errors,
+                 "which errors the chi^2 of f uses: y (of mu Theta^p alone, default) or xy (also the error of I, "
+                 "through f's slope: effective variance); docs/rheology.md")
+      ->check(CLI::IsMember({"y", "xy"}));
   std::string theta = "Theta";
   app.add_option("--theta", theta,
                  "which temperature: Theta (the paper's, default), Theta_centre (about the mean flow at each "
@@ -57,6 +62,7 @@ int run(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   if (const auto code = gr::parse_command_line(app, "fit", argc, argv)) return *code;
   o.chi2_weights = weights == "runs" ? gr::fit::Chi2Weights::Runs : gr::fit::Chi2Weights::Points;
+  o.chi2_errors = errors == "xy" ? gr::fit::Chi2Errors::EffectiveVariance : gr::fit::Chi2Errors::Y;
   if (inputs.empty() || family.empty()) throw gr::InputError("fit", 0, "", "needs fields files and --family (see --help)");
   gr::require_output_directory(output);  // before minutes of fitting, not after
   int dim = 0;
@@ -78,8 +84,8 @@ int run(int argc, char** argv) {
   fmt::print("family {}: {} runs, {} points, temperature {}\n", family, fam.runs.size(), fam.points.size(),
              fam.theta_dataset);
   for (const auto& s : fam.skipped) fmt::print("skipped: {}\n", s);
-  fmt::print("p (min chi2/dof of f)   = {:.4f} +- {:.4f}  (weights: {})\n", c.p_best_fit, c.p_best_fit_err,
-             gr::fit::chi2_weights_name(c.chi2_weights));
+  fmt::print("p (min chi2/dof of f)   = {:.4f} +- {:.4f}  (weights: {}, errors: {})\n", c.p_best_fit,
+             c.p_best_fit_err, gr::fit::chi2_weights_name(c.chi2_weights), gr::fit::chi2_errors_name(c.chi2_errors));
   fmt::print("p (fit-free, B&S 2001)  = {:.4f} +- {:.4f}  quality {:.4g}\n", c.p_best_free, c.p_best_free_err,
              c.quality_mu_rescaled);
   if (c.minimum_at_edge) fmt::print("WARNING: a collapse minimum lies on the edge of the scanned p range: p is not determined\n");

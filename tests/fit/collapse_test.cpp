@@ -314,6 +314,73 @@ TEST(Collapse, UnderRunWeightsARunWithManyPointsNoLongerDominatesTheMasterCurve)
   EXPECT_NEAR(f_at(by_runs) / f0, std::sqrt(1.2), 0.03);
 }
 
+TEST(Collapse, EffectiveVarianceAddsTheIErrorThroughTheSlopeOfF) {
+  // f'(I) against a central difference, then sigma^2 = sigma_y^2 + (f' sigma_I)^2.
+  const std::vector<double> f = {kTrueF[0], kTrueF[1], kTrueF[2], kTrueF[3]};
+  for (double I : {1e-4, 1e-2, 0.3}) {
+    const double h = 1e-6 * I;
+    EXPECT_NEAR(gr::fit::master_curve_slope(I, f), (true_f(I + h) - true_f(I - h)) / (2 * h),
+                1e-6 * gr::fit::master_curve_slope(I, f));
+  }
+  std::vector<RheologyPoint> pts = {RheologyPoint{0, 1e-3, 0.3, 1e-3, 0.6, 4e-4, 0.003, 1e-5, 0},
+                                    RheologyPoint{1, 1e-2, 0.4, 1e-2, 0.6, 0, 0.004, 1e-4, 0}};
+  const auto y_only = gr::fit::collapsed_data(pts, kP, 0.01);
+  const auto xy = gr::fit::collapsed_data(pts, kP, 0.01, gr::fit::Chi2Weights::Points, &f);
+  EXPECT_NEAR(xy.sigma[0], std::hypot(y_only.sigma[0], gr::fit::master_curve_slope(1e-3, f) * 4e-4), 1e-15);
+  EXPECT_GT(xy.sigma[0], 2 * y_only.sigma[0]);  // the I term is what is tested
+  EXPECT_EQ(xy.sigma[1], y_only.sigma[1]);      // no I error, no change
+  EXPECT_EQ(xy.y, y_only.y);
+}
+
+TEST(Collapse, UnderEffectiveVarianceOutliersWithUncertainIPullTheMasterCurveLess) {
+  // One run on the true curve with well-known I; a second run's low-I points
+  // lie at 3/4 of the curve with I uncertain by 50%. With y errors alone those
+  // points pull f down at low I; with the I errors carried through f's slope
+  // they weigh less (the slope there is steep), and f stays nearer the
+  // truth, with a smaller chi^2/dof. The exponent is not scanned: p = kP.
+  std::vector<RheologyPoint> pts;
+  for (int k = 0; k < 40; ++k) {
+    const double I = std::pow(10.0, -4.0 + 3.5 * (k + 0.5) / 40);
+    RheologyPoint q;
+    q.run = 0;
+    q.I = I;
+    q.theta = 1e-3;
+    q.mu = true_f(I) / std::pow(q.theta, kP);
+    q.phi = 0.6;
+    q.I_err = 1e-3 * I;
+    q.mu_err = 0.01 * q.mu;
+    pts.push_back(q);
+  }
+  for (int k = 0; k < 10; ++k) {
+    const double I = std::pow(10.0, -4.0 + 1.0 * (k + 0.5) / 10);
+    RheologyPoint q;
+    q.run = 1;
+    q.I = I;
+    q.theta = 1e-3;
+    q.mu = 0.75 * true_f(I) / std::pow(q.theta, kP);
+    q.phi = 0.6;
+    q.I_err = 0.5 * I;
+    q.mu_err = 0.01 * q.mu;
+    pts.push_back(q);
+  }
+  gr::fit::CollapseOptions y_opts, xy_opts;
+  y_opts.p_min = xy_opts.p_min = kP;  // a one-point scan: f at p = kP
+  y_opts.p_max = xy_opts.p_max = kP;
+  y_opts.bootstrap = xy_opts.bootstrap = 0;
+  xy_opts.chi2_errors = gr::fit::Chi2Errors::EffectiveVariance;
+  const auto with_y = gr::fit::analyse_collapse(pts, y_opts), with_xy = gr::fit::analyse_collapse(pts, xy_opts);
+  EXPECT_EQ(with_xy.chi2_errors, gr::fit::Chi2Errors::EffectiveVariance);
+  auto f_at = [](const gr::fit::FitResult& r, double I) {
+    return gr::fit::master_curve(I, r.params[0], r.params[1], r.params[2], r.params[3]);
+  };
+  const double I = 3e-4;
+  const double err_y = std::fabs(f_at(with_y.master_curve, I) / true_f(I) - 1.0);
+  const double err_xy = std::fabs(f_at(with_xy.master_curve, I) / true_f(I) - 1.0);
+  EXPECT_GT(err_y, 0.05);  // the outliers do pull f under y errors: a test that can fail
+  EXPECT_LT(err_xy, 0.5 * err_y);
+  EXPECT_LT(with_xy.master_curve.chi2_per_dof, with_y.master_curve.chi2_per_dof);
+}
+
 TEST(Collapse, BhattacharjeeSenoIsZeroForIdenticalCurvesAndLnOfAConstantRatio) {
   // Two runs on one power law in log-log: the piecewise-linear interpolation
   // is exact, so identical curves score 0 and a factor k between them scores ln k.

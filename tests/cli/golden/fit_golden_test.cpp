@@ -121,6 +121,40 @@ TEST(FitCli, Chi2WeightsAreCheckedRecordedAndUsed) {
   EXPECT_EQ(runs.at("collapse").at("profile").at("fit_free"), points.at("collapse").at("profile").at("fit_free"));
 }
 
+// --chi2-errors: a bad value is bad input naming the option; `xy` is
+// recorded in rheology.json and changes the chi^2 profile (the I errors reach
+// the fit), not the fit-free one.
+TEST(FitCli, Chi2ErrorsAreCheckedRecordedAndUsed) {
+  const std::vector<std::string> files = golden_fields_files();
+  ASSERT_GE(files.size(), 2u);
+  gr::testing::ScratchDir dir("fiterrors");
+  auto fit = [&](const std::string& errors, const std::string& out) {
+    std::vector<std::string> argv = {GR_FIT};
+    argv.insert(argv.end(), files.begin(), files.end());
+    for (const char* a : {"--family", "2d-mup0.4", "--p-step", "0.05", "--bootstrap", "2", "--bootstrap-fits", "1",
+                          "--max-I-error", "0.5", "--chi2-errors"})
+      argv.push_back(a);
+    argv.push_back(errors);
+    argv.push_back("-o");
+    argv.push_back((dir / out).string());
+    return gr::testing::run_process(argv, kGolden);
+  };
+  auto r = fit("x", "bad.json");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--chi2-errors"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "bad.json"));
+  r = fit("xy", "xy.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = fit("y", "y.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto xy = nlohmann::json::parse(std::ifstream(dir / "xy.json"));
+  const auto y = nlohmann::json::parse(std::ifstream(dir / "y.json"));
+  EXPECT_EQ(xy.at("collapse").at("chi2_errors"), "xy");
+  EXPECT_EQ(y.at("collapse").at("chi2_errors"), "y");
+  EXPECT_NE(xy.at("collapse").at("profile").at("chi2_per_dof"), y.at("collapse").at("profile").at("chi2_per_dof"));
+  EXPECT_EQ(xy.at("collapse").at("profile").at("fit_free"), y.at("collapse").at("profile").at("fit_free"));
+}
+
 TEST(FitCli, OneRunIsNotACollapse) {
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(kGolden))
