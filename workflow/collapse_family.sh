@@ -5,7 +5,10 @@
 # results/PRESET/fields/, nothing copied); rheology.json, rheology.points.csv
 # and rheology.png are `fit` and plot_rheology.py of them, under the paper's
 # Theta with the resolution cut of REPRODUCTION.md (--max-I-error 0.5: with it
-# both of p's minima lie inside the scan); command.txt is what made them.
+# both of p's minima lie inside the scan) and the chi^2 of f with the errors
+# of I (--chi2-errors xy, since 2026-12-24: REPRODUCTION.md, "The chi^2 of f
+# with the errors of I"); command.txt is what made them. FIT_OPTIONS after
+# `--` are added to these.
 #   usage: workflow/collapse_family.sh FAMILY FIELDS... [-- FIT_OPTIONS...]
 #   e.g.   workflow/collapse_family.sh 2d-mup0.1 results/reduced-2d-mup0.1-{subset,seed2}/fields/*.fields.h5
 #   (a few minutes per family; BUILD_DIR=build by default)
@@ -22,7 +25,7 @@ while [ $# -gt 0 ] && [ "$1" != "--" ]; do
   shift
 done
 [ $# -gt 0 ] && shift
-fit_options=(--theta Theta --max-I-error 0.5 "$@")
+fit_options=(--theta Theta --max-I-error 0.5 --chi2-errors xy "$@")
 out=$root/results/collapse-$family
 tmp=$(mktemp -d "$root/results/.collapse-$family.XXXX")
 trap 'rm -rf "$tmp"' EXIT
