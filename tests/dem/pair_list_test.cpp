@@ -385,6 +385,19 @@ std::map<std::pair<std::int64_t, std::int64_t>, History> history_by_id(const Par
   return h;
 }
 
+// Every pair of `before` in `after`, with bit-identical history.
+void expect_same_histories(const std::map<std::pair<std::int64_t, std::int64_t>, History>& before,
+                           const std::map<std::pair<std::int64_t, std::int64_t>, History>& after) {
+  ASSERT_EQ(after.size(), before.size());
+  for (const auto& [key, h] : before) {
+    const auto it = after.find(key);
+    ASSERT_NE(it, after.end()) << "history of pair (" << key.first << "," << key.second << ") lost";
+    EXPECT_EQ(it->second.x, h.x);
+    EXPECT_EQ(it->second.y, h.y);
+    EXPECT_EQ(it->second.z, h.z);
+  }
+}
+
 void check_history_survives(int dim, Box box, double tx, double ty, double tz, bool resort = true) {
   const DemConfig c = test::periodic_config(dim);
   ParticleState s = touching_lattice(dim, 6, 11 + dim);
@@ -413,17 +426,9 @@ void check_history_survives(int dim, Box box, double tx, double ty, double tz, b
     EXPECT_NE(s.id, ids_before) << "the re-sort did not permute: the test would not exercise the transfer";
   else
     EXPECT_EQ(s.id, ids_before);
-  const auto after = history_by_id(s, list);
   // Same pairs, bit-identical history (the transfer copies and flips signs).
-  ASSERT_EQ(after.size(), before.size());
+  expect_same_histories(before, history_by_id(s, list));
   int flipped = 0;
-  for (const auto& [key, h] : before) {
-    const auto it = after.find(key);
-    ASSERT_NE(it, after.end()) << "history of pair (" << key.first << "," << key.second << ") lost";
-    EXPECT_EQ(it->second.x, h.x);
-    EXPECT_EQ(it->second.y, h.y);
-    EXPECT_EQ(it->second.z, h.z);
-  }
   for (std::size_t k = 0; k < list.size(); ++k) flipped += s.id[list.i[k]] > s.id[list.j[k]];
   EXPECT_GT(flipped, 0) << "no pair changed orientation: the sign flip is untested";
 
@@ -471,15 +476,7 @@ TEST(PairListHistory, SurvivesTwoRebuildsWithoutResort) {
   ASSERT_GT(before.size(), s.size());
   rebuild_pair_list(s, box, list, settings(), false);
   rebuild_pair_list(s, box, list, settings(), false);
-  const auto after = history_by_id(s, list);
-  ASSERT_EQ(after.size(), before.size());
-  for (const auto& [key, h] : before) {
-    const auto it = after.find(key);
-    ASSERT_NE(it, after.end()) << "history of pair (" << key.first << "," << key.second << ") lost";
-    EXPECT_EQ(it->second.x, h.x);
-    EXPECT_EQ(it->second.y, h.y);
-    EXPECT_EQ(it->second.z, h.z);
-  }
+  expect_same_histories(before, history_by_id(s, list));
 }
 
 TEST(PairListHistory, SurvivesLeesEdwardsWrap) {

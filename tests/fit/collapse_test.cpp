@@ -339,30 +339,22 @@ TEST(Collapse, UnderEffectiveVarianceOutliersWithUncertainIPullTheMasterCurveLes
   // they weigh less (the slope there is steep), and f stays nearer the
   // truth, with a smaller chi^2/dof. The exponent is not scanned: p = kP.
   std::vector<RheologyPoint> pts;
-  for (int k = 0; k < 40; ++k) {
-    const double I = std::pow(10.0, -4.0 + 3.5 * (k + 0.5) / 40);
-    RheologyPoint q;
-    q.run = 0;
-    q.I = I;
-    q.theta = 1e-3;
-    q.mu = true_f(I) / std::pow(q.theta, kP);
-    q.phi = 0.6;
-    q.I_err = 1e-3 * I;
-    q.mu_err = 0.01 * q.mu;
-    pts.push_back(q);
-  }
-  for (int k = 0; k < 10; ++k) {
-    const double I = std::pow(10.0, -4.0 + 1.0 * (k + 0.5) / 10);
-    RheologyPoint q;
-    q.run = 1;
-    q.I = I;
-    q.theta = 1e-3;
-    q.mu = 0.75 * true_f(I) / std::pow(q.theta, kP);
-    q.phi = 0.6;
-    q.I_err = 0.5 * I;
-    q.mu_err = 0.01 * q.mu;
-    pts.push_back(q);
-  }
+  // n points of run `run` over I = 1e-4 .. 1e-4 * 10^decades, at `factor` f.
+  auto add = [&](std::size_t run, int n, double decades, double factor, double relative_I_error) {
+    for (int k = 0; k < n; ++k) {
+      RheologyPoint q;
+      q.run = run;
+      q.I = std::pow(10.0, -4.0 + decades * (k + 0.5) / n);
+      q.theta = 1e-3;
+      q.mu = factor * true_f(q.I) / std::pow(q.theta, kP);
+      q.phi = 0.6;
+      q.I_err = relative_I_error * q.I;
+      q.mu_err = 0.01 * q.mu;
+      pts.push_back(q);
+    }
+  };
+  add(0, 40, 3.5, 1.0, 1e-3);
+  add(1, 10, 1.0, 0.75, 0.5);
   gr::fit::CollapseOptions y_opts, xy_opts;
   y_opts.p_min = xy_opts.p_min = kP;  // a one-point scan: f at p = kP
   y_opts.p_max = xy_opts.p_max = kP;

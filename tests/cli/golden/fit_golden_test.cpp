@@ -87,72 +87,50 @@ TEST(FitGolden, GoldenRunsDetermineP) {
   EXPECT_GT(golden.at("rheology").at("p").get<double>(), 0.0);
 }
 
-// --chi2-weights: a bad value is bad input naming the option; `runs` is
-// recorded in rheology.json, and on the golden runs it gives another chi^2
-// profile than the default (the weights reach the fit).
-TEST(FitCli, Chi2WeightsAreCheckedRecordedAndUsed) {
+// A choice of how the chi^2 of f is formed (OPTION VALUE): a bad value is
+// bad input naming the option, and each good value is recorded in
+// rheology.json (collapse.KEY) and changes the chi^2 profile on the golden
+// runs (the choice reaches the fit), not the fit-free one.
+void check_chi2_choice(const std::string& option, const std::string& key, const std::string& bad,
+                       const std::string& value, const std::string& default_value) {
   const std::vector<std::string> files = golden_fields_files();
   ASSERT_GE(files.size(), 2u);
-  gr::testing::ScratchDir dir("fitweights");
-  auto fit = [&](const std::string& weights, const std::string& out) {
+  gr::testing::ScratchDir dir("fit" + key);
+  auto fit = [&](const std::string& v, const std::string& out) {
     std::vector<std::string> argv = {GR_FIT};
     argv.insert(argv.end(), files.begin(), files.end());
     for (const char* a : {"--family", "2d-mup0.4", "--p-step", "0.05", "--bootstrap", "2", "--bootstrap-fits", "1",
-                          "--max-I-error", "0.5", "--chi2-weights"})
+                          "--max-I-error", "0.5"})
       argv.push_back(a);
-    argv.push_back(weights);
+    argv.push_back(option);
+    argv.push_back(v);
     argv.push_back("-o");
     argv.push_back((dir / out).string());
     return gr::testing::run_process(argv, kGolden);
   };
-  auto r = fit("bogus", "bad.json");
+  auto r = fit(bad, "bad.json");
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("--chi2-weights"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(option), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "bad.json"));
-  r = fit("runs", "runs.json");
+  r = fit(value, "value.json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = fit("points", "points.json");
+  r = fit(default_value, "default.json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto runs = nlohmann::json::parse(std::ifstream(dir / "runs.json"));
-  const auto points = nlohmann::json::parse(std::ifstream(dir / "points.json"));
-  EXPECT_EQ(runs.at("collapse").at("chi2_weights"), "runs");
-  EXPECT_EQ(points.at("collapse").at("chi2_weights"), "points");
-  EXPECT_NE(runs.at("collapse").at("profile").at("chi2_per_dof"), points.at("collapse").at("profile").at("chi2_per_dof"));
-  EXPECT_EQ(runs.at("collapse").at("profile").at("fit_free"), points.at("collapse").at("profile").at("fit_free"));
+  const auto chosen = nlohmann::json::parse(std::ifstream(dir / "value.json"));
+  const auto by_default = nlohmann::json::parse(std::ifstream(dir / "default.json"));
+  EXPECT_EQ(chosen.at("collapse").at(key), value);
+  EXPECT_EQ(by_default.at("collapse").at(key), default_value);
+  EXPECT_NE(chosen.at("collapse").at("profile").at("chi2_per_dof"),
+            by_default.at("collapse").at("profile").at("chi2_per_dof"));
+  EXPECT_EQ(chosen.at("collapse").at("profile").at("fit_free"), by_default.at("collapse").at("profile").at("fit_free"));
 }
 
-// --chi2-errors: a bad value is bad input naming the option; `xy` is
-// recorded in rheology.json and changes the chi^2 profile (the I errors reach
-// the fit), not the fit-free one.
+TEST(FitCli, Chi2WeightsAreCheckedRecordedAndUsed) {
+  check_chi2_choice("--chi2-weights", "chi2_weights", "bogus", "runs", "points");
+}
+
 TEST(FitCli, Chi2ErrorsAreCheckedRecordedAndUsed) {
-  const std::vector<std::string> files = golden_fields_files();
-  ASSERT_GE(files.size(), 2u);
-  gr::testing::ScratchDir dir("fiterrors");
-  auto fit = [&](const std::string& errors, const std::string& out) {
-    std::vector<std::string> argv = {GR_FIT};
-    argv.insert(argv.end(), files.begin(), files.end());
-    for (const char* a : {"--family", "2d-mup0.4", "--p-step", "0.05", "--bootstrap", "2", "--bootstrap-fits", "1",
-                          "--max-I-error", "0.5", "--chi2-errors"})
-      argv.push_back(a);
-    argv.push_back(errors);
-    argv.push_back("-o");
-    argv.push_back((dir / out).string());
-    return gr::testing::run_process(argv, kGolden);
-  };
-  auto r = fit("x", "bad.json");
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("--chi2-errors"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(dir / "bad.json"));
-  r = fit("xy", "xy.json");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = fit("y", "y.json");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto xy = nlohmann::json::parse(std::ifstream(dir / "xy.json"));
-  const auto y = nlohmann::json::parse(std::ifstream(dir / "y.json"));
-  EXPECT_EQ(xy.at("collapse").at("chi2_errors"), "xy");
-  EXPECT_EQ(y.at("collapse").at("chi2_errors"), "y");
-  EXPECT_NE(xy.at("collapse").at("profile").at("chi2_per_dof"), y.at("collapse").at("profile").at("chi2_per_dof"));
-  EXPECT_EQ(xy.at("collapse").at("profile").at("fit_free"), y.at("collapse").at("profile").at("fit_free"));
+  check_chi2_choice("--chi2-errors", "chi2_errors", "x", "xy", "y");
 }
 
 TEST(FitCli, OneRunIsNotACollapse) {
