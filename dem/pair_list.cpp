@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <type_traits>
 
 #include "dem/thread_team.hpp"
 
@@ -270,8 +269,8 @@ CellGrid filled_grid(ParticleState& s, const Box& box, double rc, bool resort) {
 // either sign carries as +0, as collect_history leaves it.
 using HistoryByIndex = PairList::PreviousPairs;
 
-inline void carried_history(const HistoryByIndex& old, std::uint32_t i, std::uint32_t j, double& hx, double& hy,
-                            double& hz) {
+inline void carried_history(const HistoryByIndex& old, const ParticleState&, std::uint32_t i, std::uint32_t j,
+                            double& hx, double& hy, double& hz) {
   if (old.offset.empty()) return;  // no list before this one
   for (std::uint32_t k = old.offset[i]; k < old.offset[i + 1]; ++k) {
     if (old.j[k] != j) continue;
@@ -284,10 +283,11 @@ inline void carried_history(const HistoryByIndex& old, std::uint32_t i, std::uin
   }
 }
 
-// The history of pair (id_i, id_j) in the old list, oriented from i to j
-// (zero if the pair is new).
-inline void carried_history(const HistoryById& history, std::int64_t id_i, std::int64_t id_j, double& hx,
-                            double& hy, double& hz) {
+// The history of pair (i, j) in the old list, found by the particles' ids
+// and oriented from i to j (zero if the pair is new).
+inline void carried_history(const HistoryById& history, const ParticleState& s, std::uint32_t i, std::uint32_t j,
+                            double& hx, double& hy, double& hz) {
+  const std::int64_t id_i = s.id[i], id_j = s.id[j];
   const std::int64_t lo = std::min(id_i, id_j), hi = std::max(id_i, id_j);
   const double sign = (id_i == lo) ? 1.0 : -1.0;
   for (std::uint32_t h = history.offset[lo]; h < history.offset[lo + 1]; ++h) {
@@ -304,7 +304,8 @@ inline void carried_history(const HistoryById& history, std::int64_t id_i, std::
 // block of particles (a function of N and the team size only) into a buffer
 // of its own, counting per particle; the CSR offsets follow from the counts;
 // then each thread copies its block's pairs to their places, every pair's
-// tangential history carried over from the old list by particle ids. The
+// tangential history carried over from the old list (History: by index, or
+// by particle id after a re-sort). The
 // pairs and their order are the ones a count-then-fill pass (which visited
 // every candidate twice) made.
 template <class History>
@@ -350,10 +351,7 @@ void build_pairs(const CandidatePairs& candidates, const History& history, PairL
         list.img_y[at] = f.img_y;
         list.img_z[at] = f.img_z;
         double hx = 0.0, hy = 0.0, hz = 0.0;
-        if constexpr (std::is_same_v<History, HistoryByIndex>)
-          carried_history(history, static_cast<std::uint32_t>(i), f.j, hx, hy, hz);
-        else
-          carried_history(history, s.id[i], s.id[f.j], hx, hy, hz);
+        carried_history(history, s, static_cast<std::uint32_t>(i), f.j, hx, hy, hz);
         list.xi_x[at] = hx;
         list.xi_y[at] = hy;
         list.xi_z[at] = hz;
