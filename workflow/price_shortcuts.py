@@ -7,6 +7,7 @@ planes against what it saves (CPU seconds per unit strain).
     price_shortcuts.py run  --study kappa --row S3-16 [--values 1e4,3e4,1e5] [--threads 1]
     price_shortcuts.py plot --study kappa --row S3-16
     price_shortcuts.py keep --study kappa --row S3-16   # unfinished variants' checkpoints into results/
+    price_shortcuts.py run  --study Lx --row S3-03 --n-out 1200   # a slow row: more outputs than the case file's 200
 
 Studies (the reduced case file of the row is the base; docs/speed-accuracy.md):
   kappa  contact.kappa, with delta_n scaled so that every output spans the
@@ -76,7 +77,10 @@ def variant_sets(study, value, row, a):
     """The --set overrides of one variant, and its output count."""
     paper = ini(case_file("paper", row))
     reduced = ini(case_file("reduced", row))
-    n_out = int(reduced["run"]["n_out"])
+    # The reduced case files cap the outputs at 200; --n-out restores more,
+    # which a slow row needs (S3-03 shears by 0.9 strain units in 200 outputs,
+    # short of the coarse-graining's "total shear >= 1" cut).
+    n_out = a.n_out if a.n_out else int(reduced["run"]["n_out"])
     sets = ["run.checkpoint_every=0"]   # 0: about 20 checkpoints over the run (dem-run --print-params)
     if study == "kappa":
         delta_n = max(1, round(int(paper["run"]["delta_n"]) * math.sqrt(value / PAPER_KAPPA)))
@@ -201,6 +205,40 @@ def load_variant(out_dir, name):
     return info, d
 
 
+def ratios_at_matched_I(ref, d, key, bin_decades=0.1, min_per_bin=3):
+    """q / q_ref at the same I, over d's kept planes inside the reference's I range.
+
+    Matched planes compare the same height, which in a slow, wandering flow
+    (S3-03's shear rate moves across the layer from run to run) mixes the
+    shortcut's effect with where the shear happened to sit. What the collapse
+    sees is q against I, so this compares there: the reference's kept planes
+    binned in log I (bin_decades wide; bins with at least min_per_bin
+    planes), the median log q of each bin interpolated linearly in log I.
+    Returns (I, ratio) over those planes (empty arrays when there is nothing
+    to compare)."""
+    import numpy as np
+    def kept(v):
+        return (v["cut"] == 0) & np.isfinite(v[key]) & (v[key] > 0) & np.isfinite(v["I"]) & (v["I"] > 0)
+    r, m = kept(ref), kept(d)
+    nothing = (np.array([]), np.array([]))
+    if r.sum() < 2 * min_per_bin or m.sum() == 0:
+        return nothing
+    lx, lq = np.log10(ref["I"][r]), np.log10(ref[key][r])
+    edges = np.arange(lx.min(), lx.max() + bin_decades, bin_decades)
+    which = np.digitize(lx, edges)
+    centres, values = [], []
+    for b in np.unique(which):
+        sel = which == b
+        if sel.sum() >= min_per_bin:
+            centres.append(np.median(lx[sel]))
+            values.append(np.median(lq[sel]))
+    if len(centres) < 2:
+        return nothing
+    x = np.log10(d["I"][m])
+    inside = (x >= centres[0]) & (x <= centres[-1])
+    return d["I"][m][inside], d[key][m][inside] / 10.0 ** np.interp(x[inside], centres, values)
+
+
 def plot(study, row, a):
     import matplotlib
     matplotlib.use("Agg")
@@ -232,11 +270,12 @@ def plot(study, row, a):
     # Three temperatures (docs/coarse-graining.md, "Theta definitions"): the
     # paper's (about the plane mean), about the mean at each particle's own
     # centre, and with the plane mean's own variance over snapshots added.
-    fig, axes = plt.subplots(2, 3, figsize=(14, 7.5))
+    fig, axes = plt.subplots(2, 4, figsize=(18, 7.5))
     panels = [(key, axis) for key, axis in (("mu", axes[0, 0]), ("Theta", axes[0, 1]), ("Theta_centre", axes[0, 2]),
                                             ("I", axes[1, 0]), ("Theta_collective", axes[1, 1]))
               if key in ref]
-    cost_axis = axes[1, 2]
+    at_I_panels = (("Theta", axes[0, 3]), ("mu", axes[1, 2]))   # at matched I, not matched planes
+    cost_axis = axes[1, 3]
     for key, axis in (("Theta_centre", axes[0, 2]), ("Theta_collective", axes[1, 1])):
         if key not in ref:   # a fields file written before that definition existed
             axis.set_visible(False)
@@ -259,6 +298,18 @@ def plot(study, row, a):
             axis.plot(ref["I"][q], ratio, ".", ms=3, label=label)
             row_out[key + "_ratio_median"] = float(np.median(ratio))
             row_out[key + "_ratio_iqr"] = [float(np.percentile(ratio, 25)), float(np.percentile(ratio, 75))]
+        # The same quantities at matched I (ratios_at_matched_I): what moves a
+        # point off the collapse's curve rather than along it.
+        for key in ("mu", "Theta", "Theta_centre", "Theta_collective"):
+            if key in d and key in ref:
+                I_at, at_I = ratios_at_matched_I(ref, d, key)
+                for panel_key, axis in at_I_panels:
+                    if panel_key == key and len(at_I):
+                        axis.plot(I_at, at_I, ".", ms=3, label=label)
+                if len(at_I):
+                    row_out[key + "_at_I_ratio_median"] = float(np.median(at_I))
+                    row_out[key + "_at_I_ratio_iqr"] = [float(np.percentile(at_I, 25)), float(np.percentile(at_I, 75))]
+                    row_out["matched_I"] = int(len(at_I))
         rows.append(row_out)
     for key, axis in panels:
         axis.set_xscale("log")
@@ -266,7 +317,14 @@ def plot(study, row, a):
         axis.set_xlabel("I (reference, %s = %s)" % (study, ref_name))
         axis.set_ylabel("%s / %s at %s = %s" % (key, key, study, ref_name))
         axis.set_title("%s at matched planes" % {"Theta": "Theta (the paper's)", "Theta_centre": "Theta (own-centre mean)",
-                                                 "Theta_collective": "Theta + collective part"}.get(key, key))
+                                                 "Theta_collective": "Theta + collective part"}.get(key, key), fontsize=10)
+        axis.legend(fontsize=7)
+    for key, axis in at_I_panels:
+        axis.set_xscale("log")
+        axis.axhline(1.0, color="k", lw=0.8)
+        axis.set_xlabel("I (the variant's own)")
+        axis.set_ylabel("%s / %s at %s = %s, same I" % (key, key, study, ref_name))
+        axis.set_title("%s at matched I" % ("Theta (the paper's)" if key == "Theta" else key), fontsize=10)
         axis.legend(fontsize=7)
     first = [r for r in rows if r["seed"] == ref_info.get("seed", 1)]
     cost_key = "cpu_seconds" if study == "n_out" else "cpu_per_strain"
@@ -308,6 +366,8 @@ def main():
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--short-above", type=float, default=1e5, help="kappa above which the run is short")
     ap.add_argument("--short-outputs", type=int, default=25, help="outputs of a short run")
+    ap.add_argument("--n-out", type=int, default=0,
+                    help="outputs of every variant of a kappa or Lx study (default: the reduced case file's)")
     a = ap.parse_args()
     if a.command == "run":
         for v in (a.values or DEFAULT_VALUES[a.study]).split(","):

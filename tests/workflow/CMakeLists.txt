@@ -84,3 +84,11 @@ gr_figure_test(plot_chute_sweep plot_chute_sweep.py
                --sweep ${src}/results/inclined-chute/sweep/sweep-local.h5
                --sweep ${src}/results/inclined-chute/sweep/sweep-nonlocal.h5
                --dem ${src}/results/inclined-chute/tan0.5 --dem ${src}/results/inclined-chute/tan0.6)
+
+# shortcut_sensitivity.py (REPRODUCTION.md, "What was reduced"): a made-up bias
+# undone on the golden fit files' simple-shear rows changes the fit, and the
+# corrected copies hold exactly the originals divided by the ratios.
+add_test(NAME workflow_shortcut_sensitivity
+         COMMAND ${py} ${CMAKE_CURRENT_SOURCE_DIR}/check_shortcut_sensitivity.py ${wf}/shortcut_sensitivity.py
+                 ${PROJECT_BINARY_DIR} ${out}/shortcut_sensitivity ${src}/golden/fit)
+set_tests_properties(workflow_shortcut_sensitivity PROPERTIES LABELS workflow TIMEOUT 120)
