@@ -213,7 +213,9 @@ def ratios_at_matched_I(ref, d, key, bin_decades=0.1, min_per_bin=3):
     shortcut's effect with where the shear happened to sit. What the collapse
     sees is q against I, so this compares there: the reference's kept planes
     binned in log I (bin_decades wide; bins with at least min_per_bin
-    planes), the median log q of each bin interpolated linearly in log I.
+    planes), the median log q of each bin interpolated linearly in log I
+    (when all planes fall in one bin: its median, over the reference's
+    interquartile range of I).
     Returns (I, ratio) over those planes (empty arrays when there is nothing
     to compare)."""
     import numpy as np
@@ -232,11 +234,30 @@ def ratios_at_matched_I(ref, d, key, bin_decades=0.1, min_per_bin=3):
         if sel.sum() >= min_per_bin:
             centres.append(np.median(lx[sel]))
             values.append(np.median(lq[sel]))
-    if len(centres) < 2:
-        return nothing
     x = np.log10(d["I"][m])
+    if len(centres) < 2:
+        # A homogeneous flow (fast simple shear) whose planes all share one
+        # I within a bin: compare with the reference's median over its
+        # interquartile range of I.
+        lo, hi = np.percentile(lx, [25, 75])
+        inside = (x >= lo) & (x <= hi)
+        return d["I"][m][inside], d[key][m][inside] / 10.0 ** np.median(lq)
     inside = (x >= centres[0]) & (x <= centres[-1])
     return d["I"][m][inside], d[key][m][inside] / 10.0 ** np.interp(x[inside], centres, values)
+
+
+def label_narrow_log_axis(axis, ticks=4):
+    """Plain labels at a few log-spaced ticks on a log x axis spanning under a
+    decade (a simple shear's I), where matplotlib's minor labels overlap."""
+    import numpy as np
+    from matplotlib.ticker import FixedLocator, NullFormatter, NullLocator
+    lo, hi = axis.get_xlim()
+    if lo <= 0 or hi / lo >= 10:
+        return
+    axis.xaxis.set_major_locator(FixedLocator(np.geomspace(lo, hi, ticks + 2)[1:-1]))
+    axis.xaxis.set_major_formatter(lambda v, _pos: "%.3g" % v)
+    axis.xaxis.set_minor_locator(NullLocator())
+    axis.xaxis.set_minor_formatter(NullFormatter())
 
 
 def plot(study, row, a):
@@ -313,6 +334,7 @@ def plot(study, row, a):
         rows.append(row_out)
     for key, axis in panels:
         axis.set_xscale("log")
+        label_narrow_log_axis(axis)
         axis.axhline(1.0, color="k", lw=0.8)
         axis.set_xlabel("I (reference, %s = %s)" % (study, ref_name))
         axis.set_ylabel("%s / %s at %s = %s" % (key, key, study, ref_name))
@@ -321,6 +343,7 @@ def plot(study, row, a):
         axis.legend(fontsize=7)
     for key, axis in at_I_panels:
         axis.set_xscale("log")
+        label_narrow_log_axis(axis)
         axis.axhline(1.0, color="k", lw=0.8)
         axis.set_xlabel("I (the variant's own)")
         axis.set_ylabel("%s / %s at %s = %s, same I" % (key, key, study, ref_name))

@@ -15,7 +15,8 @@ of mu and Theta between the reduced value of a shortcut and the reference
 with --match planes, I) of every fields file whose name contains MATCH (a
 row such as S3-03, or a geometry such as shear_gravity) by the ratios of
 VALUE in SUMMARY (to the study's reference, or to TARGET's), their standard
-errors alike (the relative errors are kept). Undos with the same LABEL form one scenario; each scenario
+errors alike (the relative errors are kept). Undos with the same LABEL form one scenario
+(on a file that several of them match, their ratios multiply); each scenario
 is fitted beside the uncorrected data, with the same fit options, and one
 table line per scenario is printed.
 
@@ -154,11 +155,15 @@ def main():
         files, corrected = [], 0
         for src in a.fields:
             hits = [r for m, r in undos if m in os.path.basename(src)]
-            if len(hits) > 1:
-                sys.exit("shortcut_sensitivity: %s matches more than one --undo of %s" % (src, label))
             if hits:
+                # Several undos on one file (two shortcuts, say) are independent
+                # biases: their ratios multiply.
+                combined = {}
+                for ratios in hits:
+                    for field, ratio in ratios.items():
+                        combined[field] = combined.get(field, 1.0) * ratio
                 dst = os.path.join(folder, os.path.basename(src))
-                corrected_copy(src, dst, hits[0])
+                corrected_copy(src, dst, combined)
                 files.append(dst)
                 corrected += 1
             else:

@@ -91,4 +91,4 @@ gr_figure_test(plot_chute_sweep plot_chute_sweep.py
 add_test(NAME workflow_shortcut_sensitivity
          COMMAND ${py} ${CMAKE_CURRENT_SOURCE_DIR}/check_shortcut_sensitivity.py ${wf}/shortcut_sensitivity.py
                  ${PROJECT_BINARY_DIR} ${out}/shortcut_sensitivity ${src}/golden/fit)
-set_tests_properties(workflow_shortcut_sensitivity PROPERTIES LABELS workflow TIMEOUT 120)
+set_tests_properties(workflow_shortcut_sensitivity PROPERTIES LABELS workflow TIMEOUT 300)

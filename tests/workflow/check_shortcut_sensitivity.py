@@ -8,7 +8,7 @@ fields, errors included, are the originals divided by the ratios of the
 chosen matching (--match planes: I and Theta; --match I: Theta alone),
 every other field unchanged, and (2) give a fit that differs from the
 uncorrected one, which it prints beside it. VALUE/TARGET divides by the
-ratio of VALUE's ratio to TARGET's.
+ratio of VALUE's ratio to TARGET's; two undos on one file multiply.
     check_shortcut_sensitivity.py SCRIPT BUILD OUT GOLDEN_FIT_DIR
 """
 import glob
@@ -32,10 +32,12 @@ with open(summary, "w") as fh:
 fields = sorted(glob.glob(os.path.join(golden, "*.fields.h5")))
 
 
-def check(match, value, divisors):
-    folder = os.path.join(out, match + value.replace("/", "-to-"))
-    cmd = [script, "--family", "2d-mup0.4", "-o", folder, "--build", build, "--match", match,
-           "--undo", "undone=simple_shear:%s:%s" % (summary, value)] + fields + [
+def check(match, values, divisors):
+    folder = os.path.join(out, match + "-" + "-and-".join(values).replace("/", "-to-"))
+    undos = []
+    for value in values:
+        undos += ["--undo", "undone=simple_shear:%s:%s" % (summary, value)]
+    cmd = [script, "--family", "2d-mup0.4", "-o", folder, "--build", build, "--match", match] + undos + fields + [
            "--", "--theta", "Theta", "--bootstrap", "2", "--bootstrap-fits", "0", "--seed", "7"]
     table = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     print(table)
@@ -55,7 +57,8 @@ def check(match, value, divisors):
             assert "checksums" not in b.attrs, "a scratch copy must not promise checksums it does not carry"
 
 
-check("planes", "1", {"I": 2.0, "Theta": 0.5})
-check("I", "1", {"Theta": 4.0})
-check("I", "1/2", {"Theta": 2.0})   # value 1's ratio to value 2's: 4 / 2
+check("planes", ["1"], {"I": 2.0, "Theta": 0.5})
+check("I", ["1"], {"Theta": 4.0})
+check("I", ["1/2"], {"Theta": 2.0})   # value 1's ratio to value 2's: 4 / 2
+check("I", ["1", "2"], {"Theta": 8.0})   # two undos on the same files: 4 x 2
 print("check_shortcut_sensitivity: ok")
