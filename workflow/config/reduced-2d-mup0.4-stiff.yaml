@@ -9,7 +9,9 @@ description: >
   subset's: the 80 d box, seed 1, the paper's N_out and simulated time (delta_n = the paper's
   Delta n x sqrt(kappa / 3.2e6); checkpoint_every = 20 delta_n). The faster rows keep their
   subset runs: S3-06 moves by 4.5% in Theta between 1e4 and 1e5, and S3-09 and S3-25 already
-  run at 1e5.
+  run at 1e5. The excess is similar in every slow geometry, and undone on all of them in the
+  fit it leaves p where it was (0.176 against 0.177), so these runs are a direct check of that
+  estimate rather than an expected fix.
 case_set: explicit
 seed: 1
 threads: 1
