@@ -133,7 +133,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--family", required=True)
     ap.add_argument("-o", "--out", required=True, help="scratch folder for the corrected copies and the fits")
-    ap.add_argument("--undo", action="append", default=[], help="LABEL=MATCH:SUMMARY:VALUE (repeatable)")
+    ap.add_argument("--undo", action="append", default=[], help="LABEL=MATCH:SUMMARY:VALUE[/TARGET] (repeatable)")
     ap.add_argument("--match", choices=["I", "planes"], default="I",
                     help="undo the ratios at matched I (default: moves points off the curve, not along it) "
                          "or at matched planes (also rescales I)")
