@@ -657,6 +657,32 @@ void write_array(Location loc, const std::string& path, const std::vector<T>& da
   write_array_bitwise(loc, path, without_negative_zero(data, scratch), dims);
 }
 
+namespace {
+thread_local int deflate_scopes = 0;
+
+// The dataset-creation properties of a whole array of n values: contiguous,
+// or inside a DeflateScope chunks of whole rows (at most about 2^20 values,
+// a few MB, as HDF5 advises) through shuffle and deflate. Shuffle first: it
+// groups the bytes of equal significance, which is what lets zlib compress
+// doubles (and, in 2D, the arrays that are all zero).
+Temp creation_properties(Location loc, const std::string& path, const Dims& dims, Size n) {
+  Temp plist(check(H5Pcreate(H5P_DATASET_CREATE), loc, "property list"), H5Pclose);
+  constexpr Size kMinDeflated = 256;
+  if (deflate_scopes > 0 && n >= kMinDeflated && !dims.empty()) {
+    Dims chunk = dims;
+    const Size row = n / dims[0];
+    chunk[0] = std::max<Size>(1, std::min<Size>(dims[0], (Size{1} << 20) / std::max<Size>(row, 1)));
+    check_status(H5Pset_chunk(plist.id(), static_cast<int>(chunk.size()), chunk.data()), loc, "chunk " + path);
+    check_status(H5Pset_shuffle(plist.id()), loc, "shuffle filter " + path);
+    check_status(H5Pset_deflate(plist.id(), 4), loc, "deflate filter " + path);
+  }
+  return plist;
+}
+}  // namespace
+
+DeflateScope::DeflateScope() { ++deflate_scopes; }
+DeflateScope::~DeflateScope() { --deflate_scopes; }
+
 template <class T>
 void write_array_bitwise(Location loc, const std::string& path, const std::vector<T>& data, const Dims& dims) {
   Size n = 1;
@@ -667,7 +693,8 @@ void write_array_bitwise(Location loc, const std::string& path, const std::vecto
   if (!parent.empty()) ensure_group(loc, parent);
   remove(loc, path);
   Temp space = simple_space(loc, dims);
-  Temp d(check(H5Dcreate2(raw(loc), path.c_str(), native_type<T>(), space.id(), H5P_DEFAULT, H5P_DEFAULT,
+  Temp plist = creation_properties(loc, path, dims, n);
+  Temp d(check(H5Dcreate2(raw(loc), path.c_str(), native_type<T>(), space.id(), H5P_DEFAULT, plist.id(),
                           H5P_DEFAULT),
                loc, "create dataset " + path),
          H5Dclose);

@@ -149,6 +149,21 @@ void write_array(Location loc, const std::string& path, const std::vector<T>& da
 // same computation and whose state is fingerprinted byte by byte.
 template <class T>
 void write_array_bitwise(Location loc, const std::string& path, const std::vector<T>& data, const Dims& dims);
+
+// While one of these lives, the whole arrays this thread writes (write_array,
+// write_array_bitwise; not the extendible datasets) are chunked, byte-shuffled
+// and zlib-compressed: lossless, so reading them back gives the same bits
+// (HDF5 undoes the filters on read, and the stored checksum is of the data,
+// not of the file's bytes), and deterministic (the same data give the same
+// file). For checkpoints, which a campaign commits when a run spans sessions;
+// arrays under 256 values stay contiguous. Scopes nest.
+class DeflateScope {
+ public:
+  DeflateScope();
+  ~DeflateScope();
+  DeflateScope(const DeflateScope&) = delete;
+  DeflateScope& operator=(const DeflateScope&) = delete;
+};
 template <class T>
 std::vector<T> read_array(Location loc, const std::string& path, Dims* dims = nullptr);
 // The same, with the shape checked: IoError naming the file, the dataset, the

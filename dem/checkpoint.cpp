@@ -374,6 +374,11 @@ void write_checkpoint(const std::string& path, const SimulationState& s, const R
   PartialFile out(path);  // removes the .part unless committed below
   {
     h5::File f(out.part(), h5::Mode::Truncate, kSealBytes);
+    // Lossless compression of every array, the observers' too: a campaign
+    // commits the checkpoint of a run that spans sessions, and a 2D
+    // checkpoint is a third arrays of zeros (z, vz and the in-plane spin
+    // components) plus the in-situ series, which compress well.
+    const h5::DeflateScope deflated;
     const h5::Location root = f.id();
     const int dim = s.box.dimension;
     h5::write_attribute(root, "format", kFormat);

@@ -1,13 +1,18 @@
 // common/hdf5_file: per-dataset checksums. Every dataset
 // the layer writes carries checksum_fnv1a; every whole read verifies it; the
 // hash follows appended and dropped rows; a file marked checksummed must have
-// one on every dataset; check_format reads the version.
+// one on every dataset; check_format reads the version. A DeflateScope
+// compresses the whole arrays written under it, losslessly.
 #include "common/hdf5_file.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <filesystem>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -171,6 +176,66 @@ TEST(Hdf5Checksum, FormatVersionIsReadAndUnknownOnesRefused) {
   EXPECT_NE(io_error_of([&] { h5::check_format(f.id(), "fields file", 2); }).find("not an integer"),
             std::string::npos);
   f.close();
+}
+
+// Checkpoints are written under a DeflateScope (dem/checkpoint.cpp) so that
+// a campaign can commit them: the arrays must come back bit for bit (-0 and a
+// NaN's payload included), carry the checksum of their values, and take less
+// room than the same arrays written contiguously.
+TEST(Hdf5Deflate, ArraysUnderADeflateScopeComeBackBitForBitAndTakeLessRoom) {
+  ScratchDir dir("h5deflate");
+  std::vector<double> v(20000, 0.0);  // a 2D checkpoint's out-of-plane arrays are zeros like these
+  for (std::size_t k = 0; k < v.size(); k += 7) v[k] = std::sin(0.001 * static_cast<double>(k));
+  v[3] = -0.0;
+  v[5] = std::numeric_limits<double>::quiet_NaN();
+  std::uint64_t payload;
+  std::memcpy(&payload, &v[5], sizeof payload);
+  payload |= 0x5a5;  // a NaN with a payload of its own
+  std::memcpy(&v[5], &payload, sizeof payload);
+  const std::vector<std::int32_t> small = {1, -2, 3};  // under 256 values: stays contiguous either way
+
+  auto write = [&](const std::string& name, bool deflated) {
+    const std::string path = (dir / name).string();
+    h5::File f(path, h5::Mode::Truncate);
+    if (deflated) {
+      const h5::DeflateScope scope;
+      h5::write_array_bitwise(f.id(), "g/v", v, {v.size()});
+      h5::write_array(f.id(), "g/rows", std::vector<double>(4000, 2.5), {1000, 4});
+      h5::write_array_bitwise(f.id(), "g/small", small, {small.size()});
+    } else {
+      h5::write_array_bitwise(f.id(), "g/v", v, {v.size()});
+      h5::write_array(f.id(), "g/rows", std::vector<double>(4000, 2.5), {1000, 4});
+      h5::write_array_bitwise(f.id(), "g/small", small, {small.size()});
+    }
+    f.close();
+    return path;
+  };
+  const std::string plain = write("plain.h5", false);
+  const std::string deflated = write("deflated.h5", true);
+  EXPECT_LT(std::filesystem::file_size(deflated), std::filesystem::file_size(plain) / 3)
+      << "the deflated file is not markedly smaller";
+
+  h5::File f(deflated, h5::Mode::ReadOnly);
+  const std::vector<double> back = h5::read_array<double>(f.id(), "g/v");  // verifies the checksum
+  ASSERT_EQ(back.size(), v.size());
+  EXPECT_EQ(std::memcmp(back.data(), v.data(), v.size() * sizeof(double)), 0) << "not bit for bit";
+  EXPECT_EQ(stored(f.id(), "g/v"), hash_of(v));
+  h5::Dims dims;
+  EXPECT_EQ(h5::read_array<double>(f.id(), "g/rows", &dims), std::vector<double>(4000, 2.5));
+  EXPECT_EQ(dims, (h5::Dims{1000, 4}));
+  EXPECT_EQ(h5::read_array<std::int32_t>(f.id(), "g/small"), small);
+  f.close();
+
+  // The scope ends with its object: what is written after it is contiguous again.
+  {
+    const h5::DeflateScope outer;
+    { const h5::DeflateScope inner; }
+    const std::string still = write("nested.h5", false);  // inside `outer`
+    EXPECT_LT(std::filesystem::file_size(still), std::filesystem::file_size(plain) / 3) << "an inner scope's end "
+                                                                                             "ended the outer one";
+  }
+  const std::string after = write("after.h5", false);
+  EXPECT_EQ(std::filesystem::file_size(after), std::filesystem::file_size(plain));
 }
 
 }  // namespace

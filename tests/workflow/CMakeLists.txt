@@ -92,3 +92,11 @@ add_test(NAME workflow_shortcut_sensitivity
          COMMAND ${py} ${CMAKE_CURRENT_SOURCE_DIR}/check_shortcut_sensitivity.py ${wf}/shortcut_sensitivity.py
                  ${PROJECT_BINARY_DIR} ${out}/shortcut_sensitivity ${src}/golden/fit)
 set_tests_properties(workflow_shortcut_sensitivity PROPERTIES LABELS workflow TIMEOUT 300)
+
+# pairwise_p.py (REPRODUCTION.md, "Which geometry pulls p where"): on made-up
+# points that collapse exactly with p = 0.15, every pair of groups and every
+# group against the rest gives 0.15 back, a homogeneous cluster off its
+# window's centre included; a file without the fit's columns is refused.
+add_test(NAME workflow_pairwise_p
+         COMMAND ${py} ${CMAKE_CURRENT_SOURCE_DIR}/check_pairwise_p.py ${wf}/pairwise_p.py ${out}/pairwise_p)
+set_tests_properties(workflow_pairwise_p PROPERTIES LABELS workflow TIMEOUT 60 ENVIRONMENT MPLBACKEND=Agg)
