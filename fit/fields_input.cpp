@@ -73,7 +73,7 @@ void read_fields_file(const std::string& path, FieldsInput& into) {
     for (const auto* v : {&mu, &th, &phi, &Ie, &mue, &the, &phie})
       if (v->size() != I.size()) throw InputError(path, 0, g, "datasets of different lengths");
     if (cut.size() != I.size()) throw InputError(path, 0, g, "datasets of different lengths");
-    std::size_t kept = 0, unresolved = 0;
+    std::size_t kept = 0, unresolved = 0, out_of_range = 0;
     const double max_rel = into.max_relative_I_error;
     for (std::size_t k = 0; k < I.size(); ++k) {
       if (cut[k] != 0 || !(I[k] > 0 && mu[k] > 0 && th[k] > 0)) continue;
@@ -81,13 +81,22 @@ void read_fields_file(const std::string& path, FieldsInput& into) {
         ++unresolved;
         continue;
       }
+      if (!(I[k] >= into.I_min && I[k] <= into.I_max)) {
+        ++out_of_range;
+        continue;
+      }
       into.points.push_back(RheologyPoint{id, I[k], mu[k], th[k], phi[k], Ie[k], mue[k], the[k], phie[k]});
       ++kept;
     }
     if (unresolved > 0)
       into.skipped.push_back(path + ":" + g + ": " + std::to_string(unresolved) + " of " +
-                             std::to_string(kept + unresolved) + " kept points left out, I error above " +
-                             (std::ostringstream() << max_rel).str() + " I");
+                             std::to_string(kept + unresolved + out_of_range) +
+                             " kept points left out, I error above " + (std::ostringstream() << max_rel).str() + " I");
+    if (out_of_range > 0)
+      into.skipped.push_back(path + ":" + g + ": " + std::to_string(out_of_range) + " of " +
+                             std::to_string(kept + unresolved + out_of_range) + " kept points left out, I outside [" +
+                             (std::ostringstream() << into.I_min).str() + ", " +
+                             (std::ostringstream() << into.I_max).str() + "]");
     if (kept == 0) into.skipped.push_back(path + ":" + g + ": every point is cut");
   }
   if (groups == 0)
@@ -101,6 +110,8 @@ FieldsInput select_family(const FieldsInput& all, int dimension, double mu_p) {
   FieldsInput out;
   out.theta_dataset = all.theta_dataset;
   out.max_relative_I_error = all.max_relative_I_error;
+  out.I_min = all.I_min;
+  out.I_max = all.I_max;
   std::vector<long> remap(all.runs.size(), -1);
   for (std::size_t r = 0; r < all.runs.size(); ++r) {
     const RunInfo& run = all.runs[r];

@@ -3,6 +3,7 @@
 // fits: dem-run run files and cg fields files (one layout: /fields/planar,
 // /fields/lines), with the run's dimension, geometry and mu_p from /case
 // (gr::coarsegrain::read_case_info).
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,12 @@ struct FieldsInput {
   // diagnostic for regions whose shear rate the averaging did not resolve
   // (docs/rheology.md, "Unresolved shear rates").
   double max_relative_I_error = 0;
+  // Points with I outside [I_min, I_max] are left out (set before reading;
+  // the default keeps every I). A diagnostic too: it asks what p the runs
+  // give where they overlap in I, without the stretches that one geometry
+  // covers alone (docs/rheology.md, "A range of I").
+  double I_min = 0;
+  double I_max = std::numeric_limits<double>::infinity();
   std::vector<RunInfo> runs;
   std::vector<RheologyPoint> points;
   std::vector<std::string> skipped;  // files, groups or points left out, with the reason

@@ -110,6 +110,10 @@ std::string report_to_json(const RheologyFitReport& rep) {
   for (std::size_t r = 0; r < rep.data.runs.size(); ++r)
     runs.push_back({{"source", rep.data.runs[r].source}, {"geometry", rep.data.runs[r].geometry}, {"points", counts[r]}});
   j["data"] = {{"family", rep.family}, {"theta_dataset", rep.data.theta_dataset}, {"max_relative_I_error", rep.data.max_relative_I_error}, {"runs", runs}, {"points", rep.data.points.size()}, {"skipped", rep.data.skipped}};
+  // Recorded only when set, so that a fit without it (the golden files') is unchanged.
+  if (rep.data.I_min > 0 || std::isfinite(rep.data.I_max))
+    j["data"]["I_range"] = {rep.data.I_min, std::isfinite(rep.data.I_max) ? nlohmann::ordered_json(rep.data.I_max)
+                                                                          : nlohmann::ordered_json(nullptr)};
   // The unit of every quantity above (docs/file-formats.md): all dimensionless.
   j["units"] = {
       {"about", "unit strings of docs/file-formats.md; every number in this file is dimensionless (\"1\"): the "

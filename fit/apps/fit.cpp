@@ -60,7 +60,16 @@ int run(int argc, char** argv) {
                  "of the paper, a diagnostic for unresolved shear rates; docs/rheology.md)")
       ->check(gr::kFinite)
       ->check(CLI::NonNegativeNumber);
+  std::vector<double> i_range;
+  app.add_option("--I-range", i_range,
+                 "MIN MAX: leave out points whose I lies outside [MIN, MAX] (default: none; a diagnostic, e.g. for "
+                 "where the geometries overlap in I; docs/rheology.md)")
+      ->expected(2)
+      ->check(gr::kFinite)
+      ->check(CLI::NonNegativeNumber);
   if (const auto code = gr::parse_command_line(app, "fit", argc, argv)) return *code;
+  if (!i_range.empty() && !(i_range[0] < i_range[1]))
+    throw gr::InputError("fit", 0, "--I-range", "MIN must be below MAX");
   o.chi2_weights = weights == "runs" ? gr::fit::Chi2Weights::Runs : gr::fit::Chi2Weights::Points;
   o.chi2_errors = errors == "xy" ? gr::fit::Chi2Errors::EffectiveVariance : gr::fit::Chi2Errors::Y;
   if (inputs.empty() || family.empty()) throw gr::InputError("fit", 0, "", "needs fields files and --family (see --help)");
@@ -71,6 +80,10 @@ int run(int argc, char** argv) {
   gr::fit::FieldsInput all;
   all.theta_dataset = theta;
   all.max_relative_I_error = max_i_error;
+  if (!i_range.empty()) {
+    all.I_min = i_range[0];
+    all.I_max = i_range[1];
+  }
   for (const auto& f : inputs) {
     if (!std::filesystem::exists(f)) throw gr::InputError(f, 0, "input", "no such file");
     gr::fit::read_fields_file(f, all);

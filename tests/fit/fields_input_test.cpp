@@ -215,6 +215,35 @@ TEST(FieldsInput, PointsWithTooUncertainIAreLeftOutAndCounted) {
   std::filesystem::remove(path);
 }
 
+// --I-range: points with I outside [I_min, I_max] are left out and counted;
+// the ends are inclusive (the fixture's I are 0.01, 0.02, 0.03, 0.04, 0.05).
+TEST(FieldsInput, PointsOutsideTheIRangeAreLeftOutAndCounted) {
+  Planar p = planar(5);
+  p.cut[0] = 1;  // cut points are not counted among those left out
+  const gr::CaseInfo info = run_case(2, 0.4);
+  const std::string path = temp_path("range");
+  write_fields_file(path, &info, &p);
+  FieldsInput in;
+  in.I_min = 0.02;
+  in.I_max = 0.04;
+  gr::fit::read_fields_file(path, in);
+  ASSERT_EQ(in.points.size(), 3u);
+  EXPECT_DOUBLE_EQ(in.points.front().I, 0.02);
+  EXPECT_DOUBLE_EQ(in.points.back().I, 0.04);
+  in = FieldsInput();
+  in.I_min = 0.025;
+  in.I_max = 0.035;
+  gr::fit::read_fields_file(path, in);
+  ASSERT_EQ(in.points.size(), 1u);
+  ASSERT_EQ(in.skipped.size(), 1u);
+  EXPECT_NE(in.skipped[0].find("3 of 4 kept points left out, I outside [0.025, 0.035]"), std::string::npos)
+      << in.skipped[0];
+  const FieldsInput fam = gr::fit::select_family(in, 2, 0.4);  // the setting goes with the selection
+  EXPECT_EQ(fam.I_min, 0.025);
+  EXPECT_EQ(fam.I_max, 0.035);
+  std::filesystem::remove(path);
+}
+
 // A hand-made /case with every attribute read_case_info needs, except
 // `omit`, and with `dimension` and a string mu_p when asked.
 std::function<void(gr::h5::Location)> hand_made_case(const std::string& omit, long long dimension = 3,

@@ -93,7 +93,7 @@ add_test(NAME workflow_shortcut_sensitivity
                  ${PROJECT_BINARY_DIR} ${out}/shortcut_sensitivity ${src}/golden/fit)
 set_tests_properties(workflow_shortcut_sensitivity PROPERTIES LABELS workflow TIMEOUT 300)
 
-# pairwise_p.py (REPRODUCTION.md, "Which geometry pulls p where"): on made-up
+# pairwise_p.py (REPRODUCTION.md, "Which pairs of rows disagree about p"): on made-up
 # points that collapse exactly with p = 0.15, every pair of groups and every
 # group against the rest gives 0.15 back, a homogeneous cluster off its
 # window's centre included; a file without the fit's columns is refused.

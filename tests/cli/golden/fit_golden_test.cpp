@@ -133,6 +133,46 @@ TEST(FitCli, Chi2ErrorsAreCheckedRecordedAndUsed) {
   check_chi2_choice("--chi2-errors", "chi2_errors", "x", "xy", "y");
 }
 
+// --I-range MIN MAX: MIN >= MAX is bad input naming the option, with nothing
+// written; a range is recorded (data.I_range) and leaves out the points
+// outside it, counted under data.skipped; without it the key is absent.
+TEST(FitCli, IRangeIsCheckedRecordedAndLeavesPointsOut) {
+  const std::vector<std::string> files = golden_fields_files();
+  ASSERT_GE(files.size(), 2u);
+  gr::testing::ScratchDir dir("fitrange");
+  auto fit = [&](const std::vector<std::string>& range, const std::string& out) {
+    std::vector<std::string> argv = {GR_FIT};
+    argv.insert(argv.end(), files.begin(), files.end());
+    for (const char* a : {"--family", "2d-mup0.4", "--p-step", "0.05", "--bootstrap", "2", "--bootstrap-fits", "1",
+                          "--max-I-error", "0.5"})
+      argv.push_back(a);
+    if (!range.empty()) {
+      argv.push_back("--I-range");
+      argv.insert(argv.end(), range.begin(), range.end());
+    }
+    argv.push_back("-o");
+    argv.push_back((dir / out).string());
+    return gr::testing::run_process(argv, kGolden);
+  };
+  auto r = fit({"0.01", "0.001"}, "bad.json");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--I-range"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "bad.json"));
+  r = fit({"1e-4", "0.06"}, "range.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = fit({}, "all.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto range = nlohmann::json::parse(std::ifstream(dir / "range.json"));
+  const auto all = nlohmann::json::parse(std::ifstream(dir / "all.json"));
+  EXPECT_EQ(range.at("data").at("I_range"), nlohmann::json::array({1e-4, 0.06}));
+  EXPECT_FALSE(all.at("data").contains("I_range"));
+  EXPECT_LT(range.at("data").at("points").get<int>(), all.at("data").at("points").get<int>());
+  bool counted = false;
+  for (const auto& line : range.at("data").at("skipped"))
+    counted = counted || line.get<std::string>().find("I outside [0.0001, 0.06]") != std::string::npos;
+  EXPECT_TRUE(counted) << range.at("data").at("skipped");
+}
+
 TEST(FitCli, OneRunIsNotACollapse) {
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(kGolden))
