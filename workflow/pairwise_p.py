@@ -244,8 +244,11 @@ def plot(result, out, p_lines):
     fig, axes = plt.subplots(2, 2, figsize=(16, 14))
     axes = axes.ravel()
     ax = axes[0]
-    # Up to 28 pairs with rows as groups: 20 colours times 4 markers keep them apart.
-    colours = [plt.get_cmap("tab20")(i) for i in range(20)]
+    # Up to 28 pairs with rows as groups: 20 colours times 4 markers keep them
+    # apart; with few groups, the ten strongest colours.
+    n_entries = max(len(pairs), 1)
+    colours = ([plt.get_cmap("tab10")(i) for i in range(10)] if n_entries <= 10
+               else [plt.get_cmap("tab20")(i) for i in range(20)])
     markers = "osD^"
     shown = [k for k in pairs if not k.endswith(" vs rest") and pairs[k]["best"] is not None
              and pairs[k]["best"]["p_error"] < 0.2]
@@ -325,7 +328,7 @@ def plot(result, out, p_lines):
         order = np.argsort(xs)
         xm, ym = np.median(xs), np.median(ys)
         offset = 0.25 * k
-        c = colours[(2 * k) % len(colours)]
+        c = plt.get_cmap("viridis")(0.9 * k / max(len(shown_slices) - 1, 1))  # dark to light with I
         ax.errorbar(xs[order] - xm, ys[order] - ym + offset,
                     xerr=[list(members.values())[i]["s_ln_Theta"] for i in order],
                     yerr=[list(members.values())[i]["s_ln_mu"] for i in order], fmt="o-", ms=4, color=c,
