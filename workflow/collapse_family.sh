@@ -7,8 +7,9 @@
 # Theta with the resolution cut of REPRODUCTION.md (--max-I-error 0.5: with it
 # both of p's minima lie inside the scan) and the chi^2 of f with the errors
 # of I (--chi2-errors xy, since 2026-12-24: REPRODUCTION.md, "The chi^2 of f
-# with the errors of I"); command.txt is what made them. FIT_OPTIONS after
-# `--` are added to these.
+# with the errors of I"); command.txt is what made them; pairwise-p/ is
+# workflow/pairwise_p.py of the kept points (REPRODUCTION.md, "Which pairs of
+# rows disagree about p"). FIT_OPTIONS after `--` are added to these.
 #   usage: workflow/collapse_family.sh FAMILY FIELDS... [-- FIT_OPTIONS...]
 #   e.g.   workflow/collapse_family.sh 2d-mup0.1 results/reduced-2d-mup0.1-{subset,seed2}/fields/*.fields.h5
 #   (a few minutes per family; BUILD_DIR=build by default)
@@ -41,6 +42,15 @@ done
   echo "# made by: workflow/collapse_family.sh $family ${fields[*]} -- $*"
   echo "build/fit/fit --family $family ${fit_options[*]} -o results/collapse-$family/rheology.json ${fields[*]}"
 } > "$tmp/command.txt"
+# The side studies of the old directory (chi2-errors-y/ and the like, each
+# made by its own command.txt) are carried over; fields/ and pairwise-p/ are
+# remade here.
+if [ -d "$out" ]; then
+  for d in "$out"/*/; do
+    name=$(basename "$d")
+    case $name in fields | pairwise-p) ;; *) cp -a "$d" "$tmp/" ;; esac
+  done
+fi
 # The new directory replaces the old one only when complete.
 rm -rf "$out.old"
 [ -d "$out" ] && mv "$out" "$out.old"
@@ -51,4 +61,23 @@ sed -i "s|$tmp|results/collapse-$family|g" "$out/fit.log"
 # (Drawn in place, so that the figure names the file it draws.)
 (cd "$root" && MPLBACKEND=Agg /usr/bin/python3 workflow/plot_rheology.py "results/collapse-$family/rheology.json" \
    -o "results/collapse-$family/rheology.png" >/dev/null)
+# Which pairs of rows disagree about p (REPRODUCTION.md), by geometry, row and run.
+mkdir -p "$out/pairwise-p"
+for by in geometry row run; do
+  (cd "$root" && MPLBACKEND=Agg /usr/bin/python3 workflow/pairwise_p.py --by "$by" \
+     --rheology "results/collapse-$family/rheology.json" \
+     --title "collapse-$family: p implied at matched I, by $by (the headline's kept points)" \
+     -o "results/collapse-$family/pairwise-p/by-$by.png" "results/collapse-$family/rheology.points.csv" \
+     > "results/collapse-$family/pairwise-p/by-$by.txt")
+done
+cat > "$out/pairwise-p/command.txt" <<EOF
+# The p implied by each pair of groups at matched I (workflow/pairwise_p.py), from
+# the headline fit's kept points; made by workflow/collapse_family.sh, and alone by:
+for by in geometry row run; do
+  /usr/bin/python3 workflow/pairwise_p.py --by \$by --rheology results/collapse-$family/rheology.json \\
+      --title "collapse-$family: p implied at matched I, by \$by (the headline's kept points)" \\
+      -o results/collapse-$family/pairwise-p/by-\$by.png results/collapse-$family/rheology.points.csv \\
+      > results/collapse-$family/pairwise-p/by-\$by.txt
+done
+EOF
 cat "$out/fit.log"
