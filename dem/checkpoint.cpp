@@ -376,8 +376,9 @@ void write_checkpoint(const std::string& path, const SimulationState& s, const R
     h5::File f(out.part(), h5::Mode::Truncate, kSealBytes);
     // Lossless compression of every array, the observers' too: a campaign
     // commits the checkpoint of a run that spans sessions, and a 2D
-    // checkpoint is a third arrays of zeros (z, vz and the in-plane spin
-    // components) plus the in-situ series, which compress well.
+    // checkpoint is a third arrays of zeros (the out-of-plane position,
+    // velocity and force, the in-plane spin components) plus the in-situ
+    // series, whose idle components compress to almost nothing.
     const h5::DeflateScope deflated;
     const h5::Location root = f.id();
     const int dim = s.box.dimension;
