@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Which geometry pulls p where: the p implied by each pair of geometries at matched I.
 
-    pairwise_p.py [--by geometry|row|run] [--rheology RHEOLOGY_JSON] -o OUT.png POINTS_CSV...
+    pairwise_p.py [--by geometry|row|run|file] [--rheology RHEOLOGY_JSON] -o OUT.png POINTS_CSV...
 
 The collapse mu Theta^p = f(I) says that two flows at the same I have the
 same mu Theta^p. So where two geometries A and B reach the same I, their
@@ -19,7 +19,10 @@ Input: the points a fit kept (fit's POINTS_CSV output, e.g.
 results/collapse-2d-mup0.4/rheology.points.csv: one row per plane, with I,
 mu, Theta and their errors, the geometry and the source file). The points
 of one group (a geometry; with --by row a table row such as S3-03, its
-seeds pooled; with --by run one run, row and seed) are taken in windows of --window decades of I. In each window
+seeds pooled; with --by run one run, row and seed; with --by file one run
+of one preset, so that a variant such as a stiffer rerun is its own group:
+its pair with the original then gives, at matched I, d ln mu and d ln Theta,
+the variant's bias) are taken in windows of --window decades of I. In each window
 the group's ln mu and ln Theta are evaluated at one common ln I for both
 groups of a pair: a group whose points span less than --narrow decades
 there (a homogeneous simple shear, say) by its mean, at its mean ln I; a
@@ -75,6 +78,15 @@ def run_of(source):
     return row_of(source) + ("." + seed[0] if seed else "")
 
 
+def file_of(source):
+    """'results/P/fields/S3-03-...seed1.fields.h5' -> 'P/S3-03.seed1': the run and
+    the preset it belongs to, so that two variants of one run (a stiffer
+    rerun, say) are two groups."""
+    parts = source.replace("\\", "/").split("/")
+    preset = parts[-3] if len(parts) >= 3 and parts[-2] == "fields" else os.path.dirname(source)
+    return preset + "/" + run_of(source)
+
+
 def read_points(paths, by):
     """Every kept point of the given CSVs as arrays per group."""
     groups = {}
@@ -95,7 +107,7 @@ def read_points(paths, by):
             if not (I > 0 and mu > 0 and T > 0):
                 continue  # ln undefined; fit keeps none of these under its cuts anyway
             key = {"geometry": lambda r: r["geometry"], "row": lambda r: row_of(r["source"]),
-                   "run": lambda r: run_of(r["source"])}[by](rec)
+                   "run": lambda r: run_of(r["source"]), "file": lambda r: file_of(r["source"])}[by](rec)
             g = groups.setdefault(key, {"lnI": [], "lnmu": [], "lnT": [], "rmu": [], "rT": []})
             g["lnI"].append(math.log(I))
             g["lnmu"].append(math.log(mu))
@@ -367,7 +379,7 @@ def print_seed_spread(pairs):
         a, b = key.split(" vs ")
         if b == "rest" or entry["best"] is None or entry["best"]["at_edge_of_scan"]:
             continue
-        ra, rb = a.split(".")[0], b.split(".")[0]
+        ra, rb = a.rsplit(".seed", 1)[0], b.rsplit(".seed", 1)[0]
         if ra == rb:
             continue  # two seeds of one row: the same flow, no temperature contrast to speak of
         by_rows.setdefault(tuple(sorted((ra, rb))), []).append(entry["best"]["p"])
@@ -381,8 +393,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("points", nargs="+", help="fit's POINTS_CSV file(s)")
     ap.add_argument("-o", "--output", required=True, help="OUT.png; OUT.json is written beside it")
-    ap.add_argument("--by", choices=["geometry", "row", "run"], default="geometry",
-                    help="group by geometry, by table row (seeds pooled) or by run (row and seed)")
+    ap.add_argument("--by", choices=["geometry", "row", "run", "file"], default="geometry",
+                    help="group by geometry, by table row (seeds pooled), by run (row and seed) or by file "
+                         "(run and preset: a variant of a run is a group of its own)")
     ap.add_argument("--window", type=float, default=0.2, help="width of an I window, decades (default 0.2)")
     ap.add_argument("--narrow", type=float, default=0.05,
                     help="a group spanning less than this many decades in a window is a cluster (default 0.05)")
