@@ -271,27 +271,65 @@ def paper_case(row, table_name):
 
 
 # Reduced stiffness: the smallest kappa on this ladder that is at least
-# 1e4 max(1, (V_wall / 8 sqrt(P0/rho_s))^2, P / 4 P0). At kappa = 1e4 the fast
-# and highly loaded rows overlapped by more than the 5% d limit (measured:
-# reduced S3-09, -10, -13, -14 with V_wall >= 15 sqrt(P0/rho_s), and S3-26 at
-# P_wall = 16, all stopped with exit code 3; S3-08 at V_wall = 7.7 ran).
-# Collision overlaps scale as v sqrt(m/kappa), hence the square.
+# 1e4 max(1, (V_wall / 8 sqrt(P0/rho_s))^2, P_max / P0), P_max the largest
+# pressure the grains carry (base_pressure). Two limits, both measured:
+# - Overlaps. Collision overlaps scale as v sqrt(m/kappa), hence the square: at
+#   kappa = 1e4 the rows with V_wall >= 15 sqrt(P0/rho_s) overlapped by more than
+#   the 5% d limit and stopped with exit code 3 (reduced S3-09, -10, -13, -14;
+#   S3-08 at V_wall = 7.7 ran).
+# - The rigid limit where p is decided. Until 2026-12-25 the load term was
+#   P_wall / 4, which left the loaded 2D rows at kappa / P_max = 1100-2500. Rerun
+#   at 1e5, the creeping bases of S3-18 and S3-16 came out 3.3x and 1.8x colder
+#   at I ~ 1e-4 (mu within 3%), unevenly from row to row, and that bent mu_p =
+#   0.4's collapse (REPRODUCTION.md, "S3-18's place is the soft contacts"). So
+#   every row now gets at least the kappa / P of the slow simple shear at 1e4.
 KAPPA_LADDER = [1e4, 3e4, 1e5, 3e5, 1e6]
 
 
-def reduced_kappa(row):
-    def number(key):
-        text = row.load.get(key)
-        if text is None:
-            return 0.0
-        return float(Fraction(text))
-    v0 = 8.8 if row.dimension == 3 else 4.8
-    g0 = 1.0 / 50 if row.dimension == 3 else 1.0 / 75
-    v_wall = abs(number("V_wall_over_V0")) * v0
-    pressure = number("P_wall_over_P0")
+def _load_number(row, key):
+    text = row.load.get(key)
+    return 0.0 if text is None else float(Fraction(text))
+
+
+def base_pressure(row):
+    """The largest pressure in the reduced run, in P0: the wall load plus the weight of the layer
+    pressing on it (the gravity component normal to the walls: all of it in shear with gravity,
+    cos theta in a chute). In the concave flow gravity works against the wall load, so the wall's
+    pressure is the largest; the inclined chute's is its floor's, under a 20 d deep layer.
+    Checked against the planar P of the reduced runs (workflow/contact_stiffness.py): S3-18 9.26
+    (measured 9.34), S3-22 5.97 (5.95), S4-12 8.15 (7.66 away from the wall)."""
+    dimension3 = row.dimension == 3
+    g0 = 1.0 / 50 if dimension3 else 1.0 / 75
+    gravity = _load_number(row, "G_over_G0") * g0
     if row.geometry == "inclined_chute":
-        pressure = 0.6 * number("G_over_G0") * g0 * 20.0  # floor pressure of a 20 d deep layer
-    need = 1e4 * max(1.0, (v_wall / 8.0) ** 2, pressure / 4.0)
+        return 0.6 * gravity * 20.0
+    pressure = _load_number(row, "P_wall_over_P0")
+    if row.geometry == "shear_gravity":
+        normal = 1.0
+    elif row.geometry == "chute":
+        normal = abs(math.cos(math.radians(_load_number(row, "theta_deg"))))
+    else:
+        return pressure
+    Lx, Ly = REDUCED_BOX[row.box_kind]
+    w = float(POLYDISPERSITY)
+    # mean particle mass (rho_s = 1) for diameters uniform in [1-w, 1+w], as dem/case_config.cpp
+    mass = math.pi / 6.0 * (1 + w * w) if dimension3 else math.pi / 4.0 * (1 + w * w / 3.0)
+    area = Lx * Ly if dimension3 else Lx
+    return pressure + reduced_particles(row) * mass * gravity * normal / area
+
+
+def reduced_particles(row):
+    """N times the area ratio of the reduced box to the paper's, rounded half up."""
+    Lx0, Ly0 = PAPER_BOX[row.box_kind]
+    Lx, Ly = REDUCED_BOX[row.box_kind]
+    ratio = Fraction(Lx, Lx0) if Ly is None else Fraction(Lx * Ly, Lx0 * Ly0)
+    return round_half_up(row.n * ratio)
+
+
+def reduced_kappa(row):
+    v0 = 8.8 if row.dimension == 3 else 4.8
+    v_wall = abs(_load_number(row, "V_wall_over_V0")) * v0
+    need = 1e4 * max(1.0, (v_wall / 8.0) ** 2, base_pressure(row))
     for k in KAPPA_LADDER:
         if k >= need * (1 - 1e-12):
             return k
@@ -303,14 +341,12 @@ def reduced_case(row, table_name):
     Lx0, Ly0 = PAPER_BOX[kind]
     Lx, Ly = REDUCED_BOX[kind]
     if Ly is None:
-        ratio = Fraction(Lx, Lx0)
         ratio_text = "%d/%d" % (Lx, Lx0)
         box_key, box, box0 = "Lx", "%d" % Lx, "%d" % Lx0
     else:
-        ratio = Fraction(Lx * Ly, Lx0 * Ly0)
         ratio_text = "(%d*%d)/(%d*%d)" % (Lx, Ly, Lx0, Ly0)
         box_key, box, box0 = "Lx, Ly", "%d, %d" % (Lx, Ly), "%d, %d" % (Lx0, Ly0)
-    n = round_half_up(row.n * ratio)
+    n = reduced_particles(row)
     kappa0, kappa = float(PAPER_KAPPA), reduced_kappa(row)
     kappa_str = ("%g" % kappa).replace("e+0", "e").replace("e+", "e")
     delta_n = max(1, round_half_up(row.delta_n * math.sqrt(kappa / kappa0)))
@@ -321,9 +357,10 @@ def reduced_case(row, table_name):
          ["the usual rigid-limit shortcut: dt ~ kappa^-1/2 is %sx" % g4(dt / dt0),
           "larger (%s t0, paper %s t0). Its effect on the" % (g4(dt), g4(dt0)),
           "rheology must be measured (docs/units.md, docs/speed-accuracy.md), not assumed.",
-          "1e4 unless the wall speed or load needs stiffer particles",
-          "to keep overlaps under the 5% d limit (generate_cases.py,",
-          "reduced_kappa)."]),
+          "The smallest of 1e4, 3e4, 1e5, 3e5, 1e6 with kappa >= 1e4 P_max,",
+          "P_max = %s P0 the wall load plus the layer's weight on it (the" % g4(base_pressure(row)),
+          "rigid limit where the flow creeps), and >= 1e4 (V_wall/8)^2 (overlaps",
+          "under the 5% d limit); generate_cases.py, reduced_kappa."]),
         (box_key, box, box0,
          ["a smaller periodic box, to fit a 2-core machine."]
          + (["The flow is uniform in x (docs/dem-model.md)."] if kind == "inclined_chute" else [])

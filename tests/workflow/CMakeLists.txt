@@ -100,3 +100,10 @@ set_tests_properties(workflow_shortcut_sensitivity PROPERTIES LABELS workflow TI
 add_test(NAME workflow_pairwise_p
          COMMAND ${py} ${CMAKE_CURRENT_SOURCE_DIR}/check_pairwise_p.py ${wf}/pairwise_p.py ${out}/pairwise_p)
 set_tests_properties(workflow_pairwise_p PROPERTIES LABELS workflow TIMEOUT 60 ENVIRONMENT MPLBACKEND=Agg)
+
+# contact_stiffness.py (cases/README.md, kappa): a made-up profile whose base
+# carries P = 8 gives kappa / P_max = 1250 at kappa = 1e4, a wall's contact
+# spike left out; a file that is not a fields file is refused with exit 2.
+add_test(NAME workflow_contact_stiffness
+         COMMAND ${py} ${CMAKE_CURRENT_SOURCE_DIR}/check_contact_stiffness.py ${wf}/contact_stiffness.py ${out}/contact_stiffness)
+set_tests_properties(workflow_contact_stiffness PROPERTIES LABELS workflow TIMEOUT 60)

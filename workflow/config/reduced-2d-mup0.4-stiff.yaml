@@ -1,17 +1,18 @@
 description: >
   The slow rows of reduced-2d-mup0.4-subset rerun stiffer, to measure what the stiffness
-  shortcut does to p (REPRODUCTION.md, "What the stiffness and the box do to mu_p = 0.4's p").
-  At kappa = 1e4 the paper's Theta at matched I is 1.23-1.27x the rigid limit's in the slow
-  simple shear (kappa / P = 1e4) and 1.40x in the loaded shear with gravity (kappa / P = 2500);
-  at kappa / P >= 2.5e4 the excess is 6-14%. So every row here has kappa >= 2.5e4 P: the slow
-  simple shear S3-03 at 3e4 (P = 1), the shear-with-gravity rows S3-16 and S3-18 and the
-  vertical and 60-degree chutes S3-19 and S3-22 at 1e5 (P_wall = 4). Everything else is the
+  shortcut does to p (REPRODUCTION.md, "S3-18's place is the soft contacts"). The reduced
+  rule sets kappa from the wall pressure, but the shear-with-gravity rows carry the layer's
+  weight on their base (P_max 7.0 in S3-16 and 9.4 in S3-18, against P_wall = 4), so at
+  kappa = 1e4 their kappa / P_max is 1460 and 1070 (workflow/contact_stiffness.py). Here the
+  slow simple shear S3-03 runs at 3e4 (P = 1) and the shear-with-gravity rows S3-16 and S3-18
+  and the vertical and 60-degree chutes S3-19 and S3-22 at 1e5. Everything else is the
   subset's: the 80 d box, seed 1, the paper's N_out and simulated time (delta_n = the paper's
-  Delta n x sqrt(kappa / 3.2e6); checkpoint_every = 20 delta_n). The faster rows keep their
-  subset runs: S3-06 moves by 4.5% in Theta between 1e4 and 1e5, and S3-09 and S3-25 already
-  run at 1e5. The excess is similar in every slow geometry, and undone on all of them in the
-  fit it leaves p where it was (0.176 against 0.177), so these runs are a direct check of that
-  estimate rather than an expected fix.
+  Delta n x sqrt(kappa / 3.2e6); checkpoint_every = 20 delta_n). Measured: at I ~ 1e-4 the
+  soft contacts had heated S3-18's creeping base 3.3x and S3-16's 1.8x (mu within 3%), and
+  unevenly from row to row, so they bent the family's collapse; an estimate from one median
+  ratio per row, made before these runs, had said the stiffness leaves p where it was, and is
+  withdrawn. The faster rows keep their subset runs: S3-06 moves by 4.5% in Theta between 1e4
+  and 1e5, and S3-09 and S3-25 already run at 1e5.
 case_set: explicit
 seed: 1
 threads: 1
