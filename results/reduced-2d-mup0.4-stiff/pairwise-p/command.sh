@@ -1,17 +1,45 @@
 #!/usr/bin/env bash
-# The stiff S3-16 and S3-18 (kappa 1e5) in place of the soft seed-1 ones, and against them.
+# The stiff loaded rows (kappa 1e5: S3-16, S3-18, S3-19, S3-22, seed 1) against and in place of
+# the soft ones (kappa 1e4). Fast bootstrap (--bootstrap 20 --bootstrap-fits 3 --seed 7); about
+# 15 minutes on two cores. Run from anywhere inside the repository, with build/ built.
 set -euo pipefail
 cd "$(git rev-parse --show-toplevel)"
 S=results/reduced-2d-mup0.4-stiff/fields
 out=results/reduced-2d-mup0.4-stiff/pairwise-p; mkdir -p $out
-soft=$(ls results/reduced-2d-mup0.4-{subset,seed2}/fields/*.fields.h5 results/reduced-2d-seed3-slow-shear/fields/S3-*.fields.h5 | grep -v -E 'subset/fields/S3-1[68]-')
-build/fit/fit --family 2d-mup0.4 --theta Theta --max-I-error 0.5 --chi2-errors xy --bootstrap 20 --bootstrap-fits 3 --seed 7 \
-  -o $out/replaced.json $soft $S/S3-16-2d-mup0.4-shear_gravity.seed1.fields.h5 $S/S3-18-2d-mup0.4-shear_gravity.seed1.fields.h5 > $out/replaced.log 2>&1
-grep -E '^p ' $out/replaced.log
-/usr/bin/python3 workflow/pairwise_p.py --by run -o $out/replaced-by-run.png $out/replaced.points.csv > $out/replaced-by-run.txt
-grep -E 'S3-1[68].seed. vs S3-(18|19|22|25).seed.' $out/replaced-by-run.txt
-# soft against stiff, same rows: fit of the four files only (for the points)
+loaded='S3-(16|18|19|22)-'
+soft_all=$(ls results/reduced-2d-mup0.4-{subset,seed2}/fields/*.fields.h5 results/reduced-2d-seed3-slow-shear/fields/S3-*.fields.h5)
+stiff=$(ls $S/S3-{16,18,19,22}-*.fields.h5)
+fast="--family 2d-mup0.4 --theta Theta --max-I-error 0.5 --chi2-errors xy --bootstrap 20 --bootstrap-fits 3 --seed 7"
+fit_family() {  # NAME FILES...: the fit, its p lines, and the pairs of rows
+  local name=$1; shift
+  build/fit/fit $fast -o $out/$name.json "$@" > $out/$name.log 2>&1
+  echo "$name: $(grep -c . <<<"$(printf '%s\n' "$@")") runs"; grep -E '^p ' $out/$name.log
+  /usr/bin/python3 workflow/pairwise_p.py --by run -o $out/$name-by-run.png $out/$name.points.csv > $out/$name-by-run.txt
+}
+# 1. The four stiff seed-1 runs in place of the soft seed-1 ones (soft second seeds kept).
+fit_family replaced $(grep -v -E "subset/fields/$loaded" <<<"$soft_all") $stiff
+# 2. Every loaded run stiff: the soft second seeds of the loaded rows left out too.
+fit_family stiff-loaded $(grep -v -E "fields/$loaded" <<<"$soft_all") $stiff
+# 3. The same runs with the soft seed-1 loaded runs instead (the like-for-like comparison of 2).
+fit_family soft-loaded $(grep -v -E "seed2/fields/$loaded" <<<"$soft_all")
+# 4. Soft against stiff, same rows: a fit of the eight files only, for the points.
 build/fit/fit --family 2d-mup0.4 --theta Theta --max-I-error 0.5 --bootstrap 2 --bootstrap-fits 1 --seed 7 \
-  -o $out/variants.json results/reduced-2d-mup0.4-subset/fields/S3-1[68]-*.fields.h5 $S/S3-1[68]-*.fields.h5 > $out/variants.log 2>&1
+  -o $out/variants.json results/reduced-2d-mup0.4-subset/fields/S3-{16,18,19,22}-*.fields.h5 $stiff > $out/variants.log 2>&1
 /usr/bin/python3 workflow/pairwise_p.py --by file -o $out/variants-by-file.png $out/variants.points.csv > $out/variants-by-file.txt
 cat $out/variants-by-file.txt
+# Stiff over soft Theta and mu of each row at matched I (from the slices of variants-by-file.json).
+/usr/bin/python3 - $out/variants-by-file.json <<'PY' | tee $out/variants-ratio.txt
+import json, math, sys
+d = json.load(open(sys.argv[1]))
+rows = sorted({g.split("/")[1] for g in d["groups"]})
+print("stiff / soft at matched I (windows of %.2f decades)" % d["window_decades"])
+print("%-10s %10s %12s %10s" % ("row", "I", "Theta ratio", "mu ratio"))
+for row in rows:
+    for s in d["slices"]:
+        g = s["groups"]
+        a = [v for k, v in g.items() if k.endswith("stiff/" + row)]
+        b = [v for k, v in g.items() if k.endswith("subset/" + row)]
+        if a and b:
+            print("%-10s %10.2e %12.3f %10.3f" % (row, s["I"], math.exp(a[0]["ln_Theta"] - b[0]["ln_Theta"]),
+                                                   math.exp(a[0]["ln_mu"] - b[0]["ln_mu"])))
+PY
