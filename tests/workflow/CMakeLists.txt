@@ -107,3 +107,10 @@ set_tests_properties(workflow_pairwise_p PROPERTIES LABELS workflow TIMEOUT 60 E
 add_test(NAME workflow_contact_stiffness
          COMMAND ${py} ${CMAKE_CURRENT_SOURCE_DIR}/check_contact_stiffness.py ${wf}/contact_stiffness.py ${out}/contact_stiffness)
 set_tests_properties(workflow_contact_stiffness PROPERTIES LABELS workflow TIMEOUT 60)
+
+# plot_stiffness_bias.py (cases/README.md, kappa): a made-up report whose
+# stiff run is 2x and 4/3x colder and 2% more frictional gives those ratios
+# back, leaves a soft-only row out, and refuses a report with no pair.
+add_test(NAME workflow_stiffness_bias
+         COMMAND ${py} ${CMAKE_CURRENT_SOURCE_DIR}/check_stiffness_bias.py ${wf}/plot_stiffness_bias.py ${out}/stiffness_bias)
+set_tests_properties(workflow_stiffness_bias PROPERTIES LABELS workflow TIMEOUT 60 ENVIRONMENT MPLBACKEND=Agg)

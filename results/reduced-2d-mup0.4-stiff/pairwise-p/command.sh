@@ -27,19 +27,7 @@ build/fit/fit --family 2d-mup0.4 --theta Theta --max-I-error 0.5 --bootstrap 2 -
   -o $out/variants.json results/reduced-2d-mup0.4-subset/fields/S3-{16,18,19,22}-*.fields.h5 $stiff > $out/variants.log 2>&1
 /usr/bin/python3 workflow/pairwise_p.py --by file -o $out/variants-by-file.png $out/variants.points.csv > $out/variants-by-file.txt
 cat $out/variants-by-file.txt
-# Stiff over soft Theta and mu of each row at matched I (from the slices of variants-by-file.json).
-/usr/bin/python3 - $out/variants-by-file.json <<'PY' | tee $out/variants-ratio.txt
-import json, math, sys
-d = json.load(open(sys.argv[1]))
-rows = sorted({g.split("/")[1] for g in d["groups"]})
-print("stiff / soft at matched I (windows of %.2f decades)" % d["window_decades"])
-print("%-10s %10s %12s %10s" % ("row", "I", "Theta ratio", "mu ratio"))
-for row in rows:
-    for s in d["slices"]:
-        g = s["groups"]
-        a = [v for k, v in g.items() if k.endswith("stiff/" + row)]
-        b = [v for k, v in g.items() if k.endswith("subset/" + row)]
-        if a and b:
-            print("%-10s %10.2e %12.3f %10.3f" % (row, s["I"], math.exp(a[0]["ln_Theta"] - b[0]["ln_Theta"]),
-                                                   math.exp(a[0]["ln_mu"] - b[0]["ln_mu"])))
-PY
+# Stiff over soft Theta and mu of each row at matched I: the table and its figure.
+/usr/bin/python3 workflow/plot_stiffness_bias.py $out/variants-by-file.json -o $out/stiffness-bias.png \
+  --title "reduced-2d-mup0.4-stiff: stiff (kappa 1e5) over soft (kappa 1e4) at matched I" > $out/stiffness-bias.txt
+cat $out/stiffness-bias.txt
