@@ -4,6 +4,9 @@ description: >
   sqrt(kappa/3.2e6) so that each output is the paper's time apart) with the
   paper's N_out restored (dem-run --set run.n_out=N_out; the case files cap it
   at 200): the paper's simulated time, at reduced kappa and box.
+  The committed fields of its loaded rows, S3-16, S3-18, S3-19 and S3-22 (kappa 1e4) and S3-25 (1e5), were made under the kappa rule before
+  2026-12-25 (each file records its kappa); run again, this preset runs them at the new
+  rule's kappa (at least 1e4 P_max, cases/README.md) and replaces them.
 case_set: reduced
 families: [2d-mup0.4]
 rows: {S3: [3, 6, 9, 16, 18, 19, 22, 25]}
