@@ -8,12 +8,13 @@ where the grains are most loaded, so this table reads each fields file's
 largest pressure away from the walls and prints kappa / P_max beside the I
 found there:
 
-    contact_stiffness.py FIELDS_H5... [--threshold 2.5e4]
+    contact_stiffness.py FIELDS_H5... [--threshold 1e4]
 
 One row per file: the run (case stem and seed), kappa (from the effective
 case), P_wall, P_max over the planes not cut as near-wall or dilute, kappa /
 P_max, the I of the slowest kept plane, and "soft" where kappa / P_max is
-below the threshold (2.5e4: REPRODUCTION.md, "S3-18's place is the soft
+below the threshold (1e4, the reduced rule's kappa >= 1e4 P_max since
+2026-12-25: cases/README.md; REPRODUCTION.md, "S3-18's place is the soft
 contacts"). Needs only Debian's python3-h5py and python3-numpy.
 """
 
@@ -61,8 +62,8 @@ def stiffness_row(path):
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("fields", nargs="+", help="fields files (dem-run run files or cg outputs)")
-    ap.add_argument("--threshold", type=float, default=2.5e4,
-                    help="kappa / P_max below which a run is marked soft (default 2.5e4)")
+    ap.add_argument("--threshold", type=float, default=1e4,
+                    help="kappa / P_max below which a run is marked soft (default 1e4, the reduced rule's)")
     a = ap.parse_args(argv)
     rows = []
     for path in a.fields:

@@ -8,10 +8,11 @@ description: >
   and the vertical and 60-degree chutes S3-19 and S3-22 at 1e5. Everything else is the
   subset's: the 80 d box, seed 1, the paper's N_out and simulated time (delta_n = the paper's
   Delta n x sqrt(kappa / 3.2e6); checkpoint_every = 20 delta_n). Measured: at I ~ 1e-4 the
-  soft contacts had heated S3-18's creeping base 3.3x and S3-16's 1.8x (mu within 3%), and
-  unevenly from row to row, so they bent the family's collapse; an estimate from one median
-  ratio per row, made before these runs, had said the stiffness leaves p where it was, and is
-  withdrawn. The faster rows keep their subset runs: S3-06 moves by 4.5% in Theta between 1e4
+  soft contacts had heated S3-18's creeping base 3.3x and S3-16's 1.8x, and the chutes' 2-5x
+  below I = 5e-4 (mu within 2-5%), unevenly from row to row; with all four loaded rows stiff
+  the family's p rises (0.247 chi^2, 0.157 fit-free, against 0.154 and 0.123 soft on the same
+  runs), so at I < 1e-3 neither kappa is the rigid limit. An estimate from one median ratio per
+  row, made before these runs, had said the stiffness leaves p where it was, and is withdrawn. The faster rows keep their subset runs: S3-06 moves by 4.5% in Theta between 1e4
   and 1e5, and S3-09 and S3-25 already run at 1e5.
 case_set: explicit
 seed: 1

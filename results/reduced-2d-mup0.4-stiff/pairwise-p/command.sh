@@ -16,13 +16,11 @@ fit_family() {  # NAME FILES...: the fit, its p lines, and the pairs of rows
   echo "$name: $(grep -c . <<<"$(printf '%s\n' "$@")") runs"; grep -E '^p ' $out/$name.log
   /usr/bin/python3 workflow/pairwise_p.py --by run -o $out/$name-by-run.png $out/$name.points.csv > $out/$name-by-run.txt
 }
-# 1. The four stiff seed-1 runs in place of the soft seed-1 ones (soft second seeds kept).
-fit_family replaced $(grep -v -E "subset/fields/$loaded" <<<"$soft_all") $stiff
-# 2. Every loaded run stiff: the soft second seeds of the loaded rows left out too.
+# 1. Every loaded run stiff: the soft second seeds of the loaded rows left out too.
 fit_family stiff-loaded $(grep -v -E "fields/$loaded" <<<"$soft_all") $stiff
-# 3. The same runs with the soft seed-1 loaded runs instead (the like-for-like comparison of 2).
+# 2. The same runs with the soft seed-1 loaded runs instead (the like-for-like comparison of 1).
 fit_family soft-loaded $(grep -v -E "seed2/fields/$loaded" <<<"$soft_all")
-# 4. Soft against stiff, same rows: a fit of the eight files only, for the points.
+# 3. Soft against stiff, same rows: a fit of the eight files only, for the points.
 build/fit/fit --family 2d-mup0.4 --theta Theta --max-I-error 0.5 --bootstrap 2 --bootstrap-fits 1 --seed 7 \
   -o $out/variants.json results/reduced-2d-mup0.4-subset/fields/S3-{16,18,19,22}-*.fields.h5 $stiff > $out/variants.log 2>&1
 /usr/bin/python3 workflow/pairwise_p.py --by file -o $out/variants-by-file.png $out/variants.points.csv > $out/variants-by-file.txt
@@ -31,3 +29,7 @@ cat $out/variants-by-file.txt
 /usr/bin/python3 workflow/plot_stiffness_bias.py $out/variants-by-file.json -o $out/stiffness-bias.png \
   --title "reduced-2d-mup0.4-stiff: stiff (kappa 1e5) over soft (kappa 1e4) at matched I" > $out/stiffness-bias.txt
 cat $out/stiffness-bias.txt
+# 4. The four stiff seed-1 runs in place of the soft seed-1 ones (the soft second seeds kept: 16 runs).
+fit_family replaced $(grep -v -E "subset/fields/$loaded" <<<"$soft_all") $stiff
+# 5. Every loaded run stiff, without the concave S3-25 (kappa 1e5 = 6600 P_max, below the rule's 1e4 P_max).
+fit_family stiff-loaded-no-S3-25 $(grep -v -E "fields/$loaded|S3-25-" <<<"$soft_all") $stiff
