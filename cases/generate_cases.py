@@ -276,13 +276,14 @@ def paper_case(row, table_name):
 # - Overlaps. Collision overlaps scale as v sqrt(m/kappa), hence the square: at
 #   kappa = 1e4 the rows with V_wall >= 15 sqrt(P0/rho_s) overlapped by more than
 #   the 5% d limit and stopped with exit code 3 (reduced S3-09, -10, -13, -14;
-#   S3-08 at V_wall = 7.7 ran).
+#   S3-08 at V_wall = 7.7 ran), and so did S3-26 at P_wall = 16.
 # - The rigid limit where p is decided. Until 2026-12-25 the load term was
 #   P_wall / 4, which left the loaded 2D rows at kappa / P_max = 1100-2500. Rerun
-#   at 1e5, the creeping bases of S3-18 and S3-16 came out 3.3x and 1.8x colder
-#   at I ~ 1e-4 (mu within 3%), unevenly from row to row, and that bent mu_p =
-#   0.4's collapse (REPRODUCTION.md, "S3-18's place is the soft contacts"). So
-#   every row now gets at least the kappa / P of the slow simple shear at 1e4.
+#   at 1e5, their creeping bases came out 2-5x colder at I < 1e-3 (mu within
+#   2-5%), unevenly from row to row, and mu_p = 0.4's p moved with them
+#   (REPRODUCTION.md, "Every loaded row stiff: p does not settle"). So every row
+#   now gets at least the kappa / P of the slow simple shear at 1e4; whether
+#   that is stiff enough at I < 1e-3 is still open there.
 KAPPA_LADDER = [1e4, 3e4, 1e5, 3e5, 1e6]
 
 
