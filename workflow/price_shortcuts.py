@@ -7,6 +7,8 @@ planes against what it saves (CPU seconds per unit strain).
     price_shortcuts.py run  --study kappa --row S3-16 [--values 1e4,3e4,1e5] [--threads 1]
     price_shortcuts.py plot --study kappa --row S3-16
     price_shortcuts.py keep --study kappa --row S3-16   # unfinished variants' checkpoints into results/
+    price_shortcuts.py adopt --study kappa --row S3-18 --values 1e5 --n-out 3600 \
+        --fields results/reduced-2d-mup0.4-stiff/fields/S3-18-2d-mup0.4-shear_gravity.seed1.fields.h5
     price_shortcuts.py run  --study Lx --row S3-03 --n-out 1200   # a slow row: more outputs than the case file's 200
 
 Studies (the reduced case file of the row is the base; docs/speed-accuracy.md):
@@ -34,6 +36,17 @@ variant to results/shortcuts/STUDY/ROW/checkpoints/ (commit it), and `run`
 on a fresh clone continues from there. `plot` reads only the committed
 results.
 
+`adopt` takes a finished campaign run as a variant instead of running it
+again: a run of a preset that is the study's variant (the same reduced case
+file, seed and every key the study sets; only run.checkpoint_every may
+differ) already measured what the variant would. Its fields file
+(results/PRESET/fields/STEM.fields.h5) is copied, and its run record
+(results/PRESET/runs/STEM.json, beside it) gives the steps and time step.
+The campaign does not time its runs, so an adopted variant's cpu_seconds is
+null and the cost panel leaves it out; the study's own runs price the value.
+Any other difference in the effective case is refused (exit 2, naming the
+key).
+
 Needs /usr/bin/python3 with h5py, numpy, matplotlib; dem-run and cg from --build.
 """
 import argparse
@@ -53,6 +66,7 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 
 PAPER_KAPPA = 3.2e6
+RESULTS = os.path.join(ROOT, "results", "shortcuts")   # --results moves it (the tests write elsewhere)
 DEFAULT_VALUES = {"kappa": "1e4,3e4,1e5,3.2e6", "Lx": "20,40,80,160", "n_out": "50,200,800,3600"}
 
 
@@ -110,7 +124,7 @@ def run_finished(path):
 def study_dirs(study, row, seed):
     """(results folder, scratch folder) of a study's variants: ROW/ for seed 1, ROW/seedN/ for another seed."""
     tail = [study, row] + ([] if seed == 1 else ["seed%d" % seed])
-    return os.path.join(ROOT, "results", "shortcuts", *tail), os.path.join(ROOT, "runs", "shortcuts", *tail)
+    return os.path.join(RESULTS, *tail), os.path.join(ROOT, "runs", "shortcuts", *tail)
 
 
 def run_variant(study, row, value, a):
@@ -173,6 +187,88 @@ def run_variant(study, row, value, a):
             os.remove(stale)
     print("price_shortcuts: %s %s = %s: %.0f CPU s, %d steps, %d particles" % (
         row, study, name, spent, steps, particles), flush=True)
+
+
+def effective_case(fields_path):
+    """The fields file's effective case (every key, as dem-run resolved it): {section.key: text}."""
+    import h5py
+    with h5py.File(fields_path, "r") as f:
+        text = f["case/effective"][()]
+        seed = int(f["case"].attrs["seed"])
+    text = text.decode() if isinstance(text, bytes) else str(text)
+    keys = {}
+    for line in text.splitlines():
+        if "=" in line:
+            k, v = line.split("=", 1)
+            keys[k.strip().lower()] = v.strip()   # lower case, as configparser reads the case file's keys
+    return keys, seed
+
+
+def same_value(a, b):
+    try:
+        return math.isclose(float(a), float(b), rel_tol=1e-12, abs_tol=0.0)
+    except ValueError:
+        return a == b
+
+
+def adoption_mismatches(study, row, value, fields_path, a):
+    """Why a campaign run's fields file is not the study's variant VALUE (empty: it is).
+
+    The variant is the reduced case file with the study's --set overrides;
+    every key the case file or the overrides name must match the run's
+    effective case, except run.checkpoint_every (when a run checkpoints
+    does not change what it computes: dem-run's restart tests)."""
+    effective, seed = effective_case(fields_path)
+    expected = {}
+    for section in ini(case_file("reduced", row)).items():
+        name, keys = section
+        for k, v in keys.items():
+            expected["%s.%s" % (name, k)] = v
+    for s in variant_sets(study, value, row, a):
+        k, v = s.split("=", 1)
+        expected[k.lower()] = v
+    expected.pop("run.checkpoint_every", None)
+    problems = []
+    if seed != a.seed:
+        problems.append("seed is %d, the study's is %d" % (seed, a.seed))
+    for k in sorted(expected):
+        if k not in effective:
+            problems.append("%s is not in the run's effective case" % k)
+        elif not same_value(effective[k], expected[k]):
+            problems.append("%s = %s, the variant's is %s" % (k, effective[k], expected[k]))
+    return problems
+
+
+def adopt(study, row, value, fields_path, a):
+    out_dir, _ = study_dirs(study, row, a.seed)
+    name = value_name(value)
+    problems = adoption_mismatches(study, row, value, fields_path, a)
+    if problems:
+        sys.stderr.write("price_shortcuts: %s is not the %s = %s variant of %s:\n  %s\n" % (
+            fields_path, study, name, row, "\n  ".join(problems)))
+        sys.exit(2)
+    record_path = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(fields_path))), "runs",
+                               os.path.basename(fields_path)[:-len(".fields.h5")] + ".json")
+    if not os.path.exists(record_path):
+        sys.exit("price_shortcuts: %s: no run record %s beside it" % (fields_path, record_path))
+    run = json.load(open(record_path))
+    effective, _ = effective_case(fields_path)
+    os.makedirs(out_dir, exist_ok=True)
+    fields = os.path.join(out_dir, name + ".fields.h5")
+    shutil.copyfile(fields_path, fields + ".part")
+    os.replace(fields + ".part", fields)
+    info = dict(row=row, study=study, value=value, sets=variant_sets(study, value, row, a), seed=a.seed,
+                threads=None, cpu_seconds=None, steps=int(run["steps"]),
+                particles=int(effective["system.n_particles"]), dt=float(run["dt"]),
+                delta_n=int(run["delta_n"]), outputs=int(run["outputs"]),
+                production_time=int(run["outputs"]) * int(run["delta_n"]) * float(run["dt"]),
+                fingerprint=run["fingerprint"], case=os.path.relpath(case_file("reduced", row), ROOT),
+                adopted_from=os.path.relpath(os.path.abspath(fields_path), ROOT))
+    record = os.path.join(out_dir, name + ".json")
+    with open(record + ".part", "w") as fh:
+        json.dump(info, fh, indent=1)
+    os.replace(record + ".part", record)
+    print("price_shortcuts: %s %s = %s adopted from %s" % (row, study, name, info["adopted_from"]), flush=True)
 
 
 def keep(study, row, seed):
@@ -246,6 +342,65 @@ def ratios_at_matched_I(ref, d, key, bin_decades=0.1, min_per_bin=3):
     return d["I"][m][inside], d[key][m][inside] / 10.0 ** np.interp(x[inside], centres, values)
 
 
+def value_at_I(d, key, I_centre, half_width_decades=0.25, min_planes=4):
+    """q at I = I_centre from d's kept planes within half_width_decades of it:
+    a straight line through log q against log I there, evaluated at the
+    centre (a median would depend on how the planes spread over the window,
+    which differs between variants). NaN with fewer than min_planes planes
+    or when they span under a fifth of the window."""
+    import numpy as np
+    m = (d["cut"] == 0) & np.isfinite(d[key]) & (d[key] > 0) & np.isfinite(d["I"]) & (d["I"] > 0)
+    x = np.log10(d["I"][m]) - math.log10(I_centre)
+    y = np.log10(d[key][m])
+    inside = np.abs(x) <= half_width_decades
+    if inside.sum() < min_planes or np.ptp(x[inside]) < 0.4 * half_width_decades:
+        return float("nan")
+    slope, intercept = np.polyfit(x[inside], y[inside], 1)
+    return float(10.0 ** intercept)
+
+
+CONVERGENCE_I = (1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 1e-1)
+
+
+def convergence_figure(study, row, variants, names, labels, out_dir):
+    """Theta and mu at fixed I against the shortcut's value, seed 1's variants
+    joined by lines and other seeds as crosses: whether a quantity stops
+    moving as the shortcut is removed (the rigid limit, for kappa), which the
+    ratios to the reference cannot show. Returns {I: {key: [value per variant]}}."""
+    import matplotlib.pyplot as plt
+    import numpy as np
+    from figure_output import save_png
+    keys = [k for k in ("Theta", "Theta_collective", "mu") if all(k in d for _, d in variants)]
+    fig, axes = plt.subplots(1, len(keys), figsize=(5.2 * len(keys), 4.2), squeeze=False)
+    table = {}
+    values = np.array([info["value"] for info, _ in variants])
+    seeds = np.array([info.get("seed", 1) for info, _ in variants])
+    for axis, key in zip(axes[0], keys):
+        for j, I in enumerate(CONVERGENCE_I):
+            q = np.array([value_at_I(d, key, I) for _, d in variants])
+            table.setdefault("%g" % I, {})[key] = [None if not np.isfinite(v) else v for v in q]
+            first = (seeds == 1) & np.isfinite(q)
+            if first.sum() == 0:
+                continue
+            order = np.argsort(values[first])
+            axis.plot(values[first][order], q[first][order], "o-", color="C%d" % j, label="I = %g" % I)
+            other = (seeds != 1) & np.isfinite(q)
+            if other.any():
+                axis.plot(values[other], q[other], "x", color="C%d" % j)
+        axis.set_xscale("log")
+        axis.set_yscale("log" if key != "mu" else "linear")
+        axis.set_xlabel(study)
+        axis.set_ylabel(key + " at fixed I")
+        axis.set_title({"Theta": "Theta (the paper's) at fixed I", "Theta_collective": "Theta + collective part at fixed I",
+                        "mu": "mu at fixed I"}[key], fontsize=10)
+    axes[0][0].legend(fontsize=7)
+    fig.suptitle("%s: does the %s shortcut's effect stop? (lines: seed 1; crosses: other seeds; from a line fit of "
+                 "log q against log I over +-0.25 decade)" % (row, study), fontsize=9)
+    fig.tight_layout()
+    save_png(fig, os.path.join(out_dir, "%s-%s-convergence.png" % (row, study)))
+    return table
+
+
 def label_narrow_log_axis(axis, ticks=4):
     """Plain labels at a few log-spaced ticks on a log x axis spanning under a
     decade (a simple shear's I), where matplotlib's minor labels overlap."""
@@ -266,7 +421,7 @@ def plot(study, row, a):
     import matplotlib.pyplot as plt
     import numpy as np
     from figure_output import save_png
-    out_dir = os.path.join(ROOT, "results", "shortcuts", study, row)
+    out_dir = os.path.join(RESULTS, study, row)
     def is_value(name):
         try:
             float(name)
@@ -309,7 +464,8 @@ def plot(study, row, a):
         k = np.array([p for p, q in m if d["cut"][p] == 0 and ref["cut"][q] == 0], dtype=int)
         q = np.array([q for p, q in m if d["cut"][p] == 0 and ref["cut"][q] == 0], dtype=int)
         strain = info["production_time"] * float(np.median(d["gamma_dot"][d["cut"] == 0])) if np.any(d["cut"] == 0) else float("nan")
-        cost = info["cpu_seconds"] / strain if strain > 0 else float("nan")
+        # An adopted variant (a campaign run) has no measured cost: NaN, left out of the cost panel.
+        cost = info["cpu_seconds"] / strain if info["cpu_seconds"] and strain > 0 else float("nan")
         row_out = dict(value=info["value"], seed=info.get("seed", 1), planes_kept=int(np.sum(d["cut"] == 0)), matched=int(len(k)),
                        cpu_seconds=info["cpu_seconds"], strain=strain, cpu_per_strain=cost)
         for key, axis in panels:
@@ -351,10 +507,12 @@ def plot(study, row, a):
         axis.legend(fontsize=7)
     first = [r for r in rows if r["seed"] == ref_info.get("seed", 1)]
     cost_key = "cpu_seconds" if study == "n_out" else "cpu_per_strain"
-    cost_axis.plot([r["value"] for r in first], [r[cost_key] for r in first], "o-")
+    def cost_of(r):
+        return float("nan") if r[cost_key] is None else r[cost_key]
+    cost_axis.plot([r["value"] for r in first], [cost_of(r) for r in first], "o-")
     others = [r for r in rows if r["seed"] != ref_info.get("seed", 1)]
     if others:
-        cost_axis.plot([r["value"] for r in others], [r[cost_key] for r in others], "x", color="C0",
+        cost_axis.plot([r["value"] for r in others], [cost_of(r) for r in others], "x", color="C0",
                        label="cost, other seeds")
         cost_axis.legend(fontsize=7)
     cost_axis.set_xscale("log")
@@ -369,6 +527,9 @@ def plot(study, row, a):
     fig.tight_layout()
     png = os.path.join(out_dir, "%s-%s.png" % (row, study))
     save_png(fig, png)
+    at_I = convergence_figure(study, row, variants, names, labels, out_dir)
+    for k, r in enumerate(rows):   # rows[k] is variants[k]'s
+        r["at_fixed_I"] = {I: {key: v[k] for key, v in by_key.items()} for I, by_key in at_I.items()}
     table = os.path.join(out_dir, "%s-%s.summary.json" % (row, study))
     with open(table + ".part", "w") as fh:
         json.dump(rows, fh, indent=1)
@@ -379,8 +540,9 @@ def plot(study, row, a):
 
 
 def main():
+    global RESULTS
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("command", choices=["run", "plot", "keep"])
+    ap.add_argument("command", choices=["run", "plot", "keep", "adopt"])
     ap.add_argument("--study", required=True, choices=sorted(DEFAULT_VALUES))
     ap.add_argument("--row", required=True, help="paper row, e.g. S3-16")
     ap.add_argument("--values", default=None, help="comma list (default: %s)" % DEFAULT_VALUES)
@@ -391,8 +553,15 @@ def main():
     ap.add_argument("--short-outputs", type=int, default=25, help="outputs of a short run")
     ap.add_argument("--n-out", type=int, default=0,
                     help="outputs of every variant of a kappa or Lx study (default: the reduced case file's)")
+    ap.add_argument("--fields", default=None, help="adopt: the campaign run's fields file")
+    ap.add_argument("--results", default=RESULTS, help="where the studies' results go (default: results/shortcuts)")
     a = ap.parse_args()
-    if a.command == "run":
+    RESULTS = os.path.abspath(a.results)
+    if a.command == "adopt":
+        if not a.fields or not a.values or "," in a.values:
+            sys.exit("price_shortcuts: adopt needs --fields FILE and one --values VALUE")
+        adopt(a.study, a.row, float(a.values), a.fields, a)
+    elif a.command == "run":
         for v in (a.values or DEFAULT_VALUES[a.study]).split(","):
             run_variant(a.study, a.row, float(v), a)
     elif a.command == "keep":

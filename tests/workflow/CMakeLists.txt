@@ -114,3 +114,11 @@ set_tests_properties(workflow_contact_stiffness PROPERTIES LABELS workflow TIMEO
 add_test(NAME workflow_stiffness_bias
          COMMAND ${py} ${CMAKE_CURRENT_SOURCE_DIR}/check_stiffness_bias.py ${wf}/plot_stiffness_bias.py ${out}/stiffness_bias)
 set_tests_properties(workflow_stiffness_bias PROPERTIES LABELS workflow TIMEOUT 60 ENVIRONMENT MPLBACKEND=Agg)
+
+# price_shortcuts.py adopt (docs/speed-accuracy.md, "Shortcuts"): a made-up
+# campaign fields file that is the kappa = 1e5 variant of S3-18 is adopted
+# (fields copied, no measured cost); offered as 3e4 or under seed 2 it is
+# refused with exit 2 naming the key, and nothing is written.
+add_test(NAME workflow_shortcut_adopt
+         COMMAND ${py} ${CMAKE_CURRENT_SOURCE_DIR}/check_shortcut_adopt.py ${wf}/price_shortcuts.py ${out}/shortcut_adopt)
+set_tests_properties(workflow_shortcut_adopt PROPERTIES LABELS workflow TIMEOUT 60)
