@@ -398,7 +398,56 @@ def convergence_figure(study, row, variants, names, labels, out_dir):
                  "log q against log I over +-0.25 decade)" % (row, study), fontsize=9)
     fig.tight_layout()
     save_png(fig, os.path.join(out_dir, "%s-%s-convergence.png" % (row, study)))
+    # The same as a table: seed 1's values at each I, and between neighbouring
+    # values the local exponent d ln q / d ln value (0: the quantity no longer
+    # moves; -0.5 for Theta: it falls as the contact time sqrt(m / kappa)).
+    first = np.flatnonzero(seeds == 1)
+    first = first[np.argsort(values[first])]
+    print("%s %s at fixed I (seed 1; in brackets the local exponent d ln q / d ln %s to the next value)" % (row, study, study))
+    for key in keys:
+        print("  %s: I | %s" % (key, " | ".join("%s = %g" % (study, values[k]) for k in first)))
+        for I in CONVERGENCE_I:
+            q = table["%g" % I][key]
+            cells = []
+            for j, k in enumerate(first):
+                cell = "-" if q[k] is None else "%.4g" % q[k]
+                if j + 1 < len(first) and q[k] is not None and q[first[j + 1]] is not None:
+                    slope = math.log(q[first[j + 1]] / q[k]) / math.log(values[first[j + 1]] / values[k])
+                    cell += " (%+.2f)" % slope
+                cells.append(cell)
+            print("    %g | %s" % (I, " | ".join(cells)))
+    if study == "kappa" and len(first) >= 3:
+        print("%s: the soft-contact part, q = q_rigid + C kappa^-b at each I over seed 1's values "
+              "(b = 1/2: the contact time; b free when there are four or more values)" % row)
+        for key in keys:
+            if key == "mu":
+                continue
+            for I in CONVERGENCE_I:
+                q = table["%g" % I][key]
+                have = [k for k in first if q[k] is not None]
+                if len(have) < 3:
+                    continue
+                fits = [rigid_limit_fit([values[k] for k in have], [q[k] for k in have], 0.5)]
+                if len(have) >= 4:
+                    fits.append(min((rigid_limit_fit([values[k] for k in have], [q[k] for k in have], b)
+                                     for b in np.arange(0.05, 2.001, 0.05)), key=lambda f: f["rms"]))
+                print("  %s at I = %g: %s" % (key, I, "; ".join(
+                    "b = %.2f: q_rigid = %.3g, soft part at kappa = %g: %.0f%%, rms %.1f%%" % (
+                        f["b"], f["rigid"], values[have[0]], 100 * f["soft_fraction"][0], 100 * f["rms"]) for f in fits)))
     return table
+
+
+def rigid_limit_fit(kappas, q, b):
+    """Least squares of q = q_rigid + C kappa^-b in relative terms (each point
+    weighted by 1/q^2): q_rigid, C, the soft part's share C kappa^-b / q at
+    each kappa, and the rms relative residual."""
+    import numpy as np
+    k, y = np.asarray(kappas, float), np.asarray(q, float)
+    A = np.vstack([np.ones_like(k), k ** -b]).T / y[:, None]
+    (rigid, C), *_ = np.linalg.lstsq(A, np.ones_like(y), rcond=None)
+    model = rigid + C * k ** -b
+    return dict(b=b, rigid=float(rigid), C=float(C), soft_fraction=list(C * k ** -b / y),
+                rms=float(np.sqrt(np.mean((model / y - 1) ** 2))))
 
 
 def label_narrow_log_axis(axis, ticks=4):
@@ -516,7 +565,11 @@ def plot(study, row, a):
                        label="cost, other seeds")
         cost_axis.legend(fontsize=7)
     cost_axis.set_xscale("log")
-    cost_axis.set_yscale("log")
+    if any(math.isfinite(cost_of(r)) and cost_of(r) > 0 for r in rows):
+        cost_axis.set_yscale("log")
+    else:   # every variant adopted: nothing measured to draw
+        cost_axis.text(0.5, 0.5, "no measured cost\n(adopted campaign runs)", transform=cost_axis.transAxes,
+                       ha="center", va="center", fontsize=9)
     cost_axis.set_xlabel(study)
     cost_axis.set_ylabel("CPU s of the run (1 core)" if study == "n_out" else "CPU s per unit strain (1 core)")
     cost_axis.set_title("cost, and planes kept (right axis, open squares)")

@@ -122,3 +122,9 @@ set_tests_properties(workflow_stiffness_bias PROPERTIES LABELS workflow TIMEOUT 
 add_test(NAME workflow_shortcut_adopt
          COMMAND ${py} ${CMAKE_CURRENT_SOURCE_DIR}/check_shortcut_adopt.py ${wf}/price_shortcuts.py ${out}/shortcut_adopt)
 set_tests_properties(workflow_shortcut_adopt PROPERTIES LABELS workflow TIMEOUT 60)
+
+# price_shortcuts.py's rigid-limit fit q = q_rigid + C kappa^-b: made-up
+# values give q_rigid, C and b back, and a flat q has no soft part.
+add_test(NAME workflow_rigid_limit_fit
+         COMMAND ${py} ${CMAKE_CURRENT_SOURCE_DIR}/check_rigid_limit_fit.py ${wf})
+set_tests_properties(workflow_rigid_limit_fit PROPERTIES LABELS workflow TIMEOUT 60)
