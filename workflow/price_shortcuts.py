@@ -301,8 +301,9 @@ def load_variant(out_dir, name):
     return info, d
 
 
-def ratios_at_matched_I(ref, d, key, bin_decades=0.1, min_per_bin=3):
-    """q / q_ref at the same I, over d's kept planes inside the reference's I range.
+def reference_at_I(ref, d, key, bin_decades=0.1, min_per_bin=3):
+    """The reference's key at the I of each of d's planes (NaN where d's plane
+    is not kept or lies outside the reference's binned I range).
 
     Matched planes compare the same height, which in a slow, wandering flow
     (S3-03's shear rate moves across the layer from run to run) mixes the
@@ -311,16 +312,14 @@ def ratios_at_matched_I(ref, d, key, bin_decades=0.1, min_per_bin=3):
     binned in log I (bin_decades wide; bins with at least min_per_bin
     planes), the median log q of each bin interpolated linearly in log I
     (when all planes fall in one bin: its median, over the reference's
-    interquartile range of I).
-    Returns (I, ratio) over those planes (empty arrays when there is nothing
-    to compare)."""
+    interquartile range of I)."""
     import numpy as np
     def kept(v):
         return (v["cut"] == 0) & np.isfinite(v[key]) & (v[key] > 0) & np.isfinite(v["I"]) & (v["I"] > 0)
+    out = np.full(len(d["I"]), np.nan)
     r, m = kept(ref), kept(d)
-    nothing = (np.array([]), np.array([]))
     if r.sum() < 2 * min_per_bin or m.sum() == 0:
-        return nothing
+        return out
     lx, lq = np.log10(ref["I"][r]), np.log10(ref[key][r])
     edges = np.arange(lx.min(), lx.max() + bin_decades, bin_decades)
     which = np.digitize(lx, edges)
@@ -330,16 +329,29 @@ def ratios_at_matched_I(ref, d, key, bin_decades=0.1, min_per_bin=3):
         if sel.sum() >= min_per_bin:
             centres.append(np.median(lx[sel]))
             values.append(np.median(lq[sel]))
-    x = np.log10(d["I"][m])
+    idx = np.flatnonzero(m)
+    x = np.log10(d["I"][idx])
     if len(centres) < 2:
         # A homogeneous flow (fast simple shear) whose planes all share one
         # I within a bin: compare with the reference's median over its
         # interquartile range of I.
         lo, hi = np.percentile(lx, [25, 75])
         inside = (x >= lo) & (x <= hi)
-        return d["I"][m][inside], d[key][m][inside] / 10.0 ** np.median(lq)
+        out[idx[inside]] = 10.0 ** np.median(lq)
+        return out
     inside = (x >= centres[0]) & (x <= centres[-1])
-    return d["I"][m][inside], d[key][m][inside] / 10.0 ** np.interp(x[inside], centres, values)
+    out[idx[inside]] = 10.0 ** np.interp(x[inside], centres, values)
+    return out
+
+
+def ratios_at_matched_I(ref, d, key, bin_decades=0.1, min_per_bin=3):
+    """q / q_ref at the same I (reference_at_I), over d's kept planes inside
+    the reference's I range. Returns (I, ratio) over those planes (empty
+    arrays when there is nothing to compare)."""
+    import numpy as np
+    at = reference_at_I(ref, d, key, bin_decades, min_per_bin)
+    ok = np.isfinite(at)
+    return d["I"][ok], d[key][ok] / at[ok]
 
 
 def value_at_I(d, key, I_centre, half_width_decades=0.25, min_planes=4):

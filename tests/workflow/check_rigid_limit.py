@@ -1,0 +1,87 @@
+#!/usr/bin/python3
+"""workflow/rigid_limit.py: two made-up runs of one case at kappa = 1e4 and
+1e5 whose Theta is Theta_rigid(I) + C(I) kappa^-1/2 give Theta_rigid back at
+every plane of the stiff run (b = 1/2), the planes where the soft part is
+nearly all of Theta are cut (bit 32), and mu and I stay the stiff run's. A
+pair whose cases differ in anything but kappa and delta_n is refused (exit 2).
+
+Usage: check_rigid_limit.py RIGID_LIMIT.py OUT_DIR
+"""
+import os
+import shutil
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+script, out = sys.argv[1], os.path.abspath(sys.argv[2])
+shutil.rmtree(out, ignore_errors=True)
+os.makedirs(out)
+
+I = np.geomspace(1e-4, 3e-2, 60)
+rigid = 0.5 * I ** 0.9          # made-up rigid-limit temperature
+C = 1.27 * I ** 0.2              # and soft part: at I = 1e-4, C / sqrt(1e5) is 5x rigid, at 3e-2 a tenth
+rel_error = 0.1                  # each plane's; the extrapolation multiplies it
+
+
+def write(path, kappa, seed=1, lx="80"):
+    theta = rigid + C / np.sqrt(kappa)
+    case = "system.Lx = %s\ncontact.kappa = %g\nrun.delta_n = %d\ncontact.mu_p = 0.4\n" % (
+        lx, kappa, round(40000 * np.sqrt(kappa / 3.2e6)))
+    with h5py.File(path, "w") as f:
+        g = f.create_group("case")
+        g.attrs["seed"] = seed
+        g.create_dataset("effective", data=case, dtype=h5py.string_dtype())
+        p = f.create_group("fields/planar")
+        p["I"] = I
+        p["mu"] = 0.25 + 0.0 * I
+        p["cut"] = np.zeros(len(I), dtype=np.uint8)
+        for name in ("Theta", "Theta_centre", "Theta_collective"):
+            p[name] = theta
+            p[name + "_error"] = rel_error * theta
+
+
+soft, stiff = os.path.join(out, "soft.fields.h5"), os.path.join(out, "stiff.fields.h5")
+write(soft, 1e4)
+write(stiff, 1e5)
+failures = []
+run = subprocess.run(["/usr/bin/python3", script, "--family", "2d-mup0.4", "-o", os.path.join(out, "rl"), "--no-fit",
+                      "--pair", soft + "=" + stiff], capture_output=True, text=True)
+copy = os.path.join(out, "rl", "stiff.rigid.fields.h5")
+if run.returncode != 0 or not os.path.exists(copy):
+    failures.append("exit %d: %s" % (run.returncode, run.stderr))
+else:
+    with h5py.File(copy, "r") as f:
+        p = f["fields/planar"]
+        theta, err, cut = p["Theta"][:], p["Theta_error"][:], p["cut"][:]
+        # Interior planes (the soft run's bin medians interpolate a power law
+XX
+        kept = cut == 0
+        inner = kept & (I > 2e-4) & (I < 2e-2)
+        dev = np.abs(theta[inner] / rigid[inner] - 1)
+        if inner.sum() < 20 or dev.max() > 0.02:
+            failures.append("Theta_rigid off by up to %.3g on %d planes" % (dev.max(), inner.sum()))
+        # Where the soft part dominates, the extrapolation's error exceeds half of it: cut (bit 32).
+        soft_share = (C / np.sqrt(1e5)) / (rigid + C / np.sqrt(1e5))
+        expect_cut = (theta < 2 * err)
+        if not np.all((cut[expect_cut] & 32) != 0):
+            failures.append("unresolved planes not cut")
+        if not np.any((cut & 32) != 0) or not (soft_share[(cut & 32) != 0].min() > 0.5):
+            failures.append("the cut planes are not where the soft part dominates")
+        if not np.allclose(p["mu"][:], 0.25) or not np.array_equal(p["I"][:], I):
+            failures.append("mu or I changed")
+        if "rigid_limit" not in f.attrs:
+            failures.append("no provenance attribute")
+
+other = os.path.join(out, "other.fields.h5")
+write(other, 1e5, lx="40")
+bad = subprocess.run(["/usr/bin/python3", script, "--family", "2d-mup0.4", "-o", os.path.join(out, "bad"), "--no-fit",
+                      "--pair", soft + "=" + other], capture_output=True, text=True)
+if bad.returncode != 2 or "system.Lx" not in bad.stderr:
+    failures.append("a pair with another Lx: exit %d, %r" % (bad.returncode, bad.stderr))
+
+if failures:
+    print("FAIL:\n  " + "\n  ".join(failures))
+    sys.exit(1)
+print("ok: Theta_rigid recovered, soft-dominated planes cut, a mismatched pair refused")

@@ -1,0 +1,206 @@
+#!/usr/bin/python3
+"""The temperature of a run extrapolated to rigid contacts, from two runs of
+the same row at two stiffnesses, and the family's fit on it.
+
+    rigid_limit.py --family 2d-mup0.4 -o OUT [--b 0.5] \\
+        --pair SOFT.fields.h5=STIFF.fields.h5 [--pair ...] [FIELDS...] [-- FIT_OPTIONS...]
+
+Where a flow creeps, part of the measured Theta is the contacts' own: in a
+kappa series of S3-18 (results/shortcuts/kappa/S3-18/, price_shortcuts.py
+--study kappa) Theta at a fixed I falls as kappa^-b with b about 1/2 at
+I ~ 1e-4, the contact time sqrt(m / kappa). Assuming that form,
+
+    Theta(kappa) = Theta_rigid + C kappa^-b
+    =>  Theta_rigid = (Theta_2 - a Theta_1) / (1 - a),  a = (kappa_1 / kappa_2)^b,
+
+with Theta_1 the soft run's and Theta_2 the stiff run's at the same I. For
+each --pair this evaluates Theta_1 at every kept plane of the stiff run (the
+soft run's planes binned by 0.1 decade of I, bin medians interpolated in
+log I: price_shortcuts.reference_at_I) and writes a scratch copy of the
+stiff run's fields file in OUT whose three temperatures are their rigid-limit
+values; mu, I and the rest are the stiff run's. The error of Theta_rigid
+assumes both runs have the stiff plane's relative error:
+    s_rigid = Theta_2 sqrt(e^2 + (a e Theta_1 / Theta_2)^2) / (1 - a).
+Planes are cut (bit 16 of `cut`, not one of cg's flags) where the soft run
+has no bins at their I, and (bit 32) where Theta_rigid is not at least twice
+its error: there nearly all of Theta is the contacts', and its rigid value
+is not measured. --theta (default Theta) names the temperature that decides
+the cuts; give the fit the same one.
+
+Both files of a pair must be one case and seed at two kappas (the effective
+cases compared key by key, only contact.kappa, run.delta_n and
+run.checkpoint_every may differ, and coarsegrain.series_bins may be missing
+from a run older than it), else exit 2. Files given without a pair
+(FIELDS) enter the fit unchanged. The family is fitted twice, with the stiff
+runs as they are and with their rigid-limit copies, with the same options
+(default: the headline's with the fast bootstrap; shortcut_sensitivity.py),
+and one line per fit is printed. The copies are scratch (no seal, no
+checksums), like shortcut_sensitivity.py's.
+
+Needs /usr/bin/python3 with h5py and numpy, and fit from --build.
+"""
+import argparse
+import math
+import os
+import sys
+
+import h5py
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from price_shortcuts import reference_at_I  # noqa: E402
+from shortcut_sensitivity import DEFAULT_FIT_OPTIONS, fmt, run_fit  # noqa: E402
+
+ROOT = os.path.dirname(HERE)
+TEMPERATURES = ("Theta", "Theta_centre", "Theta_collective")
+MAY_DIFFER = {"contact.kappa", "run.delta_n", "run.checkpoint_every"}
+# Keys newer than some committed runs: absent from an older run's effective
+# case, they are not compared (how the in-situ series is binned changes its
+# errors' resolution, not the physics).
+ADDED_LATER = {"coarsegrain.series_bins"}
+CUT_NO_SOFT_BINS, CUT_NOT_RESOLVED = 16, 32
+
+
+def effective_case(path):
+    with h5py.File(path, "r") as f:
+        text = f["case/effective"][()]
+        seed = int(f["case"].attrs["seed"])
+    text = text.decode() if isinstance(text, bytes) else str(text)
+    keys = dict(line.split("=", 1) for line in text.splitlines() if "=" in line)
+    return {k.strip(): v.strip() for k, v in keys.items()}, seed
+
+
+def pair_kappas(soft, stiff):
+    """(kappa_soft, kappa_stiff) of a pair that is one case and seed at two stiffnesses; exit 2 otherwise."""
+    (a, seed_a), (b, seed_b) = effective_case(soft), effective_case(stiff)
+    problems = [] if seed_a == seed_b else ["seeds %d and %d" % (seed_a, seed_b)]
+    for k in sorted(set(a) | set(b)):
+        if k in ADDED_LATER and (k not in a or k not in b):
+            continue
+        if k not in MAY_DIFFER and a.get(k) != b.get(k):
+            problems.append("%s: %s against %s" % (k, a.get(k), b.get(k)))
+    k1, k2 = float(a["contact.kappa"]), float(b["contact.kappa"])
+    if not k2 > k1:
+        problems.append("contact.kappa %g is not above %g" % (k2, k1))
+    if problems:
+        sys.stderr.write("rigid_limit: %s and %s are not one run at two stiffnesses:\n  %s\n" % (
+            soft, stiff, "\n  ".join(problems)))
+        sys.exit(2)
+    return k1, k2
+
+
+def load_planar(path):
+    with h5py.File(path, "r") as f:
+        g = f["fields/planar"]
+        return {k: np.asarray(g[k][:]) for k in g if isinstance(g[k], h5py.Dataset)}
+
+
+def rigid_temperatures(soft, stiff, k1, k2, b, theta="Theta"):
+    """{name: (values, errors)} of the rigid-limit temperatures at the stiff run's planes, and the new cut
+    flags, which theta's values decide (the fit reads one temperature and one cut)."""
+    a = (k1 / k2) ** b
+    cut = stiff["cut"].astype(np.uint8).copy()
+    out = {}
+    kept = np.flatnonzero(cut == 0)
+    for name in TEMPERATURES:
+        if name not in stiff or name not in soft:
+            continue
+        values, errors = stiff[name].copy(), stiff[name + "_error"].copy()
+        soft_at = reference_at_I(soft, stiff, name)   # the soft run's value at each stiff plane's I
+        for k in kept:
+            if not np.isfinite(soft_at[k]):
+                if name == theta:
+                    cut[k] |= CUT_NO_SOFT_BINS
+                continue
+            r = stiff[name][k] / soft_at[k]
+            t2 = stiff[name][k]
+            e = stiff[name + "_error"][k] / t2 if t2 > 0 else float("inf")
+            rigid = t2 * (1 - a / r) / (1 - a)
+            err = t2 * math.sqrt(e * e + (a * e / r) ** 2) / (1 - a)
+            values[k], errors[k] = rigid, err
+            if name == theta and not rigid >= 2 * err:
+                cut[k] |= CUT_NOT_RESOLVED
+        out[name] = (values, errors)
+    return out, cut
+
+
+def rigid_copy(stiff_path, dst, temperatures, cut, note):
+    """A scratch copy of stiff_path at dst with the temperatures and cut flags replaced."""
+    with h5py.File(stiff_path, "r") as fin, h5py.File(dst + ".part", "w") as fout:
+        for name in fin:
+            fin.copy(name, fout)
+        for k, v in fin.attrs.items():
+            if k != "checksums":
+                fout.attrs[k] = v
+        fout.attrs["rigid_limit"] = note
+
+        def strip(name, obj):
+            if isinstance(obj, h5py.Dataset) and "checksum_fnv1a" in obj.attrs:
+                del obj.attrs["checksum_fnv1a"]
+        fout.visititems(strip)
+        planar = fout["fields/planar"]
+        for name, (values, errors) in temperatures.items():
+            planar[name][...] = values
+            planar[name + "_error"][...] = errors
+        planar["cut"][...] = cut
+    os.replace(dst + ".part", dst)
+
+
+def main():
+    argv = sys.argv[1:]
+    fit_options = DEFAULT_FIT_OPTIONS
+    if "--" in argv:
+        i = argv.index("--")
+        argv, fit_options = argv[:i], argv[i + 1:]
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--family", required=True)
+    ap.add_argument("-o", "--out", required=True)
+    ap.add_argument("--b", type=float, default=0.5, help="the exponent of the soft part, Theta - Theta_rigid ~ kappa^-b")
+    ap.add_argument("--pair", action="append", default=[], help="SOFT.fields.h5=STIFF.fields.h5")
+    ap.add_argument("--theta", default="Theta", choices=TEMPERATURES,
+                    help="the temperature whose rigid limit decides the cuts (give the fit the same --theta)")
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
+    ap.add_argument("--no-fit", action="store_true", help="write the copies and their table only")
+    ap.add_argument("fields", nargs="*")
+    a = ap.parse_args(argv)
+    if not a.pair:
+        sys.exit("rigid_limit: no --pair SOFT=STIFF")
+    os.makedirs(a.out, exist_ok=True)
+    stiff_files, rigid_files = [], []
+    print("pair | kappa | planes kept: stiff, rigid limit | %s_rigid / %s_stiff, median (planes) at I < 1e-3, "
+          "1e-3 to 1e-2, > 1e-2" % (a.theta, a.theta))
+    for spec in a.pair:
+        soft_path, _, stiff_path = spec.partition("=")
+        if not stiff_path:
+            sys.exit("rigid_limit: --pair %s: expected SOFT=STIFF" % spec)
+        k1, k2 = pair_kappas(soft_path, stiff_path)
+        soft, stiff = load_planar(soft_path), load_planar(stiff_path)
+        temps, cut = rigid_temperatures(soft, stiff, k1, k2, a.b, a.theta)
+        dst = os.path.join(a.out, os.path.basename(stiff_path)[:-len(".fields.h5")] + ".rigid.fields.h5")
+        note = "scratch copy of %s: Theta, Theta_centre, Theta_collective extrapolated to rigid contacts from %s " \
+               "(kappa %g) and this run (kappa %g), Theta - Theta_rigid ~ kappa^-%g (workflow/rigid_limit.py)" % (
+                   os.path.basename(stiff_path), os.path.basename(soft_path), k1, k2, a.b)
+        rigid_copy(stiff_path, dst, temps, cut, note)
+        stiff_files.append(stiff_path)
+        rigid_files.append(dst)
+        both = (cut == 0)
+        ratio = temps[a.theta][0][both] / stiff[a.theta][both]
+        I = stiff["I"][both]
+        cells = []
+        for lo, hi in ((0, 1e-3), (1e-3, 1e-2), (1e-2, np.inf)):
+            sel = (I >= lo) & (I < hi)
+            cells.append("%.2f (%d)" % (np.median(ratio[sel]), sel.sum()) if sel.any() else "-")
+        print("%s | %g -> %g | %d, %d | %s" % (os.path.basename(stiff_path), k1, k2, int(np.sum(stiff["cut"] == 0)),
+                                               int(both.sum()), " | ".join(cells)))
+    if a.no_fit:
+        return
+    p_as_is = run_fit(a.build, a.family, a.fields + stiff_files, fit_options, os.path.join(a.out, "stiff.json"))
+    p_rigid = run_fit(a.build, a.family, a.fields + rigid_files, fit_options, os.path.join(a.out, "rigid.json"))
+    print("fit | p, chi^2 of f | p, fit-free")
+    print("stiff runs as they are | %s | %s" % (fmt(p_as_is[0]), fmt(p_as_is[1])))
+    print("stiff runs in the rigid limit (b = %g) | %s | %s" % (a.b, fmt(p_rigid[0]), fmt(p_rigid[1])))
+
+
+if __name__ == "__main__":
+    main()
