@@ -55,8 +55,10 @@ else:
     with h5py.File(copy, "r") as f:
         p = f["fields/planar"]
         theta, err, cut = p["Theta"][:], p["Theta_error"][:], p["cut"][:]
-        # Interior planes (the soft run's bin medians interpolate a power law
-XX
+        # Kept interior planes match to 2%: the soft run's bin medians,
+        # interpolated in log I, follow a sum of two power laws only
+        # approximately, and the extrapolation amplifies that where the soft
+        # part is large.
         kept = cut == 0
         inner = kept & (I > 2e-4) & (I < 2e-2)
         dev = np.abs(theta[inner] / rigid[inner] - 1)
