@@ -405,7 +405,8 @@ def convergence_figure(study, row, variants, names, labels, out_dir):
         axis.set_ylabel(key + " at fixed I")
         axis.set_title({"Theta": "Theta (the paper's) at fixed I", "Theta_collective": "Theta + collective part at fixed I",
                         "mu": "mu at fixed I"}[key], fontsize=10)
-    axes[0][0].legend(fontsize=7)
+    if axes[0][0].get_legend_handles_labels()[0]:   # nothing drawn when no I window has planes (a homogeneous flow)
+        axes[0][0].legend(fontsize=7)
     fig.suptitle("%s: does the %s shortcut's effect stop? (lines: seed 1; crosses: other seeds; from a line fit of "
                  "log q against log I over +-0.25 decade)" % (row, study), fontsize=9)
     fig.tight_layout()
