@@ -147,6 +147,31 @@ def rigid_copy(stiff_path, dst, temperatures, cut, note):
     os.replace(dst + ".part", dst)
 
 
+def plot_ratios(curves, a, png):
+    """Theta_rigid / Theta_stiff against I, one colour per pair; open circles: the planes the
+    extrapolation cut as not resolved, at the ratio they would have had (at the bottom edge
+    where it is not positive); planes outside the soft run's I range are not drawn."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from figure_output import save_png
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for j, (name, k1, k2, I, ratio, kept, dropped) in enumerate(curves):
+        ax.plot(I[kept], ratio[kept], ".", ms=4, color="C%d" % j, label="%s (%g -> %g)" % (name, k1, k2))
+        shown = dropped & np.isfinite(ratio)
+        ax.plot(I[shown], np.clip(ratio[shown], 0.02, None), "o", ms=4, mfc="none", color="C%d" % j)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.axhline(1.0, color="k", lw=0.8)
+    ax.set_xlabel("I (the stiff run's)")
+    ax.set_ylabel("%s_rigid / %s of the stiff run" % (a.theta, a.theta))
+    ax.set_title("Rigid-limit extrapolation, %s - %s_rigid ~ kappa^-%g (open: cut, not resolved)" % (
+        a.theta, a.theta, a.b), fontsize=9)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    save_png(fig, png)
+
+
 def main():
     argv = sys.argv[1:]
     fit_options = DEFAULT_FIT_OPTIONS
@@ -167,7 +192,7 @@ def main():
     if not a.pair:
         sys.exit("rigid_limit: no --pair SOFT=STIFF")
     os.makedirs(a.out, exist_ok=True)
-    stiff_files, rigid_files = [], []
+    stiff_files, rigid_files, curves = [], [], []
     print("pair | kappa | planes kept: stiff, rigid limit | %s_rigid / %s_stiff, median (planes) at I < 1e-3, "
           "1e-3 to 1e-2, > 1e-2" % (a.theta, a.theta))
     for spec in a.pair:
@@ -185,6 +210,10 @@ def main():
         stiff_files.append(stiff_path)
         rigid_files.append(dst)
         both = (cut == 0)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio_all = np.where((cut & CUT_NO_SOFT_BINS) != 0, np.nan, temps[a.theta][0] / stiff[a.theta])
+        curves.append((os.path.basename(stiff_path).split("-2d-")[0], k1, k2, stiff["I"], ratio_all,
+                       both, (stiff["cut"] == 0) & ~both))
         ratio = temps[a.theta][0][both] / stiff[a.theta][both]
         I = stiff["I"][both]
         cells = []
@@ -193,6 +222,7 @@ def main():
             cells.append("%.2f (%d)" % (np.median(ratio[sel]), sel.sum()) if sel.any() else "-")
         print("%s | %g -> %g | %d, %d | %s" % (os.path.basename(stiff_path), k1, k2, int(np.sum(stiff["cut"] == 0)),
                                                int(both.sum()), " | ".join(cells)))
+    plot_ratios(curves, a, os.path.join(a.out, "rigid-over-stiff.png"))
     if a.no_fit:
         return
     p_as_is = run_fit(a.build, a.family, a.fields + stiff_files, fit_options, os.path.join(a.out, "stiff.json"))
