@@ -21,11 +21,12 @@ stiff run's fields file in OUT whose three temperatures are their rigid-limit
 values; mu, I and the rest are the stiff run's. The error of Theta_rigid
 assumes both runs have the stiff plane's relative error:
     s_rigid = Theta_2 sqrt(e^2 + (a e Theta_1 / Theta_2)^2) / (1 - a).
-Planes are cut (bit 16 of `cut`, not one of cg's flags) where the soft run
-has no bins at their I, and (bit 32) where Theta_rigid is not at least twice
+A plane's rigid temperature is stored as 0, which the fit leaves out (the
+readers accept only cg's cut flags, so those stay as they were), where the
+soft run has no bins at its I, and where Theta_rigid is not at least twice
 its error: there nearly all of Theta is the contacts', and its rigid value
-is not measured. --theta (default Theta) names the temperature that decides
-the cuts; give the fit the same one.
+is not measured. Each temperature is decided on its own; --theta (default
+Theta) names the one the table, the figure and the fits use.
 
 Both files of a pair must be one case and seed at two kappas (the effective
 cases compared key by key, only contact.kappa, run.delta_n and
@@ -59,7 +60,7 @@ MAY_DIFFER = {"contact.kappa", "run.delta_n", "run.checkpoint_every"}
 # case, they are not compared (how the in-situ series is binned changes its
 # errors' resolution, not the physics).
 ADDED_LATER = {"coarsegrain.series_bins"}
-CUT_NO_SOFT_BINS, CUT_NOT_RESOLVED = 16, 32
+RESOLVED, NO_SOFT_BINS, NOT_RESOLVED, CUT = 0, 1, 2, 3   # a plane's status in the extrapolation
 
 
 def effective_case(path):
@@ -96,37 +97,45 @@ def load_planar(path):
         return {k: np.asarray(g[k][:]) for k in g if isinstance(g[k], h5py.Dataset)}
 
 
-def rigid_temperatures(soft, stiff, k1, k2, b, theta="Theta"):
-    """{name: (values, errors)} of the rigid-limit temperatures at the stiff run's planes, and the new cut
-    flags, which theta's values decide (the fit reads one temperature and one cut)."""
+def rigid_temperatures(soft, stiff, k1, k2, b):
+    """The rigid-limit temperatures at the stiff run's planes: {name: (values, errors, extrapolated,
+    status)}. values and errors are what the copy stores: the extrapolation where it is resolved,
+    0 elsewhere (the fit leaves out points whose temperature is not positive; cg's cut flags are
+    left alone, since the readers accept only cg's). extrapolated is the raw value at every kept
+    plane (NaN where the soft run has no bins), status per plane: RESOLVED, NO_SOFT_BINS,
+    NOT_RESOLVED, or CUT (cut by cg already)."""
     a = (k1 / k2) ** b
-    cut = stiff["cut"].astype(np.uint8).copy()
     out = {}
-    kept = np.flatnonzero(cut == 0)
     for name in TEMPERATURES:
         if name not in stiff or name not in soft:
             continue
         values, errors = stiff[name].copy(), stiff[name + "_error"].copy()
+        extrapolated = np.full(len(values), np.nan)
+        status = np.full(len(values), CUT, dtype=np.int8)
         soft_at = reference_at_I(soft, stiff, name)   # the soft run's value at each stiff plane's I
-        for k in kept:
+        for k in np.flatnonzero(stiff["cut"] == 0):
             if not np.isfinite(soft_at[k]):
-                if name == theta:
-                    cut[k] |= CUT_NO_SOFT_BINS
+                status[k] = NO_SOFT_BINS
+                values[k] = errors[k] = 0.0
                 continue
-            r = stiff[name][k] / soft_at[k]
             t2 = stiff[name][k]
+            r = t2 / soft_at[k]
             e = stiff[name + "_error"][k] / t2 if t2 > 0 else float("inf")
             rigid = t2 * (1 - a / r) / (1 - a)
             err = t2 * math.sqrt(e * e + (a * e / r) ** 2) / (1 - a)
-            values[k], errors[k] = rigid, err
-            if name == theta and not rigid >= 2 * err:
-                cut[k] |= CUT_NOT_RESOLVED
-        out[name] = (values, errors)
-    return out, cut
+            extrapolated[k] = rigid
+            if rigid >= 2 * err:
+                status[k] = RESOLVED
+                values[k], errors[k] = rigid, err
+            else:
+                status[k] = NOT_RESOLVED
+                values[k] = errors[k] = 0.0
+        out[name] = (values, errors, extrapolated, status)
+    return out
 
 
-def rigid_copy(stiff_path, dst, temperatures, cut, note):
-    """A scratch copy of stiff_path at dst with the temperatures and cut flags replaced."""
+def rigid_copy(stiff_path, dst, temperatures, note):
+    """A scratch copy of stiff_path at dst with the temperatures replaced."""
     with h5py.File(stiff_path, "r") as fin, h5py.File(dst + ".part", "w") as fout:
         for name in fin:
             fin.copy(name, fout)
@@ -140,16 +149,15 @@ def rigid_copy(stiff_path, dst, temperatures, cut, note):
                 del obj.attrs["checksum_fnv1a"]
         fout.visititems(strip)
         planar = fout["fields/planar"]
-        for name, (values, errors) in temperatures.items():
+        for name, (values, errors, _, _) in temperatures.items():
             planar[name][...] = values
             planar[name + "_error"][...] = errors
-        planar["cut"][...] = cut
     os.replace(dst + ".part", dst)
 
 
 def plot_ratios(curves, a, png):
     """Theta_rigid / Theta_stiff against I, one colour per pair; open circles: the planes the
-    extrapolation cut as not resolved, at the ratio they would have had (at the bottom edge
+    extrapolation leaves out as not resolved, at the ratio they would have had (at the bottom edge
     where it is not positive); planes outside the soft run's I range are not drawn."""
     import matplotlib
     matplotlib.use("Agg")
@@ -165,7 +173,7 @@ def plot_ratios(curves, a, png):
     ax.axhline(1.0, color="k", lw=0.8)
     ax.set_xlabel("I (the stiff run's)")
     ax.set_ylabel("%s_rigid / %s of the stiff run" % (a.theta, a.theta))
-    ax.set_title("Rigid-limit extrapolation, %s - %s_rigid ~ kappa^-%g (open: cut, not resolved)" % (
+    ax.set_title("Rigid-limit extrapolation, %s - %s_rigid ~ kappa^-%g (open: not resolved, left out)" % (
         a.theta, a.theta, a.b), fontsize=9)
     ax.legend(fontsize=7)
     fig.tight_layout()
@@ -184,7 +192,7 @@ def main():
     ap.add_argument("--b", type=float, default=0.5, help="the exponent of the soft part, Theta - Theta_rigid ~ kappa^-b")
     ap.add_argument("--pair", action="append", default=[], help="SOFT.fields.h5=STIFF.fields.h5")
     ap.add_argument("--theta", default="Theta", choices=TEMPERATURES,
-                    help="the temperature whose rigid limit decides the cuts (give the fit the same --theta)")
+                    help="the temperature of the table, the figure and the fits")
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--no-fit", action="store_true", help="write the copies and their table only")
     ap.add_argument("fields", nargs="*")
@@ -201,20 +209,20 @@ def main():
             sys.exit("rigid_limit: --pair %s: expected SOFT=STIFF" % spec)
         k1, k2 = pair_kappas(soft_path, stiff_path)
         soft, stiff = load_planar(soft_path), load_planar(stiff_path)
-        temps, cut = rigid_temperatures(soft, stiff, k1, k2, a.b, a.theta)
+        temps = rigid_temperatures(soft, stiff, k1, k2, a.b)
         dst = os.path.join(a.out, os.path.basename(stiff_path)[:-len(".fields.h5")] + ".rigid.fields.h5")
         note = "scratch copy of %s: Theta, Theta_centre, Theta_collective extrapolated to rigid contacts from %s " \
                "(kappa %g) and this run (kappa %g), Theta - Theta_rigid ~ kappa^-%g (workflow/rigid_limit.py)" % (
                    os.path.basename(stiff_path), os.path.basename(soft_path), k1, k2, a.b)
-        rigid_copy(stiff_path, dst, temps, cut, note)
+        rigid_copy(stiff_path, dst, temps, note)
         stiff_files.append(stiff_path)
         rigid_files.append(dst)
-        both = (cut == 0)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            ratio_all = np.where((cut & CUT_NO_SOFT_BINS) != 0, np.nan, temps[a.theta][0] / stiff[a.theta])
+        _, _, extrapolated, status = temps[a.theta]
+        both = status == RESOLVED
+        ratio_all = extrapolated / stiff[a.theta]
         curves.append((os.path.basename(stiff_path).split("-2d-")[0], k1, k2, stiff["I"], ratio_all,
-                       both, (stiff["cut"] == 0) & ~both))
-        ratio = temps[a.theta][0][both] / stiff[a.theta][both]
+                       both, status == NOT_RESOLVED))
+        ratio = ratio_all[both]
         I = stiff["I"][both]
         cells = []
         for lo, hi in ((0, 1e-3), (1e-3, 1e-2), (1e-2, np.inf)):
@@ -225,6 +233,8 @@ def main():
     plot_ratios(curves, a, os.path.join(a.out, "rigid-over-stiff.png"))
     if a.no_fit:
         return
+    if fit_options is DEFAULT_FIT_OPTIONS:   # the defaults fit the paper's Theta: fit the one extrapolated
+        fit_options = [a.theta if prev == "--theta" else o for prev, o in zip([None] + fit_options, fit_options)]
     p_as_is = run_fit(a.build, a.family, a.fields + stiff_files, fit_options, os.path.join(a.out, "stiff.json"))
     p_rigid = run_fit(a.build, a.family, a.fields + rigid_files, fit_options, os.path.join(a.out, "rigid.json"))
     print("fit | p, chi^2 of f | p, fit-free")

@@ -131,7 +131,7 @@ set_tests_properties(workflow_rigid_limit_fit PROPERTIES LABELS workflow TIMEOUT
 
 # rigid_limit.py: made-up runs at kappa 1e4 and 1e5 whose Theta is
 # Theta_rigid + C kappa^-1/2 give Theta_rigid back, soft-dominated planes
-# are cut, and a pair that differs in Lx is refused (exit 2).
+# are left out, and a pair that differs in Lx is refused (exit 2).
 add_test(NAME workflow_rigid_limit
          COMMAND ${py} ${CMAKE_CURRENT_SOURCE_DIR}/check_rigid_limit.py ${wf}/rigid_limit.py ${out}/rigid_limit)
 set_tests_properties(workflow_rigid_limit PROPERTIES LABELS workflow TIMEOUT 60)

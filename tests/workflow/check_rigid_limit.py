@@ -2,7 +2,8 @@
 """workflow/rigid_limit.py: two made-up runs of one case at kappa = 1e4 and
 1e5 whose Theta is Theta_rigid(I) + C(I) kappa^-1/2 give Theta_rigid back at
 every plane of the stiff run (b = 1/2), the planes where the soft part is
-nearly all of Theta are cut (bit 32), and mu and I stay the stiff run's. A
+nearly all of Theta are left out (stored as 0; cg's cut flags untouched),
+and mu and I stay the stiff run's. A
 pair whose cases differ in anything but kappa and delta_n is refused (exit 2).
 
 Usage: check_rigid_limit.py RIGID_LIMIT.py OUT_DIR
@@ -59,18 +60,22 @@ else:
         # interpolated in log I, follow a sum of two power laws only
         # approximately, and the extrapolation amplifies that where the soft
         # part is large.
-        kept = cut == 0
-        inner = kept & (I > 2e-4) & (I < 2e-2)
+        inner = (theta > 0) & (I > 2e-4) & (I < 2e-2)
         dev = np.abs(theta[inner] / rigid[inner] - 1)
         if inner.sum() < 20 or dev.max() > 0.02:
             failures.append("Theta_rigid off by up to %.3g on %d planes" % (dev.max(), inner.sum()))
-        # Where the soft part dominates, the extrapolation's error exceeds half of it: cut (bit 32).
+        # Where the soft part dominates, the extrapolation's error exceeds half
+        # of it: stored as 0 (left out by the fit), and the cut flags untouched.
         soft_share = (C / np.sqrt(1e5)) / (rigid + C / np.sqrt(1e5))
-        expect_cut = (theta < 2 * err)
-        if not np.all((cut[expect_cut] & 32) != 0):
-            failures.append("unresolved planes not cut")
-        if not np.any((cut & 32) != 0) or not (soft_share[(cut & 32) != 0].min() > 0.5):
-            failures.append("the cut planes are not where the soft part dominates")
+        # (The edge planes, outside the soft run's binned I range, are left out too.)
+        interior = (I > 1.2e-4) & (I < 2e-2)
+        dropped = (theta == 0) & interior
+        if not dropped.any() or not (soft_share[dropped].min() > 0.5):
+            failures.append("the planes left out are not where the soft part dominates")
+        if np.any(theta[~dropped & interior] < 2 * err[~dropped & interior]):
+            failures.append("an unresolved plane kept")
+        if np.any(cut != 0):
+            failures.append("cut flags changed")
         if not np.allclose(p["mu"][:], 0.25) or not np.array_equal(p["I"][:], I):
             failures.append("mu or I changed")
         if "rigid_limit" not in f.attrs:
@@ -86,4 +91,4 @@ if bad.returncode != 2 or "system.Lx" not in bad.stderr:
 if failures:
     print("FAIL:\n  " + "\n  ".join(failures))
     sys.exit(1)
-print("ok: Theta_rigid recovered, soft-dominated planes cut, a mismatched pair refused")
+print("ok: Theta_rigid recovered, soft-dominated planes left out, a mismatched pair refused")
