@@ -19,3 +19,7 @@ pairs=()
 for r in S3-16 S3-18 S3-19 S3-22; do pairs+=(--pair "$(ls $U/$r-*.fields.h5)=$(ls $S/$r-*.fields.h5)"); done
 others=$(ls $S/S3-03-*.fields.h5 $U/S3-{06,09,25}-*.fields.h5 results/reduced-2d-mup0.4-seed2/fields/S3-{06,09}-*.fields.h5)
 /usr/bin/python3 workflow/rigid_limit.py --family 2d-mup0.4 -o $out --b 0.5 "${pairs[@]}" $others | tee $out/table.txt
+# The p implied by each pair of rows at matched I, with the loaded rows extrapolated and as they are.
+for fit in rigid stiff; do
+  /usr/bin/python3 workflow/pairwise_p.py --by row -o $out/$fit-by-row.png $out/$fit.points.csv > $out/$fit-by-row.txt
+done
