@@ -195,6 +195,8 @@ def main():
                     help="the temperature of the table, the figure and the fits")
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--no-fit", action="store_true", help="write the copies and their table only")
+    ap.add_argument("--rigid-fit-only", action="store_true",
+                    help="fit only the rigid-limit copies (another --b on the same runs: the stiff fit is the same)")
     ap.add_argument("fields", nargs="*")
     a = ap.parse_args(argv)
     if not a.pair:
@@ -235,10 +237,12 @@ def main():
         return
     if fit_options is DEFAULT_FIT_OPTIONS:   # the defaults fit the paper's Theta: fit the one extrapolated
         fit_options = [a.theta if prev == "--theta" else o for prev, o in zip([None] + fit_options, fit_options)]
-    p_as_is = run_fit(a.build, a.family, a.fields + stiff_files, fit_options, os.path.join(a.out, "stiff.json"))
+    if not a.rigid_fit_only:
+        p_as_is = run_fit(a.build, a.family, a.fields + stiff_files, fit_options, os.path.join(a.out, "stiff.json"))
     p_rigid = run_fit(a.build, a.family, a.fields + rigid_files, fit_options, os.path.join(a.out, "rigid.json"))
     print("fit | p, chi^2 of f | p, fit-free")
-    print("stiff runs as they are | %s | %s" % (fmt(p_as_is[0]), fmt(p_as_is[1])))
+    if not a.rigid_fit_only:
+        print("stiff runs as they are | %s | %s" % (fmt(p_as_is[0]), fmt(p_as_is[1])))
     print("stiff runs in the rigid limit (b = %g) | %s | %s" % (a.b, fmt(p_rigid[0]), fmt(p_rigid[1])))
 
 

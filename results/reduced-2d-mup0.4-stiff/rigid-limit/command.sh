@@ -23,3 +23,9 @@ others=$(ls $S/S3-03-*.fields.h5 $U/S3-{06,09,25}-*.fields.h5 results/reduced-2d
 for fit in rigid stiff; do
   /usr/bin/python3 workflow/pairwise_p.py --by row -o $out/$fit-by-row.png $out/$fit.points.csv > $out/$fit-by-row.txt
 done
+# How much the assumed exponent matters: b = 0.35 and 0.7 around the 1/2 of S3-18's series.
+for b in 0.35 0.7; do
+  mkdir -p $out/b$b
+  /usr/bin/python3 workflow/rigid_limit.py --family 2d-mup0.4 -o $out/b$b --b $b --rigid-fit-only "${pairs[@]}" $others \
+    | tee $out/b$b/table.txt | tail -2
+done
