@@ -70,6 +70,42 @@ def read_case(f):
     return out
 
 
+def effective_keys(f):
+    """The run's effective case (every key as dem-run resolved it) as {"section.key": text}."""
+    keys = {}
+    for line in str(read_case(f)["effective"]).splitlines():
+        if "=" in line:
+            k, v = line.split("=", 1)
+            keys[k.strip()] = v.strip()
+    return keys
+
+
+def write_scratch_copy(src, dst, note_attribute, note, planar_values):
+    """A copy of fields file src at dst (written as dst.part, then renamed) with some planar
+    datasets replaced: planar_values maps a dataset name to its new values (same shape).
+
+    The copy is scratch, for a fit to read: it has neither the whole-file seal nor the
+    per-dataset checksums, which the readers accept for files written by other programs
+    (docs/file-formats.md), and the root attribute note_attribute says what was changed."""
+    with h5py.File(src, "r") as fin, h5py.File(dst + ".part", "w") as fout:
+        for name in fin:
+            fin.copy(name, fout)
+        for k, v in fin.attrs.items():
+            if k != "checksums":
+                fout.attrs[k] = v
+        fout.attrs[note_attribute] = note
+
+        def strip(name, obj):
+            if isinstance(obj, h5py.Dataset) and "checksum_fnv1a" in obj.attrs:
+                del obj.attrs["checksum_fnv1a"]
+        fout.visititems(strip)
+        planar = fout[PLANAR]
+        for name, values in planar_values.items():
+            planar[name][...] = values
+    import os
+    os.replace(dst + ".part", dst)
+
+
 def has_planar(f):
     return PLANAR in f and isinstance(f[PLANAR], h5py.Group)
 

@@ -190,18 +190,12 @@ def run_variant(study, row, value, a):
 
 
 def effective_case(fields_path):
-    """The fields file's effective case (every key, as dem-run resolved it): {section.key: text}."""
+    """The fields file's effective case with lower-case keys (as configparser reads the case
+    file's), and its seed."""
     import h5py
+    import fields_file as ff
     with h5py.File(fields_path, "r") as f:
-        text = f["case/effective"][()]
-        seed = int(f["case"].attrs["seed"])
-    text = text.decode() if isinstance(text, bytes) else str(text)
-    keys = {}
-    for line in text.splitlines():
-        if "=" in line:
-            k, v = line.split("=", 1)
-            keys[k.strip().lower()] = v.strip()   # lower case, as configparser reads the case file's keys
-    return keys, seed
+        return {k.lower(): v for k, v in ff.effective_keys(f).items()}, int(ff.read_case(f)["seed"])
 
 
 def same_value(a, b):

@@ -50,6 +50,7 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+import fields_file as ff  # noqa: E402
 from price_shortcuts import reference_at_I  # noqa: E402
 from shortcut_sensitivity import DEFAULT_FIT_OPTIONS, fmt, run_fit  # noqa: E402
 
@@ -65,11 +66,7 @@ RESOLVED, NO_SOFT_BINS, NOT_RESOLVED, CUT = 0, 1, 2, 3   # a plane's status in t
 
 def effective_case(path):
     with h5py.File(path, "r") as f:
-        text = f["case/effective"][()]
-        seed = int(f["case"].attrs["seed"])
-    text = text.decode() if isinstance(text, bytes) else str(text)
-    keys = dict(line.split("=", 1) for line in text.splitlines() if "=" in line)
-    return {k.strip(): v.strip() for k, v in keys.items()}, seed
+        return ff.effective_keys(f), int(ff.read_case(f)["seed"])
 
 
 def pair_kappas(soft, stiff):
@@ -136,23 +133,10 @@ def rigid_temperatures(soft, stiff, k1, k2, b):
 
 def rigid_copy(stiff_path, dst, temperatures, note):
     """A scratch copy of stiff_path at dst with the temperatures replaced."""
-    with h5py.File(stiff_path, "r") as fin, h5py.File(dst + ".part", "w") as fout:
-        for name in fin:
-            fin.copy(name, fout)
-        for k, v in fin.attrs.items():
-            if k != "checksums":
-                fout.attrs[k] = v
-        fout.attrs["rigid_limit"] = note
-
-        def strip(name, obj):
-            if isinstance(obj, h5py.Dataset) and "checksum_fnv1a" in obj.attrs:
-                del obj.attrs["checksum_fnv1a"]
-        fout.visititems(strip)
-        planar = fout["fields/planar"]
-        for name, (values, errors, _, _) in temperatures.items():
-            planar[name][...] = values
-            planar[name + "_error"][...] = errors
-    os.replace(dst + ".part", dst)
+    values = {}
+    for name, (v, e, _, _) in temperatures.items():
+        values[name], values[name + "_error"] = v, e
+    ff.write_scratch_copy(stiff_path, dst, "rigid_limit", note, values)
 
 
 def plot_ratios(curves, a, png):

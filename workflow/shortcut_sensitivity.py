@@ -40,6 +40,9 @@ import sys
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fields_file as ff  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEFAULT_FIT_OPTIONS = ["--theta", "Theta", "--max-I-error", "0.5", "--chi2-errors", "xy",
                        "--bootstrap", "20", "--bootstrap-fits", "3", "--seed", "7"]
@@ -88,25 +91,12 @@ def parse_undo(text, match_by):
 
 def corrected_copy(src, dst, ratios):
     """A copy of fields file src at dst with each field divided by its ratio (the error too)."""
-    with h5py.File(src, "r") as fin, h5py.File(dst + ".part", "w") as fout:
-        for name in fin:
-            fin.copy(name, fout)
-        for k, v in fin.attrs.items():
-            if k != "checksums":
-                fout.attrs[k] = v
-        fout.attrs["shortcut_sensitivity"] = "scratch copy of %s, divided by %s" % (
-            os.path.basename(src), json.dumps(ratios, sort_keys=True))
-
-        def strip(name, obj):
-            if isinstance(obj, h5py.Dataset) and "checksum_fnv1a" in obj.attrs:
-                del obj.attrs["checksum_fnv1a"]
-        fout.visititems(strip)
-        planar = fout["fields/planar"]
-        for field, ratio in ratios.items():
-            for name in (field, field + "_error"):
-                if name in planar:
-                    planar[name][...] = planar[name][...] / ratio
-    os.replace(dst + ".part", dst)
+    with h5py.File(src, "r") as fin:
+        planar = fin["fields/planar"]
+        values = {name: planar[name][...] / ratio for field, ratio in ratios.items()
+                  for name in (field, field + "_error") if name in planar}
+    ff.write_scratch_copy(src, dst, "shortcut_sensitivity", "scratch copy of %s, divided by %s" % (
+        os.path.basename(src), json.dumps(ratios, sort_keys=True)), values)
 
 
 def run_fit(build, family, files, fit_options, out_json):

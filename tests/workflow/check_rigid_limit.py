@@ -32,8 +32,11 @@ def write(path, kappa, seed=1, lx="80"):
         lx, kappa, round(40000 * np.sqrt(kappa / 3.2e6)))
     with h5py.File(path, "w") as f:
         g = f.create_group("case")
-        g.attrs["seed"] = seed
+        for k, v in dict(source="made-up", dem_version="test", seed=seed, dimension=2, geometry="shear_gravity",
+                         mu_p=0.4, Lx=float(lx)).items():
+            g.attrs[k] = v
         g.create_dataset("effective", data=case, dtype=h5py.string_dtype())
+        g.create_dataset("text", data=case, dtype=h5py.string_dtype())
         p = f.create_group("fields/planar")
         p["I"] = I
         p["mu"] = 0.25 + 0.0 * I

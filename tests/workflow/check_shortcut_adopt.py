@@ -41,9 +41,12 @@ stem = "S3-18-2d-mup0.4-shear_gravity.seed1"
 fields = os.path.join(campaign, "fields", stem + ".fields.h5")
 with h5py.File(fields, "w") as f:
     g = f.create_group("case")
-    g.attrs["seed"] = 1
-    g.create_dataset("effective", data="\n".join("%s = %s" % kv for kv in effective.items()) + "\n",
-                     dtype=h5py.string_dtype())
+    for k, v in dict(source="made-up", dem_version="test", seed=1, dimension=2, geometry="shear_gravity",
+                     mu_p=0.4, Lx=80.0).items():
+        g.attrs[k] = v
+    text = "\n".join("%s = %s" % kv for kv in effective.items()) + "\n"
+    g.create_dataset("effective", data=text, dtype=h5py.string_dtype())
+    g.create_dataset("text", data=text, dtype=h5py.string_dtype())
     f.create_group("fields/planar").create_dataset("z", data=[1.0, 2.0])
 with open(os.path.join(campaign, "runs", stem + ".json"), "w") as fh:
     json.dump(dict(steps=26162865, dt=0.00041, delta_n=delta_n, outputs=3600, fingerprint="abc"), fh)
