@@ -52,7 +52,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import fields_file as ff  # noqa: E402
 from price_shortcuts import reference_at_I  # noqa: E402
-from shortcut_sensitivity import DEFAULT_FIT_OPTIONS, fmt, run_fit  # noqa: E402
+from shortcut_sensitivity import DEFAULT_FIT_OPTIONS, fmt, run_fit, split_fit_options  # noqa: E402
 
 ROOT = os.path.dirname(HERE)
 TEMPERATURES = ("Theta", "Theta_centre", "Theta_collective")
@@ -165,11 +165,7 @@ def plot_ratios(curves, a, png):
 
 
 def main():
-    argv = sys.argv[1:]
-    fit_options = DEFAULT_FIT_OPTIONS
-    if "--" in argv:
-        i = argv.index("--")
-        argv, fit_options = argv[:i], argv[i + 1:]
+    argv, fit_options = split_fit_options(sys.argv[1:])
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--family", required=True)
     ap.add_argument("-o", "--out", required=True)

@@ -114,12 +114,16 @@ def fmt(best):
     return "%.3f +- %.3f" % (best["value"], best.get("error", float("nan")))
 
 
-def main():
-    argv = sys.argv[1:]
-    fit_options = DEFAULT_FIT_OPTIONS
+def split_fit_options(argv):
+    """(the script's own arguments, the fit's options): those after a "--", else the defaults."""
     if "--" in argv:
         i = argv.index("--")
-        argv, fit_options = argv[:i], argv[i + 1:]
+        return argv[:i], argv[i + 1:]
+    return argv, DEFAULT_FIT_OPTIONS
+
+
+def main():
+    argv, fit_options = split_fit_options(sys.argv[1:])
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--family", required=True)
     ap.add_argument("-o", "--out", required=True, help="scratch folder for the corrected copies and the fits")
