@@ -13,6 +13,7 @@ files through this module; shell scripts use its command line:
 Needs only Debian's python3-h5py and python3-numpy; run it with /usr/bin/python3.
 """
 
+import os
 import sys
 
 import h5py
@@ -102,7 +103,6 @@ def write_scratch_copy(src, dst, note_attribute, note, planar_values):
         planar = fout[PLANAR]
         for name, values in planar_values.items():
             planar[name][...] = values
-    import os
     os.replace(dst + ".part", dst)
 
 

@@ -368,7 +368,7 @@ def value_at_I(d, key, I_centre, half_width_decades=0.25, min_planes=4):
 CONVERGENCE_I = (1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 1e-1)
 
 
-def convergence_figure(study, row, variants, names, labels, out_dir):
+def convergence_figure(study, row, variants, out_dir):
     """Theta and mu at fixed I against the shortcut's value, seed 1's variants
     joined by lines and other seeds as crosses: whether a quantity stops
     moving as the shortcut is removed (the rigid limit, for kappa), which the
@@ -587,7 +587,7 @@ def plot(study, row, a):
     fig.tight_layout()
     png = os.path.join(out_dir, "%s-%s.png" % (row, study))
     save_png(fig, png)
-    at_I = convergence_figure(study, row, variants, names, labels, out_dir)
+    at_I = convergence_figure(study, row, variants, out_dir)
     for k, r in enumerate(rows):   # rows[k] is variants[k]'s
         r["at_fixed_I"] = {I: {key: v[k] for key, v in by_key.items()} for I, by_key in at_I.items()}
     table = os.path.join(out_dir, "%s-%s.summary.json" % (row, study))

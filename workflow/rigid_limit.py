@@ -5,10 +5,11 @@ the same row at two stiffnesses, and the family's fit on it.
     rigid_limit.py --family 2d-mup0.4 -o OUT [--b 0.5] \\
         --pair SOFT.fields.h5=STIFF.fields.h5 [--pair ...] [FIELDS...] [-- FIT_OPTIONS...]
 
-Where a flow creeps, part of the measured Theta is the contacts' own: in a
-kappa series of S3-18 (results/shortcuts/kappa/S3-18/, price_shortcuts.py
---study kappa) Theta at a fixed I falls as kappa^-b with b about 1/2 at
-I ~ 1e-4, the contact time sqrt(m / kappa). Assuming that form,
+Where a flow creeps, part of the measured Theta is the contacts' own: in the
+kappa series of S3-18 (1e4, 1e5, 1e6; results/shortcuts/kappa/S3-18/,
+price_shortcuts.py --study kappa) Theta at each fixed I from 1e-4 to 3e-2
+follows Theta_rigid + C kappa^-1/2 to 3%, the kappa^-1/2 of the contact time
+sqrt(m / kappa). Assuming that form (b = 1/2 unless --b says otherwise),
 
     Theta(kappa) = Theta_rigid + C kappa^-b
     =>  Theta_rigid = (Theta_2 - a Theta_1) / (1 - a),  a = (kappa_1 / kappa_2)^b,
