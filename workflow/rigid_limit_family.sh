@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# One family's p with its loaded rows' temperatures extrapolated to rigid contacts
+# (workflow/rigid_limit.py, Theta - Theta_rigid ~ kappa^-b), the one recipe behind
+# results/reduced-2d-mup0.*-stiff/rigid-limit/command.sh:
+#   1. rigid_limit.py with b = 1/2 (the form S3-18's kappa series follows), each loaded ROW
+#      paired as SOFT_DIR/ROW-*.fields.h5 = STIFF_DIR/ROW-*.fields.h5, the OTHERS as they
+#      are; it fits the family twice (rigid copies, stiff runs as they are) and writes
+#      table.txt, rigid.json, stiff.json, their points and rigid-over-stiff.png;
+#   2. workflow/pairwise_p.py --by row of both fits (rigid-by-row.*, stiff-by-row.*);
+#   3. the rigid fit again with b = 0.35 and 0.7 (b0.35/, b0.7/): how much the assumed
+#      exponent moves p.
+# The fits use rigid_limit.py's default options (the headline's, fast bootstrap). The
+# extrapolated copies (*.rigid.fields.h5) are scratch, remade here and not committed.
+#   usage: workflow/rigid_limit_family.sh FAMILY OUT SOFT_DIR STIFF_DIR "ROW ROW..." OTHERS...
+#   (about 25 minutes on one core for ten runs; the b sweep runs its two fits side by side)
+set -euo pipefail
+[ $# -ge 5 ] || { echo 'usage: workflow/rigid_limit_family.sh FAMILY OUT SOFT_DIR STIFF_DIR "ROW..." OTHERS...' >&2; exit 2; }
+root=$(cd "$(dirname "$0")/.." && pwd)
+family=$1 out=$2 soft=$3 stiff=$4 rows=$5
+shift 5
+one_file() {  # DIR ROW: the single fields file of ROW in DIR, or exit 2
+  local found=("$1/$2"-*.fields.h5)
+  [ ${#found[@]} -eq 1 ] && [ -f "${found[0]}" ] || { echo "rigid_limit_family.sh: want one $2 fields file in $1, found: ${found[*]}" >&2; exit 2; }
+  echo "${found[0]}"
+}
+pairs=()
+for r in $rows; do pairs+=(--pair "$(one_file "$soft" "$r")=$(one_file "$stiff" "$r")"); done
+for f in "$@"; do [ -f "$f" ] || { echo "rigid_limit_family.sh: no such fields file: $f" >&2; exit 2; }; done
+mkdir -p "$out"
+/usr/bin/python3 "$root/workflow/rigid_limit.py" --family "$family" -o "$out" --b 0.5 "${pairs[@]}" "$@" | tee "$out/table.txt"
+for fit in rigid stiff; do
+  /usr/bin/python3 "$root/workflow/pairwise_p.py" --by row -o "$out/$fit-by-row.png" "$out/$fit.points.csv" > "$out/$fit-by-row.txt"
+done
+for b in 0.35 0.7; do
+  mkdir -p "$out/b$b"
+  /usr/bin/python3 "$root/workflow/rigid_limit.py" --family "$family" -o "$out/b$b" --b $b --rigid-fit-only \
+    "${pairs[@]}" "$@" > "$out/b$b/table.txt" &
+done
+wait
+for b in 0.35 0.7; do tail -n 1 "$out/b$b/table.txt"; done
