@@ -6,10 +6,11 @@ the same row at two stiffnesses, and the family's fit on it.
         --pair SOFT.fields.h5=STIFF.fields.h5 [--pair ...] [FIELDS...] [-- FIT_OPTIONS...]
 
 Where a flow creeps, part of the measured Theta is the contacts' own: in the
-kappa series of S3-18 (1e4, 1e5, 1e6; results/shortcuts/kappa/S3-18/,
-price_shortcuts.py --study kappa) Theta at each fixed I from 1e-4 to 3e-2
+kappa series of S3-18 (1e4, 1e5, 3e5, 1e6; results/shortcuts/kappa/S3-18/,
+price_shortcuts.py --study kappa) Theta at each fixed I from 3e-4 to 3e-2
 follows Theta_rigid + C kappa^-1/2 to 3%, the kappa^-1/2 of the contact time
-sqrt(m / kappa). Assuming that form (b = 1/2 unless --b says otherwise),
+sqrt(m / kappa); with b free the four values give b = 0.35-0.8 from one I to
+the next. Assuming that form (b = 1/2 unless --b says otherwise),
 
     Theta(kappa) = Theta_rigid + C kappa^-b
     =>  Theta_rigid = (Theta_2 - a Theta_1) / (1 - a),  a = (kappa_1 / kappa_2)^b,
