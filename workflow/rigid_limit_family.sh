@@ -24,7 +24,10 @@ one_file() {  # DIR ROW: the single fields file of ROW in DIR, or exit 2
   echo "${found[0]}"
 }
 pairs=()
-for r in $rows; do pairs+=(--pair "$(one_file "$soft" "$r")=$(one_file "$stiff" "$r")"); done
+for r in $rows; do  # (plain assignments, so that set -e stops at a row one_file refuses)
+  soft_file=$(one_file "$soft" "$r"); stiff_file=$(one_file "$stiff" "$r")
+  pairs+=(--pair "$soft_file=$stiff_file")
+done
 for f in "$@"; do [ -f "$f" ] || { echo "rigid_limit_family.sh: no such fields file: $f" >&2; exit 2; }; done
 mkdir -p "$out"
 /usr/bin/python3 "$root/workflow/rigid_limit.py" --family "$family" -o "$out" --b 0.5 "${pairs[@]}" "$@" | tee "$out/table.txt"

@@ -22,14 +22,24 @@ fit_family() {  # NAME FILES...: the fit, its p lines, and the pairs of runs
   /usr/bin/python3 workflow/pairwise_p.py --by run -o $out/$name-by-run.png $out/$name.points.csv > $out/$name-by-run.txt
 }
 
+row_files() {  # DIR ROW...: each ROW's one fields file in DIR, a line each; status 2 if any has none or two
+  local dir=$1 r found; shift
+  for r in "$@"; do
+    found=("$dir/$r"-*.fields.h5)
+    [ ${#found[@]} -eq 1 ] && [ -f "${found[0]}" ] || { echo "stiff_against_soft.sh: want one $r fields file in $dir" >&2; return 2; }
+    echo "${found[0]}"
+  done
+}
+
 stiff_against_soft() {  # FAMILY OUT "ROW..." SOFT_FIELDS...
   family=$1 out=$2
   local rows=($3) r
   shift 3
   soft_all=$(ls "$@")  # (ls sorts them: the order the committed fits were made in)
   loaded="($(IFS='|'; echo "${rows[*]}"))-"
-  stiff=$(for r in "${rows[@]}"; do ls results/reduced-$family-stiff/fields/$r-*.fields.h5; done)
-  local soft_seed1=$(for r in "${rows[@]}"; do ls results/reduced-$family-subset/fields/$r-*.fields.h5; done)
+  stiff=$(row_files results/reduced-$family-stiff/fields "${rows[@]}") || return 2
+  local soft_seed1
+  soft_seed1=$(row_files results/reduced-$family-subset/fields "${rows[@]}") || return 2
   fast="--family $family --theta Theta --max-I-error 0.5 --chi2-errors xy --bootstrap 20 --bootstrap-fits 3 --seed 7"
   mkdir -p $out
   fit_family stiff-loaded $(grep -v -E "fields/$loaded" <<<"$soft_all") $stiff

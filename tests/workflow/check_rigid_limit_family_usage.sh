@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# rigid_limit_family.sh refuses, with exit 2 and before writing anything, a row
+# that has no fields file (or two) in the soft or the stiff folder, a missing
+# OTHER file, and too few arguments.  usage: SCRIPT SCRATCH_DIR
+set -u
+script=$1 dir=$2
+rm -rf "$dir"; mkdir -p "$dir/soft" "$dir/stiff"
+touch "$dir/soft/S9-01-a.seed1.fields.h5" "$dir/stiff/S9-01-a.seed1.fields.h5" \
+      "$dir/soft/S9-02-a.seed1.fields.h5" "$dir/soft/S9-02-b.seed1.fields.h5" "$dir/stiff/S9-02-a.seed1.fields.h5"
+fail=0
+expect_2() {  # WHAT ARGS...: the script must exit 2, name the problem on stderr, and leave OUT unmade
+  local what=$1; shift
+  "$script" "$@" > "$dir/stdout" 2> "$dir/stderr"; local rc=$?
+  if [ $rc -ne 2 ]; then echo "FAIL $what: exit $rc, want 2"; fail=1; fi
+  if ! grep -q "rigid_limit_family.sh\|usage" "$dir/stderr"; then echo "FAIL $what: no message"; cat "$dir/stderr"; fail=1; fi
+  if [ -e "$dir/out" ]; then echo "FAIL $what: wrote $dir/out"; fail=1; rm -rf "$dir/out"; fi
+}
+expect_2 "row missing from stiff" 2d-mup0.4 "$dir/out" "$dir/soft" "$dir/stiff" "S9-03"
+expect_2 "row twice in soft" 2d-mup0.4 "$dir/out" "$dir/soft" "$dir/stiff" "S9-01 S9-02"
+expect_2 "missing other" 2d-mup0.4 "$dir/out" "$dir/soft" "$dir/stiff" "S9-01" "$dir/nothing.fields.h5"
+expect_2 "too few arguments" 2d-mup0.4 "$dir/out" "$dir/soft"
+[ $fail -eq 0 ] && echo "rigid_limit_family.sh usage: ok"
+exit $fail
