@@ -138,7 +138,8 @@ set_tests_properties(workflow_rigid_limit PROPERTIES LABELS workflow TIMEOUT 60)
 
 # rigid_limit_family.sh (results/reduced-2d-mup0.*-stiff/rigid-limit/): a row
 # with no fields file or two, a missing file and too few arguments each get
-# exit 2 with a message, before anything is written.
+# exit 2 with a message, before anything is written; stiff_against_soft.sh
+# refuses the same rows.
 add_test(NAME workflow_rigid_limit_family_usage
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_rigid_limit_family_usage.sh ${wf}/rigid_limit_family.sh ${out}/rigid_limit_family)
 set_tests_properties(workflow_rigid_limit_family_usage PROPERTIES LABELS workflow TIMEOUT 60)

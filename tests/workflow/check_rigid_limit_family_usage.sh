@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # rigid_limit_family.sh refuses, with exit 2 and before writing anything, a row
 # that has no fields file (or two) in the soft or the stiff folder, a missing
-# OTHER file, and too few arguments.  usage: SCRIPT SCRATCH_DIR
+# OTHER file, and too few arguments; stiff_against_soft.sh's row_files, which
+# the stiff presets' pairwise-p recipes share, refuses the same rows (status 2)
+# and lists a good one.  usage: SCRIPT SCRATCH_DIR
 set -u
 script=$1 dir=$2
 rm -rf "$dir"; mkdir -p "$dir/soft" "$dir/stiff"
@@ -19,5 +21,12 @@ expect_2 "row missing from stiff" 2d-mup0.4 "$dir/out" "$dir/soft" "$dir/stiff" 
 expect_2 "row twice in soft" 2d-mup0.4 "$dir/out" "$dir/soft" "$dir/stiff" "S9-01 S9-02"
 expect_2 "missing other" 2d-mup0.4 "$dir/out" "$dir/soft" "$dir/stiff" "S9-01" "$dir/nothing.fields.h5"
 expect_2 "too few arguments" 2d-mup0.4 "$dir/out" "$dir/soft"
-[ $fail -eq 0 ] && echo "rigid_limit_family.sh usage: ok"
+source "$(dirname "$script")/stiff_against_soft.sh"
+for rows in "S9-03" "S9-01 S9-02"; do
+  row_files "$dir/soft" $rows > "$dir/stdout" 2> "$dir/stderr"; rc=$?
+  [ $rc -eq 2 ] && grep -q "want one" "$dir/stderr" || { echo "FAIL row_files $rows: status $rc"; fail=1; }
+done
+[ "$(row_files "$dir/stiff" S9-01 S9-02)" = "$dir/stiff/S9-01-a.seed1.fields.h5
+$dir/stiff/S9-02-a.seed1.fields.h5" ] || { echo "FAIL row_files: wrong list"; fail=1; }
+[ $fail -eq 0 ] && echo "rigid_limit_family.sh and row_files: ok"
 exit $fail
