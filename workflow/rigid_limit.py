@@ -66,6 +66,12 @@ ADDED_LATER = {"coarsegrain.series_bins"}
 RESOLVED, NO_SOFT_BINS, NOT_RESOLVED, CUT = 0, 1, 2, 3   # a plane's status in the extrapolation
 
 
+def refuse(message):
+    """Bad input: the message on stderr and exit 2, before anything is written."""
+    sys.stderr.write("rigid_limit: %s\n" % message)
+    sys.exit(2)
+
+
 def effective_case(path):
     with h5py.File(path, "r") as f:
         return ff.effective_keys(f), int(ff.read_case(f)["seed"])
@@ -182,15 +188,21 @@ def main():
     ap.add_argument("fields", nargs="*")
     a = ap.parse_args(argv)
     if not a.pair:
-        sys.exit("rigid_limit: no --pair SOFT=STIFF")
+        refuse("no --pair SOFT=STIFF")
+    pairs = []
+    for spec in a.pair:
+        soft_path, _, stiff_path = spec.partition("=")
+        if not soft_path or not stiff_path:
+            refuse("--pair %s: expected SOFT=STIFF" % spec)
+        pairs.append((soft_path, stiff_path))
+    missing = [p for pair in pairs for p in pair if not os.path.isfile(p)] + [p for p in a.fields if not os.path.isfile(p)]
+    if missing:
+        refuse("no such fields file: %s" % ", ".join(missing))
     os.makedirs(a.out, exist_ok=True)
     stiff_files, rigid_files, curves = [], [], []
     print("pair | kappa | planes kept: stiff, rigid limit | %s_rigid / %s_stiff, median (planes) at I < 1e-3, "
           "1e-3 to 1e-2, > 1e-2" % (a.theta, a.theta))
-    for spec in a.pair:
-        soft_path, _, stiff_path = spec.partition("=")
-        if not stiff_path:
-            sys.exit("rigid_limit: --pair %s: expected SOFT=STIFF" % spec)
+    for soft_path, stiff_path in pairs:
         k1, k2 = pair_kappas(soft_path, stiff_path)
         soft, stiff = load_planar(soft_path), load_planar(stiff_path)
         temps = rigid_temperatures(soft, stiff, k1, k2, a.b)

@@ -4,7 +4,7 @@
 every plane of the stiff run (b = 1/2), the planes where the soft part is
 nearly all of Theta are left out (stored as 0; cg's cut flags untouched),
 and mu and I stay the stiff run's. A
-pair whose cases differ in anything but kappa and delta_n is refused (exit 2).
+pair whose cases differ in anything but kappa and delta_n is refused (exit 2), as is a pair with a missing file.
 
 Usage: check_rigid_limit.py RIGID_LIMIT.py OUT_DIR
 """
@@ -90,8 +90,14 @@ bad = subprocess.run(["/usr/bin/python3", script, "--family", "2d-mup0.4", "-o",
                       "--pair", soft + "=" + other], capture_output=True, text=True)
 if bad.returncode != 2 or "system.Lx" not in bad.stderr:
     failures.append("a pair with another Lx: exit %d, %r" % (bad.returncode, bad.stderr))
+missing_out = os.path.join(out, "missing")
+missing = subprocess.run(["/usr/bin/python3", script, "--family", "2d-mup0.4", "-o", missing_out, "--no-fit",
+                          "--pair", soft + "=" + os.path.join(out, "nothing.fields.h5")], capture_output=True, text=True)
+if missing.returncode != 2 or "nothing.fields.h5" not in missing.stderr or os.path.exists(missing_out):
+    failures.append("a missing stiff file: exit %d, %r, out made: %s" % (
+        missing.returncode, missing.stderr, os.path.exists(missing_out)))
 
 if failures:
     print("FAIL:\n  " + "\n  ".join(failures))
     sys.exit(1)
-print("ok: Theta_rigid recovered, soft-dominated planes left out, a mismatched pair refused")
+print("ok: Theta_rigid recovered, soft-dominated planes left out, a mismatched pair and a missing file refused")
