@@ -18,14 +18,10 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 family=$1 out=$2 soft=$3 stiff=$4 rows=$5
 shift 5
-one_file() {  # DIR ROW: the single fields file of ROW in DIR, or exit 2
-  local found=("$1/$2"-*.fields.h5)
-  [ ${#found[@]} -eq 1 ] && [ -f "${found[0]}" ] || { echo "rigid_limit_family.sh: want one $2 fields file in $1, found: ${found[*]}" >&2; exit 2; }
-  echo "${found[0]}"
-}
+source "$root/workflow/row_files.sh"
 pairs=()
-for r in $rows; do  # (plain assignments, so that set -e stops at a row one_file refuses)
-  soft_file=$(one_file "$soft" "$r"); stiff_file=$(one_file "$stiff" "$r")
+for r in $rows; do  # (plain assignments, so that set -e stops at a row row_files refuses)
+  soft_file=$(row_files "$soft" "$r"); stiff_file=$(row_files "$stiff" "$r")
   pairs+=(--pair "$soft_file=$stiff_file")
 done
 for f in "$@"; do [ -f "$f" ] || { echo "rigid_limit_family.sh: no such fields file: $f" >&2; exit 2; }; done
@@ -34,10 +30,12 @@ mkdir -p "$out"
 for fit in rigid stiff; do
   /usr/bin/python3 "$root/workflow/pairwise_p.py" --by row -o "$out/$fit-by-row.png" "$out/$fit.points.csv" > "$out/$fit-by-row.txt"
 done
+sweep=()
 for b in 0.35 0.7; do
   mkdir -p "$out/b$b"
   /usr/bin/python3 "$root/workflow/rigid_limit.py" --family "$family" -o "$out/b$b" --b $b --rigid-fit-only \
     "${pairs[@]}" "$@" > "$out/b$b/table.txt" &
+  sweep+=($!)
 done
-wait
+for pid in "${sweep[@]}"; do wait "$pid"; done  # (each, so that a failed fit stops the script)
 for b in 0.35 0.7; do tail -n 1 "$out/b$b/table.txt"; done

@@ -22,14 +22,7 @@ fit_family() {  # NAME FILES...: the fit, its p lines, and the pairs of runs
   /usr/bin/python3 workflow/pairwise_p.py --by run -o $out/$name-by-run.png $out/$name.points.csv > $out/$name-by-run.txt
 }
 
-row_files() {  # DIR ROW...: each ROW's one fields file in DIR, a line each; status 2 if any has none or two
-  local dir=$1 r found; shift
-  for r in "$@"; do
-    found=("$dir/$r"-*.fields.h5)
-    [ ${#found[@]} -eq 1 ] && [ -f "${found[0]}" ] || { echo "stiff_against_soft.sh: want one $r fields file in $dir" >&2; return 2; }
-    echo "${found[0]}"
-  done
-}
+source "$(dirname "${BASH_SOURCE[0]}")/row_files.sh"
 
 stiff_against_soft() {  # FAMILY OUT "ROW..." SOFT_FIELDS...
   family=$1 out=$2
