@@ -2,27 +2,36 @@
 # One family's p with its loaded rows' temperatures extrapolated to rigid contacts
 # (workflow/rigid_limit.py, Theta - Theta_rigid ~ kappa^-b), the one recipe behind
 # results/reduced-2d-mup0.*-stiff/rigid-limit/command.sh:
-#   1. rigid_limit.py with b = 1/2 (the form S3-18's kappa series follows), each loaded ROW
-#      paired as SOFT_DIR/ROW-*.fields.h5 = STIFF_DIR/ROW-*.fields.h5, the OTHERS as they
-#      are; it fits the family twice (rigid copies, stiff runs as they are) and writes
-#      table.txt, rigid.json, stiff.json, their points and rigid-over-stiff.png;
+#   1. rigid_limit.py with b = 1/2 (the form S3-18's kappa series follows); each group
+#      `--pairs SOFT_DIR STIFF_DIR "ROW..."` pairs every ROW as SOFT_DIR/ROW-*.fields.h5 =
+#      STIFF_DIR/ROW-*.fields.h5 (one group per seed, or per row whose soft and stiff runs
+#      live in other presets), the OTHERS enter as they are; it fits the family twice
+#      (rigid copies, stiff runs as they are) and writes table.txt, rigid.json, stiff.json,
+#      their points and rigid-over-stiff.png;
 #   2. workflow/pairwise_p.py --by row of both fits (rigid-by-row.*, stiff-by-row.*);
 #   3. the rigid fit again with b = 0.35 and 0.7 (b0.35/, b0.7/): how much the assumed
 #      exponent moves p.
 # The fits use rigid_limit.py's default options (the headline's, fast bootstrap). The
 # extrapolated copies (*.rigid.fields.h5) are scratch, remade here and not committed.
-#   usage: workflow/rigid_limit_family.sh FAMILY OUT SOFT_DIR STIFF_DIR "ROW ROW..." OTHERS...
+#   usage: workflow/rigid_limit_family.sh FAMILY OUT --pairs SOFT_DIR STIFF_DIR "ROW..."
+#            [--pairs SOFT_DIR STIFF_DIR "ROW..."]... OTHERS...
 #   (about 25 minutes on one core for ten runs; the b sweep runs its two fits side by side)
 set -euo pipefail
-[ $# -ge 5 ] || { echo 'usage: workflow/rigid_limit_family.sh FAMILY OUT SOFT_DIR STIFF_DIR "ROW..." OTHERS...' >&2; exit 2; }
+usage='usage: workflow/rigid_limit_family.sh FAMILY OUT --pairs SOFT_DIR STIFF_DIR "ROW..." [--pairs ...]... OTHERS...'
+[ $# -ge 6 ] && [ "$3" = --pairs ] || { echo "$usage" >&2; exit 2; }
 root=$(cd "$(dirname "$0")/.." && pwd)
-family=$1 out=$2 soft=$3 stiff=$4 rows=$5
-shift 5
+family=$1 out=$2
+shift 2
 source "$root/workflow/row_files.sh"
 pairs=()
-for r in $rows; do  # (plain assignments, so that set -e stops at a row row_files refuses)
-  soft_file=$(row_files "$soft" "$r"); stiff_file=$(row_files "$stiff" "$r")
-  pairs+=(--pair "$soft_file=$stiff_file")
+while [ $# -gt 0 ] && [ "$1" = --pairs ]; do
+  [ $# -ge 4 ] || { echo "$usage" >&2; exit 2; }
+  soft=$2 stiff=$3 rows=$4
+  shift 4
+  for r in $rows; do  # (plain assignments, so that set -e stops at a row row_files refuses)
+    soft_file=$(row_files "$soft" "$r"); stiff_file=$(row_files "$stiff" "$r")
+    pairs+=(--pair "$soft_file=$stiff_file")
+  done
 done
 for f in "$@"; do [ -f "$f" ] || { echo "rigid_limit_family.sh: no such fields file: $f" >&2; exit 2; }; done
 mkdir -p "$out"

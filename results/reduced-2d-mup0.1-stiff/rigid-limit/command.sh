@@ -11,5 +11,5 @@
 set -euo pipefail
 cd "$(git rev-parse --show-toplevel)"
 S=results/reduced-2d-mup0.1-stiff/fields; U=results/reduced-2d-mup0.1-subset/fields
-workflow/rigid_limit_family.sh 2d-mup0.1 results/reduced-2d-mup0.1-stiff/rigid-limit $U $S "S4-12 S4-15 S4-18 S4-21" \
+workflow/rigid_limit_family.sh 2d-mup0.1 results/reduced-2d-mup0.1-stiff/rigid-limit --pairs $U $S "S4-12 S4-15 S4-18 S4-21" \
   $S/S4-03-*.fields.h5 $U/S4-{06,09,25}-*.fields.h5 results/reduced-2d-mup0.1-seed2/fields/S4-{06,09}-*.fields.h5

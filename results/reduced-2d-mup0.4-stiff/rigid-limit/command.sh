@@ -13,5 +13,5 @@
 set -euo pipefail
 cd "$(git rev-parse --show-toplevel)"
 S=results/reduced-2d-mup0.4-stiff/fields; U=results/reduced-2d-mup0.4-subset/fields
-workflow/rigid_limit_family.sh 2d-mup0.4 results/reduced-2d-mup0.4-stiff/rigid-limit $U $S "S3-16 S3-18 S3-19 S3-22" \
+workflow/rigid_limit_family.sh 2d-mup0.4 results/reduced-2d-mup0.4-stiff/rigid-limit --pairs $U $S "S3-16 S3-18 S3-19 S3-22" \
   $S/S3-03-*.fields.h5 $U/S3-{06,09,25}-*.fields.h5 results/reduced-2d-mup0.4-seed2/fields/S3-{06,09}-*.fields.h5
