@@ -1,17 +1,23 @@
 #!/usr/bin/env bash
-# mu_p = 0.4's p with the stiff runs' temperatures extrapolated to rigid contacts
+# mu_p = 0.4's p with the loaded rows' temperatures extrapolated to rigid contacts
 # (workflow/rigid_limit_family.sh: Theta - Theta_rigid ~ kappa^-1/2, the form S3-18's kappa
-# series follows, results/shortcuts/kappa/S3-18/). The four loaded rows S3-16, S3-18, S3-19, S3-22
-# are extrapolated from their soft (1e4) and stiff (1e5) runs of seed 1. The slow simple shear S3-03
-# enters as its stiff run (3e4) as it is: its kappa study (results/shortcuts/kappa/S3-03/) has
-# Theta at 3e4 within 1% of the paper's 3.2e6, so its soft part is gone there and a kappa^-1/2
-# extrapolation would overcorrect it. The rows without a stiff rerun enter as they are: S3-06
-# (I ~ 0.04, kappa 1e4, where the soft part is a few percent), S3-09 and the concave S3-25
-# (already at 1e5), both seeds of S3-06 and S3-09. The same ten runs are fitted with the loaded
-# rows' stiff runs as they are, for the like-for-like comparison; then b = 0.35 and 0.7.
-# About 25 minutes on one core.
+# series follows, results/shortcuts/kappa/S3-18/). Every loaded row with runs at two
+# stiffnesses a decade apart is extrapolated:
+#   - S3-16, S3-18, S3-19, S3-22 seed 1 from their soft (1e4, the subset's) and stiff (1e5)
+#     runs; their seed 2 where its stiff run exists (reduced-2d-mup0.4-stiff-seed2; the soft
+#     seed 2 is reduced-2d-mup0.4-seed2's);
+#   - the concave S3-25 from its 1e4 run (reduced-2d-concave-soft) and its 1e5 subset run.
+# The slow simple shear S3-03 enters as its stiff run (3e4) as it is: its kappa study
+# (results/shortcuts/kappa/S3-03/) has Theta at 3e4 within 1% of the paper's 3.2e6, so its soft
+# part is gone there and a kappa^-1/2 extrapolation would overcorrect it. S3-06 (I ~ 0.04,
+# kappa 1e4, where the soft part is a few percent) and S3-09 (1e5) enter as they are, both
+# seeds. The same runs are fitted with the loaded rows' stiff runs as they are, for the
+# like-for-like comparison; then b = 0.35 and 0.7. About 10 minutes on two cores.
 set -euo pipefail
 cd "$(git rev-parse --show-toplevel)"
 S=results/reduced-2d-mup0.4-stiff/fields; U=results/reduced-2d-mup0.4-subset/fields
-workflow/rigid_limit_family.sh 2d-mup0.4 results/reduced-2d-mup0.4-stiff/rigid-limit --pairs $U $S "S3-16 S3-18 S3-19 S3-22" \
-  $S/S3-03-*.fields.h5 $U/S3-{06,09,25}-*.fields.h5 results/reduced-2d-mup0.4-seed2/fields/S3-{06,09}-*.fields.h5
+S2=results/reduced-2d-mup0.4-stiff-seed2/fields; U2=results/reduced-2d-mup0.4-seed2/fields
+C=results/reduced-2d-concave-soft/fields
+workflow/rigid_limit_family.sh 2d-mup0.4 results/reduced-2d-mup0.4-stiff/rigid-limit \
+  --pairs $U $S "S3-16 S3-18 S3-19 S3-22" --pairs $U2 $S2 "S3-16" --pairs $C $U "S3-25" \
+  $S/S3-03-*.fields.h5 $U/S3-{06,09}-*.fields.h5 $U2/S3-{06,09}-*.fields.h5
