@@ -45,6 +45,7 @@ Needs /usr/bin/python3 with h5py and numpy, and fit from --build.
 import argparse
 import math
 import os
+import re
 import sys
 
 import h5py
@@ -147,6 +148,15 @@ def rigid_copy(stiff_path, dst, temperatures, note):
     ff.write_scratch_copy(stiff_path, dst, "rigid_limit", note, values)
 
 
+def run_label(path):
+    """'S3-16 seed 2' from .../S3-16-2d-mup0.4-shear_gravity.seed2.fields.h5: a row can be paired
+    once per seed, so the legend names both."""
+    name = os.path.basename(path)
+    row = re.match(r"S\d-\d+", name)
+    seed = re.search(r"\.seed(\d+)\.", name)
+    return "%s seed %s" % (row.group(0), seed.group(1)) if row and seed else name
+
+
 def plot_ratios(curves, a, png):
     """Theta_rigid / Theta_stiff against I, one colour per pair; open circles: the planes the
     extrapolation leaves out as not resolved, at the ratio they would have had (at the bottom edge
@@ -216,7 +226,7 @@ def main():
         _, _, extrapolated, status = temps[a.theta]
         both = status == RESOLVED
         ratio_all = extrapolated / stiff[a.theta]
-        curves.append((os.path.basename(stiff_path).split("-2d-")[0], k1, k2, stiff["I"], ratio_all,
+        curves.append((run_label(stiff_path), k1, k2, stiff["I"], ratio_all,
                        both, status == NOT_RESOLVED))
         ratio = ratio_all[both]
         I = stiff["I"][both]
