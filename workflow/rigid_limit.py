@@ -37,8 +37,10 @@ from a run older than it), else exit 2. Files given without a pair
 (FIELDS) enter the fit unchanged. The family is fitted twice, with the stiff
 runs as they are and with their rigid-limit copies, with the same options
 (default: the headline's with the fast bootstrap; shortcut_sensitivity.py),
-and one line per fit is printed. The copies are scratch (no seal, no
-checksums), like shortcut_sensitivity.py's.
+and one line per fit is printed. The copies have no seal and no checksums,
+like shortcut_sensitivity.py's (their root attribute rigid_limit says what
+was changed, from which two runs); most are scratch, but the headline's are
+committed (workflow/rigid_inputs.sh, results/rigid-inputs-FAMILY/).
 
 Needs /usr/bin/python3 with h5py and numpy, and fit from --build.
 """

@@ -18,22 +18,13 @@
 #   (about 25 minutes on one core for ten runs; the b sweep runs its two fits side by side)
 set -euo pipefail
 usage='usage: workflow/rigid_limit_family.sh FAMILY OUT --pairs SOFT_DIR STIFF_DIR "ROW..." [--pairs ...]... OTHERS...'
-[ $# -ge 6 ] && [ "$3" = --pairs ] || { echo "$usage" >&2; exit 2; }
+[ $# -ge 3 ] || { echo "$usage" >&2; exit 2; }
 root=$(cd "$(dirname "$0")/.." && pwd)
 family=$1 out=$2
 shift 2
-source "$root/workflow/row_files.sh"
-pairs=()
-while [ $# -gt 0 ] && [ "$1" = --pairs ]; do
-  [ $# -ge 4 ] || { echo "$usage" >&2; exit 2; }
-  soft=$2 stiff=$3 rows=$4
-  shift 4
-  for r in $rows; do  # (plain assignments, so that set -e stops at a row row_files refuses)
-    soft_file=$(row_files "$soft" "$r"); stiff_file=$(row_files "$stiff" "$r")
-    pairs+=(--pair "$soft_file=$stiff_file")
-  done
-done
-for f in "$@"; do [ -f "$f" ] || { echo "rigid_limit_family.sh: no such fields file: $f" >&2; exit 2; }; done
+source "$root/workflow/pair_groups.sh"
+pair_groups "$@" || { echo "$usage" >&2; exit 2; }
+set -- "${others[@]}"
 mkdir -p "$out"
 /usr/bin/python3 "$root/workflow/rigid_limit.py" --family "$family" -o "$out" --b 0.5 "${pairs[@]}" "$@" | tee "$out/table.txt"
 for fit in rigid stiff; do

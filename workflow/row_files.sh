@@ -1,6 +1,6 @@
 # Sourced, not run: row_files DIR ROW... prints each ROW's one fields file in DIR
 # (DIR/ROW-*.fields.h5), a line each, and returns 2, naming the row, if a ROW has none
-# or more than one. Shared by rigid_limit_family.sh and stiff_against_soft.sh.
+# or more than one. Shared by pair_groups.sh and stiff_against_soft.sh.
 row_files() {
   local dir=$1 r found; shift
   for r in "$@"; do

@@ -143,3 +143,14 @@ set_tests_properties(workflow_rigid_limit PROPERTIES LABELS workflow TIMEOUT 60)
 add_test(NAME workflow_rigid_limit_family_usage
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_rigid_limit_family_usage.sh ${wf}/rigid_limit_family.sh ${out}/rigid_limit_family)
 set_tests_properties(workflow_rigid_limit_family_usage PROPERTIES LABELS workflow TIMEOUT 60)
+
+# rigid_inputs.sh (the headline's rigid-limit inputs, workflow/headline.sh): the
+# same refusals as rigid_limit_family.sh (it reads its runs through pair_groups.sh),
+# and from made-up runs at two stiffnesses the rigid copy, its table, figure and
+# inputs.txt; a refused call leaves the folder of a good one as it was.
+add_test(NAME workflow_rigid_inputs_usage
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_rigid_limit_family_usage.sh ${wf}/rigid_inputs.sh ${out}/rigid_inputs_usage)
+set_tests_properties(workflow_rigid_inputs_usage PROPERTIES LABELS workflow TIMEOUT 60)
+add_test(NAME workflow_rigid_inputs
+         COMMAND ${py} ${CMAKE_CURRENT_SOURCE_DIR}/check_rigid_inputs.py ${wf}/rigid_inputs.sh ${out}/rigid_inputs)
+set_tests_properties(workflow_rigid_inputs PROPERTIES LABELS workflow TIMEOUT 60)

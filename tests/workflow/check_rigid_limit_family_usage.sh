@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# rigid_limit_family.sh refuses, with exit 2 and before writing anything, a row
+# rigid_limit_family.sh (or rigid_inputs.sh, which reads its runs alike through
+# pair_groups.sh) refuses, with exit 2 and before writing anything, a row
 # that has no fields file (or two) in the soft or the stiff folder of any
 # --pairs group, a missing OTHER file, a call without --pairs, and too few
 # arguments (a second group short of its rows included); stiff_against_soft.sh's row_files, which
@@ -15,8 +16,8 @@ expect_2() {  # WHAT ARGS...: the script must exit 2, name the problem on stderr
   local what=$1; shift
   "$script" "$@" > "$dir/stdout" 2> "$dir/stderr"; local rc=$?
   if [ $rc -ne 2 ]; then echo "FAIL $what: exit $rc, want 2"; fail=1; fi
-  if ! grep -q "rigid_limit_family.sh\|usage" "$dir/stderr"; then echo "FAIL $what: no message"; cat "$dir/stderr"; fail=1; fi
-  if [ -e "$dir/out" ]; then echo "FAIL $what: wrote $dir/out"; fail=1; rm -rf "$dir/out"; fi
+  if ! grep -q "${script##*/}\|usage" "$dir/stderr"; then echo "FAIL $what: no message"; cat "$dir/stderr"; fail=1; fi
+  if [ -e "$dir/out" ] || compgen -G "$dir/.out.*" > /dev/null; then echo "FAIL $what: wrote $dir/out"; fail=1; rm -rf "$dir/out" "$dir"/.out.*; fi
 }
 expect_2 "row missing from stiff" 2d-mup0.4 "$dir/out" --pairs "$dir/soft" "$dir/stiff" "S9-03"
 expect_2 "row twice in soft" 2d-mup0.4 "$dir/out" --pairs "$dir/soft" "$dir/stiff" "S9-01 S9-02"
@@ -32,5 +33,5 @@ for rows in "S9-03" "S9-01 S9-02"; do
 done
 [ "$(row_files "$dir/stiff" S9-01 S9-02)" = "$dir/stiff/S9-01-a.seed1.fields.h5
 $dir/stiff/S9-02-a.seed1.fields.h5" ] || { echo "FAIL row_files: wrong list"; fail=1; }
-[ $fail -eq 0 ] && echo "rigid_limit_family.sh and row_files: ok"
+[ $fail -eq 0 ] && echo "${script##*/} and row_files: ok"
 exit $fail

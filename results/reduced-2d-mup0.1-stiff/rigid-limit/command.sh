@@ -13,9 +13,8 @@
 # About 10 minutes on two cores.
 set -euo pipefail
 cd "$(git rev-parse --show-toplevel)"
-S=results/reduced-2d-mup0.1-stiff/fields; U=results/reduced-2d-mup0.1-subset/fields
-S2=results/reduced-2d-mup0.1-stiff-seed2/fields; U2=results/reduced-2d-mup0.1-seed2/fields
-C=results/reduced-2d-concave-soft/fields
-workflow/rigid_limit_family.sh 2d-mup0.1 results/reduced-2d-mup0.1-stiff/rigid-limit \
-  --pairs $U $S "S4-12 S4-15 S4-18 S4-21" --pairs $U2 $S2 "S4-12 S4-15" --pairs $C $U "S4-25" \
-  $S/S4-03-*.fields.h5 $U/S4-{06,09}-*.fields.h5 $U2/S4-{06,09}-*.fields.h5
+# (The runs are the headline's, workflow/headline_runs.sh: the lists above, with each second
+# seed paired once its stiff run has finished.)
+source workflow/headline_runs.sh
+headline_runs 2d-mup0.1
+workflow/rigid_limit_family.sh 2d-mup0.1 results/reduced-2d-mup0.1-stiff/rigid-limit "${runs[@]}"

@@ -15,9 +15,8 @@
 # like-for-like comparison; then b = 0.35 and 0.7. About 10 minutes on two cores.
 set -euo pipefail
 cd "$(git rev-parse --show-toplevel)"
-S=results/reduced-2d-mup0.4-stiff/fields; U=results/reduced-2d-mup0.4-subset/fields
-S2=results/reduced-2d-mup0.4-stiff-seed2/fields; U2=results/reduced-2d-mup0.4-seed2/fields
-C=results/reduced-2d-concave-soft/fields
-workflow/rigid_limit_family.sh 2d-mup0.4 results/reduced-2d-mup0.4-stiff/rigid-limit \
-  --pairs $U $S "S3-16 S3-18 S3-19 S3-22" --pairs $U2 $S2 "S3-16" --pairs $C $U "S3-25" \
-  $S/S3-03-*.fields.h5 $U/S3-{06,09}-*.fields.h5 $U2/S3-{06,09}-*.fields.h5
+# (The runs are the headline's, workflow/headline_runs.sh: the lists above, with each second
+# seed paired once its stiff run has finished.)
+source workflow/headline_runs.sh
+headline_runs 2d-mup0.4
+workflow/rigid_limit_family.sh 2d-mup0.4 results/reduced-2d-mup0.4-stiff/rigid-limit "${runs[@]}"
