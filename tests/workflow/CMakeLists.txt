@@ -154,3 +154,10 @@ set_tests_properties(workflow_rigid_inputs_usage PROPERTIES LABELS workflow TIME
 add_test(NAME workflow_rigid_inputs
          COMMAND ${py} ${CMAKE_CURRENT_SOURCE_DIR}/check_rigid_inputs.py ${wf}/rigid_inputs.sh ${out}/rigid_inputs)
 set_tests_properties(workflow_rigid_inputs PROPERTIES LABELS workflow TIMEOUT 60)
+
+# total_shear_cut.py (REPRODUCTION.md, the headline): the kept planes below a
+# total shear are left out (temperatures 0), the rest and the cut flags kept;
+# a file without cg's averaging_time is refused with exit 2, nothing written.
+add_test(NAME workflow_total_shear_cut
+         COMMAND ${py} ${CMAKE_CURRENT_SOURCE_DIR}/check_total_shear_cut.py ${wf}/total_shear_cut.py ${out}/total_shear_cut)
+set_tests_properties(workflow_total_shear_cut PROPERTIES LABELS workflow TIMEOUT 60)
