@@ -9,7 +9,7 @@
 # ours, and (if present) the soft headline's of soft-16-runs/, on the loaded rows' stiff runs
 # as they are (their own Theta, stress and velocity; the rigid copies leave a plane without a
 # rigid Theta, which fv-planar takes as not flowing; REPRODUCTION.md).
-#   usage: workflow/headline.sh FAMILY     (2d-mup0.4 or 2d-mup0.1; about 20 minutes each)
+#   usage: workflow/headline.sh FAMILY     (2d-mup0.4 or 2d-mup0.1; about 15 minutes each)
 set -euo pipefail
 [ $# -eq 1 ] || { echo "usage: workflow/headline.sh FAMILY" >&2; exit 2; }
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -26,8 +26,11 @@ out=results/collapse-$family
 { echo "# made by: workflow/headline.sh $family (the rigid-limit inputs: $inputs/inputs.txt)"; cat "$out/command.txt"; } \
   > "$out/command.txt.part"
 mv "$out/command.txt.part" "$out/command.txt"
-# The stiff originals of the rigid copies, and the runs that entered as they are.
-predicted=($(grep -v '^#' "$inputs/inputs.txt" | awk '/ = /{print $3} /^as it is: /{print $4}'))
+# The stiff originals of the rigid copies (each --pair word is SOFT=STIFF), and the runs that
+# entered as they are.
+predicted=()
+for ((i = 1; i < ${#pairs[@]}; i += 2)); do predicted+=("${pairs[i]#*=}"); done
+predicted+=("${others[@]}")
 laws=(--law "paper=builtin:$family" --law "ours, rigid limit=$out/rheology.json")
 [ -f "$out/soft-16-runs/rheology.json" ] && laws+=(--law "ours, soft 16 runs=$out/soft-16-runs/rheology.json")
 /usr/bin/python3 workflow/planar_error_table.py "${laws[@]}" "${predicted[@]}" > "$out/planar-predictions.md.part"
