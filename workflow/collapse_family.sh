@@ -61,23 +61,6 @@ sed -i "s|$tmp|results/collapse-$family|g" "$out/fit.log"
 # (Drawn in place, so that the figure names the file it draws.)
 (cd "$root" && MPLBACKEND=Agg /usr/bin/python3 workflow/plot_rheology.py "results/collapse-$family/rheology.json" \
    -o "results/collapse-$family/rheology.png" >/dev/null)
-# Which pairs of rows disagree about p (REPRODUCTION.md), by geometry, row and run.
-mkdir -p "$out/pairwise-p"
-for by in geometry row run; do
-  (cd "$root" && MPLBACKEND=Agg /usr/bin/python3 workflow/pairwise_p.py --by "$by" \
-     --rheology "results/collapse-$family/rheology.json" \
-     --title "collapse-$family: p implied at matched I, by $by (the headline's kept points)" \
-     -o "results/collapse-$family/pairwise-p/by-$by.png" "results/collapse-$family/rheology.points.csv" \
-     > "results/collapse-$family/pairwise-p/by-$by.txt")
-done
-cat > "$out/pairwise-p/command.txt" <<EOF
-# The p implied by each pair of groups at matched I (workflow/pairwise_p.py), from
-# the headline fit's kept points; made by workflow/collapse_family.sh, and alone by:
-for by in geometry row run; do
-  /usr/bin/python3 workflow/pairwise_p.py --by \$by --rheology results/collapse-$family/rheology.json \\
-      --title "collapse-$family: p implied at matched I, by \$by (the headline's kept points)" \\
-      -o results/collapse-$family/pairwise-p/by-\$by.png results/collapse-$family/rheology.points.csv \\
-      > results/collapse-$family/pairwise-p/by-\$by.txt
-done
-EOF
+# Which pairs of rows disagree about p (REPRODUCTION.md): pairwise-p/.
+"$root/workflow/pairwise_family.sh" "$family"
 cat "$out/fit.log"

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Which geometry pulls p where: the p implied by each pair of geometries at matched I.
 
-    pairwise_p.py [--by geometry|row|run|file] [--rheology RHEOLOGY_JSON] -o OUT.png POINTS_CSV...
+    pairwise_p.py [--by geometry|row|run|file] [--rheology RHEOLOGY_JSON]
+                  [--I-min A] [--I-max B] -o OUT.png POINTS_CSV...
 
 The collapse mu Theta^p = f(I) says that two flows at the same I have the
 same mu Theta^p. So where two geometries A and B reach the same I, their
@@ -42,6 +43,12 @@ strongly it constrains p: a pair whose temperatures agree at the same I
 
 Beside the pairs, each group against the pooled rest ("A vs rest") says
 which p that group alone would pull the family to.
+
+--I-min and --I-max keep only the points with A <= I < B, so that a pair's
+p can be read from the slow windows alone (where Theta departs from its
+local value and p is decided) or the fast ones alone (where the Theta
+contrast between geometries is small, and a percent's offset in mu moves
+the implied p a lot).
 
 Writes OUT.png (p_AB against I; the matrix of pair p values; the Theta
 contrast d_T against I; ln mu against ln Theta at fixed I, where one p is
@@ -87,8 +94,8 @@ def file_of(source):
     return preset + "/" + run_of(source)
 
 
-def read_points(paths, by):
-    """Every kept point of the given CSVs as arrays per group."""
+def read_points(paths, by, I_min=0.0, I_max=math.inf):
+    """Every kept point of the given CSVs with I_min <= I < I_max, as arrays per group."""
     groups = {}
     for path in paths:
         with open(path, newline="") as fh:
@@ -106,6 +113,8 @@ def read_points(paths, by):
                 sys.exit(f"pairwise_p: {path}:{lineno}: a number column does not parse")
             if not (I > 0 and mu > 0 and T > 0):
                 continue  # ln undefined; fit keeps none of these under its cuts anyway
+            if not (I_min <= I < I_max):
+                continue
             key = {"geometry": lambda r: r["geometry"], "row": lambda r: row_of(r["source"]),
                    "run": lambda r: run_of(r["source"]), "file": lambda r: file_of(r["source"])}[by](rec)
             g = groups.setdefault(key, {"lnI": [], "lnmu": [], "lnT": [], "rmu": [], "rT": []})
@@ -401,19 +410,33 @@ def main():
                     help="a group spanning less than this many decades in a window is a cluster (default 0.05)")
     ap.add_argument("--min-points", type=int, default=4, help="points per group and window (default 4)")
     ap.add_argument("--rheology", help="the family's rheology JSON, for its two p as reference lines")
+    ap.add_argument("--I-min", dest="I_min", type=float, default=0.0,
+                    help="keep only the points with I >= this (default: all)")
+    ap.add_argument("--I-max", dest="I_max", type=float, default=math.inf,
+                    help="keep only the points with I < this (default: all)")
     ap.add_argument("--title", default=None)
     args = ap.parse_args()
     if args.window <= 0 or args.narrow <= 0 or args.min_points < 3:
         sys.exit("pairwise_p: --window and --narrow must be positive and --min-points at least 3")
+    if not (0 <= args.I_min < args.I_max):
+        sys.exit(f"pairwise_p: need 0 <= --I-min < --I-max; got {args.I_min} and {args.I_max}")
     if not args.output.endswith(".png"):
         sys.exit("pairwise_p: -o must name a .png file")
 
-    groups = read_points(args.points, args.by)
+    groups = read_points(args.points, args.by, args.I_min, args.I_max)
     names = sorted(groups)
     if len(names) < 2:
         sys.exit(f"pairwise_p: need at least two groups by {args.by}; found {names}")
     all_l = np.concatenate([g["lnI"] for g in groups.values()]) / math.log(10)
-    lo = math.floor(all_l.min() / args.window) * args.window
+    # Windows on a grid of --window decades; with an I range, the grid is
+    # anchored on its bound, so that no window's centre lies outside it.
+    if args.I_min > 0:
+        lo = math.log10(args.I_min)
+    elif math.isfinite(args.I_max):
+        hi = math.log10(args.I_max)
+        lo = hi - math.ceil((hi - all_l.min()) / args.window) * args.window
+    else:
+        lo = math.floor(all_l.min() / args.window) * args.window
     edges = np.arange(lo, all_l.max() + args.window, args.window)
 
     pairs = {}
@@ -432,7 +455,7 @@ def main():
                     (free_p, f"family, fit-free: {free_p:.3f}", "-.")]
     title = args.title or f"p implied at matched I, by {args.by}: " + ", ".join(args.points)
     result = {"title": title, "by": args.by, "window_decades": args.window, "narrow_decades": args.narrow,
-              "min_points": args.min_points, "inputs": args.points, "groups": names,
+              "min_points": args.min_points, "I_range": [args.I_min, None if math.isinf(args.I_max) else args.I_max], "inputs": args.points, "groups": names,
               "slices": slices(groups, names, edges, args.min_points, args.narrow),
               "points_per_group": {n: int(len(groups[n]["lnI"])) for n in names}, "pairs": pairs,
               "reference_p": {label: value for value, label, _ in p_lines}}

@@ -8,7 +8,8 @@ is off its window's centre. f(I) is steep enough that comparing the cluster
 with a wide group at the window's centre instead of at the cluster's own I
 would bias that pair's p by about 0.03. Every pair, and every group against
 the rest, must give P0 within 0.006 and a chi^2/dof below 3; a points file
-without the fit's columns must be refused, naming the file.
+without the fit's columns must be refused, naming the file. --I-min and
+--I-max must keep to their range (a second made-up set, below).
     check_pairwise_p.py SCRIPT OUT_DIR
 """
 import json
@@ -86,6 +87,47 @@ if refused.returncode == 0 or "bad.csv" not in refused.stderr:
     failures.append("a file without the fit's columns was not refused by name: " + refused.stderr.strip())
 if os.path.exists(os.path.join(out, "bad.png")) or os.path.exists(os.path.join(out, "bad.json")):
     failures.append("a refused input left an output behind")
+
+# --I-min / --I-max: the same hot and cold groups, but above I = 10^-2.5 the
+# hot group's mu is 15% too high (a systematic offset that no Theta^p
+# explains; it moves that half's implied p by ln 1.15 / ln 6 ~ 0.08). The
+# slow half alone must give P0 back, the fast half alone must not, and
+# neither may use a point outside its range.
+split = 10 ** -2.5
+rows2 = []
+for geometry, lo, hi, factor, n in (("hot", -4.0, -1.5, 3.0, 600), ("cold", -4.0, -1.5, 0.5, 600)):
+    I = 10 ** rng.uniform(lo, hi, n)
+    T = factor * theta_ref(I) * (1 + 0.01 * rng.standard_normal(n))
+    mu = f(I) / T ** P0 * (1 + 0.01 * rng.standard_normal(n))
+    if geometry == "hot":
+        mu = np.where(I >= split, 1.15 * mu, mu)
+    rows2 += [(geometry, I[i], mu[i], T[i]) for i in range(n)]
+offset = os.path.join(out, "offset.points.csv")
+with open(offset, "w") as fh:
+    fh.write("run,source,geometry,I,I_err,mu,mu_err,Theta,Theta_err\n# 1,,,1,1,1,1,1,1\n")
+    for k, (g, I, mu, T) in enumerate(rows2):
+        fh.write(f"{k},made-up/{g}-run.fields.h5,{g},{I!r},{0.05 * I!r},{mu!r},{0.01 * mu!r},{T!r},{0.01 * T!r}\n")
+for name, bounds, want_p0 in (("slow", ["--I-max", repr(split)], True), ("fast", ["--I-min", repr(split)], False)):
+    png2 = os.path.join(out, f"offset-{name}.png")
+    run2 = subprocess.run([script, "-o", png2] + bounds + [offset], capture_output=True, text=True)
+    if run2.returncode != 0:
+        failures.append(f"{name} half: pairwise_p.py exited {run2.returncode}: {run2.stderr.strip()}")
+        continue
+    with open(png2[:-4] + ".json") as fh:
+        half = json.load(fh)
+    best = half["pairs"]["cold vs hot"]["best"]
+    windows = half["pairs"]["cold vs hot"]["windows"]
+    outside = [w["I"] for w in windows if (w["I"] > split * 1.001 if name == "slow" else w["I"] < split * 0.999)]
+    if outside:
+        failures.append(f"{name} half: windows at I = {outside} lie outside its range")
+    if want_p0 and abs(best["p"] - P0) > 0.006:
+        failures.append(f"slow half: p = {best['p']:.4f}, made with {P0} below the offset")
+    if not want_p0 and abs(best["p"] - P0) < 0.05:
+        failures.append(f"fast half: p = {best['p']:.4f} does not show the 15% offset in mu")
+refused2 = subprocess.run([script, "-o", os.path.join(out, "range.png"), "--I-min", "0.1", "--I-max", "0.01", offset],
+                          capture_output=True, text=True)
+if refused2.returncode == 0 or "--I-min" not in refused2.stderr or os.path.exists(os.path.join(out, "range.png")):
+    failures.append("an empty I range was not refused by name: " + refused2.stderr.strip())
 
 if failures:
     print("\n".join("FAIL: " + f for f in failures))
